@@ -1,0 +1,476 @@
+//! The geometry of a vertebra: two RUS legs (1 and 2) and the RRR leg 3 whose axes meet at O.
+//!
+//! DESIGN.md, "A design": leg i has its actuated revolute at A_i with unit axis i_i, the crank
+//! direction u_i ⊥ i_i at θ_i = 0, crank length L_i, rod length ρ_i, and its rod ends at
+//! C_i = R c_i with c_1 = p_1 x_m, c_2 = p_2 y_m (the mobile frame is defined by them, as in the
+//! paper's "Kinematics" section).
+
+use crate::closed_form::solve_trig;
+use crate::error::{finite, positive, VertebraError};
+use crate::orientation::{Rotation, Vec3, YawPitchRoll};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_4, SQRT_2};
+use std::fmt;
+use std::str::FromStr;
+
+/// How far from 1 the norm of a given axis may be, and how far from 0 the dot product of an
+/// axis and its crank direction, before a design is rejected. Within it, directions are
+/// re-normalised (so `0.7071` is accepted for √2/2).
+pub const UNIT_TOLERANCE: f64 = 1e-4;
+
+/// One RUS leg (legs 1 and 2 of the paper's Fig. 5): actuated revolute at `pivot` (A_i) about
+/// `axis` (i_i), crank of `crank_length` (L_i) pointing along `crank` (u_i) at θ_i = 0, rod of
+/// `rod_length` (ρ_i) to the platform point at distance `platform_radius` (p_i) from O.
+///
+/// ```
+/// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
+/// assert_eq!(leg.crank_length, std::f64::consts::FRAC_1_SQRT_2);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct RusLeg {
+    /// A_i, the actuated joint's centre, fixed frame.
+    pub pivot: Vec3,
+    /// i_i, unit axis of the actuated joint.
+    pub axis: Vec3,
+    /// u_i, unit crank direction at θ_i = 0, perpendicular to `axis`.
+    pub crank: Vec3,
+    /// L_i = |A_i B_i|.
+    pub crank_length: f64,
+    /// ρ_i = |B_i C_i|.
+    pub rod_length: f64,
+    /// p_i = |O C_i|.
+    pub platform_radius: f64,
+}
+
+impl RusLeg {
+    /// v_i = i_i × u_i: with u_i the crank turns in the plane (u_i, v_i).
+    ///
+    /// ```
+    /// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
+    /// assert_eq!(leg.crank_normal(), nalgebra::Vector3::z());
+    /// ```
+    #[inline]
+    pub fn crank_normal(&self) -> Vec3 {
+        self.axis.cross(&self.crank)
+    }
+
+    /// B_i(θ_i) = A_i + L_i (cos θ_i u_i + sin θ_i v_i) (DESIGN.md; the paper's B_1, B_2 of the
+    /// "Direct and inverse kinematic models" section for the parallel-actuators design).
+    ///
+    /// ```
+    /// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
+    /// let b = leg.knee(0.0);
+    /// assert!((b - nalgebra::Vector3::new(0.5f64.sqrt(), 0.5f64.sqrt(), -1.0)).norm() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn knee(&self, theta: f64) -> Vec3 {
+        let (s, c) = theta.sin_cos();
+        self.pivot + self.crank_length * (c * self.crank + s * self.crank_normal())
+    }
+
+    fn validated(mut self) -> Result<Self, VertebraError> {
+        for (name, v) in [("pivot", self.pivot), ("axis", self.axis), ("crank", self.crank)] {
+            for (k, x) in v.iter().enumerate() {
+                finite(&format!("{name}[{k}]"), *x)?;
+            }
+        }
+        for (name, v) in [("axis", self.axis), ("crank", self.crank)] {
+            let norm = v.norm();
+            if (norm - 1.0).abs() > UNIT_TOLERANCE {
+                return Err(VertebraError::NotUnit {
+                    field: name.into(),
+                    norm,
+                });
+            }
+        }
+        let dot = self.axis.dot(&self.crank);
+        if dot.abs() > UNIT_TOLERANCE {
+            return Err(VertebraError::NotPerpendicular {
+                field: "crank".into(),
+                other: "axis",
+                dot,
+            });
+        }
+        positive("crankLength", self.crank_length)?;
+        positive("rodLength", self.rod_length)?;
+        positive("platformRadius", self.platform_radius)?;
+        self.axis = self.axis.normalize();
+        self.crank = (self.crank - self.axis * self.axis.dot(&self.crank)).normalize();
+        Ok(self)
+    }
+}
+
+/// The paper's three designs (its "Condition number and isotropic configurations" section).
+///
+/// ```
+/// use vertebra::Preset;
+/// let p: Preset = "parallel-axes".parse().unwrap();
+/// assert_eq!(p, Preset::ParallelAxes);
+/// assert_eq!(p.to_string(), "parallel-axes");
+/// assert!("nope".parse::<Preset>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preset {
+    /// Fig. 11, the design the paper analyses: a = √2/2, b = 0, c = −1, actuator axes along x.
+    ParallelActuators,
+    /// Fig. 5: a = √2/2, b = (√2 − 2)/2, c = −1; L_i = 1 so B is isotropic at home (our
+    /// reconstruction from the paper's isotropy conditions, DESIGN.md).
+    ParallelAxes,
+    /// Fig. 9: A_1 = A_2 = O with orthogonal actuator axes (our reconstruction, DESIGN.md).
+    OrthogonalAxes,
+}
+
+impl Preset {
+    /// Every preset, in the paper's order of discussion.
+    pub const ALL: [Preset; 3] = [
+        Preset::ParallelActuators,
+        Preset::ParallelAxes,
+        Preset::OrthogonalAxes,
+    ];
+
+    /// The kebab-case name used by the CLI, the page and design files.
+    ///
+    /// ```
+    /// assert_eq!(vertebra::Preset::OrthogonalAxes.name(), "orthogonal-axes");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            Preset::ParallelActuators => "parallel-actuators",
+            Preset::ParallelAxes => "parallel-axes",
+            Preset::OrthogonalAxes => "orthogonal-axes",
+        }
+    }
+
+    fn legs(self) -> [RusLeg; 2] {
+        let h = FRAC_1_SQRT_2;
+        let x = Vec3::x();
+        let y = Vec3::y();
+        let unit = |pivot: Vec3, axis: Vec3, crank: Vec3, crank_length: f64| RusLeg {
+            pivot,
+            axis,
+            crank,
+            crank_length,
+            rod_length: 1.0,
+            platform_radius: 1.0,
+        };
+        match self {
+            Preset::ParallelActuators => [
+                unit(Vec3::new(h, 0.0, -1.0), x, y, h),
+                unit(Vec3::new(-h, 0.0, -1.0), x, y, h),
+            ],
+            Preset::ParallelAxes => {
+                let b = (SQRT_2 - 2.0) / 2.0;
+                [
+                    unit(Vec3::new(h, b, -1.0), x, y, 1.0),
+                    unit(Vec3::new(-h, b, -1.0), x, y, 1.0),
+                ]
+            }
+            Preset::OrthogonalAxes => [
+                unit(
+                    Vec3::zeros(),
+                    Vec3::new(h, -h, 0.0),
+                    Vec3::new(0.5, 0.5, -h),
+                    SQRT_2,
+                ),
+                unit(
+                    Vec3::zeros(),
+                    Vec3::new(h, h, 0.0),
+                    Vec3::new(-0.5, 0.5, -h),
+                    SQRT_2,
+                ),
+            ],
+        }
+    }
+}
+
+impl fmt::Display for Preset {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Preset {
+    type Err = VertebraError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Preset::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| VertebraError::Unknown {
+                field: "design".into(),
+                got: s.into(),
+                expected: Preset::ALL.map(Preset::name).join(", "),
+            })
+    }
+}
+
+/// The serialisable form of a [`Design`]: what a design file holds. Deserialising a [`Design`]
+/// goes through it and validates.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct DesignSpec {
+    /// Legs 1 and 2.
+    pub legs: [RusLeg; 2],
+    /// The home orientation (T&T angles are measured from it); yaw = π/4, pitch = roll = 0 when
+    /// absent.
+    #[serde(default = "default_home")]
+    pub home: YawPitchRoll,
+}
+
+fn default_home() -> YawPitchRoll {
+    YawPitchRoll::new(FRAC_PI_4, 0.0, 0.0)
+}
+
+/// A validated vertebra geometry with its home pose resolved.
+///
+/// The home pose is `home` (yaw = π/4, pitch = roll = 0 for the presets) reached in the positive
+/// working mode of both legs; its joints, its rotation and the sign of det A there are cached,
+/// because the constraints (DESIGN.md, "Mechanical constraints") compare against them.
+///
+/// ```
+/// use vertebra::{Design, Preset};
+/// let d = Design::preset(Preset::ParallelActuators);
+/// let t = d.home_theta();
+/// assert!(t[0].abs() < 1e-12 && t[1].abs() < 1e-12);
+/// assert!((t[2] - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "DesignSpec", into = "DesignSpec")]
+pub struct Design {
+    legs: [RusLeg; 2],
+    normals: [Vec3; 2],
+    home: YawPitchRoll,
+    home_rotation: Rotation,
+    home_theta: [f64; 3],
+    home_det_a_sign: f64,
+    knee_cone: [Vec3; 2],
+}
+
+impl Design {
+    /// One of the paper's designs.
+    ///
+    /// ```
+    /// let d = vertebra::Design::preset(vertebra::Preset::OrthogonalAxes);
+    /// assert_eq!(d.legs()[0].pivot, nalgebra::Vector3::zeros());
+    /// ```
+    pub fn preset(preset: Preset) -> Self {
+        // The presets are known to be buildable (tested); fall back never happens.
+        Self::new(DesignSpec {
+            legs: preset.legs(),
+            home: default_home(),
+        })
+        .unwrap_or_else(|_| unreachable!("preset {preset} is buildable"))
+    }
+
+    /// Validates a custom design: finite numbers, unit axes and cranks with u_i ⊥ i_i (within
+    /// [`UNIT_TOLERANCE`], then re-normalised), positive lengths, and a home pose that both legs
+    /// reach in their positive working mode, off a parallel singularity. Errors name the field,
+    /// e.g. `legs[1].crankLength`.
+    ///
+    /// ```
+    /// use vertebra::{Design, DesignSpec, Preset};
+    /// let mut spec = Design::preset(Preset::ParallelActuators).spec();
+    /// spec.legs[1].crank_length = -1.0;
+    /// assert_eq!(Design::new(spec).unwrap_err().field(), "legs[1].crankLength");
+    /// ```
+    pub fn new(spec: DesignSpec) -> Result<Self, VertebraError> {
+        let mut legs = spec.legs;
+        for (i, leg) in legs.iter_mut().enumerate() {
+            *leg = leg
+                .validated()
+                .map_err(|e| e.within(&format!("legs[{i}]")))?;
+        }
+        let home = spec.home.validate().map_err(|e| e.within("home"))?;
+        let home_rotation = home.to_rotation();
+        let normals = [legs[0].crank_normal(), legs[1].crank_normal()];
+        let mut design = Design {
+            legs,
+            normals,
+            home,
+            home_rotation,
+            home_theta: [0.0, 0.0, home.yaw],
+            home_det_a_sign: 1.0,
+            knee_cone: [Vec3::new(0.0, 1.0, 0.0); 2],
+        };
+        for i in 0..2 {
+            let roots = design
+                .inverse_leg(i, &home_rotation)
+                .filter(|r| (r.plus - r.minus).abs() > 1e-9)
+                .ok_or_else(|| VertebraError::Unbuildable {
+                    field: format!("legs[{i}]"),
+                    reason: "the leg cannot be assembled at the home pose away from a serial \
+                             singularity (check lengths and pivot)"
+                        .into(),
+                })?;
+            design.home_theta[i] = roots.minus;
+            // The cone at B_i is centred on the rod's home direction, carried by the crank:
+            // its coordinates in the crank's frame (l̂_i, i_i × l̂_i, i_i).
+            let leg = &design.legs[i];
+            let knee = design.knee(i, roots.minus);
+            let l_hat = (knee - leg.pivot) / leg.crank_length;
+            let rod = (design.platform_point(i, &home_rotation) - knee).normalize();
+            design.knee_cone[i] = Vec3::new(
+                rod.dot(&l_hat),
+                rod.dot(&leg.axis.cross(&l_hat)),
+                rod.dot(&leg.axis),
+            );
+        }
+        let det = crate::jacobian::normalized_det_a(&design, &home_rotation, design.home_theta);
+        if !(det.abs() > 1e-9) {
+            return Err(VertebraError::Unbuildable {
+                field: "home".into(),
+                reason: "the home pose is a parallel singularity (det A = 0)".into(),
+            });
+        }
+        design.home_det_a_sign = det.signum();
+        Ok(design)
+    }
+
+    /// The serialisable description of this design.
+    ///
+    /// ```
+    /// let d = vertebra::Design::preset(vertebra::Preset::ParallelAxes);
+    /// assert_eq!(vertebra::Design::new(d.spec()).unwrap(), d);
+    /// ```
+    pub fn spec(&self) -> DesignSpec {
+        DesignSpec {
+            legs: self.legs,
+            home: self.home,
+        }
+    }
+
+    /// Legs 1 and 2 (index 0 and 1).
+    ///
+    /// ```
+    /// assert_eq!(vertebra::Design::default().legs().len(), 2);
+    /// ```
+    pub fn legs(&self) -> &[RusLeg; 2] {
+        &self.legs
+    }
+
+    /// The home orientation in leg-3 angles.
+    ///
+    /// ```
+    /// assert_eq!(vertebra::Design::default().home().pitch, 0.0);
+    /// ```
+    pub fn home(&self) -> YawPitchRoll {
+        self.home
+    }
+
+    /// The home orientation as a rotation (T&T angles are relative to it).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// assert!((d.home_rotation().angle() - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+    /// ```
+    pub fn home_rotation(&self) -> Rotation {
+        self.home_rotation
+    }
+
+    /// The joints at home, positive working mode: (0, 0, π/4) for the presets.
+    ///
+    /// ```
+    /// assert!(vertebra::Design::default().home_theta()[0].abs() < 1e-12);
+    /// ```
+    pub fn home_theta(&self) -> [f64; 3] {
+        self.home_theta
+    }
+
+    /// The sign of det A at home (+1 for the presets); the assembly mode compares against it.
+    ///
+    /// ```
+    /// assert_eq!(vertebra::Design::default().home_det_a_sign(), 1.0);
+    /// ```
+    pub fn home_det_a_sign(&self) -> f64 {
+        self.home_det_a_sign
+    }
+
+    /// B_i(θ_i), the knee of leg `i` (0 or 1).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// assert!((d.knee(1, 0.0).x + 0.5f64.sqrt()).abs() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn knee(&self, i: usize, theta: f64) -> Vec3 {
+        let leg = &self.legs[i];
+        let (s, c) = theta.sin_cos();
+        leg.pivot + leg.crank_length * (c * leg.crank + s * self.normals[i])
+    }
+
+    /// The axis of the joint-limit cone at B_i for crank vector `l` = B_i − A_i (the paper's
+    /// Fig. 16): the rod's home direction, carried by the crank. For the parallel-actuators and
+    /// parallel-axes designs the rod is ⊥ the crank at home and this is i_i × l̂_i exactly
+    /// (DESIGN.md); for the orthogonal-axes reconstruction the home rod is at 45° from
+    /// i_i × l̂_i, and centring the cone on it keeps home inside the cone.
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// let l = d.knee(0, 0.3) - d.legs()[0].pivot;
+    /// let axis = d.knee_cone_axis(0, l);
+    /// assert!((axis - d.legs()[0].axis.cross(&l.normalize())).norm() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn knee_cone_axis(&self, i: usize, l: Vec3) -> Vec3 {
+        let leg = &self.legs[i];
+        let c = self.knee_cone[i];
+        let l_hat = l / leg.crank_length;
+        c.x * l_hat + c.y * leg.axis.cross(&l_hat) + c.z * leg.axis
+    }
+
+    /// C_i = R c_i with c_1 = p_1 x_m, c_2 = p_2 y_m (the paper's C_1, C_2 in ℜ_fixed).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// let c = d.platform_point(0, &d.home_rotation());
+    /// assert!((c - nalgebra::Vector3::new(0.5f64.sqrt(), 0.5f64.sqrt(), 0.0)).norm() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn platform_point(&self, i: usize, r: &Rotation) -> Vec3 {
+        let column = r.matrix().column(i);
+        self.legs[i].platform_radius * Vec3::new(column[0], column[1], column[2])
+    }
+
+    /// The two crank angles of leg `i` that close it for orientation `r`: the inverse kinematics
+    /// of one RUS leg, `a cos θ + b sin θ = k` with d = C_i − A_i, a = d·u_i, b = d·v_i,
+    /// k = (|d|² + L_i² − ρ_i²)/(2 L_i) (DESIGN.md, "Closed forms"; the paper's R = tan(θ_1/2)
+    /// quadratic). `minus` is the positive working mode. `None` if the leg cannot reach.
+    ///
+    /// ```
+    /// use vertebra::{Design, YawPitchRoll};
+    /// use std::f64::consts::PI;
+    /// let d = Design::default();
+    /// let r = YawPitchRoll::new(PI / 4.0, PI / 12.0, PI / 12.0).to_rotation();
+    /// let roots = d.inverse_leg(0, &r).unwrap();
+    /// assert!((roots.minus + 0.373828).abs() < 1e-6 && (roots.plus - 2.026265).abs() < 1e-6);
+    /// ```
+    #[inline]
+    pub fn inverse_leg(&self, i: usize, r: &Rotation) -> Option<crate::closed_form::Roots> {
+        let leg = &self.legs[i];
+        let d = self.platform_point(i, r) - leg.pivot;
+        let l = leg.crank_length;
+        let k = (d.norm_squared() + l * l - leg.rod_length * leg.rod_length) / (2.0 * l);
+        solve_trig(d.dot(&leg.crank), d.dot(&self.normals[i]), k)
+    }
+}
+
+impl Default for Design {
+    /// The parallel-actuators design, the one the paper analyses.
+    fn default() -> Self {
+        Design::preset(Preset::ParallelActuators)
+    }
+}
+
+impl TryFrom<DesignSpec> for Design {
+    type Error = VertebraError;
+    fn try_from(spec: DesignSpec) -> Result<Self, Self::Error> {
+        Design::new(spec)
+    }
+}
+
+impl From<Design> for DesignSpec {
+    fn from(d: Design) -> Self {
+        d.spec()
+    }
+}

@@ -1,0 +1,55 @@
+//! Everything a renderer needs to draw one pose (the paper's Figs. 5, 15, 16) in one call.
+
+use crate::constraints::leg_states;
+use crate::design::Design;
+use crate::orientation::{Rotation, Vec3};
+use serde::Serialize;
+
+/// The points and axes of one pose, fixed frame (z up). The centre O is the origin.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PoseGeometry {
+    /// A_1, A_2: the actuated joints.
+    pub pivots: [Vec3; 2],
+    /// i_1, i_2: the actuated joint axes.
+    pub axes: [Vec3; 2],
+    /// B_1, B_2: the knees (crank–rod joints).
+    pub knees: [Vec3; 2],
+    /// C_1, C_2: the rod ends on the platform.
+    pub tips: [Vec3; 2],
+    /// Leg 3's revolute axes through O: z, y' (after yaw), x'' (after pitch).
+    pub leg3_axes: [Vec3; 3],
+    /// The joint-limit cone axes at B_1, B_2 ([`Design::knee_cone_axis`], Fig. 16).
+    pub knee_cone_axes: [Vec3; 2],
+    /// The platform normal z_m = R e_z: the cone axis at C_1 and C_2.
+    pub platform_normal: Vec3,
+    /// fixed_from_mobile, row-major.
+    pub fixed_from_mobile: [[f64; 3]; 3],
+}
+
+/// The geometry of orientation `r` with joints `theta` (θ3 = yaw).
+///
+/// ```
+/// use vertebra::{pose_geometry, Design};
+/// let d = Design::default();
+/// let g = pose_geometry(&d, &d.home_rotation(), d.home_theta());
+/// assert!((g.knee_cone_axes[0] - nalgebra::Vector3::z()).norm() < 1e-12);
+/// assert!((g.tips[1] - g.knees[1] - nalgebra::Vector3::z()).norm() < 1e-12);
+/// ```
+pub fn pose_geometry(design: &Design, r: &Rotation, theta: [f64; 3]) -> PoseGeometry {
+    let states = leg_states(design, r, theta);
+    let legs = design.legs();
+    let (sy, cy) = theta[2].sin_cos();
+    let m = r.matrix();
+    let col = |j: usize| Vec3::new(m[(0, j)], m[(1, j)], m[(2, j)]);
+    PoseGeometry {
+        pivots: [legs[0].pivot, legs[1].pivot],
+        axes: [legs[0].axis, legs[1].axis],
+        knees: [states[0].knee, states[1].knee],
+        tips: [states[0].tip, states[1].tip],
+        leg3_axes: [Vec3::z(), Vec3::new(-sy, cy, 0.0), col(0)],
+        knee_cone_axes: [0, 1].map(|i| design.knee_cone_axis(i, states[i].l)),
+        platform_normal: col(2),
+        fixed_from_mobile: [0, 1, 2].map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]),
+    }
+}

@@ -1,0 +1,207 @@
+//! Closed-form inverse and direct kinematics, all real solutions (the paper's "Direct and
+//! inverse kinematic models", Figs. 13–14), with DESIGN.md's erratum on choosing among them.
+
+use crate::closed_form::{solve_trig, wrap};
+use crate::constraints::{leg3_row, leg_states, normalized_det, PoseChecker, Violations};
+use crate::design::Design;
+use crate::error::{finite, VertebraError};
+use crate::limits::Limits;
+use crate::orientation::{Rotation, YawPitchRoll};
+use serde::Serialize;
+
+/// |cos pitch| under which a direct solution is flagged degenerate (the paper's Q = 1 root).
+pub const DEGENERATE_EPS: f64 = 1e-9;
+
+/// One inverse-kinematics solution: joints, the working mode of legs 1 and 2 (+1 is the sign
+/// of (l_i × r_i)·i_i at home), and the pose check.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct InverseSolution {
+    /// θ1, θ2 in (−π, π] and θ3 = yaw.
+    pub theta: [f64; 3],
+    /// Working modes of legs 1 and 2, ±1.
+    pub working_mode: [i8; 2],
+    /// True when no constraint is broken.
+    pub valid: bool,
+    /// The broken constraints, by name.
+    pub violations: Violations,
+}
+
+/// One direct-kinematics solution.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DirectSolution {
+    /// The orientation; yaw = θ3, pitch in (−π, π] (it may pass ±π/2 along a branch).
+    pub orientation: YawPitchRoll,
+    /// Leg 1's equation holds for every θ there (pitch = ±π/2, the paper's Q = 1): yaw and roll
+    /// are not separable and leg 1 is serially singular.
+    pub degenerate: bool,
+    /// +1 when det A has its home sign, −1 otherwise (DESIGN.md erratum).
+    pub assembly_mode: i8,
+    /// True when no constraint is broken (and not degenerate).
+    pub valid: bool,
+    /// The broken constraints, by name.
+    pub violations: Violations,
+}
+
+fn finite_rotation(r: &Rotation) -> Result<(), VertebraError> {
+    for (k, x) in r.matrix().iter().enumerate() {
+        finite(&format!("orientation[{}][{}]", k % 3, k / 3), *x)?;
+    }
+    Ok(())
+}
+
+fn sign(x: f64) -> i8 {
+    if x >= 0.0 {
+        1
+    } else {
+        -1
+    }
+}
+
+/// All real inverse solutions of orientation `r` (up to 2 × 2 = 4, the paper's Fig. 14): θ3 is
+/// the yaw of `r`, each of legs 1 and 2 has two roots of `a cos θ + b sin θ = k`. Ordered by
+/// working modes (+,+), (+,−), (−,+), (−,−); the first is the home working mode. An unreachable
+/// pose gives an empty list (data, not an error).
+///
+/// ```
+/// use vertebra::{inverse_kinematics, Design, Limits, YawPitchRoll};
+/// use std::f64::consts::PI;
+/// let d = Design::default();
+/// let r = YawPitchRoll::new(PI / 4.0, PI / 12.0, PI / 12.0).to_rotation();
+/// let s = inverse_kinematics(&d, &Limits::default(), &r).unwrap();
+/// assert_eq!(s.len(), 4);
+/// assert_eq!(s[0].working_mode, [1, 1]);
+/// assert!((s[0].theta[0] + 0.373828).abs() < 1e-6 && (s[0].theta[1] - 0.369056).abs() < 1e-6);
+/// ```
+pub fn inverse_kinematics(
+    design: &Design,
+    limits: &Limits,
+    r: &Rotation,
+) -> Result<Vec<InverseSolution>, VertebraError> {
+    finite_rotation(r)?;
+    let limits = limits.validate().map_err(|e| e.within("limits"))?;
+    let checker = PoseChecker::new(design, &limits);
+    let (Some(r1), Some(r2)) = (design.inverse_leg(0, r), design.inverse_leg(1, r)) else {
+        return Ok(Vec::new());
+    };
+    let yaw = YawPitchRoll::from_rotation(r).yaw;
+    let mut out = Vec::with_capacity(4);
+    for (t1, m1) in [(r1.minus, 1), (r1.plus, -1)] {
+        for (t2, m2) in [(r2.minus, 1), (r2.plus, -1)] {
+            let theta = [t1, t2, yaw];
+            let violations = checker.check_closed(r, theta, &leg_states(design, r, theta));
+            out.push(InverseSolution {
+                theta,
+                working_mode: [m1, m2],
+                valid: violations.is_empty(),
+                violations,
+            });
+        }
+    }
+    Ok(out)
+}
+
+
+/// All real direct solutions of joints `theta` (up to 4, the paper's Fig. 13; DESIGN.md,
+/// "Closed forms"). C_1 depends on yaw = θ3 and pitch only, so leg 1 gives pitch from
+/// `a cos p + b sin p = k` with a = p_1 (cos yaw B_1x + sin yaw B_1y), b = −p_1 B_1z,
+/// k = (p_1² + |B_1|² − ρ_1²)/2; then leg 2 gives roll likewise. Ordered: non-degenerate before
+/// degenerate, home assembly mode first.
+///
+/// ```
+/// use vertebra::{direct_kinematics, Design, Limits};
+/// let s = direct_kinematics(&Design::default(), &Limits::default(), [0.1, 0.2, std::f64::consts::FRAC_PI_4]).unwrap();
+/// assert_eq!(s.len(), 4);
+/// let best = &s[0];
+/// assert!(!best.degenerate && best.assembly_mode == 1);
+/// assert!((best.orientation.pitch + 0.070649).abs() < 1e-6);
+/// assert!((best.orientation.roll - 0.141301).abs() < 1e-6);
+/// ```
+pub fn direct_kinematics(
+    design: &Design,
+    limits: &Limits,
+    theta: [f64; 3],
+) -> Result<Vec<DirectSolution>, VertebraError> {
+    for (i, t) in theta.iter().enumerate() {
+        finite(&format!("theta[{i}]"), *t)?;
+    }
+    let limits = limits.validate().map_err(|e| e.within("limits"))?;
+    let checker = PoseChecker::new(design, &limits);
+    let yaw = theta[2];
+    let (sy, cy) = yaw.sin_cos();
+    let [leg1, leg2] = design.legs();
+    let b1 = design.knee(0, theta[0]);
+    let b2 = design.knee(1, theta[1]);
+    let (p1, p2) = (leg1.platform_radius, leg2.platform_radius);
+    let mut out = Vec::with_capacity(4);
+    let Some(pitches) = solve_trig(
+        p1 * (cy * b1.x + sy * b1.y),
+        -p1 * b1.z,
+        (p1 * p1 + b1.norm_squared() - leg1.rod_length * leg1.rod_length) / 2.0,
+    ) else {
+        return Ok(out);
+    };
+    for pitch in [pitches.minus, pitches.plus] {
+        let (sp, cp) = pitch.sin_cos();
+        let Some(rolls) = solve_trig(
+            p2 * (-sy * b2.x + cy * b2.y),
+            p2 * (sp * (cy * b2.x + sy * b2.y) + cp * b2.z),
+            (p2 * p2 + b2.norm_squared() - leg2.rod_length * leg2.rod_length) / 2.0,
+        ) else {
+            continue;
+        };
+        for roll in [rolls.minus, rolls.plus] {
+            let orientation = YawPitchRoll::new(yaw, wrap(pitch), roll);
+            let r = orientation.to_rotation();
+            let states = leg_states(design, &r, theta);
+            let (w, _) = leg3_row(&r, yaw);
+            let det = normalized_det(design, &states, &w) * design.home_det_a_sign();
+            let degenerate = cp.abs() < DEGENERATE_EPS;
+            let violations = checker.check_closed(&r, theta, &states);
+            out.push(DirectSolution {
+                orientation,
+                degenerate,
+                assembly_mode: sign(det),
+                valid: violations.is_empty() && !degenerate,
+                violations,
+            });
+        }
+    }
+    out.sort_by_key(|s| (s.degenerate, s.assembly_mode != 1, !s.valid));
+    Ok(out)
+}
+
+impl PoseChecker {
+    /// The inverse kinematics in the home working mode and the check of that solution, in one
+    /// pass: the hot path of the workspace algorithm. Returns the joints when both legs reach
+    /// (even if a constraint is broken), and the violations.
+    ///
+    /// ```
+    /// use vertebra::{Design, Limits, PoseChecker};
+    /// let d = Design::default();
+    /// let (theta, v) = PoseChecker::new(&d, &Limits::default()).inverse_home(&d.home_rotation());
+    /// assert!(v.is_empty() && theta.unwrap()[0].abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn inverse_home(&self, r: &Rotation) -> (Option<[f64; 3]>, Violations) {
+        use crate::constraints::Constraint;
+        let d = self.design();
+        let r1 = d.inverse_leg(0, r);
+        let r2 = d.inverse_leg(1, r);
+        let (Some(r1), Some(r2)) = (r1, r2) else {
+            let mut v = Violations::EMPTY;
+            if r1.is_none() {
+                v = v.with(Constraint::UnreachableLeg1);
+            }
+            if r2.is_none() {
+                v = v.with(Constraint::UnreachableLeg2);
+            }
+            return (None, v);
+        };
+        let m = r.matrix();
+        let theta = [r1.minus, r2.minus, m[(1, 0)].atan2(m[(0, 0)])];
+        let v = self.check_closed(r, theta, &leg_states(d, r, theta));
+        (Some(theta), v)
+    }
+}
