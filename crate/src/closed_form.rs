@@ -21,7 +21,7 @@ pub struct Roots {
 }
 
 /// Relative slack allowed on |k| ≤ n before a near-tangent equation is called unreachable.
-const TANGENT_SLACK: f64 = 1e-12;
+pub(crate) const TANGENT_SLACK: f64 = 1e-12;
 
 /// Solves `a cos x + b sin x = k` (DESIGN.md, "Closed forms"; the paper's quadratics in
 /// R = tan(θ/2) and Q = tan(φ/2)).
@@ -38,7 +38,7 @@ const TANGENT_SLACK: f64 = 1e-12;
 /// ```
 #[inline]
 pub fn solve_trig(a: f64, b: f64, k: f64) -> Option<Roots> {
-    let n = a.hypot(b);
+    let n = (a * a + b * b).sqrt();
     if !(n > 0.0) {
         return None;
     }

@@ -5,11 +5,13 @@
 use crate::design::Design;
 use crate::limits::Limits;
 use crate::orientation::{Rotation, Vec3};
+use nalgebra::Matrix3;
 use serde::{Serialize, Serializer};
 use std::fmt;
 
-/// One constraint a pose can break. The order is the order of [`Violations::iter`] and of
-/// "the first broken constraint" in workspace maps.
+/// One constraint a pose can break. The order is the order in which the check evaluates them
+/// (leg 1, leg 2, leg 3, det A, rods), of [`Violations::iter`] and of "the first broken
+/// constraint" in workspace maps.
 ///
 /// ```
 /// use vertebra::Constraint;
@@ -25,25 +27,25 @@ pub enum Constraint {
     UnreachableLeg2,
     /// Leg 1 is not in its home working mode: (l_1 × r_1)·i_1 ≤ 0 (DESIGN.md erratum).
     WorkingModeLeg1,
+    /// The rod leaves the cone at B_1 (axis [`Design::knee_cone_axis`], the paper's Fig. 16).
+    ConeB1,
+    /// The rod leaves the cone at C_1 (axis the platform normal).
+    ConeC1,
+    /// Crank 1 dips into the base: L_1 sin θ_1 < −base_clearance (Fig. 17).
+    BaseB1,
     /// Leg 2 is not in its home working mode.
     WorkingModeLeg2,
+    /// The rod leaves the cone at B_2.
+    ConeB2,
+    /// The rod leaves the cone at C_2.
+    ConeC2,
+    /// Crank 2 dips into the base.
+    BaseB2,
     /// Leg 3 at or near its serial singularity: cos(pitch) below the singularity margin.
     Leg3Singular,
     /// det A has lost its home sign or is within the margin of 0: a parallel singularity was
     /// reached or crossed (the paper's Fig. 7).
     DetASign,
-    /// The rod leaves the cone at B_1 (axis [`Design::knee_cone_axis`], the paper's Fig. 16).
-    ConeB1,
-    /// The rod leaves the cone at C_1 (axis the platform normal).
-    ConeC1,
-    /// The rod leaves the cone at B_2.
-    ConeB2,
-    /// The rod leaves the cone at C_2.
-    ConeC2,
-    /// Crank 1 dips into the base: L_1 sin θ_1 < −base_clearance (Fig. 17).
-    BaseB1,
-    /// Crank 2 dips into the base.
-    BaseB2,
     /// The rods B_1C_1 and B_2C_2 come closer than the rod clearance.
     RodRod,
 }
@@ -54,15 +56,15 @@ impl Constraint {
         Constraint::UnreachableLeg1,
         Constraint::UnreachableLeg2,
         Constraint::WorkingModeLeg1,
-        Constraint::WorkingModeLeg2,
-        Constraint::Leg3Singular,
-        Constraint::DetASign,
         Constraint::ConeB1,
         Constraint::ConeC1,
+        Constraint::BaseB1,
+        Constraint::WorkingModeLeg2,
         Constraint::ConeB2,
         Constraint::ConeC2,
-        Constraint::BaseB1,
         Constraint::BaseB2,
+        Constraint::Leg3Singular,
+        Constraint::DetASign,
         Constraint::RodRod,
     ];
 
@@ -102,6 +104,7 @@ impl Constraint {
     ///
     /// ```
     /// assert_eq!(vertebra::Constraint::RodRod.code(), 12);
+/// assert_eq!(vertebra::Constraint::ALL[3], vertebra::Constraint::ConeB1);
     /// ```
     pub const fn code(self) -> u8 {
         self as u8
@@ -217,6 +220,15 @@ pub struct LegState {
     pub r: Vec3,
 }
 
+impl LegState {
+    const ZERO: LegState = LegState {
+        knee: Vec3::new(0.0, 0.0, 0.0),
+        tip: Vec3::new(0.0, 0.0, 0.0),
+        l: Vec3::new(0.0, 0.0, 0.0),
+        r: Vec3::new(0.0, 0.0, 0.0),
+    };
+}
+
 /// B_i and C_i of both legs at orientation `r` with joints `theta` (the paper's Eq. (2)).
 ///
 /// ```
@@ -243,8 +255,13 @@ pub fn leg_states(design: &Design, r: &Rotation, theta: [f64; 3]) -> [LegState; 
 /// (DESIGN.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
 #[inline]
 pub(crate) fn leg3_row(r: &Rotation, yaw: f64) -> (Vec3, f64) {
-    let m = r.matrix();
     let (sy, cy) = yaw.sin_cos();
+    leg3_row_trig(r.matrix(), cy, sy)
+}
+
+/// [`leg3_row`] from cos and sin of yaw.
+#[inline]
+pub(crate) fn leg3_row_trig(m: &Matrix3<f64>, cy: f64, sy: f64) -> (Vec3, f64) {
     let sp = -m[(2, 0)];
     // x'' = (cy cp, sy cp, −sp), so cp = cy R00 + sy R10 keeps its sign beyond |pitch| = π/2.
     let cp = cy * m[(0, 0)] + sy * m[(1, 0)];
@@ -288,74 +305,246 @@ impl PoseChecker {
     /// assert!(c.check(&d.home_rotation(), theta).contains(Constraint::UnreachableLeg1));
     /// ```
     pub fn check(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
-        let states = leg_states(&self.design, r, theta);
+        let joints = JointTrig::from_theta(theta);
+        let states = leg_states_trig(&self.design, r.matrix(), &joints);
         let mut v = Violations::EMPTY;
         for (i, s) in states.iter().enumerate() {
             let rho = self.design.legs()[i].rod_length;
             let closes = (s.r.norm() - rho).abs() <= 1e-7 * rho.max(1.0);
-            v = v.with_if(
-                [Constraint::UnreachableLeg1, Constraint::UnreachableLeg2][i],
-                !closes,
-            );
+            v = v.with_if(UNREACHABLE[i], !closes);
         }
         if !v.is_empty() {
             return v;
         }
-        self.check_closed(r, theta, &states)
+        self.evaluate::<true>(r.matrix(), &joints, &states).violations
     }
 
-    /// The check for legs already known to close (the hot path of IK and the workspace).
+    /// The check of legs already known to close: the one implementation of every constraint
+    /// (DESIGN.md, "Mechanical constraints"), written on cos/sin of the joints so that the hot
+    /// paths need no trigonometry. With `FULL` every constraint is checked and the margin is
+    /// the smallest normalised slack; without it the check stops at the first broken
+    /// constraint (for validity scans).
     #[inline]
-    pub(crate) fn check_closed(
+    pub(crate) fn evaluate<const FULL: bool>(
         &self,
-        r: &Rotation,
-        theta: [f64; 3],
+        m: &Matrix3<f64>,
+        joints: &JointTrig,
         states: &[LegState; 2],
-    ) -> Violations {
+    ) -> Evaluation {
         let d = &self.design;
-        let mut v = Violations::EMPTY;
-        let z_m = {
-            let c = r.matrix().column(2);
-            Vec3::new(c[0], c[1], c[2])
+        let mut out = Evaluation {
+            violations: Violations::EMPTY,
+            margin: f64::INFINITY,
         };
+        let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
         for (i, s) in states.iter().enumerate() {
             let leg = &d.legs()[i];
-            // B_ii = (l × r)·i = (i × l)·r, the working mode (DESIGN.md erratum).
+            let rho = leg.rod_length;
+            // B_ii = (l × r)·i = (i × l)·r: the working mode (DESIGN.md erratum).
             let b_ii = leg.axis.cross(&s.l).dot(&s.r);
             let cos_b = d.knee_cone_axis(i, s.l).dot(&s.r);
-            let (wm, cone_b, cone_c, base) = [
+            let cos_c = s.r.dot(&z_m);
+            let sin_theta = joints.sin[i];
+            let [wm, cone_b, cone_c, base] = PER_LEG[i];
+            let checks = [
+                (wm, b_ii > 0.0, b_ii / (leg.crank_length * rho)),
+                (cone_b, cos_b >= self.cos_cone * rho, cos_b / rho - self.cos_cone),
+                (cone_c, cos_c >= self.cos_cone * rho, cos_c / rho - self.cos_cone),
                 (
-                    Constraint::WorkingModeLeg1,
-                    Constraint::ConeB1,
-                    Constraint::ConeC1,
-                    Constraint::BaseB1,
-                ),
-                (
-                    Constraint::WorkingModeLeg2,
-                    Constraint::ConeB2,
-                    Constraint::ConeC2,
-                    Constraint::BaseB2,
-                ),
-            ][i];
-            v = v
-                .with_if(wm, !(b_ii > 0.0))
-                .with_if(cone_b, !(cos_b >= self.cos_cone * leg.rod_length))
-                .with_if(
-                    cone_c,
-                    !(s.r.dot(&z_m) >= self.cos_cone * leg.rod_length),
-                )
-                .with_if(
                     base,
-                    !(leg.crank_length * theta[i].sin() >= -self.base_clearance),
-                );
+                    leg.crank_length * sin_theta >= -self.base_clearance,
+                    sin_theta + self.base_clearance / leg.crank_length,
+                ),
+            ];
+            for (c, ok, slack) in checks {
+                if !out.record::<FULL>(c, ok, slack) {
+                    return out;
+                }
+            }
         }
-        let (w, cos_pitch) = leg3_row(r, theta[2]);
-        v = v.with_if(Constraint::Leg3Singular, !(cos_pitch >= self.margin));
+        let (w, cos_pitch) = leg3_row_trig(m, joints.cos[2], joints.sin[2]);
+        if !out.record::<FULL>(
+            Constraint::Leg3Singular,
+            cos_pitch >= self.margin,
+            cos_pitch - self.margin,
+        ) {
+            return out;
+        }
         let det = normalized_det(d, states, &w) * d.home_det_a_sign();
-        v = v.with_if(Constraint::DetASign, !(det >= self.margin));
-        let gap = segment_distance_sq(states[0].knee, states[0].tip, states[1].knee, states[1].tip);
-        v.with_if(Constraint::RodRod, !(gap >= self.rod_clearance_sq))
+        if !out.record::<FULL>(Constraint::DetASign, det >= self.margin, det - self.margin) {
+            return out;
+        }
+        let gap_sq =
+            segment_distance_sq(states[0].knee, states[0].tip, states[1].knee, states[1].tip);
+        let ok = gap_sq >= self.rod_clearance_sq;
+        let slack = if FULL {
+            gap_sq.sqrt() - self.rod_clearance_sq.sqrt()
+        } else {
+            0.0
+        };
+        out.record::<FULL>(Constraint::RodRod, ok, slack);
+        out
     }
+
+    /// The inverse kinematics in the home working mode and its check, without computing any
+    /// angle: cos θ_i and sin θ_i come from the closed form of DESIGN.md directly
+    /// (θ = atan2(b, a) − acos(q), q = k/n, so cos θ = (a q + b √(1 − q²))/n and
+    /// sin θ = (b q − a √(1 − q²))/n), and yaw's from the first column of `m`. The hot path of
+    /// the workspace algorithm (the paper's last section).
+    ///
+    /// ```
+    /// use vertebra::{Design, Limits, PoseChecker};
+    /// let d = Design::default();
+    /// let e = PoseChecker::new(&d, &Limits::default()).evaluate_home::<true>(d.home_rotation().matrix());
+    /// assert!(e.evaluation.violations.is_empty() && e.evaluation.margin > 0.0);
+    /// assert!(e.joints.unwrap().theta()[0].abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn evaluate_home<const FULL: bool>(&self, m: &Matrix3<f64>) -> HomeEvaluation {
+        let d = &self.design;
+        let mut joints = JointTrig {
+            cos: [1.0; 3],
+            sin: [0.0; 3],
+        };
+        let mut out = Evaluation {
+            violations: Violations::EMPTY,
+            margin: f64::INFINITY,
+        };
+        let mut states = [LegState::ZERO; 2];
+        for (i, leg) in d.legs().iter().enumerate() {
+            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+            let dv = tip - leg.pivot;
+            let len = leg.crank_length;
+            let k = (dv.norm_squared() + len * len - leg.rod_length * leg.rod_length) / (2.0 * len);
+            let normal = d.crank_normal(i);
+            let (a, b) = (dv.dot(&leg.crank), dv.dot(&normal));
+            let n = (a * a + b * b).sqrt();
+            let q = k / n;
+            let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
+            let reaches = n > 0.0 && slack >= 0.0;
+            if !out.record::<FULL>(UNREACHABLE[i], reaches, if n > 0.0 { slack } else { -1.0 }) {
+                return HomeEvaluation { evaluation: out, joints: None };
+            }
+            if !reaches {
+                continue;
+            }
+            let qc = q.clamp(-1.0, 1.0);
+            let sb = (1.0 - qc * qc).sqrt();
+            let (c, s) = ((a * qc + b * sb) / n, (b * qc - a * sb) / n);
+            joints.cos[i] = c;
+            joints.sin[i] = s;
+            let l = len * (c * leg.crank + s * normal);
+            let knee = leg.pivot + l;
+            states[i] = LegState { knee, tip, l, r: tip - knee };
+        }
+        if !out.violations.is_empty() {
+            return HomeEvaluation { evaluation: out, joints: None };
+        }
+        let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
+        let h = (m00 * m00 + m10 * m10).sqrt();
+        (joints.cos[2], joints.sin[2]) = if h > 0.0 { (m00 / h, m10 / h) } else { (1.0, 0.0) };
+        HomeEvaluation {
+            evaluation: self.evaluate::<FULL>(m, &joints, &states),
+            joints: Some(joints),
+        }
+    }
+}
+
+const UNREACHABLE: [Constraint; 2] = [Constraint::UnreachableLeg1, Constraint::UnreachableLeg2];
+const PER_LEG: [[Constraint; 4]; 2] = [
+    [
+        Constraint::WorkingModeLeg1,
+        Constraint::ConeB1,
+        Constraint::ConeC1,
+        Constraint::BaseB1,
+    ],
+    [
+        Constraint::WorkingModeLeg2,
+        Constraint::ConeB2,
+        Constraint::ConeC2,
+        Constraint::BaseB2,
+    ],
+];
+
+/// cos and sin of the three joints θ1, θ2, θ3 (= yaw).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointTrig {
+    /// cos θ1, cos θ2, cos θ3.
+    pub cos: [f64; 3],
+    /// sin θ1, sin θ2, sin θ3.
+    pub sin: [f64; 3],
+}
+
+impl JointTrig {
+    /// The cosines and sines of `theta`.
+    ///
+    /// ```
+    /// let j = vertebra::constraints::JointTrig::from_theta([0.0, 0.5, -1.0]);
+    /// assert!((j.theta()[1] - 0.5).abs() < 1e-15);
+    /// ```
+    pub fn from_theta(theta: [f64; 3]) -> Self {
+        let sc = theta.map(f64::sin_cos);
+        JointTrig {
+            cos: sc.map(|x| x.1),
+            sin: sc.map(|x| x.0),
+        }
+    }
+
+    /// The angles, in (−π, π].
+    pub fn theta(&self) -> [f64; 3] {
+        [0, 1, 2].map(|i| self.sin[i].atan2(self.cos[i]))
+    }
+}
+
+/// The result of checking one pose: the broken constraints and the margin, the smallest
+/// normalised slack of all constraints (positive inside the workspace, negative outside,
+/// continuous along a path wherever the legs reach). Without a full check the margin covers
+/// only the constraints evaluated up to the first broken one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    /// The broken constraints.
+    pub violations: Violations,
+    /// The smallest normalised slack.
+    pub margin: f64,
+}
+
+impl Evaluation {
+    /// Records one constraint; returns false when the check should stop here.
+    #[inline]
+    fn record<const FULL: bool>(&mut self, c: Constraint, ok: bool, slack: f64) -> bool {
+        self.margin = self.margin.min(slack);
+        if !ok {
+            self.violations = self.violations.with(c);
+        }
+        FULL || ok
+    }
+}
+
+/// [`PoseChecker::evaluate_home`]'s result: the check, and the joints when both legs reach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HomeEvaluation {
+    /// Violations and margin.
+    pub evaluation: Evaluation,
+    /// cos/sin of θ1, θ2 (home working mode) and yaw; `None` when a leg cannot reach.
+    pub joints: Option<JointTrig>,
+}
+
+/// B_i and C_i of both legs at orientation `m` with joints given by their cos/sin.
+#[inline]
+pub(crate) fn leg_states_trig(design: &Design, m: &Matrix3<f64>, j: &JointTrig) -> [LegState; 2] {
+    let state = |i: usize| {
+        let leg = &design.legs()[i];
+        let l = leg.crank_length * (j.cos[i] * leg.crank + j.sin[i] * design.crank_normal(i));
+        let knee = leg.pivot + l;
+        let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+        LegState {
+            knee,
+            tip,
+            l,
+            r: tip - knee,
+        }
+    };
+    [state(0), state(1)]
 }
 
 /// det A / (p_1 ρ_1 p_2 ρ_2) with A's rows p_1 × r_1, p_2 × r_2, w: in [−1, 1], ±1 when A is

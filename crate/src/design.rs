@@ -419,6 +419,12 @@ impl Design {
         c.x * l_hat + c.y * leg.axis.cross(&l_hat) + c.z * leg.axis
     }
 
+    /// v_i = i_i × u_i of leg `i`, cached.
+    #[inline]
+    pub(crate) fn crank_normal(&self, i: usize) -> Vec3 {
+        self.normals[i]
+    }
+
     /// C_i = R c_i with c_1 = p_1 x_m, c_2 = p_2 y_m (the paper's C_1, C_2 in ℜ_fixed).
     ///
     /// ```

@@ -2,7 +2,7 @@
 //! inverse kinematic models", Figs. 13–14), with DESIGN.md's erratum on choosing among them.
 
 use crate::closed_form::{solve_trig, wrap};
-use crate::constraints::{leg3_row, leg_states, normalized_det, PoseChecker, Violations};
+use crate::constraints::{leg3_row, leg_states, normalized_det, JointTrig, PoseChecker, Violations};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
@@ -90,7 +90,7 @@ pub fn inverse_kinematics(
     for (t1, m1) in [(r1.minus, 1), (r1.plus, -1)] {
         for (t2, m2) in [(r2.minus, 1), (r2.plus, -1)] {
             let theta = [t1, t2, yaw];
-            let violations = checker.check_closed(r, theta, &leg_states(design, r, theta));
+            let violations = checker.check_closed(r, theta);
             out.push(InverseSolution {
                 theta,
                 working_mode: [m1, m2],
@@ -158,7 +158,7 @@ pub fn direct_kinematics(
             let (w, _) = leg3_row(&r, yaw);
             let det = normalized_det(design, &states, &w) * design.home_det_a_sign();
             let degenerate = cp.abs() < DEGENERATE_EPS;
-            let violations = checker.check_closed(&r, theta, &states);
+            let violations = checker.check_closed(&r, theta);
             out.push(DirectSolution {
                 orientation,
                 degenerate,
@@ -185,23 +185,16 @@ impl PoseChecker {
     /// ```
     #[inline]
     pub fn inverse_home(&self, r: &Rotation) -> (Option<[f64; 3]>, Violations) {
-        use crate::constraints::Constraint;
-        let d = self.design();
-        let r1 = d.inverse_leg(0, r);
-        let r2 = d.inverse_leg(1, r);
-        let (Some(r1), Some(r2)) = (r1, r2) else {
-            let mut v = Violations::EMPTY;
-            if r1.is_none() {
-                v = v.with(Constraint::UnreachableLeg1);
-            }
-            if r2.is_none() {
-                v = v.with(Constraint::UnreachableLeg2);
-            }
-            return (None, v);
-        };
-        let m = r.matrix();
-        let theta = [r1.minus, r2.minus, m[(1, 0)].atan2(m[(0, 0)])];
-        let v = self.check_closed(r, theta, &leg_states(d, r, theta));
-        (Some(theta), v)
+        let e = self.evaluate_home::<true>(r.matrix());
+        (e.joints.map(|j| j.theta()), e.evaluation.violations)
+    }
+
+    /// The check of joints `theta` that are known to close the legs at `r` (inverse and direct
+    /// solutions).
+    #[inline]
+    pub(crate) fn check_closed(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
+        let joints = JointTrig::from_theta(theta);
+        let states = crate::constraints::leg_states_trig(self.design(), r.matrix(), &joints);
+        self.evaluate::<true>(r.matrix(), &joints, &states).violations
     }
 }

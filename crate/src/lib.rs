@@ -32,6 +32,9 @@ pub mod jacobian;
 pub mod kinematics;
 pub mod limits;
 pub mod orientation;
+pub mod workspace;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use constraints::{check_pose, Constraint, PoseChecker, Violations};
 pub use design::{Design, DesignSpec, Preset, RusLeg};
@@ -41,3 +44,7 @@ pub use jacobian::{jacobians, Jacobians, Singularity};
 pub use kinematics::{direct_kinematics, inverse_kinematics, DirectSolution, InverseSolution};
 pub use limits::Limits;
 pub use orientation::{Rotation, TiltTorsion, Vec3, YawPitchRoll};
+pub use workspace::{
+    compute_slice, compute_workspace, joint_surface, torsion_map, workspace_surface, MapOptions, Mesh,
+    Slice, TorsionMap, Workspace, WorkspaceBuilder, WorkspaceOptions,
+};

@@ -152,7 +152,7 @@ impl TiltTorsion {
     /// (the paper's workspace plot, Figs. 4 and 18).
     ///
     /// ```
-    /// let t = vertebra::TiltTorsion::from_polar(0.0, 0.2, 0.1);
+    /// let t = vertebra::TiltTorsion::from_polar(0.2, 0.0, 0.1);
     /// assert!((t.tilt - 0.2).abs() < 1e-15 && t.azimuth.abs() < 1e-15);
     /// ```
     pub fn from_polar(x: f64, y: f64, torsion: f64) -> Self {

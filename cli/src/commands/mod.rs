@@ -1,0 +1,33 @@
+//! The subcommands. Each lives in its own file with its arguments (a clap `Args` struct) and a
+//! `run` that returns the JSON text to print. Adding one: a file here, a variant of [`Command`] and
+//! a line in [`Command::run`].
+
+use crate::error::CliError;
+use crate::options::Context;
+use clap::Subcommand;
+
+pub mod dk;
+pub mod ik;
+pub mod jacobian;
+
+/// What to compute.
+#[derive(Subcommand, Debug, Clone)]
+pub enum Command {
+    /// Inverse kinematics: every real joint solution (up to 4) of one orientation
+    Ik(ik::IkArgs),
+    /// Direct kinematics: every real orientation (up to 4) of one set of joints
+    Dk(dk::DkArgs),
+    /// Jacobians A, B, J⁻¹ of one pose, with determinants, condition numbers and singularity
+    Jacobian(jacobian::JacobianArgs),
+}
+
+impl Command {
+    /// Runs the command against `ctx`.
+    pub fn run(&self, ctx: &Context) -> Result<String, CliError> {
+        match self {
+            Command::Ik(args) => ik::run(args, ctx),
+            Command::Dk(args) => dk::run(args, ctx),
+            Command::Jacobian(args) => jacobian::run(args, ctx),
+        }
+    }
+}

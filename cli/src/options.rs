@@ -1,0 +1,301 @@
+//! The options every command shares (design, limits, units) and the parsers of angle flags.
+//!
+//! Parsers reject bad input (NaN, ±inf, a wrong count) while clap parses, so a command only
+//! ever sees finite numbers; what they reject is reported as one line naming the flag.
+
+use crate::error::CliError;
+use clap::Args;
+use std::path::{Path, PathBuf};
+use vertebra::{Design, DesignSpec, Limits, Preset, Rotation, TiltTorsion, YawPitchRoll};
+
+/// Options of every command (global: they may come before or after the subcommand).
+#[derive(Args, Debug, Clone)]
+pub struct CommonArgs {
+    /// Preset design: parallel-actuators, parallel-axes or orthogonal-axes
+    #[arg(long, global = true, value_name = "NAME", default_value = "parallel-actuators",
+          value_parser = parse_preset, conflicts_with = "design_file")]
+    pub design: Preset,
+
+    /// Custom design: a JSON file holding a DesignSpec (camelCase keys, as `vertebra::DesignSpec`)
+    #[arg(long, global = true, value_name = "FILE")]
+    pub design_file: Option<PathBuf>,
+
+    /// Half-angle of the joint-limit cones at B_i and C_i, degrees [default: 45]
+    #[arg(long, global = true, value_name = "DEG", value_parser = parse_finite,
+          allow_hyphen_values = true)]
+    pub cone_limit_deg: Option<f64>,
+
+    /// How far a knee B_i may go below its pivot A_i (L_i sin θ_i ≥ −this) [default: 0.2]
+    #[arg(long, global = true, value_name = "LENGTH", value_parser = parse_finite,
+          allow_hyphen_values = true)]
+    pub base_clearance: Option<f64>,
+
+    /// Least distance between the rods B_1C_1 and B_2C_2 [default: 0.1]
+    #[arg(long, global = true, value_name = "LENGTH", value_parser = parse_finite,
+          allow_hyphen_values = true)]
+    pub rod_clearance: Option<f64>,
+
+    /// Normalised distance kept from singularities, in [0, 1) [default: 0.05]
+    #[arg(long, global = true, value_name = "MARGIN", value_parser = parse_finite,
+          allow_hyphen_values = true)]
+    pub singularity_margin: Option<f64>,
+
+    /// Every angle in and out is in degrees (theta included), not radians
+    #[arg(long, global = true)]
+    pub deg: bool,
+
+    /// Indent the JSON output
+    #[arg(long, global = true)]
+    pub pretty: bool,
+}
+
+/// Radians or degrees at the edges; radians inside.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Units {
+    /// Angles in and out are degrees.
+    pub deg: bool,
+}
+
+impl Units {
+    /// A user-given angle (in the user's unit) in radians.
+    pub fn input(self, angle: f64) -> f64 {
+        if self.deg {
+            angle.to_radians()
+        } else {
+            angle
+        }
+    }
+
+    /// An output angle in the user's unit.
+    pub fn output(self, angle: f64) -> f64 {
+        if self.deg {
+            angle.to_degrees()
+        } else {
+            angle
+        }
+    }
+
+    /// Three angles in the user's unit.
+    pub fn output3(self, angles: [f64; 3]) -> [f64; 3] {
+        angles.map(|a| self.output(a))
+    }
+}
+
+/// What a command runs against: the validated design and limits, and the angle unit.
+#[derive(Clone, Debug)]
+pub struct Context {
+    /// The design (preset or file).
+    pub design: Design,
+    /// The limits, validated.
+    pub limits: Limits,
+    /// Degrees or radians at the edges.
+    pub units: Units,
+    /// Indent the JSON output.
+    pub pretty: bool,
+}
+
+impl CommonArgs {
+    /// Builds and validates the design and the limits.
+    pub fn context(&self) -> Result<Context, CliError> {
+        let design = match &self.design_file {
+            Some(path) => load_design(path)?,
+            None => Design::preset(self.design),
+        };
+        Ok(Context {
+            design,
+            limits: self.limits()?,
+            units: Units { deg: self.deg },
+            pretty: self.pretty,
+        })
+    }
+
+    fn limits(&self) -> Result<Limits, CliError> {
+        let defaults = Limits::default();
+        let limits = Limits {
+            cone_limit: self
+                .cone_limit_deg
+                .map_or(defaults.cone_limit, f64::to_radians),
+            base_clearance: self.base_clearance.unwrap_or(defaults.base_clearance),
+            rod_clearance: self.rod_clearance.unwrap_or(defaults.rod_clearance),
+            singularity_margin: self
+                .singularity_margin
+                .unwrap_or(defaults.singularity_margin),
+        };
+        limits.validate().map_err(|e| match e.field() {
+            // The core speaks radians; the flag is in degrees.
+            "coneLimit" => CliError::new(
+                "--cone-limit-deg",
+                format!(
+                    "must be in (0, 180], got {}",
+                    self.cone_limit_deg.unwrap_or(f64::NAN)
+                ),
+            ),
+            "baseClearance" => CliError::from_core("--base-clearance", &e),
+            "rodClearance" => CliError::from_core("--rod-clearance", &e),
+            "singularityMargin" => CliError::from_core("--singularity-margin", &e),
+            other => CliError::from_core(&format!("limits.{other}"), &e),
+        })
+    }
+}
+
+/// Reads, parses and validates a design file. Errors name the field inside the file
+/// (`design file legs[1].crankLength: must be positive, got -1`), or `--design-file` when the
+/// file cannot be read or is not JSON.
+pub fn load_design(path: &Path) -> Result<Design, CliError> {
+    let shown = path.display();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::new("--design-file", format!("cannot read `{shown}`: {e}")))?;
+    let de = &mut serde_json::Deserializer::from_str(&text);
+    let spec: DesignSpec = serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        if inner.is_data() {
+            let field = if path == "." {
+                "design file".to_string()
+            } else {
+                format!("design file {path}")
+            };
+            CliError::new(field, inner.to_string())
+        } else {
+            CliError::new(
+                "--design-file",
+                format!("`{shown}` is not valid JSON: {inner}"),
+            )
+        }
+    })?;
+    Design::new(spec).map_err(|e| CliError::from_core(&format!("design file {}", e.field()), &e))
+}
+
+/// One orientation, as leg-3 angles or as tilt-and-torsion relative to the design's home.
+#[derive(Args, Debug, Clone)]
+pub struct OrientationArgs {
+    /// Leg-3 yaw (θ3): R = Rz(yaw) Ry(pitch) Rx(roll)
+    #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true,
+          conflicts_with_all = ["azimuth", "tilt", "torsion"])]
+    pub yaw: Option<f64>,
+    /// Leg-3 pitch
+    #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true,
+          conflicts_with_all = ["azimuth", "tilt", "torsion"])]
+    pub pitch: Option<f64>,
+    /// Leg-3 roll
+    #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true,
+          conflicts_with_all = ["azimuth", "tilt", "torsion"])]
+    pub roll: Option<f64>,
+    /// T&T azimuth, relative to the design's home: R = Rz(az) Ry(tilt) Rz(torsion − az) R_home
+    #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true)]
+    pub azimuth: Option<f64>,
+    /// T&T tilt, relative to home
+    #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true)]
+    pub tilt: Option<f64>,
+    /// T&T torsion, relative to home
+    #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true)]
+    pub torsion: Option<f64>,
+}
+
+impl OrientationArgs {
+    /// The rotation `fixed_from_mobile` these flags describe. Needs all three of one set
+    /// (clap already refuses a mix of the two sets).
+    pub fn rotation(&self, ctx: &Context) -> Result<Rotation, CliError> {
+        let ypr = [
+            ("--yaw", self.yaw),
+            ("--pitch", self.pitch),
+            ("--roll", self.roll),
+        ];
+        let tt = [
+            ("--azimuth", self.azimuth),
+            ("--tilt", self.tilt),
+            ("--torsion", self.torsion),
+        ];
+        let given = |set: &[(&str, Option<f64>); 3]| set.iter().any(|(_, v)| v.is_some());
+        if given(&ypr) {
+            let [yaw, pitch, roll] = all_three(&ypr, ctx.units)?;
+            Ok(YawPitchRoll::new(yaw, pitch, roll).to_rotation())
+        } else if given(&tt) {
+            let [azimuth, tilt, torsion] = all_three(&tt, ctx.units)?;
+            Ok(TiltTorsion::new(azimuth, tilt, torsion).to_rotation(&ctx.design.home_rotation()))
+        } else {
+            Err(CliError::new(
+                "--yaw",
+                "no orientation given: use --yaw, --pitch and --roll, or --azimuth, --tilt and \
+                 --torsion",
+            ))
+        }
+    }
+}
+
+/// The three angles of one set, in radians, naming the first missing flag.
+fn all_three(set: &[(&str, Option<f64>); 3], units: Units) -> Result<[f64; 3], CliError> {
+    let mut angles = [0.0; 3];
+    for (angle, (flag, value)) in angles.iter_mut().zip(set) {
+        let value = value.ok_or_else(|| {
+            let names: Vec<&str> = set.iter().map(|(f, _)| *f).collect();
+            CliError::new(*flag, format!("missing ({} go together)", names.join(", ")))
+        })?;
+        *angle = units.input(value);
+    }
+    Ok(angles)
+}
+
+/// A finite number (NaN and ±inf rejected).
+pub fn parse_finite(s: &str) -> Result<f64, String> {
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("not a number: `{s}`"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("must be a finite number, got {s}"))
+    }
+}
+
+/// Three comma-separated finite numbers, `T1,T2,T3`.
+pub fn parse_theta(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(format!("needs 3 values, got {}", parts.len()));
+    }
+    let mut theta = [0.0; 3];
+    for (i, p) in parts.iter().enumerate() {
+        theta[i] = parse_finite(p).map_err(|e| format!("theta[{i}] {e}"))?;
+    }
+    Ok(theta)
+}
+
+/// A preset name.
+pub fn parse_preset(s: &str) -> Result<Preset, String> {
+    s.parse().map_err(|_| {
+        let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
+        format!("unknown design `{s}`, expected one of {}", names.join(", "))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn theta_needs_exactly_three_finite_values() {
+        assert_eq!(parse_theta("0.1,-0.2,3"), Ok([0.1, -0.2, 3.0]));
+        assert_eq!(parse_theta("1,2"), Err("needs 3 values, got 2".into()));
+        assert_eq!(parse_theta("1,2,3,4"), Err("needs 3 values, got 4".into()));
+        assert!(parse_theta("1,nan,3").unwrap_err().starts_with("theta[1]"));
+        assert!(parse_theta("1,2,").unwrap_err().starts_with("theta[2]"));
+    }
+
+    #[test]
+    fn finite_rejects_nan_and_infinity() {
+        assert_eq!(parse_finite(" 1.5"), Ok(1.5));
+        for bad in ["nan", "NaN", "inf", "-inf", "infinity", "1e999", "x", ""] {
+            assert!(parse_finite(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn degrees_convert_at_the_edges() {
+        let u = Units { deg: true };
+        assert!((u.input(180.0) - std::f64::consts::PI).abs() < 1e-15);
+        assert_eq!(u.output(std::f64::consts::PI), 180.0);
+        assert_eq!(Units { deg: false }.input(2.0), 2.0);
+    }
+}

@@ -1,0 +1,147 @@
+//! README.md shows real runs: every `$ vertebra …` line of its console blocks is run again
+//! and must print exactly what the README shows, with the exit status it states.
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::Command;
+use vertebra::{Design, DesignSpec, Preset};
+
+fn readme() -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
+    std::fs::read_to_string(path).expect("README.md at the workspace root")
+}
+
+/// The fenced blocks of `lang`, as lists of lines.
+fn blocks(text: &str, lang: &str) -> Vec<Vec<String>> {
+    let mut out = Vec::new();
+    let mut current: Option<Vec<String>> = None;
+    for line in text.lines() {
+        match &mut current {
+            None if line.trim_end() == format!("```{lang}") => current = Some(Vec::new()),
+            Some(_) if line.trim_end() == "```" => out.push(current.take().unwrap()),
+            Some(lines) => lines.push(line.to_string()),
+            None => {}
+        }
+    }
+    out
+}
+
+/// One shown run: the arguments, what it printed, its exit status.
+struct Shown {
+    args: Vec<String>,
+    output: Vec<String>,
+    code: i32,
+}
+
+fn shown_runs(text: &str) -> Vec<Shown> {
+    let mut runs: Vec<Shown> = Vec::new();
+    for block in blocks(text, "console") {
+        for line in block {
+            if let Some(cmd) = line.strip_prefix("$ vertebra ") {
+                runs.push(Shown {
+                    args: cmd.split_whitespace().map(String::from).collect(),
+                    output: Vec::new(),
+                    code: 0,
+                });
+            } else if let Some(status) = line
+                .strip_prefix("(exit status ")
+                .and_then(|s| s.strip_suffix(')'))
+            {
+                runs.last_mut().expect("a command first").code = status.parse().unwrap();
+            } else {
+                runs.last_mut().expect("a command first").output.push(line);
+            }
+        }
+    }
+    runs
+}
+
+#[test]
+fn readme_examples_print_what_the_readme_shows() {
+    // The error example loads `crank.json`: the parallel-actuators design with a bad crank.
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("readme");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut spec = serde_json::to_value(Design::preset(Preset::ParallelActuators).spec()).unwrap();
+    spec["legs"][0]["crankLength"] = (-1.0).into();
+    std::fs::write(dir.join("crank.json"), spec.to_string()).unwrap();
+
+    let run = |args: &[String]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_vertebra"))
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        let printed = format!(
+            "{}{}",
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap()
+        );
+        let lines: Vec<String> = printed.lines().map(String::from).collect();
+        (lines, out.status.code().unwrap())
+    };
+
+    if std::env::var_os("VERTEBRA_UPDATE_README").is_some() {
+        update_readme(&run);
+    }
+    let runs = shown_runs(&readme());
+    assert!(runs.len() >= 8, "{} runs shown", runs.len());
+    for shown in runs {
+        let (printed, code) = run(&shown.args);
+        let hint = "rerun with VERTEBRA_UPDATE_README=1 to refresh README.md";
+        assert_eq!(
+            printed,
+            shown.output,
+            "vertebra {} ({hint})",
+            shown.args.join(" ")
+        );
+        assert_eq!(
+            code,
+            shown.code,
+            "vertebra {} ({hint})",
+            shown.args.join(" ")
+        );
+    }
+}
+
+/// Rewrites the output under every `$ vertebra …` line of README.md's console blocks.
+fn update_readme(run: &dyn Fn(&[String]) -> (Vec<String>, i32)) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
+    let mut out = Vec::new();
+    let mut in_console = false;
+    for line in readme().lines() {
+        if !in_console {
+            in_console = line.trim_end() == "```console";
+            out.push(line.to_string());
+        } else if line.trim_end() == "```" {
+            in_console = false;
+            out.push(line.to_string());
+        } else if let Some(cmd) = line.strip_prefix("$ vertebra ") {
+            let args: Vec<String> = cmd.split_whitespace().map(String::from).collect();
+            let (printed, code) = run(&args);
+            out.push(line.to_string());
+            out.extend(printed);
+            if code != 0 {
+                out.push(format!("(exit status {code})"));
+            }
+        }
+    }
+    std::fs::write(path, out.join("\n") + "\n").unwrap();
+}
+
+#[test]
+fn readme_design_file_is_the_parallel_actuators_preset() {
+    let text = readme();
+    let json = blocks(&text, "json");
+    assert_eq!(json.len(), 1, "one JSON example");
+    let spec: DesignSpec = serde_json::from_str(&json[0].join("\n")).expect("a DesignSpec");
+    let design = Design::new(spec).expect("buildable");
+    let preset = Design::preset(Preset::ParallelActuators);
+    for (a, b) in design.legs().iter().zip(preset.legs()) {
+        assert!(
+            (a.pivot - b.pivot).norm() < 1e-15 && (a.crank_length - b.crank_length).abs() < 1e-15
+        );
+        assert_eq!((a.axis, a.crank), (b.axis, b.crank));
+    }
+    assert_eq!(design.home(), preset.home());
+}

@@ -1,0 +1,127 @@
+//! The WebAssembly binding: a thin layer over the pure core, compiled only for `wasm32`.
+//!
+//! Everything crosses as plain JSON-compatible objects (camelCase, no `Map`, no `undefined`,
+//! infinities as `null`) described by the generated TypeScript types of [`types`]; bulk data
+//! (workspace boundaries, meshes, maps) crosses as typed arrays. Angles are radians.
+//!
+//! Every argument arrives as a `JsValue` and is checked here, so a wrong type, a missing field,
+//! a NaN or an invalid design throws a JS `Error` whose message starts with the field's path
+//! (`design.legs[0].crankLength: must be positive, got -1`). Nothing in this module panics on
+//! input; a panic hook still reports to the console should one ever happen.
+
+mod api;
+mod handle;
+pub mod types;
+
+pub use api::*;
+pub use handle::DesignHandle;
+
+use crate::VertebraError;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// Installs the panic hook (diagnostics only: no export is meant to panic).
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// `parent` + `path` as one dotted field path (`design` + `legs[0].axis`).
+fn join(parent: &str, path: &str) -> String {
+    match path {
+        "" | "." => parent.to_string(),
+        p if p.starts_with('[') => format!("{parent}{p}"),
+        p => format!("{parent}.{p}"),
+    }
+}
+
+/// A core error as a JS `Error`, its field path prefixed with the argument's name.
+pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
+    JsError::new(&e.within(arg).to_string())
+}
+
+/// Deserialises argument `arg` into `T`, naming the offending field on failure.
+pub(crate) fn parse<T: DeserializeOwned>(value: &JsValue, arg: &str) -> Result<T, JsError> {
+    let de = serde_wasm_bindgen::Deserializer::from(value.clone());
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = join(arg, &e.path().to_string());
+        JsError::new(&format!("{path}: {}", tidy(&e.into_inner().to_string())))
+    })
+}
+
+/// serde-wasm-bindgen's messages, readable: no `Error: ` prefix, no `JsValue(...)` dumps, no
+/// serde jargon for `null`.
+fn tidy(message: &str) -> String {
+    let m = message.strip_prefix("Error: ").unwrap_or(message);
+    if m.contains("Reflect.get called on non-object") || m.contains("is not iterable") {
+        return "invalid type, expected an array".into();
+    }
+    if let Some(rest) = m.strip_prefix("invalid type: JsValue(") {
+        let expected = rest.split_once("), expected ").map_or("", |(_, e)| e);
+        return format!("invalid type: object, expected {expected}");
+    }
+    m.replace("unit value", "null or undefined")
+        .replace("floating point", "number")
+}
+
+/// A finite number argument.
+pub(crate) fn number(value: &JsValue, arg: &str) -> Result<f64, JsError> {
+    match value.as_f64() {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(_) => Err(JsError::new(&format!("{arg}: must be a finite number"))),
+        None => Err(JsError::new(&format!(
+            "{arg}: must be a number, got {}",
+            type_name(value)
+        ))),
+    }
+}
+
+/// A JS type's name for messages.
+fn type_name(value: &JsValue) -> String {
+    if value.is_null() {
+        "null".into()
+    } else {
+        value.js_typeof().as_string().unwrap_or_default()
+    }
+}
+
+/// Serialises a result as a plain JSON-compatible JS value.
+pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&format!("result: {e}")))
+}
+
+/// The `design` argument, validated.
+pub(crate) fn design(value: &JsValue) -> Result<crate::Design, JsError> {
+    let spec: types::DesignSpec = parse(value, "design")?;
+    crate::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
+}
+
+/// The `limits` argument, validated (missing fields take the defaults).
+pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
+    let l: types::Limits = parse(value, "limits")?;
+    crate::Limits::from(l)
+        .validate()
+        .map_err(|e| core_error(e, "limits"))
+}
+
+/// The `ypr` argument, finite.
+pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<crate::YawPitchRoll, JsError> {
+    let o: types::YawPitchRoll = parse(value, arg)?;
+    crate::YawPitchRoll::from(o)
+        .validate()
+        .map_err(|e| core_error(e, arg))
+}
+
+/// The `theta` argument, three finite numbers.
+pub(crate) fn theta(value: &JsValue) -> Result<[f64; 3], JsError> {
+    let types::Theta(t) = parse(value, "theta")?;
+    for (i, x) in t.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(JsError::new(&format!("theta[{i}]: must be a finite number")));
+        }
+    }
+    Ok(t)
+}

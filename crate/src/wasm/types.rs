@@ -1,0 +1,534 @@
+//! The JS-side shapes of the core types. Each is `Tsify`, so the package's `.d.ts` is generated
+//! from these definitions, and each converts to or from its core twin (the wasm tests check that
+//! the two serialise to the same JSON, so they cannot drift apart).
+//!
+//! Numbers that may be infinite in the core (condition numbers) are `number | null` here: JSON
+//! has no infinity.
+
+use crate::orientation::{Rotation, Vec3 as CoreVec3};
+use serde::{Deserialize, Serialize};
+use serde::de::{Deserializer, Error as _, SeqAccess, Visitor};
+use std::fmt;
+use std::marker::PhantomData;
+use tsify::Tsify;
+
+/// A 3-vector `[x, y, z]` in the fixed frame (z up).
+pub type Vec3 = [f64; 3];
+/// A 3×3 matrix, row-major: `m[row][column]`.
+pub type Mat3 = [[f64; 3]; 3];
+
+// `tsify::declare` does not accept doc comments on every version; the aliases are declared here.
+#[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
+const TS_ALIASES: &'static str = r#"
+/** A 3-vector `[x, y, z]` in the fixed frame (z up). */
+export type Vec3 = [number, number, number];
+/** A 3×3 matrix, row-major: `m[row][column]`. */
+export type Mat3 = [Vec3, Vec3, Vec3];
+"#;
+
+pub(crate) fn vec3(v: &CoreVec3) -> Vec3 {
+    [v.x, v.y, v.z]
+}
+
+fn core_vec3(v: Vec3) -> CoreVec3 {
+    CoreVec3::new(v[0], v[1], v[2])
+}
+
+/// Deserialises exactly `N` entries, failing as soon as a sequence is longer (serde's own arrays
+/// walk the whole surplus first, which for a JS array of 10⁸ entries takes seconds).
+pub(crate) fn fixed<'de, D, T, const N: usize>(d: D) -> Result<[T; N], D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de> + Copy + Default,
+{
+    struct Fixed<T, const N: usize>(PhantomData<T>);
+    impl<'de, T: Deserialize<'de> + Copy + Default, const N: usize> Visitor<'de> for Fixed<T, N> {
+        type Value = [T; N];
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            write!(f, "an array of {N} entries")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[T; N], A::Error> {
+            let mut out = [T::default(); N];
+            for (k, slot) in out.iter_mut().enumerate() {
+                *slot = seq
+                    .next_element()?
+                    .ok_or_else(|| A::Error::invalid_length(k, &self))?;
+            }
+            if seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                return Err(A::Error::custom(format_args!(
+                    "needs {N} entries, got more"
+                )));
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_tuple(N, Fixed::<T, N>(PhantomData))
+}
+
+/// Joint angles θ1, θ2, θ3 (θ3 = yaw), radians.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(transparent)]
+pub struct Theta(
+    #[tsify(type = "Vec3")]
+    #[serde(deserialize_with = "fixed")]
+    pub [f64; 3],
+);
+
+/// One RUS leg (legs 1 and 2): actuated revolute at `pivot` (A_i) about `axis` (i_i), crank of
+/// `crankLength` (L_i) along `crank` (u_i) at θ_i = 0, rod of `rodLength` (ρ_i) to the platform
+/// point at `platformRadius` (p_i) from O.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct RusLeg {
+    /// A_i, fixed frame.
+    #[tsify(type = "Vec3")]
+    #[serde(deserialize_with = "fixed")]
+    pub pivot: Vec3,
+    /// i_i, unit axis of the actuated joint.
+    #[tsify(type = "Vec3")]
+    #[serde(deserialize_with = "fixed")]
+    pub axis: Vec3,
+    /// u_i, unit crank direction at θ_i = 0, perpendicular to `axis`.
+    #[tsify(type = "Vec3")]
+    #[serde(deserialize_with = "fixed")]
+    pub crank: Vec3,
+    /// L_i = |A_i B_i| > 0.
+    pub crank_length: f64,
+    /// ρ_i = |B_i C_i| > 0.
+    pub rod_length: f64,
+    /// p_i = |O C_i| > 0.
+    pub platform_radius: f64,
+}
+
+/// Leg 3's angles, radians: `R = Rz(yaw) Ry(pitch) Rx(roll)`; yaw is the actuated joint θ3.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+pub struct YawPitchRoll {
+    /// About the fixed z axis (θ3).
+    pub yaw: f64,
+    /// About y', leg 3's second axis.
+    pub pitch: f64,
+    /// About x'', leg 3's third axis.
+    pub roll: f64,
+}
+
+/// A vertebra design: legs 1 and 2 and the home orientation (yaw = π/4, pitch = roll = 0 when
+/// absent). What `presetDesign` returns and every kinematics call takes.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct DesignSpec {
+    /// Legs 1 and 2.
+    #[tsify(type = "[RusLeg, RusLeg]")]
+    #[serde(deserialize_with = "fixed")]
+    pub legs: [RusLeg; 2],
+    /// The home orientation; T&T angles are measured from it.
+    #[serde(default)]
+    #[tsify(optional)]
+    pub home: Option<YawPitchRoll>,
+}
+
+/// The mechanical limits a pose is checked against; a missing field takes its default
+/// (`defaultLimits()`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Limits {
+    /// Half-angle of the joint cones at B_i and C_i, radians, in (0, π].
+    #[tsify(optional)]
+    pub cone_limit: Option<f64>,
+    /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance.
+    #[tsify(optional)]
+    pub base_clearance: Option<f64>,
+    /// Least distance between the rods, ≥ 0.
+    #[tsify(optional)]
+    pub rod_clearance: Option<f64>,
+    /// Distance kept from singularities, in [0, 1).
+    #[tsify(optional)]
+    pub singularity_margin: Option<f64>,
+}
+
+/// Tilt-and-torsion angles relative to the design's home, radians:
+/// `R = Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) · R_home`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+pub struct TiltTorsion {
+    /// Direction of the tilt axis.
+    pub azimuth: f64,
+    /// Angle between the platform normal and z, ≥ 0.
+    pub tilt: f64,
+    /// Rotation about the platform normal, relative to home.
+    pub torsion: f64,
+}
+
+/// A quaternion (normalised on input; unit on output).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+pub struct Quaternion {
+    /// Scalar part.
+    pub w: f64,
+    /// i part.
+    pub x: f64,
+    /// j part.
+    pub y: f64,
+    /// k part.
+    pub z: f64,
+}
+
+/// The name of one of the paper's designs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Tsify)]
+#[serde(rename_all = "kebab-case")]
+pub enum PresetName {
+    /// Fig. 11, the design the paper analyses.
+    ParallelActuators,
+    /// Fig. 5.
+    ParallelAxes,
+    /// Fig. 9.
+    OrthogonalAxes,
+}
+
+/// A constraint a pose can break (its index in `constraintNames()` is the code used in typed
+/// arrays).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Tsify)]
+#[serde(rename_all = "snake_case")]
+#[allow(missing_docs)]
+pub enum ConstraintName {
+    UnreachableLeg1,
+    UnreachableLeg2,
+    WorkingModeLeg1,
+    WorkingModeLeg2,
+    Leg3Singular,
+    DetASign,
+    ConeB1,
+    ConeC1,
+    ConeB2,
+    ConeC2,
+    BaseB1,
+    BaseB2,
+    RodRod,
+}
+
+/// The singularity a pose is at or near.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Tsify)]
+#[serde(rename_all = "snake_case")]
+#[allow(missing_docs)]
+pub enum Singularity {
+    Parallel,
+    Serial,
+    ParallelAndSerial,
+}
+
+/// One inverse-kinematics solution.
+#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+pub struct InverseSolution {
+    /// θ1, θ2 in (−π, π] and θ3 = yaw.
+    #[tsify(type = "Vec3")]
+    pub theta: [f64; 3],
+    /// Working modes of legs 1 and 2, ±1 (+1 is home's).
+    #[tsify(type = "[1 | -1, 1 | -1]")]
+    pub working_mode: [i8; 2],
+    /// No constraint broken.
+    pub valid: bool,
+    /// The broken constraints.
+    pub violations: Vec<ConstraintName>,
+}
+
+/// One direct-kinematics solution.
+#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+pub struct DirectSolution {
+    /// The orientation (yaw = θ3).
+    pub orientation: YawPitchRoll,
+    /// pitch = ±π/2: yaw and roll are not separable.
+    pub degenerate: bool,
+    /// +1 when det A has its home sign.
+    #[tsify(type = "1 | -1")]
+    pub assembly_mode: i8,
+    /// No constraint broken and not degenerate.
+    pub valid: bool,
+    /// The broken constraints.
+    pub violations: Vec<ConstraintName>,
+}
+
+/// The result of a pose check.
+#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
+pub struct PoseCheck {
+    /// No constraint broken.
+    pub valid: bool,
+    /// The broken constraints, in check order.
+    pub violations: Vec<ConstraintName>,
+}
+
+/// The Jacobians of one pose, `A ω = B θ̇`, and their measures. Condition numbers are `null`
+/// where infinite (singular).
+#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+pub struct Jacobians {
+    /// A, row-major.
+    #[tsify(type = "Mat3")]
+    pub a: Mat3,
+    /// B (diagonal), row-major.
+    #[tsify(type = "Mat3")]
+    pub b: Mat3,
+    /// J⁻¹ = B⁻¹A; null at a serial singularity.
+    #[tsify(type = "Mat3 | null")]
+    pub j_inv: Option<Mat3>,
+    /// det A.
+    pub det_a: f64,
+    /// det B.
+    pub det_b: f64,
+    /// κ(A) in the 2-norm.
+    pub cond_a: Option<f64>,
+    /// κ(B).
+    pub cond_b: Option<f64>,
+    /// κ(J⁻¹).
+    pub cond_j_inv: Option<f64>,
+    /// The singularity the pose is at or near.
+    pub singular: Option<Singularity>,
+}
+
+/// What a renderer draws for one pose, fixed frame, O at the origin.
+#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+pub struct PoseGeometry {
+    /// A_1, A_2.
+    #[tsify(type = "[Vec3, Vec3]")]
+    pub pivots: [Vec3; 2],
+    /// i_1, i_2.
+    #[tsify(type = "[Vec3, Vec3]")]
+    pub axes: [Vec3; 2],
+    /// B_1, B_2.
+    #[tsify(type = "[Vec3, Vec3]")]
+    pub knees: [Vec3; 2],
+    /// C_1, C_2.
+    #[tsify(type = "[Vec3, Vec3]")]
+    pub tips: [Vec3; 2],
+    /// Leg 3's axes z, y', x''.
+    #[tsify(type = "[Vec3, Vec3, Vec3]")]
+    pub leg3_axes: [Vec3; 3],
+    /// Cone axes at B_1, B_2.
+    #[tsify(type = "[Vec3, Vec3]")]
+    pub knee_cone_axes: [Vec3; 2],
+    /// z_m, the cone axis at C_1 and C_2.
+    #[tsify(type = "Vec3")]
+    pub platform_normal: Vec3,
+    /// fixed_from_mobile, row-major.
+    #[tsify(type = "Mat3")]
+    pub fixed_from_mobile: Mat3,
+}
+
+// ---- conversions ---------------------------------------------------------------------------
+
+impl From<crate::RusLeg> for RusLeg {
+    fn from(l: crate::RusLeg) -> Self {
+        RusLeg {
+            pivot: vec3(&l.pivot),
+            axis: vec3(&l.axis),
+            crank: vec3(&l.crank),
+            crank_length: l.crank_length,
+            rod_length: l.rod_length,
+            platform_radius: l.platform_radius,
+        }
+    }
+}
+
+impl From<RusLeg> for crate::RusLeg {
+    fn from(l: RusLeg) -> Self {
+        crate::RusLeg {
+            pivot: core_vec3(l.pivot),
+            axis: core_vec3(l.axis),
+            crank: core_vec3(l.crank),
+            crank_length: l.crank_length,
+            rod_length: l.rod_length,
+            platform_radius: l.platform_radius,
+        }
+    }
+}
+
+impl From<crate::YawPitchRoll> for YawPitchRoll {
+    fn from(o: crate::YawPitchRoll) -> Self {
+        YawPitchRoll {
+            yaw: o.yaw,
+            pitch: o.pitch,
+            roll: o.roll,
+        }
+    }
+}
+
+impl From<YawPitchRoll> for crate::YawPitchRoll {
+    fn from(o: YawPitchRoll) -> Self {
+        crate::YawPitchRoll::new(o.yaw, o.pitch, o.roll)
+    }
+}
+
+impl From<crate::TiltTorsion> for TiltTorsion {
+    fn from(t: crate::TiltTorsion) -> Self {
+        TiltTorsion {
+            azimuth: t.azimuth,
+            tilt: t.tilt,
+            torsion: t.torsion,
+        }
+    }
+}
+
+impl From<TiltTorsion> for crate::TiltTorsion {
+    fn from(t: TiltTorsion) -> Self {
+        crate::TiltTorsion::new(t.azimuth, t.tilt, t.torsion)
+    }
+}
+
+impl From<crate::DesignSpec> for DesignSpec {
+    fn from(s: crate::DesignSpec) -> Self {
+        DesignSpec {
+            legs: s.legs.map(RusLeg::from),
+            home: Some(s.home.into()),
+        }
+    }
+}
+
+impl DesignSpec {
+    /// The core spec; a missing home takes the core's default (yaw = π/4).
+    pub fn to_core(self) -> crate::DesignSpec {
+        let home = self.home.map_or_else(
+            || crate::Design::default().home(),
+            crate::YawPitchRoll::from,
+        );
+        crate::DesignSpec {
+            legs: self.legs.map(crate::RusLeg::from),
+            home,
+        }
+    }
+}
+
+impl From<crate::Limits> for Limits {
+    fn from(l: crate::Limits) -> Self {
+        Limits {
+            cone_limit: Some(l.cone_limit),
+            base_clearance: Some(l.base_clearance),
+            rod_clearance: Some(l.rod_clearance),
+            singularity_margin: Some(l.singularity_margin),
+        }
+    }
+}
+
+impl From<Limits> for crate::Limits {
+    fn from(l: Limits) -> Self {
+        let d = crate::Limits::default();
+        crate::Limits {
+            cone_limit: l.cone_limit.unwrap_or(d.cone_limit),
+            base_clearance: l.base_clearance.unwrap_or(d.base_clearance),
+            rod_clearance: l.rod_clearance.unwrap_or(d.rod_clearance),
+            singularity_margin: l.singularity_margin.unwrap_or(d.singularity_margin),
+        }
+    }
+}
+
+impl From<crate::Constraint> for ConstraintName {
+    fn from(c: crate::Constraint) -> Self {
+        use crate::Constraint as C;
+        match c {
+            C::UnreachableLeg1 => Self::UnreachableLeg1,
+            C::UnreachableLeg2 => Self::UnreachableLeg2,
+            C::WorkingModeLeg1 => Self::WorkingModeLeg1,
+            C::WorkingModeLeg2 => Self::WorkingModeLeg2,
+            C::Leg3Singular => Self::Leg3Singular,
+            C::DetASign => Self::DetASign,
+            C::ConeB1 => Self::ConeB1,
+            C::ConeC1 => Self::ConeC1,
+            C::ConeB2 => Self::ConeB2,
+            C::ConeC2 => Self::ConeC2,
+            C::BaseB1 => Self::BaseB1,
+            C::BaseB2 => Self::BaseB2,
+            C::RodRod => Self::RodRod,
+        }
+    }
+}
+
+/// The violations as names.
+pub fn violations(v: crate::Violations) -> Vec<ConstraintName> {
+    v.iter().map(ConstraintName::from).collect()
+}
+
+impl From<PresetName> for crate::Preset {
+    fn from(p: PresetName) -> Self {
+        match p {
+            PresetName::ParallelActuators => crate::Preset::ParallelActuators,
+            PresetName::ParallelAxes => crate::Preset::ParallelAxes,
+            PresetName::OrthogonalAxes => crate::Preset::OrthogonalAxes,
+        }
+    }
+}
+
+impl From<crate::InverseSolution> for InverseSolution {
+    fn from(s: crate::InverseSolution) -> Self {
+        InverseSolution {
+            theta: s.theta,
+            working_mode: s.working_mode,
+            valid: s.valid,
+            violations: violations(s.violations),
+        }
+    }
+}
+
+impl From<crate::DirectSolution> for DirectSolution {
+    fn from(s: crate::DirectSolution) -> Self {
+        DirectSolution {
+            orientation: s.orientation.into(),
+            degenerate: s.degenerate,
+            assembly_mode: s.assembly_mode,
+            valid: s.valid,
+            violations: violations(s.violations),
+        }
+    }
+}
+
+fn finite_or_null(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+impl From<crate::Jacobians> for Jacobians {
+    fn from(j: crate::Jacobians) -> Self {
+        Jacobians {
+            a: j.a,
+            b: j.b,
+            j_inv: j.j_inv,
+            det_a: j.det_a,
+            det_b: j.det_b,
+            cond_a: finite_or_null(j.cond_a),
+            cond_b: finite_or_null(j.cond_b),
+            cond_j_inv: finite_or_null(j.cond_j_inv),
+            singular: j.singular.map(|s| match s {
+                crate::Singularity::Parallel => Singularity::Parallel,
+                crate::Singularity::Serial => Singularity::Serial,
+                crate::Singularity::ParallelAndSerial => Singularity::ParallelAndSerial,
+            }),
+        }
+    }
+}
+
+impl From<crate::PoseGeometry> for PoseGeometry {
+    fn from(g: crate::PoseGeometry) -> Self {
+        PoseGeometry {
+            pivots: g.pivots.map(|v| vec3(&v)),
+            axes: g.axes.map(|v| vec3(&v)),
+            knees: g.knees.map(|v| vec3(&v)),
+            tips: g.tips.map(|v| vec3(&v)),
+            leg3_axes: g.leg3_axes.map(|v| vec3(&v)),
+            knee_cone_axes: g.knee_cone_axes.map(|v| vec3(&v)),
+            platform_normal: vec3(&g.platform_normal),
+            fixed_from_mobile: g.fixed_from_mobile,
+        }
+    }
+}
+
+impl Quaternion {
+    /// The unit quaternion of a rotation.
+    pub fn of(r: &Rotation) -> Self {
+        let q = crate::orientation::to_quaternion(r);
+        Quaternion {
+            w: q.w,
+            x: q.i,
+            y: q.j,
+            z: q.k,
+        }
+    }
+}

@@ -1,0 +1,267 @@
+//! The incremental sweep over torsion (the paper's "upper part" then "lower part").
+
+use super::eval::Evaluator;
+use super::joints::joint_ranges;
+use super::slice::{trace, Tracer};
+use super::{Slice, StopReason, Workspace, WorkspaceOptions};
+use crate::design::Design;
+use crate::error::{finite, VertebraError};
+use crate::limits::Limits;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    Up,
+    Down,
+    Done,
+}
+
+/// How far a [`WorkspaceBuilder`] has got.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Progress {
+    /// Slices computed so far.
+    pub slices: usize,
+    /// The most slices there can be (2·⌊max_torsion/step⌋ + 1).
+    pub max_slices: usize,
+    /// The torsion of the last slice computed.
+    pub torsion: Option<f64>,
+    /// True when the sweep is over.
+    pub done: bool,
+}
+
+/// The paper's workspace algorithm one slice at a time: torsion 0, step, 2·step, … until the
+/// centre is invalid or the torsion limit, then −step, −2·step, … from slice 0's centroid.
+///
+/// ```
+/// use vertebra::{workspace::{WorkspaceBuilder, WorkspaceOptions}, Design, Limits};
+/// let o = WorkspaceOptions { rays: 36, ..Default::default() };
+/// let mut b = WorkspaceBuilder::new(&Design::default(), &Limits::default(), &o).unwrap();
+/// let first = b.next_slice().unwrap();
+/// assert_eq!(first.torsion, 0.0);
+/// assert!(first.star_shaped && first.area > 0.0);
+/// assert_eq!(b.progress().slices, 1);
+/// let w = b.finish(); // the rest
+/// assert!(w.slices.len() > 10 && w.slices.windows(2).all(|p| p[0].torsion < p[1].torsion));
+/// ```
+#[derive(Clone, Debug)]
+pub struct WorkspaceBuilder {
+    design: Design,
+    evaluator: Evaluator,
+    options: WorkspaceOptions,
+    dirs: Vec<[f64; 2]>,
+    up: Vec<Slice>,
+    down: Vec<Slice>,
+    phase: Phase,
+    slope: std::cell::Cell<Option<f64>>,
+    stop_up: StopReason,
+    stop_down: StopReason,
+}
+
+impl WorkspaceBuilder {
+    /// Validates `limits` (errors name `limits.<field>`) and `options` (errors name the
+    /// option's field) and prepares the sweep; nothing is computed yet.
+    ///
+    /// ```
+    /// use vertebra::{workspace::{WorkspaceBuilder, WorkspaceOptions}, Design, Limits};
+    /// let o = WorkspaceOptions { rays: 0, ..Default::default() };
+    /// let e = WorkspaceBuilder::new(&Design::default(), &Limits::default(), &o).unwrap_err();
+    /// assert_eq!(e.field(), "rays");
+    /// ```
+    pub fn new(
+        design: &Design,
+        limits: &Limits,
+        options: &WorkspaceOptions,
+    ) -> Result<Self, VertebraError> {
+        let limits = limits.validate().map_err(|e| e.within("limits"))?;
+        let options = options.validate()?;
+        Ok(WorkspaceBuilder {
+            design: *design,
+            evaluator: Evaluator::new(design, &limits, 0.0),
+            dirs: (0..options.rays).map(|k| options.ray_direction(k)).collect(),
+            options,
+            up: Vec::new(),
+            down: Vec::new(),
+            phase: Phase::Up,
+            slope: std::cell::Cell::new(None),
+            stop_up: StopReason::TorsionLimit,
+            stop_down: StopReason::TorsionLimit,
+        })
+    }
+
+    /// How far the sweep has got.
+    pub fn progress(&self) -> Progress {
+        let per_side = (self.options.max_torsion / self.options.torsion_step + 1e-9).floor() as usize;
+        let last = match self.phase {
+            Phase::Up => self.up.last(),
+            _ => self.down.last().or(self.up.last()),
+        };
+        Progress {
+            slices: self.up.len() + self.down.len(),
+            max_slices: 2 * per_side + 1,
+            torsion: last.map(|s| s.torsion),
+            done: self.phase == Phase::Done,
+        }
+    }
+
+    /// Computes the next slice (up from 0, then down), or returns None when the sweep is over.
+    pub fn next_slice(&mut self) -> Option<&Slice> {
+        let step = self.options.torsion_step;
+        let limit = self.options.max_torsion * (1.0 + 1e-12);
+        loop {
+            match self.phase {
+                Phase::Done => return None,
+                Phase::Up => {
+                    let j = self.up.len();
+                    let torsion = j as f64 * step;
+                    if torsion > limit {
+                        self.stop_up = StopReason::TorsionLimit;
+                        self.phase = Phase::Down;
+                        continue;
+                    }
+                    let previous = self.up.last();
+                    let center = previous.map_or([0.0, 0.0], |s| s.centroid);
+                    match self.trace(torsion, center, previous.map(|s| &s.boundary[..])) {
+                        Some(s) => {
+                            self.up.push(s);
+                            return self.up.last();
+                        }
+                        None => {
+                            self.stop_up = StopReason::CenterInvalid;
+                            self.phase = Phase::Down;
+                        }
+                    }
+                }
+                Phase::Down => {
+                    let Some(first) = self.up.first() else {
+                        self.stop_down = StopReason::CenterInvalid;
+                        self.phase = Phase::Done;
+                        continue;
+                    };
+                    let j = self.down.len() + 1;
+                    let torsion = -(j as f64) * step;
+                    if -torsion > limit {
+                        self.stop_down = StopReason::TorsionLimit;
+                        self.phase = Phase::Done;
+                        continue;
+                    }
+                    let previous = self.down.last().unwrap_or(first);
+                    let center = previous.centroid;
+                    let warm = Some(&previous.boundary[..]);
+                    match self.trace(torsion, center, warm) {
+                        Some(s) => {
+                            self.down.push(s);
+                            return self.down.last();
+                        }
+                        None => {
+                            self.stop_down = StopReason::CenterInvalid;
+                            self.phase = Phase::Done;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn trace(
+        &self,
+        torsion: f64,
+        center: [f64; 2],
+        warm: Option<&[super::BoundaryPoint]>,
+    ) -> Option<Slice> {
+        let ev = self.evaluator.with_torsion(torsion);
+        let centre_point = ev.eval::<true>(center[0], center[1]);
+        if !centre_point.valid() {
+            return None;
+        }
+        let tracer = Tracer {
+            dirs: &self.dirs,
+            tolerance: self.options.tolerance,
+            scan_step: self.options.star_scan_step,
+        };
+        // The margin's slope at the boundary aims the first steps of the next rays; a Cell
+        // lets the warm start borrow the previous slice meanwhile.
+        let mut slope = self.slope.get();
+        let s = trace(&tracer, &ev, torsion, (center, centre_point), warm, &mut slope);
+        self.slope.set(slope);
+        Some(s)
+    }
+
+    /// Runs the sweep to the end and assembles the workspace.
+    pub fn finish(mut self) -> Workspace {
+        while self.next_slice().is_some() {}
+        let mut slices = std::mem::take(&mut self.down);
+        slices.reverse();
+        slices.append(&mut self.up);
+        let torsion_range = slices
+            .first()
+            .zip(slices.last())
+            .map(|(a, b)| [a.torsion, b.torsion]);
+        let home = self.design.home_theta();
+        let from_home = joint_ranges(&slices, home);
+        Workspace {
+            star_shaped: slices.iter().all(|s| s.star_shaped),
+            torsion_range,
+            joint_ranges: from_home.map(|r| {
+                [0, 1, 2].map(|i| [r[i][0] + home[i], r[i][1] + home[i]])
+            }),
+            joint_ranges_from_home: from_home,
+            slices,
+            stop_up: self.stop_up,
+            stop_down: self.stop_down,
+            home_joints: home,
+            options: self.options,
+        }
+    }
+}
+
+/// The whole workspace (the paper's algorithm, DESIGN.md "Workspace"): see
+/// [`WorkspaceBuilder`].
+///
+/// ```
+/// use vertebra::{workspace::{compute_workspace, WorkspaceOptions}, Design, Limits};
+/// let o = WorkspaceOptions { rays: 60, ..Default::default() };
+/// let w = compute_workspace(&Design::default(), &Limits::default(), &o).unwrap();
+/// let r = w.joint_ranges_from_home.unwrap();
+/// assert!(r.iter().all(|[lo, hi]| *lo < 0.0 && *hi > 0.0)); // home inside
+/// ```
+pub fn compute_workspace(
+    design: &Design,
+    limits: &Limits,
+    options: &WorkspaceOptions,
+) -> Result<Workspace, VertebraError> {
+    Ok(WorkspaceBuilder::new(design, limits, options)?.finish())
+}
+
+/// One slice at `torsion` traced from `center` (polar plane), cold (no warm start): what a
+/// page recomputes while a torsion slider moves. None when the centre is not a valid pose.
+/// Errors name `torsion`, `center[i]`, `limits.<field>` or the option's field.
+///
+/// ```
+/// use vertebra::{workspace::{compute_slice, WorkspaceOptions}, Design, Limits};
+/// let d = Design::default();
+/// let s = compute_slice(&d, &Limits::default(), 0.1, [0.0, 0.0], &WorkspaceOptions::default()).unwrap().unwrap();
+/// assert_eq!(s.boundary.len(), 360);
+/// assert!(s.boundary.iter().all(|p| p.tilt > 0.0));
+/// let far = compute_slice(&d, &Limits::default(), 0.0, [2.0, 0.0], &WorkspaceOptions::default()).unwrap();
+/// assert!(far.is_none());
+/// ```
+pub fn compute_slice(
+    design: &Design,
+    limits: &Limits,
+    torsion: f64,
+    center: [f64; 2],
+    options: &WorkspaceOptions,
+) -> Result<Option<Slice>, VertebraError> {
+    finite("torsion", torsion)?;
+    finite("center[0]", center[0])?;
+    finite("center[1]", center[1])?;
+    if center[0].hypot(center[1]) > std::f64::consts::PI {
+        return Err(VertebraError::OutOfRange {
+            field: "center".into(),
+            expected: "a polar point with tilt ≤ π",
+            got: center[0].hypot(center[1]),
+        });
+    }
+    let b = WorkspaceBuilder::new(design, limits, options)?;
+    Ok(b.trace(torsion, center, None))
+}

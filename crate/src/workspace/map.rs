@@ -1,0 +1,165 @@
+//! Maps of one torsion plane (the paper's Figs. 19–20 planes, DESIGN.md "Velocities and
+//! singularities"): per cell of a grid over the polar plane, validity, the first broken
+//! constraint, det A and the dexterity 1/κ(J⁻¹), for colour overlays.
+
+use crate::constraints::{Constraint, PoseChecker};
+use crate::design::Design;
+use crate::error::{finite, VertebraError};
+use crate::jacobian::jacobians;
+use crate::limits::Limits;
+use crate::orientation::TiltTorsion;
+use serde::{Deserialize, Serialize};
+
+/// The grid of a [`torsion_map`]: `resolution` × `resolution` cells covering the square of
+/// half-width `extent` around `center` in the polar plane (radians).
+///
+/// ```
+/// let o = vertebra::workspace::MapOptions::default();
+/// assert_eq!(o.resolution, 101);
+/// assert!(o.validate().is_ok());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+pub struct MapOptions {
+    /// Cells per side, 1 to 2000.
+    pub resolution: usize,
+    /// Half-width of the square, in (0, π] (default 60°, past the presets' workspaces).
+    pub extent: f64,
+    /// Centre of the square.
+    pub center: [f64; 2],
+}
+
+impl Default for MapOptions {
+    fn default() -> Self {
+        MapOptions {
+            resolution: 101,
+            extent: 60f64.to_radians(),
+            center: [0.0, 0.0],
+        }
+    }
+}
+
+impl MapOptions {
+    /// Rejects a grid that cannot be used, naming `resolution`, `extent` or `center[i]`.
+    ///
+    /// ```
+    /// let o = vertebra::workspace::MapOptions { resolution: 0, ..Default::default() };
+    /// assert_eq!(o.validate().unwrap_err().field(), "resolution");
+    /// ```
+    pub fn validate(self) -> Result<Self, VertebraError> {
+        if !(1..=2000).contains(&self.resolution) {
+            return Err(VertebraError::OutOfRange {
+                field: "resolution".into(),
+                expected: "from 1 to 2000",
+                got: self.resolution as f64,
+            });
+        }
+        let e = finite("extent", self.extent)?;
+        if !(e > 0.0 && e <= std::f64::consts::PI) {
+            return Err(VertebraError::OutOfRange {
+                field: "extent".into(),
+                expected: "in (0, π]",
+                got: e,
+            });
+        }
+        finite("center[0]", self.center[0])?;
+        finite("center[1]", self.center[1])?;
+        Ok(self)
+    }
+
+    /// The polar-plane point (x, y) at the centre of cell (`col`, `row`).
+    ///
+    /// ```
+    /// let o = vertebra::workspace::MapOptions { resolution: 2, extent: 1.0, center: [0.0, 0.0] };
+    /// assert_eq!(o.cell_center(0, 1), [-0.5, 0.5]);
+    /// ```
+    pub fn cell_center(&self, col: usize, row: usize) -> [f64; 2] {
+        let h = 2.0 * self.extent / self.resolution as f64;
+        [
+            self.center[0] - self.extent + (col as f64 + 0.5) * h,
+            self.center[1] - self.extent + (row as f64 + 0.5) * h,
+        ]
+    }
+}
+
+/// Per-cell data of one torsion plane, row-major: cell (col, row) at index
+/// row·resolution + col, x growing with col, y with row.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct TorsionMap {
+    /// The plane's torsion.
+    pub torsion: f64,
+    /// The grid.
+    pub options: MapOptions,
+    /// The pose is valid (home working mode, every constraint).
+    pub valid: Vec<bool>,
+    /// [`Constraint::code`] of the first broken constraint, 255 when valid.
+    pub first_broken: Vec<u8>,
+    /// det A (the paper's parallel-singularity measure, Fig. 7) in the home working mode; NaN
+    /// (null in JSON) where a leg cannot reach.
+    pub det_a: Vec<f64>,
+    /// 1/κ(J⁻¹), 2-norm: 1 isotropic, 0 singular or unreachable (the dexterity map).
+    pub inverse_condition: Vec<f64>,
+}
+
+impl TorsionMap {
+    /// The first broken constraint of a cell, if any.
+    pub fn first_broken_at(&self, index: usize) -> Option<Constraint> {
+        Constraint::ALL.get(self.first_broken[index] as usize).copied()
+    }
+}
+
+/// The map of the plane `torsion` (DESIGN.md: "1/κ as a dexterity map over each torsion
+/// plane"); each cell is the pose `TiltTorsion::from_polar(x, y, torsion)` relative to home,
+/// solved by [`PoseChecker::inverse_home`] and measured by [`jacobians`]. Errors name
+/// `torsion`, `limits.<field>` or the grid's field.
+///
+/// ```
+/// use vertebra::{workspace::{torsion_map, MapOptions}, Design, Limits};
+/// let o = MapOptions { resolution: 3, extent: 0.3, center: [0.0, 0.0] };
+/// let m = torsion_map(&Design::default(), &Limits::default(), 0.0, &o).unwrap();
+/// assert!(m.valid[4]); // the centre cell is home
+/// assert!((m.det_a[4] - 1.0).abs() < 1e-12 && (m.inverse_condition[4] - 0.5f64.sqrt()).abs() < 1e-12);
+/// ```
+pub fn torsion_map(
+    design: &Design,
+    limits: &Limits,
+    torsion: f64,
+    options: &MapOptions,
+) -> Result<TorsionMap, VertebraError> {
+    finite("torsion", torsion)?;
+    let limits = limits.validate().map_err(|e| e.within("limits"))?;
+    let options = options.validate()?;
+    let checker = PoseChecker::new(design, &limits);
+    let home = design.home_rotation();
+    let n = options.resolution * options.resolution;
+    let mut map = TorsionMap {
+        torsion,
+        options,
+        valid: Vec::with_capacity(n),
+        first_broken: Vec::with_capacity(n),
+        det_a: Vec::with_capacity(n),
+        inverse_condition: Vec::with_capacity(n),
+    };
+    for row in 0..options.resolution {
+        for col in 0..options.resolution {
+            let [x, y] = options.cell_center(col, row);
+            let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&home);
+            let (theta, v) = checker.inverse_home(&r);
+            map.valid.push(v.is_empty());
+            map.first_broken.push(v.first().map_or(255, Constraint::code));
+            match theta {
+                Some(theta) => {
+                    let j = jacobians(design, &r, theta, limits.singularity_margin);
+                    map.det_a.push(j.det_a);
+                    map.inverse_condition.push(1.0 / j.cond_j_inv);
+                }
+                None => {
+                    map.det_a.push(f64::NAN);
+                    map.inverse_condition.push(0.0);
+                }
+            }
+        }
+    }
+    Ok(map)
+}

@@ -1,0 +1,333 @@
+//! One torsion slice: rays from the centre, each ray's boundary bracketed and refined to the
+//! tolerance, the coarse scan that detects slices not star-shaped from their centre, and the
+//! polygon's area centroid (the paper's "geometric center", the next slice's centre).
+
+use super::eval::{Evaluator, Point};
+use super::{BoundaryPoint, Slice};
+use crate::constraints::{Constraint, Violations};
+use std::f64::consts::PI;
+
+/// The fixed march of a ray with no warm start (the first ray of a cold slice): 1°.
+pub(crate) const COLD_STEP: f64 = PI / 180.0;
+/// The largest step of the warm bracket search before it doubles: 5°.
+const MAX_STEP: f64 = PI / 36.0;
+
+/// Where one ray leaves the valid set.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RayHit {
+    /// Distance from the centre of the last valid point found.
+    pub t: f64,
+    /// The evaluation there.
+    pub point: Point,
+    /// The first broken constraint at the invalid end of the final bracket (None when the ray
+    /// reached the tilt cap, tilt = π, still valid).
+    pub bound_by: Option<Constraint>,
+    /// |d margin / dt| across the final bracket, to aim the next ray's first steps.
+    pub slope: Option<f64>,
+    /// False when the coarse scan found the ray leaving and re-entering the valid set.
+    pub star: bool,
+}
+
+/// A valid end (t, margin, evaluation) and an invalid one (t, margin, violations).
+struct Bracket {
+    lo: (f64, f64, Point),
+    hi: Option<(f64, f64, Violations)>,
+}
+
+/// The margin clamped to the side its validity says (the margin only guides the search;
+/// validity is decided by the violations).
+fn signed(p: &Point) -> f64 {
+    if p.valid() {
+        p.margin.max(f64::MIN_POSITIVE)
+    } else {
+        p.margin.min(-f64::MIN_POSITIVE)
+    }
+}
+
+/// One ray of one slice: points centre + t·(dx, dy), 0 ≤ t ≤ t_max.
+pub(crate) struct Ray<'a> {
+    pub ev: &'a Evaluator,
+    pub center: [f64; 2],
+    pub dir: [f64; 2],
+    pub t_max: f64,
+    pub tolerance: f64,
+}
+
+impl Ray<'_> {
+    #[inline]
+    fn at(&self, t: f64) -> Point {
+        self.ev
+            .eval::<true>(self.center[0] + t * self.dir[0], self.center[1] + t * self.dir[1])
+    }
+
+    #[inline]
+    fn valid_at(&self, t: f64) -> bool {
+        self.ev
+            .eval::<false>(self.center[0] + t * self.dir[0], self.center[1] + t * self.dir[1])
+            .valid()
+    }
+
+    /// The ray length from `center` to the circle tilt = π (|center| ≤ π).
+    pub fn length_to_cap(center: [f64; 2], dir: [f64; 2]) -> f64 {
+        let b = center[0] * dir[0] + center[1] * dir[1];
+        let c = center[0] * center[0] + center[1] * center[1] - PI * PI;
+        (-b + (b * b - c).max(0.0).sqrt()).max(0.0)
+    }
+
+    /// A fixed march from `from` (valid, evaluated as `p`) by `step` until the first invalid
+    /// point or the cap: the paper's "increasing the polar radius" with a coarse step.
+    fn march(&self, from: f64, p: Point, step: f64) -> Bracket {
+        let mut lo = (from, signed(&p), p);
+        loop {
+            if lo.0 >= self.t_max {
+                return Bracket { lo, hi: None };
+            }
+            let x = (lo.0 + step).min(self.t_max);
+            let q = self.at(x);
+            if !q.valid() {
+                return Bracket { lo, hi: Some((x, signed(&q), q.violations)) };
+            }
+            lo = (x, signed(&q), q);
+        }
+    }
+
+    /// The step the margin `f` predicts to the boundary, a half tolerance past it.
+    fn predicted(&self, f: f64, slope: Option<f64>) -> f64 {
+        let guess = slope.map_or(4.0 * self.tolerance, |s| f.abs() / s);
+        (guess + 0.5 * self.tolerance).clamp(0.5 * self.tolerance, MAX_STEP)
+    }
+
+    /// A bracket near `guess`: walk outward from a valid guess, inward from an invalid one,
+    /// with steps the margin predicts, doubling when a prediction falls short.
+    fn bracket(&self, guess: f64, slope: Option<f64>, center: Point) -> Bracket {
+        let g = guess.min(self.t_max);
+        if !(g > 0.0) {
+            return self.march(0.0, center, COLD_STEP);
+        }
+        let p = self.at(g);
+        let mut step = self.predicted(p.margin, slope);
+        if p.valid() {
+            let mut lo = (g, signed(&p), p);
+            loop {
+                if lo.0 >= self.t_max {
+                    return Bracket { lo, hi: None };
+                }
+                let x = (lo.0 + step).min(self.t_max);
+                let q = self.at(x);
+                if !q.valid() {
+                    return Bracket { lo, hi: Some((x, signed(&q), q.violations)) };
+                }
+                step = self.predicted(q.margin, slope).max(2.0 * step);
+                lo = (x, signed(&q), q);
+            }
+        }
+        let mut hi = (g, signed(&p), p.violations);
+        loop {
+            let x = hi.0 - step;
+            if x <= 0.0 {
+                return Bracket { lo: (0.0, signed(&center), center), hi: Some(hi) };
+            }
+            let q = self.at(x);
+            if q.valid() {
+                return Bracket { lo: (x, signed(&q), q), hi: Some(hi) };
+            }
+            step = self.predicted(q.margin, slope).max(2.0 * step);
+            hi = (x, signed(&q), q.violations);
+        }
+    }
+
+    /// Shrinks a bracket to at most the tolerance: regula falsi on the margin with the
+    /// Illinois weighting, each trial aimed a little past its estimate toward the end that did
+    /// not move last (so an accurate estimate closes the bracket in two evaluations), and a
+    /// bisection whenever the same end moves three times in a row. Validity, not the margin,
+    /// decides which end a trial replaces, so the result is a true bracket.
+    fn refine(&self, lo: (f64, f64, Point), hi: (f64, f64, Violations)) -> (f64, Point, f64, Violations, f64) {
+        let (mut lo_t, mut flo, mut plo) = lo;
+        let (mut hi_t, mut fhi, mut vhi) = hi;
+        let tol = self.tolerance;
+        let mut last: i8 = 0; // +1: lo moved, −1: hi moved
+        let mut same = 0;
+        while hi_t - lo_t > tol {
+            let w = hi_t - lo_t;
+            let mut x = if same >= 2 {
+                lo_t + 0.5 * w
+            } else {
+                let est = lo_t + w * (flo / (flo - fhi));
+                est + 0.45 * tol * f64::from(last)
+            };
+            let edge = (0.25 * tol).min(0.25 * w);
+            x = x.clamp(lo_t + edge, hi_t - edge);
+            let q = self.at(x);
+            let side: i8 = if q.valid() { 1 } else { -1 };
+            if side == last {
+                same += 1;
+                // Illinois: halve the stale end's weight.
+                if side > 0 {
+                    fhi *= 0.5;
+                } else {
+                    flo *= 0.5;
+                }
+            } else {
+                same = 0;
+            }
+            if same >= 3 {
+                same = 0;
+            }
+            last = side;
+            if side > 0 {
+                (lo_t, flo, plo) = (x, signed(&q), q);
+            } else {
+                (hi_t, fhi, vhi) = (x, signed(&q), q.violations);
+            }
+        }
+        (lo_t, plo, hi_t, vhi, (flo - fhi) / (hi_t - lo_t))
+    }
+
+    /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
+    /// starting from `guess` (or a cold march), then, if `scan_step` > 0, the coarse scan of
+    /// the whole ray (0 to the cap) that checks the slice is star-shaped along it: a valid
+    /// sample beyond the boundary means the ray re-enters; an invalid sample before it means
+    /// the warm start found a later exit, and the first one is refined instead.
+    pub fn hit(&self, guess: Option<f64>, slope: Option<f64>, center: Point, scan_step: f64) -> RayHit {
+        let b = match guess {
+            Some(g) => self.bracket(g, slope, center),
+            None => self.march(0.0, center, COLD_STEP),
+        };
+        let mut hit = self.finish(b);
+        if scan_step > 0.0 {
+            let mut prev = 0.0;
+            let mut t = scan_step;
+            while t < hit.t {
+                if !self.valid_at(t) {
+                    let p = if prev > 0.0 { self.at(prev) } else { center };
+                    let q = self.at(t);
+                    let b = Bracket { lo: (prev, signed(&p), p), hi: Some((t, signed(&q), q.violations)) };
+                    hit = self.finish(b);
+                    hit.star = false;
+                    return hit;
+                }
+                prev = t;
+                t += scan_step;
+            }
+            if hit.bound_by.is_some() {
+                let start = hit.t + self.tolerance;
+                let samples = ((self.t_max - start) / scan_step).ceil().max(0.0) as usize;
+                for j in 1..=samples {
+                    let t = (start + j as f64 * scan_step).min(self.t_max);
+                    if self.valid_at(t) {
+                        hit.star = false;
+                        break;
+                    }
+                }
+            }
+        }
+        hit
+    }
+
+    fn finish(&self, b: Bracket) -> RayHit {
+        match b.hi {
+            None => RayHit { t: b.lo.0, point: b.lo.2, bound_by: None, slope: None, star: true },
+            Some(hi) => {
+                let (t, point, _, vhi, slope) = self.refine(b.lo, hi);
+                RayHit {
+                    t,
+                    point,
+                    bound_by: vhi.first(),
+                    slope: (slope.is_finite() && slope > 0.0).then_some(slope),
+                    star: true,
+                }
+            }
+        }
+    }
+}
+
+/// Area and area centroid of the polygon (x_k, y_k) (shoelace); the vertex mean when the area
+/// is zero.
+pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
+    let n = points.len();
+    let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    for k in 0..n {
+        let p = &points[k];
+        let q = &points[(k + 1) % n];
+        let cross = p.x * q.y - q.x * p.y;
+        a2 += cross;
+        cx += (p.x + q.x) * cross;
+        cy += (p.y + q.y) * cross;
+    }
+    if a2.abs() > 1e-300 && n >= 3 {
+        (0.5 * a2, [cx / (3.0 * a2), cy / (3.0 * a2)])
+    } else {
+        let m = n.max(1) as f64;
+        let sx: f64 = points.iter().map(|p| p.x).sum();
+        let sy: f64 = points.iter().map(|p| p.y).sum();
+        (0.0, [sx / m, sy / m])
+    }
+}
+
+/// Warm start of one slice: the previous slice's boundary (absolute points), or none.
+pub(crate) type Warm<'a> = Option<&'a [BoundaryPoint]>;
+
+/// What every slice of one computation shares.
+pub(crate) struct Tracer<'a> {
+    /// Unit ray directions, ray k at angle 2πk/n.
+    pub dirs: &'a [[f64; 2]],
+    pub tolerance: f64,
+    pub scan_step: f64,
+}
+
+/// Traces the slice at the evaluator's torsion from `center` (valid, evaluated as
+/// `center_point`).
+pub(crate) fn trace(
+    tracer: &Tracer<'_>,
+    ev: &Evaluator,
+    torsion: f64,
+    (center, center_point): ([f64; 2], Point),
+    warm: Warm<'_>,
+    slope: &mut Option<f64>,
+) -> Slice {
+    let Tracer { dirs, tolerance, scan_step } = *tracer;
+    let n = dirs.len();
+    let mut boundary = Vec::with_capacity(n);
+    let mut joints = Vec::with_capacity(n);
+    let mut non_star_rays = Vec::new();
+    let mut previous_t: Option<f64> = None;
+    for (k, dir) in dirs.iter().enumerate() {
+        let ray = Ray { ev, center, dir: *dir, t_max: Ray::length_to_cap(center, *dir), tolerance };
+        // Warm start: the previous slice's point on this ray projected on it, else the
+        // previous ray's distance.
+        let guess = match warm {
+            Some(w) => Some((w[k].x - center[0]) * dir[0] + (w[k].y - center[1]) * dir[1]),
+            None => previous_t,
+        };
+        let hit = ray.hit(guess, *slope, center_point, scan_step);
+        if hit.slope.is_some() {
+            *slope = hit.slope;
+        }
+        previous_t = Some(hit.t);
+        if !hit.star {
+            non_star_rays.push(k);
+        }
+        let x = center[0] + hit.t * dir[0];
+        let y = center[1] + hit.t * dir[1];
+        boundary.push(BoundaryPoint {
+            azimuth: y.atan2(x),
+            tilt: x.hypot(y),
+            x,
+            y,
+            bound_by: hit.bound_by,
+        });
+        joints.push(hit.point.theta().unwrap_or([f64::NAN; 3]));
+    }
+    let (area, centroid) = area_centroid(&boundary);
+    Slice {
+        torsion,
+        center,
+        center_joints: center_point.theta().unwrap_or([f64::NAN; 3]),
+        star_shaped: non_star_rays.is_empty(),
+        non_star_rays,
+        boundary,
+        joints,
+        area,
+        centroid,
+    }
+}

@@ -1,0 +1,147 @@
+// The 3D vertebra: loads clean, draws, readouts equal the wasm core, solutions switch, Play moves.
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { after, before, test } from "node:test";
+import { reference } from "./reference.mjs";
+import { openPage, pause, repo, setNumber, setup, shoot, thumbDistance } from "./harness.mjs";
+
+const paper = JSON.parse(readFileSync(join(repo, "tests", "vectors", "paper.json"), "utf8"));
+const DEG = 180 / Math.PI;
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const dataNumbers = async (page, key) =>
+  (await page.getAttribute("#readouts", `data-${key}`)).split(",").map(Number);
+
+test("loads with no console or page error, interactive quickly, canvas not blank", async () => {
+  const { page, problems, readyMs, context } = await openPage(env);
+  console.log(`# time to interactive: ${readyMs} ms`);
+  await page.waitForTimeout(500);
+  const shot = await shoot(page, "#vertebra-canvas", "vertebra-open");
+  assert.ok(shot.std > 8, `canvas looks blank (luminance std ${shot.std.toFixed(2)})`);
+  await page.screenshot({ path: join(repo, "tests/e2e/screenshots/page-open.png"), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("the Fig. 14 pose set through the UI shows the core's joints and Jacobians", async () => {
+  const { page, problems, context } = await openPage(env);
+  await pause(page);
+  const example = paper.inverse[0];
+  const o = example.orientation;
+  await setNumber(page, "yaw", (o.yaw * DEG).toFixed(6));
+  await setNumber(page, "pitch", (o.pitch * DEG).toFixed(6));
+  await setNumber(page, "roll", (o.roll * DEG).toFixed(6));
+  const theta = await dataNumbers(page, "theta");
+  // The paper's numbers (radians, 6 digits).
+  for (let i = 0; i < 3; i++) assert.ok(Math.abs(theta[i] / DEG - example.homeMode[i]) < 2e-6);
+  // The core's numbers, from the wasm package built for node, for the pose the UI holds.
+  const ref = await reference();
+  const ypr = (await dataNumbers(page, "ypr")).map((x) => x / DEG);
+  const orientation = { yaw: ypr[0], pitch: ypr[1], roll: ypr[2] };
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = ref.defaultLimits();
+  const inv = ref.inverseKinematics(design, limits, orientation)[0];
+  for (let i = 0; i < 3; i++) assert.ok(Math.abs(theta[i] / DEG - inv.theta[i]) < 1e-12);
+  const jac = ref.jacobians(design, limits, orientation, inv.theta);
+  assert.ok(Math.abs(Number(await page.getAttribute("#readouts", "data-det-a")) - jac.detA) < 1e-12);
+  assert.ok(Math.abs(Number(await page.getAttribute("#readouts", "data-det-b")) - jac.detB) < 1e-12);
+  const cond = await dataNumbers(page, "cond");
+  assert.ok(Math.abs(cond[0] - jac.condA) < 1e-9);
+  assert.ok(Math.abs(cond[2] - jac.condJInv) < 1e-9);
+  // The visible text is the same numbers, rounded.
+  const text = await page.textContent("#readouts");
+  assert.ok(text.includes(`${(inv.theta[0] * DEG).toFixed(2)}°`), text);
+  assert.ok(text.includes(jac.detA.toFixed(4)), text);
+  // With default limits the home mode of this pose breaks only base_b1 (tests/vectors notes).
+  const broken = ref.checkPose(design, limits, orientation, inv.theta).violations;
+  assert.equal(await page.getAttribute("#violations", "data-names"), broken.join(","));
+  await shoot(page, "#vertebra-canvas", "vertebra-fig14");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("direct kinematics lists the four solutions of Fig. 13 and switching redraws the pose", async () => {
+  const { page, problems, context } = await openPage(env);
+  await pause(page);
+  await page.check('input[name="drive"][value="joints"]');
+  const example = paper.direct[0];
+  await setNumber(page, "theta1", (example.theta[0] * DEG).toFixed(8));
+  await setNumber(page, "theta2", (example.theta[1] * DEG).toFixed(8));
+  await setNumber(page, "theta3", (example.theta[2] * DEG).toFixed(8));
+  const items = page.locator("#solution-list .solution");
+  assert.equal(await items.count(), 4);
+  assert.equal(await page.locator("#solution-list .solution.degenerate").count(), 2);
+  // Continuity picks the solution nearest the previous pose: the physical one.
+  const ypr = (await dataNumbers(page, "ypr")).map((x) => x / DEG);
+  assert.ok(Math.abs(ypr[1] - example.solutions[0].pitch) < 1e-5);
+  assert.ok(Math.abs(ypr[2] - example.solutions[0].roll) < 1e-5);
+  const before = await shoot(page, "#vertebra-canvas", "direct-solution-1");
+  const poseBefore = await page.getAttribute("#vertebra-canvas", "data-pose");
+  // Pick the assembly-mode twin (roll ≈ −1.568).
+  const twin = await page.locator("#solution-list .solution").evaluateAll((labels) =>
+    labels.findIndex((l) => l.textContent.includes("assembly −") && !l.textContent.includes("degenerate")),
+  );
+  assert.ok(twin >= 0);
+  await page.check(`#solution-${twin}`);
+  const poseAfter = await page.getAttribute("#vertebra-canvas", "data-pose");
+  assert.notEqual(poseAfter, poseBefore);
+  const roll = JSON.parse(poseAfter).ypr.roll / DEG;
+  assert.ok(Math.abs(roll - example.solutions[1].roll) < 1e-5);
+  const after = await shoot(page, "#vertebra-canvas", "direct-solution-twin");
+  assert.ok(thumbDistance(before, after) > 0.5, "the drawing did not change");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("inverse kinematics: four working modes, switching changes the joints and the drawing", async () => {
+  const { page, problems, context } = await openPage(env);
+  await pause(page);
+  const o = paper.inverse[0].orientation;
+  await setNumber(page, "yaw", (o.yaw * DEG).toFixed(6));
+  await setNumber(page, "pitch", (o.pitch * DEG).toFixed(6));
+  await setNumber(page, "roll", (o.roll * DEG).toFixed(6));
+  assert.equal(await page.locator("#solution-list .solution").count(), 4);
+  const before = await shoot(page, "#vertebra-canvas", "inverse-mode-1");
+  const both = await page.locator("#solution-list .solution").evaluateAll((labels) =>
+    labels.findIndex((l) => l.textContent.includes("modes −−")),
+  );
+  await page.check(`#solution-${both}`);
+  const theta = (await dataNumbers(page, "theta")).map((x) => x / DEG);
+  assert.ok(Math.abs(theta[0] - paper.inverse[0].theta1[1]) < 2e-6);
+  assert.ok(Math.abs(theta[1] - paper.inverse[0].theta2[1]) < 2e-6);
+  const after = await shoot(page, "#vertebra-canvas", "inverse-mode-4");
+  assert.ok(thumbDistance(before, after) > 0.5);
+  // The chosen working mode is followed while the orientation moves.
+  await setNumber(page, "roll", "14");
+  assert.equal(await page.isChecked(`#solution-${both}`), true);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("Play animates at display rate inside the workspace", async () => {
+  const { page, problems, context } = await openPage(env);
+  assert.equal(await page.getAttribute("#play", "aria-pressed"), "true");
+  const first = await page.getAttribute("#vertebra-canvas", "data-pose");
+  await page.waitForTimeout(1500);
+  const fps = await page.evaluate(
+    () =>
+      new Promise((ok) => {
+        let n = 0;
+        const t0 = performance.now();
+        const step = (t) => (++n < 60 ? requestAnimationFrame(step) : ok((n * 1000) / (t - t0)));
+        requestAnimationFrame(step);
+      }),
+  );
+  console.log(`# animation: ${fps.toFixed(1)} frames/s`);
+  assert.notEqual(await page.getAttribute("#vertebra-canvas", "data-pose"), first);
+  assert.equal(await page.getAttribute("#violations", "data-names"), "");
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -1,0 +1,91 @@
+// Labelled slider + number pairs (keyboard operable; the number box accepts typed values).
+
+const fmt = (x, digits = 1) => (Number.isFinite(x) ? x.toFixed(digits) : "—");
+
+export class SliderRow {
+  constructor(parent, { id, label, min, max, step, unit = "°", title = "" }) {
+    this.min = min;
+    this.max = max;
+    const row = document.createElement("div");
+    row.className = "slider-row";
+    const name = document.createElement("label");
+    name.htmlFor = `${id}-range`;
+    name.textContent = label;
+    if (title) name.title = title;
+    this.range = Object.assign(document.createElement("input"), {
+      type: "range",
+      id: `${id}-range`,
+      min,
+      max,
+      step,
+    });
+    this.number = Object.assign(document.createElement("input"), {
+      type: "number",
+      id,
+      min,
+      max,
+      step,
+    });
+    this.number.setAttribute("aria-label", `${label} (${unit.trim() || "value"})`);
+    const u = document.createElement("span");
+    u.className = "unit";
+    u.textContent = unit;
+    row.append(name, this.range, this.number, u);
+    parent.append(row);
+    this.row = row;
+    this.onInput = () => {};
+    this.range.addEventListener("input", () => {
+      this.number.value = this.range.value;
+      this.onInput(Number(this.range.value), "range");
+    });
+    this.number.addEventListener("change", () => {
+      const v = Number(this.number.value);
+      if (!Number.isFinite(v)) return;
+      this.range.value = String(v);
+      this.onInput(v, "number");
+    });
+  }
+
+  set(value, digits = 2) {
+    if (!Number.isFinite(value)) return;
+    this.range.value = String(value);
+    this.number.value = value.toFixed(digits);
+  }
+
+  get value() {
+    return Number(this.number.value);
+  }
+
+  set hidden(h) {
+    this.row.hidden = h;
+  }
+}
+
+/** Fills a <dl> with [term, value, optional class] rows. */
+export function fillList(dl, rows) {
+  dl.replaceChildren(
+    ...rows.flatMap(([term, value, cls]) => {
+      const dt = document.createElement("dt");
+      dt.textContent = term;
+      const dd = document.createElement("dd");
+      dd.textContent = value;
+      if (cls) dd.className = cls;
+      return [dt, dd];
+    }),
+  );
+}
+
+export { fmt };
+
+/** Triggers a download of `content` (string or Blob) named `filename`. */
+export function download(filename, content, type = "text/plain") {
+  const blob = content instanceof Blob ? content : new Blob([content], { type });
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement("a");
+  a.href = url;
+  a.download = filename;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}

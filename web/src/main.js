@@ -1,0 +1,57 @@
+// Bootstraps the page: loads the wasm core, builds the views, wires the controls.
+
+import { loadKinematics } from "./kinematics.js";
+import { Player } from "./player.js";
+import { PoseController } from "./pose.js";
+import { VertebraView } from "./scene.js";
+
+const $ = (id) => document.getElementById(id);
+
+async function start() {
+  const status = $("status");
+  const kin = await loadKinematics();
+  document.body.dataset.wasmMs = performance.now().toFixed(0);
+  const view = new VertebraView($("vertebra-canvas"), $("hover-label"));
+  view.setDesign(kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]));
+  const pose = new PoseController(kin, view, {
+    sliders: $("sliders"),
+    driveExplain: $("drive-explain"),
+    solutionList: $("solution-list"),
+    solutionsLegend: $("solutions-legend"),
+    readouts: $("readouts"),
+    violations: $("violations"),
+    singularBanner: $("singular-banner"),
+  });
+  pose.setDrive("ypr");
+
+  for (const radio of document.querySelectorAll('input[name="drive"]')) {
+    radio.addEventListener("change", () => pose.setDrive(radio.value));
+  }
+  $("reset-view").addEventListener("click", () => view.resetView());
+  $("home-pose").addEventListener("click", () => {
+    player.stop();
+    pose.home();
+  });
+
+  const player = new Player(kin, pose, $("play"));
+  pose.onUserInput = () => player.stop();
+
+  const app = { kin, view, pose, player };
+  void app;
+
+  status.textContent = "Ready.";
+  status.dataset.ready = "true";
+  document.body.dataset.ready = "true";
+  // Time from navigation start to interactive, for the e2e measurement.
+  document.body.dataset.readyMs = performance.now().toFixed(0);
+  // Move on open unless the visitor prefers reduced motion.
+  if (!window.matchMedia("(prefers-reduced-motion: reduce)").matches) player.start();
+  return app;
+}
+
+start().catch((error) => {
+  const status = $("status");
+  status.textContent = `The page could not start: ${error.message ?? error}`;
+  status.classList.add("bad");
+  throw error;
+});

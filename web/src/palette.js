@@ -1,0 +1,23 @@
+// Colours for the constraint that bounds the workspace: the Okabe–Ito palette (distinguishable
+// with the common colour-vision deficiencies), leg 2's variant dashed so colour is never the only cue.
+
+export const CONSTRAINT_STYLE = {
+  none: { color: "#999999", label: "nothing up to tilt 180°" },
+  unreachable_leg1: { color: "#000000", label: "leg 1 cannot reach (no real inverse)" },
+  unreachable_leg2: { color: "#000000", dash: "7 4", label: "leg 2 cannot reach (no real inverse)" },
+  working_mode_leg1: { color: "#7f7f7f", label: "leg 1 leaves its home working mode" },
+  working_mode_leg2: { color: "#7f7f7f", dash: "7 4", label: "leg 2 leaves its home working mode" },
+  leg3_singular: { color: "#f0e442", label: "leg 3 serial singularity (pitch → ±90°)" },
+  det_a_sign: { color: "#cc79a7", label: "parallel singularity (det A sign / margin, Fig. 7)" },
+  cone_b1: { color: "#0072b2", label: "joint-limit cone at B₁ (Fig. 16)" },
+  cone_b2: { color: "#0072b2", dash: "7 4", label: "joint-limit cone at B₂ (Fig. 16)" },
+  cone_c1: { color: "#56b4e9", label: "joint-limit cone at C₁ (Fig. 16)" },
+  cone_c2: { color: "#56b4e9", dash: "7 4", label: "joint-limit cone at C₂ (Fig. 16)" },
+  base_b1: { color: "#e69f00", label: "crank 1 hits the base (Fig. 17)" },
+  base_b2: { color: "#e69f00", dash: "7 4", label: "crank 2 hits the base (Fig. 17)" },
+  rod_rod: { color: "#d55e00", label: "rods B₁C₁ and B₂C₂ collide (clearance)" },
+};
+
+export function constraintLabel(name) {
+  return (CONSTRAINT_STYLE[name ?? "none"] ?? { label: String(name) }).label;
+}

@@ -1,0 +1,74 @@
+// "Play": a smooth closed path through the workspace, so the page moves when it opens.
+//
+// The path is a rosette in the tilt-and-torsion angles around the home pose. Its amplitude is
+// shrunk until every sample of the loop is a valid pose (home working mode, every constraint of
+// Figs. 15–17 holding), so the animation never leaves the workspace.
+
+const PERIOD_S = 14;
+const SAMPLES = 180;
+
+function pathPoint(u, scale) {
+  const a = 2 * Math.PI * u;
+  return {
+    azimuth: (a * 180) / Math.PI,
+    tilt: scale.tilt * (0.65 + 0.35 * Math.sin(3 * a)),
+    torsion: scale.torsion * Math.sin(2 * a),
+  };
+}
+
+export class Player {
+  constructor(kin, pose, button) {
+    this.kin = kin;
+    this.pose = pose;
+    this.button = button;
+    this.playing = false;
+    button.addEventListener("click", () => (this.playing ? this.stop() : this.start()));
+  }
+
+  /** The largest rosette (tilt ≤ 30°, torsion ≤ 15°) whose samples are all valid. */
+  fitScale() {
+    for (let f = 1; f > 0.05; f *= 0.8) {
+      const scale = { tilt: 30 * f, torsion: 15 * f };
+      let ok = true;
+      for (let k = 0; k < SAMPLES && ok; k++) {
+        const ypr = this.kin.ttToYpr(pathPoint(k / SAMPLES, scale));
+        ok = this.kin.inverse(ypr).some((s) => s.valid && s.workingMode.every((m) => m > 0));
+      }
+      if (ok) return scale;
+    }
+    return { tilt: 0, torsion: 0 };
+  }
+
+  start() {
+    this.scale = this.fitScale();
+    this.playing = true;
+    this.pose.workingMode = [1, 1];
+    this.started = performance.now();
+    this.frameTimes = [];
+    this.button.textContent = "Pause";
+    this.button.setAttribute("aria-pressed", "true");
+    const tick = (now) => {
+      if (!this.playing) return;
+      const u = ((now - this.started) / 1000 / PERIOD_S) % 1;
+      this.pose.setTiltTorsion(pathPoint(u, this.scale));
+      this.frameTimes.push(now);
+      if (this.frameTimes.length > 120) this.frameTimes.shift();
+      this.raf = requestAnimationFrame(tick);
+    };
+    this.raf = requestAnimationFrame(tick);
+  }
+
+  stop() {
+    if (!this.playing) return;
+    this.playing = false;
+    cancelAnimationFrame(this.raf);
+    this.button.textContent = "Play";
+    this.button.setAttribute("aria-pressed", "false");
+  }
+
+  /** Frames per second over the last recorded frames. */
+  fps() {
+    const t = this.frameTimes ?? [];
+    return t.length < 2 ? 0 : ((t.length - 1) * 1000) / (t[t.length - 1] - t[0]);
+  }
+}

@@ -1,0 +1,331 @@
+// The tilt-and-torsion cross-section as SVG (the paper's Figs. 4, 19, 20): the polar plane
+// (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
+
+import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
+
+const NS = "http://www.w3.org/2000/svg";
+const SIZE = 600;
+const HALF = SIZE / 2;
+const PAD = 34;
+
+function el(name, attrs = {}, parent = null) {
+  const e = document.createElementNS(NS, name);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+  parent?.append(e);
+  return e;
+}
+
+const f2 = (x) => x.toFixed(2);
+
+/** Marching squares: the segments where a grid field crosses zero (singularity loci). */
+export function zeroContour(map, field) {
+  const { nx, ny, x0, y0, dx, dy } = map;
+  const v = map[field];
+  const segs = [];
+  const at = (i, j) => v[j * nx + i];
+  const lerp = (a, b, fa, fb) => a + ((b - a) * fa) / (fa - fb);
+  for (let j = 0; j + 1 < ny; j++) {
+    for (let i = 0; i + 1 < nx; i++) {
+      const c = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+      if (c.some((x) => !Number.isFinite(x))) continue;
+      const px = [x0 + i * dx, x0 + (i + 1) * dx, x0 + (i + 1) * dx, x0 + i * dx];
+      const py = [y0 + j * dy, y0 + j * dy, y0 + (j + 1) * dy, y0 + (j + 1) * dy];
+      const cuts = [];
+      for (let e = 0; e < 4; e++) {
+        const a = e;
+        const b = (e + 1) % 4;
+        if (c[a] < 0 !== c[b] < 0) {
+          cuts.push([lerp(px[a], px[b], c[a], c[b]), lerp(py[a], py[b], c[a], c[b])]);
+        }
+      }
+      if (cuts.length >= 2) segs.push([cuts[0], cuts[1]]);
+      if (cuts.length === 4) segs.push([cuts[2], cuts[3]]);
+    }
+  }
+  return segs;
+}
+
+/** A sequential colour-blind-safe ramp (viridis, 5 stops) for t in [0, 1]. */
+function viridis(t) {
+  const stops = [
+    [68, 1, 84],
+    [59, 82, 139],
+    [33, 145, 140],
+    [94, 201, 98],
+    [253, 231, 37],
+  ];
+  const u = Math.min(Math.max(t, 0), 1) * (stops.length - 1);
+  const k = Math.min(Math.floor(u), stops.length - 2);
+  const w = u - k;
+  const c = stops[k].map((a, i) => Math.round(a + (stops[k + 1][i] - a) * w));
+  return `rgb(${c.join(",")})`;
+}
+
+/** A diverging ramp (blue – white – orange) for t in [−1, 1]. */
+function diverging(t) {
+  const u = Math.min(Math.max(t, -1), 1);
+  const end = u < 0 ? [0, 114, 178] : [230, 159, 0];
+  const w = Math.abs(u);
+  const c = end.map((a) => Math.round(255 + (a - 255) * w));
+  return `rgb(${c.join(",")})`;
+}
+
+export class PolarPlot {
+  constructor(container, legend) {
+    this.legend = legend;
+    this.svg = el("svg", {
+      xmlns: NS,
+      viewBox: `0 0 ${SIZE} ${SIZE}`,
+      role: "img",
+      "aria-label": "Tilt-and-torsion cross-section of the workspace",
+      id: "polar-svg",
+    });
+    container.append(this.svg);
+    this.radius = 60;
+    this.layers = {};
+    for (const name of ["background", "overlay", "grid", "loci", "mirror", "boundary", "marks"]) {
+      this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
+    }
+    this.svg.addEventListener("click", (e) => this.click(e));
+    this.onPick = () => {};
+    this.drawGrid();
+  }
+
+  scale() {
+    return (HALF - PAD) / this.radius;
+  }
+
+  /** Polar-plane degrees to SVG pixels (y up). */
+  toPx(x, y) {
+    const s = this.scale();
+    return [HALF + x * s, HALF - y * s];
+  }
+
+  drawGrid() {
+    const g = this.layers.grid;
+    g.replaceChildren();
+    el("rect", { x: 0, y: 0, width: SIZE, height: SIZE, fill: "#ffffff" }, this.layers.background);
+    const s = this.scale();
+    const step = this.radius > 60 ? 20 : 10;
+    for (let r = step; r <= this.radius + 1e-9; r += step) {
+      el("circle", { cx: HALF, cy: HALF, r: f2(r * s), fill: "none", stroke: "#d9d5cc" }, g);
+      const t = el(
+        "text",
+        { x: f2(HALF + 3), y: f2(HALF - r * s - 3), "font-size": 11, fill: "#6b6b70" },
+        g,
+      );
+      t.textContent = `${r}°`;
+    }
+    for (let a = 0; a < 360; a += 30) {
+      const c = Math.cos((a * Math.PI) / 180);
+      const sn = Math.sin((a * Math.PI) / 180);
+      const R = this.radius * s;
+      el(
+        "line",
+        {
+          x1: HALF,
+          y1: HALF,
+          x2: f2(HALF + R * c),
+          y2: f2(HALF - R * sn),
+          stroke: "#ebe8e1",
+        },
+        g,
+      );
+      const t = el(
+        "text",
+        {
+          x: f2(HALF + (R + 16) * c),
+          y: f2(HALF - (R + 16) * sn + 4),
+          "font-size": 11,
+          "text-anchor": "middle",
+          fill: "#6b6b70",
+        },
+        g,
+      );
+      t.textContent = `${a}°`;
+    }
+    const title = el("text", { x: 10, y: 20, "font-size": 14, fill: "#1d1d1f" }, g);
+    title.setAttribute("id", "polar-title");
+    this.title = title;
+  }
+
+  /** Sets the plot radius (degrees of tilt) so the slices fit. */
+  fit(maxTilt) {
+    const r = Math.max(30, Math.ceil((maxTilt * 1.1) / 10) * 10);
+    if (r !== this.radius) {
+      this.radius = r;
+      this.drawGrid();
+    }
+  }
+
+  /** A slice's boundary: consecutive rays with the same stopping constraint share a polyline. */
+  drawBoundary(slice, layer, { dashed = false, mono = null } = {}) {
+    layer.replaceChildren();
+    if (!slice || slice.points.length < 2) return;
+    const pts = slice.points;
+    const n = pts.length;
+    let k = 0;
+    while (k < n) {
+      const bound = pts[k].bound;
+      const run = [pts[k]];
+      let m = k + 1;
+      while (m < n && pts[m].bound === bound) run.push(pts[m++]);
+      run.push(pts[m % n]);
+      const style = CONSTRAINT_STYLE[bound] ?? CONSTRAINT_STYLE.none;
+      const line = el(
+        "polyline",
+        {
+          points: run.map((p) => this.toPx(p.x, p.y).map(f2).join(",")).join(" "),
+          fill: "none",
+          stroke: mono ?? style.color,
+          "stroke-width": dashed ? 1.6 : 3.2,
+          "stroke-linejoin": "round",
+          "stroke-dasharray": dashed ? "6 4" : (style.dash ?? "none"),
+          "data-constraint": bound ?? "none",
+        },
+        layer,
+      );
+      el("title", {}, line).textContent = dashed
+        ? `mirror of the −ψ slice (azimuth → 180° − azimuth)`
+        : `boundary set by ${constraintLabel(bound)}`;
+      k = m;
+    }
+  }
+
+  drawOverlay(map, kind) {
+    const g = this.layers.overlay;
+    g.replaceChildren();
+    const loci = this.layers.loci;
+    loci.replaceChildren();
+    if (!map) return;
+    if (kind !== "none") {
+      const values = map[kind];
+      let maxAbs = 0;
+      if (kind === "detA") for (const v of values) if (Number.isFinite(v)) maxAbs = Math.max(maxAbs, Math.abs(v));
+      const s = this.scale();
+      const w = f2(map.dx * s + 0.6);
+      const h = f2(map.dy * s + 0.6);
+      for (let j = 0; j < map.ny; j++) {
+        for (let i = 0; i < map.nx; i++) {
+          const v = values[j * map.nx + i];
+          if (!Number.isFinite(v)) continue;
+          const [px, py] = this.toPx(map.x0 + (i - 0.5) * map.dx, map.y0 + (j + 0.5) * map.dy);
+          const fill = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
+          el("rect", { x: f2(px), y: f2(py), width: w, height: h, fill, "fill-opacity": 0.55 }, g);
+        }
+      }
+    }
+    for (const [field, color, label] of [
+      ["detA", "#1d1d1f", "parallel singularity det A = 0 (Fig. 7)"],
+      ["detB", "#7a4b00", "serial singularity det B = 0 (Fig. 8)"],
+    ]) {
+      if (!map[field]) continue;
+      const segs = zeroContour(map, field);
+      if (segs.length === 0) continue;
+      const d = segs
+        .map(([a, b]) => {
+          const [ax, ay] = this.toPx(a[0], a[1]);
+          const [bx, by] = this.toPx(b[0], b[1]);
+          return `M${f2(ax)} ${f2(ay)}L${f2(bx)} ${f2(by)}`;
+        })
+        .join("");
+      const path = el(
+        "path",
+        { d, stroke: color, "stroke-width": 1.4, fill: "none", "data-locus": field },
+        loci,
+      );
+      el("title", {}, path).textContent = label;
+    }
+  }
+
+  /**
+   * Redraws. `slice` and `mirror` are {torsion, center, points: [{x, y, bound}]} in degrees;
+   * `pose` is the current {x, y} (degrees) or null.
+   */
+  draw({ slice, mirror, map, overlay, pose, torsion }) {
+    const all = [...(slice?.points ?? []), ...(mirror?.points ?? [])];
+    this.fit(Math.max(0, ...all.map((p) => Math.hypot(p.x, p.y)), pose ? Math.hypot(pose.x, pose.y) : 0));
+    if (map !== undefined) this.drawOverlay(map, overlay);
+    this.drawBoundary(slice, this.layers.boundary);
+    this.drawBoundary(mirror, this.layers.mirror, { dashed: true, mono: "#5b5b60" });
+    this.title.textContent = slice
+      ? `torsion ψ = ${torsion.toFixed(1)}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
+      : `torsion ψ = ${torsion.toFixed(1)}°: no valid orientation at this torsion`;
+    this.drawMarks(slice, pose);
+    this.svg.dataset.torsion = torsion.toFixed(3);
+    this.svg.dataset.revision = String((Number(this.svg.dataset.revision) || 0) + 1);
+    this.drawLegend(slice);
+  }
+
+  drawMarks(slice, pose) {
+    const g = this.layers.marks;
+    g.replaceChildren();
+    if (slice) {
+      const [cx, cy] = this.toPx(slice.center[0], slice.center[1]);
+      el("path", { d: `M${f2(cx - 6)} ${f2(cy)}h12M${f2(cx)} ${f2(cy - 6)}v12`, stroke: "#5b5b60", "stroke-width": 1.5 }, g);
+    }
+    if (pose) {
+      const [px, py] = this.toPx(pose.x, pose.y);
+      const c = el("circle", { cx: f2(px), cy: f2(py), r: 7, fill: "#d55e00", stroke: "#ffffff", "stroke-width": 2, id: "polar-pose" }, g);
+      el("title", {}, c).textContent = "current pose";
+    }
+  }
+
+  drawLegend(slice) {
+    const present = new Set((slice?.points ?? []).map((p) => p.bound ?? "none"));
+    const items = [...present].sort().map((name) => {
+      const style = CONSTRAINT_STYLE[name === "none" ? null : name] ?? CONSTRAINT_STYLE.none;
+      const span = document.createElement("span");
+      span.title = constraintLabel(name === "none" ? null : name);
+      const sw = document.createElement("span");
+      sw.className = "swatch";
+      sw.style.background = style.dash
+        ? `repeating-linear-gradient(90deg, ${style.color} 0 6px, transparent 6px 10px)`
+        : style.color;
+      span.append(sw, constraintLabel(name === "none" ? null : name));
+      return span;
+    });
+    this.legend.replaceChildren(...items);
+  }
+
+  pointFromEvent(e) {
+    const rect = this.svg.getBoundingClientRect();
+    const sx = ((e.clientX - rect.left) / rect.width) * SIZE;
+    const sy = ((e.clientY - rect.top) / rect.height) * SIZE;
+    const s = this.scale();
+    return { x: (sx - HALF) / s, y: (HALF - sy) / s };
+  }
+
+  click(e) {
+    const { x, y } = this.pointFromEvent(e);
+    this.onPick({ azimuth: (Math.atan2(y, x) * 180) / Math.PI, tilt: Math.hypot(x, y) });
+  }
+
+  /** The plot as a standalone SVG document. */
+  toSvgText(meta) {
+    const clone = this.svg.cloneNode(true);
+    clone.setAttribute("width", SIZE);
+    clone.setAttribute("height", SIZE);
+    const desc = document.createElementNS(NS, "desc");
+    desc.textContent = JSON.stringify(meta);
+    clone.prepend(desc);
+    return `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString(clone)}`;
+  }
+
+  /** The plot rasterised to a PNG blob (2× resolution). */
+  async toPngBlob(meta) {
+    const url = URL.createObjectURL(new Blob([this.toSvgText(meta)], { type: "image/svg+xml" }));
+    try {
+      const img = new Image();
+      img.src = url;
+      await img.decode();
+      const canvas = document.createElement("canvas");
+      canvas.width = SIZE * 2;
+      canvas.height = SIZE * 2;
+      canvas.getContext("2d").drawImage(img, 0, 0, canvas.width, canvas.height);
+      return await new Promise((ok) => canvas.toBlob(ok, "image/png"));
+    } finally {
+      URL.revokeObjectURL(url);
+    }
+  }
+}
