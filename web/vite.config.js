@@ -11,7 +11,15 @@ const wasmPackage = `${wasmDir}/vertebra.js`;
 export default defineConfig({
   // Relative asset URLs: the build works from any sub-path (a course site's folder).
   base: "./",
-  resolve: { alias: { "vertebra-wasm": wasmPackage } },
+  resolve: {
+    alias: {
+      "vertebra-wasm": wasmPackage,
+      // lil-gui's stylesheet as a file (not injected at run time), for a strict CSP.
+      "lil-gui.css": fileURLToPath(
+        new URL("./node_modules/lil-gui/dist/lil-gui.css", import.meta.url),
+      ),
+    },
+  },
   server: { fs: { allow: [".", wasmDir] } },
   worker: { format: "es" },
   build: {

@@ -11,6 +11,7 @@ mod output;
 use clap::error::ErrorKind;
 use clap::Parser;
 use error::{CliError, EXIT_BAD_INPUT};
+use std::io::Write;
 use std::process::ExitCode;
 
 /// Kinematics of the eel-robot vertebra (Chablat, IDETC 2008): a spherical wrist with two RUS
@@ -39,8 +40,16 @@ fn run() -> Result<String, CliError> {
 fn main() -> ExitCode {
     match run() {
         Ok(text) => {
-            println!("{text}");
-            ExitCode::SUCCESS
+            let mut stdout = std::io::stdout().lock();
+            match writeln!(stdout, "{text}").and_then(|()| stdout.flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                // A reader that stopped early (`vertebra … | head`) is not an error of ours.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: stdout: {e}");
+                    ExitCode::FAILURE
+                }
+            }
         }
         Err(e) => {
             eprintln!("error: {e}");

@@ -10,6 +10,7 @@ use vertebra::{Design, DesignSpec, Limits, Preset, Rotation, TiltTorsion, YawPit
 
 /// Options of every command (global: they may come before or after the subcommand).
 #[derive(Args, Debug, Clone)]
+#[command(next_help_heading = "Design, limits and output")]
 pub struct CommonArgs {
     /// Preset design: parallel-actuators, parallel-axes or orthogonal-axes
     #[arg(long, global = true, value_name = "NAME", default_value = "parallel-actuators",
@@ -168,6 +169,7 @@ pub fn load_design(path: &Path) -> Result<Design, CliError> {
 
 /// One orientation, as leg-3 angles or as tilt-and-torsion relative to the design's home.
 #[derive(Args, Debug, Clone)]
+#[command(next_help_heading = "Orientation (--yaw --pitch --roll, or --azimuth --tilt --torsion)")]
 pub struct OrientationArgs {
     /// Leg-3 yaw (θ3): R = Rz(yaw) Ry(pitch) Rx(roll)
     #[arg(long, value_name = "ANGLE", value_parser = parse_finite, allow_hyphen_values = true,

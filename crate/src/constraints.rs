@@ -5,195 +5,8 @@
 use crate::design::Design;
 use crate::limits::Limits;
 use crate::orientation::{Rotation, Vec3};
+pub use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
-use serde::{Serialize, Serializer};
-use std::fmt;
-
-/// One constraint a pose can break. The order is the order in which the check evaluates them
-/// (leg 1, leg 2, leg 3, det A, rods), of [`Violations::iter`] and of "the first broken
-/// constraint" in workspace maps.
-///
-/// ```
-/// use vertebra::Constraint;
-/// assert_eq!(Constraint::ConeB1.name(), "cone_b1");
-/// assert_eq!(Constraint::from_name("rod_rod"), Some(Constraint::RodRod));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-#[repr(u8)]
-pub enum Constraint {
-    /// Leg 1 cannot close: the inverse kinematics has no real root.
-    UnreachableLeg1,
-    /// Leg 2 cannot close.
-    UnreachableLeg2,
-    /// Leg 1 is not in its home working mode: (l_1 × r_1)·i_1 ≤ 0 (DESIGN.md erratum).
-    WorkingModeLeg1,
-    /// The rod leaves the cone at B_1 (axis [`Design::knee_cone_axis`], the paper's Fig. 16).
-    ConeB1,
-    /// The rod leaves the cone at C_1 (axis the platform normal).
-    ConeC1,
-    /// Crank 1 dips into the base: L_1 sin θ_1 < −base_clearance (Fig. 17).
-    BaseB1,
-    /// Leg 2 is not in its home working mode.
-    WorkingModeLeg2,
-    /// The rod leaves the cone at B_2.
-    ConeB2,
-    /// The rod leaves the cone at C_2.
-    ConeC2,
-    /// Crank 2 dips into the base.
-    BaseB2,
-    /// Leg 3 at or near its serial singularity: cos(pitch) below the singularity margin.
-    Leg3Singular,
-    /// det A has lost its home sign or is within the margin of 0: a parallel singularity was
-    /// reached or crossed (the paper's Fig. 7).
-    DetASign,
-    /// The rods B_1C_1 and B_2C_2 come closer than the rod clearance.
-    RodRod,
-}
-
-impl Constraint {
-    /// Every constraint, in check order.
-    pub const ALL: [Constraint; 13] = [
-        Constraint::UnreachableLeg1,
-        Constraint::UnreachableLeg2,
-        Constraint::WorkingModeLeg1,
-        Constraint::ConeB1,
-        Constraint::ConeC1,
-        Constraint::BaseB1,
-        Constraint::WorkingModeLeg2,
-        Constraint::ConeB2,
-        Constraint::ConeC2,
-        Constraint::BaseB2,
-        Constraint::Leg3Singular,
-        Constraint::DetASign,
-        Constraint::RodRod,
-    ];
-
-    /// The snake_case name used in JSON, CSV and on the page.
-    ///
-    /// ```
-    /// assert_eq!(vertebra::Constraint::DetASign.name(), "det_a_sign");
-    /// ```
-    pub const fn name(self) -> &'static str {
-        match self {
-            Constraint::UnreachableLeg1 => "unreachable_leg1",
-            Constraint::UnreachableLeg2 => "unreachable_leg2",
-            Constraint::WorkingModeLeg1 => "working_mode_leg1",
-            Constraint::WorkingModeLeg2 => "working_mode_leg2",
-            Constraint::Leg3Singular => "leg3_singular",
-            Constraint::DetASign => "det_a_sign",
-            Constraint::ConeB1 => "cone_b1",
-            Constraint::ConeC1 => "cone_c1",
-            Constraint::ConeB2 => "cone_b2",
-            Constraint::ConeC2 => "cone_c2",
-            Constraint::BaseB1 => "base_b1",
-            Constraint::BaseB2 => "base_b2",
-            Constraint::RodRod => "rod_rod",
-        }
-    }
-
-    /// The constraint of a name, if any.
-    ///
-    /// ```
-    /// assert_eq!(vertebra::Constraint::from_name("x"), None);
-    /// ```
-    pub fn from_name(name: &str) -> Option<Constraint> {
-        Constraint::ALL.into_iter().find(|c| c.name() == name)
-    }
-
-    /// Its index in [`Constraint::ALL`] (a stable code for typed arrays).
-    ///
-    /// ```
-    /// assert_eq!(vertebra::Constraint::RodRod.code(), 12);
-/// assert_eq!(vertebra::Constraint::ALL[3], vertebra::Constraint::ConeB1);
-    /// ```
-    pub const fn code(self) -> u8 {
-        self as u8
-    }
-
-    const fn bit(self) -> u16 {
-        1 << (self as u8)
-    }
-}
-
-impl fmt::Display for Constraint {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl Serialize for Constraint {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.name())
-    }
-}
-
-/// The set of constraints a pose breaks; empty means valid. Serialises as a list of names.
-///
-/// ```
-/// use vertebra::{Constraint, Violations};
-/// let v = Violations::EMPTY.with(Constraint::RodRod).with(Constraint::ConeB1);
-/// assert_eq!(v.names(), vec!["cone_b1", "rod_rod"]);
-/// assert_eq!(v.first(), Some(Constraint::ConeB1));
-/// assert!(!v.is_empty() && v.contains(Constraint::RodRod));
-/// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct Violations(u16);
-
-impl Violations {
-    /// No constraint broken.
-    pub const EMPTY: Violations = Violations(0);
-
-    /// This set plus `c`.
-    #[inline]
-    pub const fn with(self, c: Constraint) -> Self {
-        Violations(self.0 | c.bit())
-    }
-
-    /// This set plus `c` when `broken`.
-    #[inline]
-    const fn with_if(self, c: Constraint, broken: bool) -> Self {
-        Violations(self.0 | (c.bit() * broken as u16))
-    }
-
-    /// True when no constraint is broken: the pose is valid.
-    #[inline]
-    pub const fn is_empty(self) -> bool {
-        self.0 == 0
-    }
-
-    /// Whether `c` is broken.
-    #[inline]
-    pub const fn contains(self, c: Constraint) -> bool {
-        self.0 & c.bit() != 0
-    }
-
-    /// The first broken constraint in check order.
-    #[inline]
-    pub fn first(self) -> Option<Constraint> {
-        (self.0 != 0).then(|| Constraint::ALL[self.0.trailing_zeros() as usize])
-    }
-
-    /// The broken constraints, in check order.
-    pub fn iter(self) -> impl Iterator<Item = Constraint> {
-        Constraint::ALL.into_iter().filter(move |c| self.contains(*c))
-    }
-
-    /// Their names.
-    pub fn names(self) -> Vec<&'static str> {
-        self.iter().map(Constraint::name).collect()
-    }
-
-    /// The raw bit set (bit k is `Constraint::ALL[k]`), for typed arrays.
-    pub const fn bits(self) -> u16 {
-        self.0
-    }
-}
-
-impl Serialize for Violations {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(self.iter())
-    }
-}
 
 /// What the check needs of a design and its limits, precomputed once (the cosine of the cone,
 /// the margins) so that checking a pose costs a few dozen flops.
@@ -316,7 +129,8 @@ impl PoseChecker {
         if !v.is_empty() {
             return v;
         }
-        self.evaluate::<true>(r.matrix(), &joints, &states).violations
+        self.evaluate::<true>(r.matrix(), &joints, &states)
+            .violations
     }
 
     /// The check of legs already known to close: the one implementation of every constraint
@@ -347,9 +161,23 @@ impl PoseChecker {
             let sin_theta = joints.sin[i];
             let [wm, cone_b, cone_c, base] = PER_LEG[i];
             let checks = [
-                (wm, b_ii > 0.0, b_ii / (leg.crank_length * rho)),
-                (cone_b, cos_b >= self.cos_cone * rho, cos_b / rho - self.cos_cone),
-                (cone_c, cos_c >= self.cos_cone * rho, cos_c / rho - self.cos_cone),
+                (
+                    wm,
+                    // A serially singular leg (B_ii = 0, e.g. the degenerate direct solutions)
+                    // is not in its working mode, whatever the rounding of its sign.
+                    b_ii > WORKING_MODE_EPS * leg.crank_length * rho,
+                    b_ii / (leg.crank_length * rho),
+                ),
+                (
+                    cone_b,
+                    cos_b >= self.cos_cone * rho,
+                    cos_b / rho - self.cos_cone,
+                ),
+                (
+                    cone_c,
+                    cos_c >= self.cos_cone * rho,
+                    cos_c / rho - self.cos_cone,
+                ),
                 (
                     base,
                     leg.crank_length * sin_theta >= -self.base_clearance,
@@ -423,7 +251,10 @@ impl PoseChecker {
             let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
             let reaches = n > 0.0 && slack >= 0.0;
             if !out.record::<FULL>(UNREACHABLE[i], reaches, if n > 0.0 { slack } else { -1.0 }) {
-                return HomeEvaluation { evaluation: out, joints: None };
+                return HomeEvaluation {
+                    evaluation: out,
+                    joints: None,
+                };
             }
             if !reaches {
                 continue;
@@ -435,20 +266,36 @@ impl PoseChecker {
             joints.sin[i] = s;
             let l = len * (c * leg.crank + s * normal);
             let knee = leg.pivot + l;
-            states[i] = LegState { knee, tip, l, r: tip - knee };
+            states[i] = LegState {
+                knee,
+                tip,
+                l,
+                r: tip - knee,
+            };
         }
         if !out.violations.is_empty() {
-            return HomeEvaluation { evaluation: out, joints: None };
+            return HomeEvaluation {
+                evaluation: out,
+                joints: None,
+            };
         }
         let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
         let h = (m00 * m00 + m10 * m10).sqrt();
-        (joints.cos[2], joints.sin[2]) = if h > 0.0 { (m00 / h, m10 / h) } else { (1.0, 0.0) };
+        (joints.cos[2], joints.sin[2]) = if h > 0.0 {
+            (m00 / h, m10 / h)
+        } else {
+            (1.0, 0.0)
+        };
         HomeEvaluation {
             evaluation: self.evaluate::<FULL>(m, &joints, &states),
             joints: Some(joints),
         }
     }
 }
+
+/// |B_ii| / (L_i ρ_i) at or under which a leg counts as serially singular, not in its working
+/// mode: the verdict must not depend on the last bit of a libm's sin and cos.
+pub const WORKING_MODE_EPS: f64 = 1e-9;
 
 const UNREACHABLE: [Constraint; 2] = [Constraint::UnreachableLeg1, Constraint::UnreachableLeg2];
 const PER_LEG: [[Constraint; 4]; 2] = [
@@ -554,8 +401,7 @@ pub(crate) fn normalized_det(d: &Design, states: &[LegState; 2], w: &Vec3) -> f6
     let [l1, l2] = d.legs();
     let a1 = states[0].tip.cross(&states[0].r);
     let a2 = states[1].tip.cross(&states[1].r);
-    a1.dot(&a2.cross(w))
-        / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
+    a1.dot(&a2.cross(w)) / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
 }
 
 /// Every constraint broken by orientation `r` with joints `theta` (DESIGN.md, "Mechanical

@@ -70,7 +70,11 @@ impl RusLeg {
     }
 
     fn validated(mut self) -> Result<Self, VertebraError> {
-        for (name, v) in [("pivot", self.pivot), ("axis", self.axis), ("crank", self.crank)] {
+        for (name, v) in [
+            ("pivot", self.pivot),
+            ("axis", self.axis),
+            ("crank", self.crank),
+        ] {
             for (k, x) in v.iter().enumerate() {
                 finite(&format!("{name}[{k}]"), *x)?;
             }

@@ -135,7 +135,10 @@ impl fmt::Display for VertebraError {
                 write!(f, "{field}: must be a unit vector, its norm is {norm}")
             }
             Self::NotPerpendicular { field, other, dot } => {
-                write!(f, "{field}: must be perpendicular to {other}, their dot product is {dot}")
+                write!(
+                    f,
+                    "{field}: must be perpendicular to {other}, their dot product is {dot}"
+                )
             }
             Self::WrongLength {
                 field,
@@ -146,7 +149,10 @@ impl fmt::Display for VertebraError {
                 field,
                 got,
                 expected,
-            } => write!(f, "{field}: unknown value `{got}`, expected one of {expected}"),
+            } => write!(
+                f,
+                "{field}: unknown value `{got}`, expected one of {expected}"
+            ),
             Self::Unbuildable { field, reason } => write!(f, "{field}: {reason}"),
         }
     }

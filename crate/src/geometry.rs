@@ -19,7 +19,7 @@ pub struct PoseGeometry {
     pub tips: [Vec3; 2],
     /// Leg 3's revolute axes through O: z, y' (after yaw), x'' (after pitch).
     pub leg3_axes: [Vec3; 3],
-    /// The joint-limit cone axes at B_1, B_2 ([`Design::knee_cone_axis`], Fig. 16).
+    /// The joint-limit cone axes at B_1, B_2 ([`crate::Design::knee_cone_axis`], Fig. 16).
     pub knee_cone_axes: [Vec3; 2],
     /// The platform normal z_m = R e_z: the cone axis at C_1 and C_2.
     pub platform_normal: Vec3,

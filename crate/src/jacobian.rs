@@ -118,9 +118,8 @@ pub fn jacobians(design: &Design, r: &Rotation, theta: [f64; 3], margin: f64) ->
     let bm = Matrix3::from_diagonal(&b);
     let det_a = a.determinant();
     let det_b = b.x * b.y * b.z;
-    let j_inv = (b.x != 0.0 && b.y != 0.0 && b.z != 0.0).then(|| {
-        Matrix3::from_diagonal(&Vec3::new(1.0 / b.x, 1.0 / b.y, 1.0 / b.z)) * a
-    });
+    let j_inv = (b.x != 0.0 && b.y != 0.0 && b.z != 0.0)
+        .then(|| Matrix3::from_diagonal(&Vec3::new(1.0 / b.x, 1.0 / b.y, 1.0 / b.z)) * a);
     let abs_b = b.abs();
     let cond_b = if abs_b.min() > 0.0 {
         abs_b.max() / abs_b.min()
@@ -161,7 +160,12 @@ pub fn jacobians(design: &Design, r: &Rotation, theta: [f64; 3], margin: f64) ->
 /// let qd = joint_velocities(&d, &d.home_rotation(), d.home_theta(), nalgebra::Vector3::z()).unwrap();
 /// assert!((qd - nalgebra::Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-12); // pure yaw
 /// ```
-pub fn joint_velocities(design: &Design, r: &Rotation, theta: [f64; 3], omega: Vec3) -> Option<Vec3> {
+pub fn joint_velocities(
+    design: &Design,
+    r: &Rotation,
+    theta: [f64; 3],
+    omega: Vec3,
+) -> Option<Vec3> {
     let (a, b) = a_and_b(design, r, theta);
     let aw = a * omega;
     (b.x != 0.0 && b.y != 0.0 && b.z != 0.0).then(|| aw.component_div(&b))

@@ -2,7 +2,9 @@
 //! inverse kinematic models", Figs. 13–14), with DESIGN.md's erratum on choosing among them.
 
 use crate::closed_form::{solve_trig, wrap};
-use crate::constraints::{leg3_row, leg_states, normalized_det, JointTrig, PoseChecker, Violations};
+use crate::constraints::{
+    leg3_row, leg_states, normalized_det, JointTrig, PoseChecker, Violations,
+};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
@@ -102,7 +104,6 @@ pub fn inverse_kinematics(
     Ok(out)
 }
 
-
 /// All real direct solutions of joints `theta` (up to 4, the paper's Fig. 13; DESIGN.md,
 /// "Closed forms"). C_1 depends on yaw = θ3 and pitch only, so leg 1 gives pitch from
 /// `a cos p + b sin p = k` with a = p_1 (cos yaw B_1x + sin yaw B_1y), b = −p_1 B_1z,
@@ -195,6 +196,46 @@ impl PoseChecker {
     pub(crate) fn check_closed(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
         let joints = JointTrig::from_theta(theta);
         let states = crate::constraints::leg_states_trig(self.design(), r.matrix(), &joints);
-        self.evaluate::<true>(r.matrix(), &joints, &states).violations
+        self.evaluate::<true>(r.matrix(), &joints, &states)
+            .violations
     }
+}
+
+/// The index of the inverse solution nearest `previous` joints: the continuity rule of DESIGN.md
+/// ("Choosing a solution": along a path, the solution nearest the previous one), measured as
+/// the largest wrapped joint difference. `None` for an empty list.
+///
+/// ```
+/// use vertebra::{inverse_kinematics, kinematics::nearest_inverse, Design, Limits, YawPitchRoll};
+/// let d = Design::default();
+/// let r = YawPitchRoll::new(0.8, 0.05, 0.02).to_rotation();
+/// let s = inverse_kinematics(&d, &Limits::default(), &r).unwrap();
+/// // from the home joints, the home working mode is the nearest
+/// assert_eq!(nearest_inverse(&s, d.home_theta()), Some(0));
+/// ```
+pub fn nearest_inverse(solutions: &[InverseSolution], previous: [f64; 3]) -> Option<usize> {
+    let distance = |s: &InverseSolution| {
+        (0..3)
+            .map(|k| crate::closed_form::angle_diff(previous[k], s.theta[k]).abs())
+            .fold(0.0, f64::max)
+    };
+    (0..solutions.len())
+        .min_by(|&a, &b| distance(&solutions[a]).total_cmp(&distance(&solutions[b])))
+}
+
+/// The index of the direct solution nearest `previous` orientation (Frobenius distance of the
+/// rotation matrices), the continuity rule of DESIGN.md for animating the joints.
+///
+/// ```
+/// use vertebra::{direct_kinematics, kinematics::nearest_direct, Design, Limits};
+/// let d = Design::default();
+/// let s = direct_kinematics(&d, &Limits::default(), [0.1, 0.2, std::f64::consts::FRAC_PI_4]).unwrap();
+/// let i = nearest_direct(&s, &d.home_rotation()).unwrap();
+/// assert!(s[i].valid && !s[i].degenerate);
+/// ```
+pub fn nearest_direct(solutions: &[DirectSolution], previous: &Rotation) -> Option<usize> {
+    let distance =
+        |s: &DirectSolution| (s.orientation.to_rotation().matrix() - previous.matrix()).norm();
+    (0..solutions.len())
+        .min_by(|&a, &b| distance(&solutions[a]).total_cmp(&distance(&solutions[b])))
 }

@@ -23,6 +23,10 @@
 //! assert!(solutions[0].valid);
 //! ```
 
+// Comparisons are written `!(x >= limit)` on purpose: a NaN then counts as a broken
+// constraint instead of silently passing.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod closed_form;
 pub mod constraints;
 pub mod design;
@@ -32,9 +36,11 @@ pub mod jacobian;
 pub mod kinematics;
 pub mod limits;
 pub mod orientation;
-pub mod workspace;
+pub mod swim;
+pub mod violations;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+pub mod workspace;
 
 pub use constraints::{check_pose, Constraint, PoseChecker, Violations};
 pub use design::{Design, DesignSpec, Preset, RusLeg};
@@ -45,6 +51,6 @@ pub use kinematics::{direct_kinematics, inverse_kinematics, DirectSolution, Inve
 pub use limits::Limits;
 pub use orientation::{Rotation, TiltTorsion, Vec3, YawPitchRoll};
 pub use workspace::{
-    compute_slice, compute_workspace, joint_surface, torsion_map, workspace_surface, MapOptions, Mesh,
-    Slice, TorsionMap, Workspace, WorkspaceBuilder, WorkspaceOptions,
+    compute_slice, compute_workspace, joint_surface, torsion_map, workspace_surface, MapOptions,
+    Mesh, Slice, TorsionMap, Workspace, WorkspaceBuilder, WorkspaceOptions,
 };

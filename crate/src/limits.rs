@@ -85,12 +85,7 @@ impl Limits {
         let r = finite("rodClearance", self.rod_clearance)?;
         range("rodClearance", r >= 0.0, "non-negative", r)?;
         let m = finite("singularityMargin", self.singularity_margin)?;
-        range(
-            "singularityMargin",
-            (0.0..1.0).contains(&m),
-            "in [0, 1)",
-            m,
-        )?;
+        range("singularityMargin", (0.0..1.0).contains(&m), "in [0, 1)", m)?;
         Ok(self)
     }
 }

@@ -35,7 +35,10 @@ fn unbuildable_designs_name_the_field() {
     assert_eq!(field_of(s), "legs[0].crank");
     let mut s = spec();
     s.legs[0].crank = Vec3::new(0.6, 0.8, 0.0); // unit, but not ⊥ the x axis
-    assert!(matches!(Design::new(s), Err(VertebraError::NotPerpendicular { .. })));
+    assert!(matches!(
+        Design::new(s),
+        Err(VertebraError::NotPerpendicular { .. })
+    ));
     let mut s = spec();
     s.legs[0].pivot.z = f64::INFINITY;
     assert_eq!(field_of(s), "legs[0].pivot[2]");
@@ -45,7 +48,9 @@ fn unbuildable_designs_name_the_field() {
     // A rod far too short to reach the platform: the leg cannot be assembled at home.
     let mut s = spec();
     s.legs[0].rod_length = 0.1;
-    assert!(matches!(Design::new(s), Err(VertebraError::Unbuildable { ref field, .. }) if field == "legs[0]"));
+    assert!(
+        matches!(Design::new(s), Err(VertebraError::Unbuildable { ref field, .. }) if field == "legs[0]")
+    );
 }
 
 #[test]
@@ -63,22 +68,60 @@ fn design_files_are_validated_when_parsed() {
     let good = serde_json::to_string(&Design::preset(Preset::OrthogonalAxes)).unwrap();
     let back: Design = serde_json::from_str(&good).unwrap();
     assert_eq!(back, Design::preset(Preset::OrthogonalAxes));
-    let bad = good.replacen("\"crankLength\":1.4142135623730951", "\"crankLength\":-2", 1);
-    let err = serde_json::from_str::<Design>(&bad).unwrap_err().to_string();
+    let bad = good.replacen(
+        "\"crankLength\":1.4142135623730951",
+        "\"crankLength\":-2",
+        1,
+    );
+    let err = serde_json::from_str::<Design>(&bad)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("legs[0].crankLength"), "{err}");
     let unknown = good.replacen("\"home\"", "\"hme\"", 1);
-    let err = serde_json::from_str::<Design>(&unknown).unwrap_err().to_string();
+    let err = serde_json::from_str::<Design>(&unknown)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("hme"), "{err}");
 }
 
 #[test]
 fn limits_name_the_field() {
     let cases = [
-        (Limits { cone_limit: 0.0, ..Limits::default() }, "coneLimit"),
-        (Limits { cone_limit: 4.0, ..Limits::default() }, "coneLimit"),
-        (Limits { base_clearance: f64::NAN, ..Limits::default() }, "baseClearance"),
-        (Limits { rod_clearance: -0.01, ..Limits::default() }, "rodClearance"),
-        (Limits { singularity_margin: 1.0, ..Limits::default() }, "singularityMargin"),
+        (
+            Limits {
+                cone_limit: 0.0,
+                ..Limits::default()
+            },
+            "coneLimit",
+        ),
+        (
+            Limits {
+                cone_limit: 4.0,
+                ..Limits::default()
+            },
+            "coneLimit",
+        ),
+        (
+            Limits {
+                base_clearance: f64::NAN,
+                ..Limits::default()
+            },
+            "baseClearance",
+        ),
+        (
+            Limits {
+                rod_clearance: -0.01,
+                ..Limits::default()
+            },
+            "rodClearance",
+        ),
+        (
+            Limits {
+                singularity_margin: 1.0,
+                ..Limits::default()
+            },
+            "singularityMargin",
+        ),
     ];
     for (limits, field) in cases {
         assert_eq!(limits.validate().unwrap_err().field(), field);
@@ -94,7 +137,10 @@ fn kinematics_inputs_name_the_field() {
     let err = direct_kinematics(&d, &l, [0.0, f64::NAN, 0.0]).unwrap_err();
     assert_eq!(err.field(), "theta[1]");
     let nan = Rotation::from_matrix_unchecked(nalgebra::Matrix3::from_element(f64::NAN));
-    assert!(inverse_kinematics(&d, &l, &nan).unwrap_err().field().starts_with("orientation["));
+    assert!(inverse_kinematics(&d, &l, &nan)
+        .unwrap_err()
+        .field()
+        .starts_with("orientation["));
     let err = "wrist".parse::<Preset>().unwrap_err();
     assert_eq!(err.field(), "design");
     assert!(err.to_string().contains("parallel-actuators"));

@@ -29,7 +29,10 @@ fn design(v: &Value) -> Design {
 }
 
 fn close(got: f64, want: f64, tol: f64, what: &str) {
-    assert!((got - want).abs() <= tol, "{what}: got {got}, want {want} ± {tol}");
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: got {got}, want {want} ± {tol}"
+    );
 }
 
 #[test]
@@ -110,8 +113,8 @@ fn inverse_kinematics_matches_fig_14() {
             assert_eq!(s.working_mode, want_mode);
         }
         let home = nums::<3>(&case["homeMode"]);
-        for k in 0..3 {
-            close(got[0].theta[k], home[k], tol, "home working mode");
+        for (got, want) in got[0].theta.iter().zip(home) {
+            close(*got, want, tol, "home working mode");
         }
         // θ1 = −21.4° drops crank 1 by L sin θ1 = 0.258 > the default base clearance 0.2 (the
         // paper's prototype range is θ1 ≥ −17°): only that constraint is broken.
@@ -119,7 +122,10 @@ fn inverse_kinematics_matches_fig_14() {
         for s in &got[1..] {
             let wrong_mode = s.violations.contains(vertebra::Constraint::WorkingModeLeg1)
                 || s.violations.contains(vertebra::Constraint::WorkingModeLeg2);
-            assert!(wrong_mode && !s.valid, "other modes break the working mode: {s:?}");
+            assert!(
+                wrong_mode && !s.valid,
+                "other modes break the working mode: {s:?}"
+            );
         }
     }
 }
@@ -130,8 +136,8 @@ fn presets_home_properties() {
     for case in v["home"].as_array().unwrap() {
         let d = design(&case["design"]);
         let theta = nums::<3>(&case["theta"]);
-        for k in 0..3 {
-            close(d.home_theta()[k], theta[k], 1e-12, "home joints");
+        for (got, want) in d.home_theta().iter().zip(theta) {
+            close(*got, want, 1e-12, "home joints");
         }
         let r = d.home_rotation();
         let j = jacobians(&d, &r, theta, 0.05);
@@ -145,7 +151,10 @@ fn presets_home_properties() {
         if case["omegaForThetaDot110"].is_array() {
             let w = nums::<3>(&case["omegaForThetaDot110"]);
             let got = angular_velocity(&d, &r, theta, Vec3::new(1.0, 1.0, 0.0)).unwrap();
-            assert!((got - Vec3::from(w)).norm() < 1e-12, "ω for θ̇ = (1,1,0): {got}");
+            assert!(
+                (got - Vec3::from(w)).norm() < 1e-12,
+                "ω for θ̇ = (1,1,0): {got}"
+            );
         }
         let checks = vertebra::check_pose(&d, &Limits::default(), &r, theta);
         assert!(checks.is_empty(), "home is valid: {:?}", checks.names());
@@ -157,11 +166,17 @@ fn parallel_actuators_yaw_is_shared_by_all_three_actuators() {
     // Fig. 11: "the angular velocity of the actuated joints of legs 1 and 2 is equal to yaw
     // velocity" at home.
     let d = Design::default();
-    let qd = vertebra::jacobian::joint_velocities(&d, &d.home_rotation(), d.home_theta(), Vec3::z())
-        .unwrap();
+    let qd =
+        vertebra::jacobian::joint_velocities(&d, &d.home_rotation(), d.home_theta(), Vec3::z())
+            .unwrap();
     assert!((qd - Vec3::new(0.0, 0.0, 1.0)).norm() < 1e-12);
-    let w = angular_velocity(&d, &d.home_rotation(), d.home_theta(), Vec3::new(1.0, 1.0, 0.0))
-        .unwrap();
+    let w = angular_velocity(
+        &d,
+        &d.home_rotation(),
+        d.home_theta(),
+        Vec3::new(1.0, 1.0, 0.0),
+    )
+    .unwrap();
     // Legs 1 and 2 together tilt the platform about x with unit gain: B_ii = √2/2 and the rows
     // of A have norm 1, so no amplification, unlike the parallel-axes design (ω = (√2, 0, 0)).
     assert!((w - Vec3::new(1.0, 0.0, 0.0)).norm() < 1e-12, "{w}");

@@ -107,7 +107,9 @@ proptest! {
 /// exp([ω]h)·R, at 2000 random poses of every preset (DESIGN.md, "Velocities and singularities").
 #[test]
 fn inverse_jacobian_matches_finite_differences() {
-    let mut rng = proptest::test_runner::TestRng::deterministic_rng(proptest::test_runner::RngAlgorithm::ChaCha);
+    let mut rng = proptest::test_runner::TestRng::deterministic_rng(
+        proptest::test_runner::RngAlgorithm::ChaCha,
+    );
     let mut uniform = |lo: f64, hi: f64| lo + (hi - lo) * (rng.next_u64() as f64 / u64::MAX as f64);
     let h = 1e-6;
     let mut tested = 0;
@@ -122,10 +124,14 @@ fn inverse_jacobian_matches_finite_differences() {
             Some([a.minus, b.minus, YawPitchRoll::from_rotation(r).yaw])
         };
         let step = |s: f64| Rotation::from_scaled_axis(omega * s) * r;
-        let (Some(theta), Some(plus), Some(minus)) = (home_mode(&r), home_mode(&step(h)), home_mode(&step(-h))) else {
+        let (Some(theta), Some(plus), Some(minus)) =
+            (home_mode(&r), home_mode(&step(h)), home_mode(&step(-h)))
+        else {
             continue;
         };
-        let Some(analytic) = joint_velocities(&d, &r, theta, omega) else { continue };
+        let Some(analytic) = joint_velocities(&d, &r, theta, omega) else {
+            continue;
+        };
         let (_, b) = vertebra::jacobian::a_and_b(&d, &r, theta);
         if b.abs().min() < 0.05 {
             continue; // too close to a serial singularity for finite differences
@@ -134,7 +140,12 @@ fn inverse_jacobian_matches_finite_differences() {
             let numeric = angle_diff(minus[k], plus[k]) / (2.0 * h);
             let err = (numeric - analytic[k]).abs() / analytic[k].abs().max(1.0);
             worst = worst.max(err);
-            assert!(err < 1e-7, "pose {tested}, θ̇{}: analytic {} vs numeric {numeric}", k + 1, analytic[k]);
+            assert!(
+                err < 1e-7,
+                "pose {tested}, θ̇{}: analytic {} vs numeric {numeric}",
+                k + 1,
+                analytic[k]
+            );
         }
         tested += 1;
     }

@@ -28,7 +28,10 @@ fn ok(r: Result<JsValue, JsError>) -> Value {
 /// The thrown value: a JS `Error`; returns its message.
 fn message(r: Result<JsValue, JsError>) -> String {
     let e = JsValue::from(r.expect_err("an error"));
-    assert!(e.is_instance_of::<js_sys::Error>(), "thrown value is an Error");
+    assert!(
+        e.is_instance_of::<js_sys::Error>(),
+        "thrown value is an Error"
+    );
     String::from(js_sys::Error::from(e).message())
 }
 
@@ -40,8 +43,7 @@ fn preset(name: &str) -> JsValue {
 
 #[test]
 fn shared_vectors_through_the_binding() {
-    let want: Value =
-        serde_json::from_str(include_str!("../../tests/vectors/poses.json")).unwrap();
+    let want: Value = serde_json::from_str(include_str!("../../tests/vectors/poses.json")).unwrap();
     let limits = js(&want["limits"]);
     let cases = want["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 72);
@@ -53,8 +55,16 @@ fn shared_vectors_through_the_binding() {
             limits.clone(),
             js(&case["orientation"]),
         ));
-        common::vectors::assert_close(&inverse, &case["inverse"], 1e-12, &format!("{path}.inverse"));
-        let tt = ok(wasm::ypr_to_tilt_torsion(design.clone(), js(&case["orientation"])));
+        common::vectors::assert_close(
+            &inverse,
+            &case["inverse"],
+            1e-12,
+            &format!("{path}.inverse"),
+        );
+        let tt = ok(wasm::ypr_to_tilt_torsion(
+            design.clone(),
+            js(&case["orientation"]),
+        ));
         common::vectors::assert_close(&tt, &case["tiltTorsion"], 1e-9, &format!("{path}.tt"));
         if let Some(first) = inverse.as_array().and_then(|s| s.first()) {
             let theta = js(&first["theta"]);
@@ -65,8 +75,17 @@ fn shared_vectors_through_the_binding() {
                 theta.clone(),
             ));
             common::vectors::assert_close(&jac, &case["jacobians"], 1e-12, &format!("{path}.jac"));
-            let direct = ok(wasm::direct_kinematics(design.clone(), limits.clone(), theta));
-            common::vectors::assert_close(&direct, &case["direct"], 1e-12, &format!("{path}.direct"));
+            let direct = ok(wasm::direct_kinematics(
+                design.clone(),
+                limits.clone(),
+                theta,
+            ));
+            common::vectors::assert_close(
+                &direct,
+                &case["direct"],
+                1e-12,
+                &format!("{path}.direct"),
+            );
         }
     }
 }
@@ -177,13 +196,31 @@ fn bad_input_throws_an_error_naming_the_field() {
         (JsValue::from_str("parallel-actuators"), "design:"),
         (js(&json!({})), "design: missing field `legs`"),
         (js(&json!({"legs": []})), "design.legs:"),
-        (with(&["legs", "1", "crankLength"], json!(-1.0)), "design.legs[1].crankLength:"),
-        (with(&["legs", "0", "axis"], json!("x")), "design.legs[0].axis:"),
-        (with(&["legs", "0", "axis", "2"], json!(null)), "design.legs[0].axis[2]:"),
-        (with(&["legs", "0", "axis"], json!([0.0, 1.0, 0.0])), "design.legs[0].crank:"),
-        (with(&["legs", "0", "pivot"], json!([0.0, 0.0, 0.0, 0.0])), "design.legs[0].pivot:"),
+        (
+            with(&["legs", "1", "crankLength"], json!(-1.0)),
+            "design.legs[1].crankLength:",
+        ),
+        (
+            with(&["legs", "0", "axis"], json!("x")),
+            "design.legs[0].axis:",
+        ),
+        (
+            with(&["legs", "0", "axis", "2"], json!(null)),
+            "design.legs[0].axis[2]:",
+        ),
+        (
+            with(&["legs", "0", "axis"], json!([0.0, 1.0, 0.0])),
+            "design.legs[0].crank:",
+        ),
+        (
+            with(&["legs", "0", "pivot"], json!([0.0, 0.0, 0.0, 0.0])),
+            "design.legs[0].pivot:",
+        ),
         (with(&["home", "pitch"], json!("0")), "design.home.pitch:"),
-        (with(&["legs", "1", "rodLength"], json!(100.0)), "design.legs[1]:"),
+        (
+            with(&["legs", "1", "rodLength"], json!(100.0)),
+            "design.legs[1]:",
+        ),
     ];
     for (design, want) in cases {
         let m = message(wasm::inverse_kinematics(design, js(&limits), js(&ypr)));
@@ -194,7 +231,10 @@ fn bad_input_throws_an_error_naming_the_field() {
         (JsValue::NULL, "limits:"),
         (js(&json!({"coneLimit": "x"})), "limits.coneLimit:"),
         (js(&json!({"coneLimit": -1.0})), "limits.coneLimit:"),
-        (js(&json!({"singularityMargin": 1.0})), "limits.singularityMargin:"),
+        (
+            js(&json!({"singularityMargin": 1.0})),
+            "limits.singularityMargin:",
+        ),
     ];
     for (l, want) in limits_cases {
         let m = message(wasm::inverse_kinematics(js(&spec), l, js(&ypr)));
@@ -206,7 +246,11 @@ fn bad_input_throws_an_error_naming_the_field() {
     js_sys::Reflect::set(&obj, &"roll".into(), &0.into()).unwrap();
     let m = message(wasm::inverse_kinematics(js(&spec), js(&limits), obj.into()));
     assert!(m.starts_with("ypr.yaw: must be a finite number"), "{m}");
-    let m = message(wasm::inverse_kinematics(js(&spec), js(&limits), js(&json!({"yaw": 1}))));
+    let m = message(wasm::inverse_kinematics(
+        js(&spec),
+        js(&limits),
+        js(&json!({"yaw": 1})),
+    ));
     assert!(m.starts_with("ypr: missing field `pitch`"), "{m}");
     let theta_cases: Vec<(JsValue, &str)> = vec![
         (JsValue::NULL, "theta:"),
@@ -223,11 +267,16 @@ fn bad_input_throws_an_error_naming_the_field() {
     let big = js_sys::Array::new_with_length(100_000_000);
     let m = message(wasm::direct_kinematics(js(&spec), js(&limits), big.into()));
     assert!(m.starts_with("theta[0]:"), "{m}");
-    let m = message(wasm::quaternion_to_ypr(js(&json!({"w": 0, "x": 0, "y": 0, "z": 0}))));
+    let m = message(wasm::quaternion_to_ypr(js(
+        &json!({"w": 0, "x": 0, "y": 0, "z": 0}),
+    )));
     assert!(m.starts_with("q:"), "{m}");
     let m = message(wasm::preset_design(JsValue::from_str("nope")));
     assert!(m.starts_with("name: unknown variant `nope`"), "{m}");
-    let m = message(wasm::tilt_torsion_to_ypr(js(&spec), js(&json!({"azimuth": 0, "tilt": 0}))));
+    let m = message(wasm::tilt_torsion_to_ypr(
+        js(&spec),
+        js(&json!({"azimuth": 0, "tilt": 0})),
+    ));
     assert!(m.starts_with("tt: missing field `torsion`"), "{m}");
 }
 
@@ -252,7 +301,12 @@ fn conversions_round_trip_through_the_binding() {
     // A pose that validates and its geometry: the rods have their lengths.
     let limits = ok(wasm::default_limits());
     let theta = json!([0.0, 0.0, std::f64::consts::FRAC_PI_4]);
-    let check = ok(wasm::check_pose(spec.clone(), js(&limits), js(&home), js(&theta)));
+    let check = ok(wasm::check_pose(
+        spec.clone(),
+        js(&limits),
+        js(&home),
+        js(&theta),
+    ));
     assert_eq!(check, json!({"valid": true, "violations": []}));
     let g = ok(wasm::pose_geometry(spec.clone(), js(&home), js(&theta)));
     for i in 0..2 {
@@ -276,7 +330,11 @@ fn the_design_handle_matches_the_free_functions() {
     let ypr = json!({"yaw": 0.9, "pitch": 0.1, "roll": -0.1});
     assert_eq!(
         ok(handle.inverse_kinematics(js(&limits), js(&ypr))),
-        ok(wasm::inverse_kinematics(spec.clone(), js(&limits), js(&ypr)))
+        ok(wasm::inverse_kinematics(
+            spec.clone(),
+            js(&limits),
+            js(&ypr)
+        ))
     );
     assert_eq!(ok(handle.spec()), rs(spec));
     assert!(wasm::DesignHandle::preset(JsValue::from_str("x")).is_err());

@@ -1,8 +1,8 @@
 // Shared test harness: one served build, one Chromium, pages that fail on any console error.
 import { mkdirSync } from "node:fs";
+import { createRequire } from "node:module";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
-import { createRequire } from "node:module";
 import { serve } from "./server.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -108,7 +108,7 @@ export async function shoot(page, selector, name) {
       s += y;
       s2 += y * y;
       const p = i / 4;
-      thumb[Math.floor((p / c.width) / 10) * 16 + Math.floor((p % c.width) / 10)] += y / 100;
+      thumb[Math.floor(p / c.width / 10) * 16 + Math.floor((p % c.width) / 10)] += y / 100;
     }
     return { std: Math.sqrt(s2 / n - (s / n) ** 2), thumb };
   }, png.toString("base64"));

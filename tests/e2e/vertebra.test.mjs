@@ -3,8 +3,8 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { reference } from "./reference.mjs";
 import { openPage, pause, repo, setNumber, setup, shoot, thumbDistance } from "./harness.mjs";
+import { reference } from "./reference.mjs";
 
 const paper = JSON.parse(readFileSync(join(repo, "tests", "vectors", "paper.json"), "utf8"));
 const DEG = 180 / Math.PI;
@@ -25,7 +25,10 @@ test("loads with no console or page error, interactive quickly, canvas not blank
   await page.waitForTimeout(500);
   const shot = await shoot(page, "#vertebra-canvas", "vertebra-open");
   assert.ok(shot.std > 8, `canvas looks blank (luminance std ${shot.std.toFixed(2)})`);
-  await page.screenshot({ path: join(repo, "tests/e2e/screenshots/page-open.png"), fullPage: true });
+  await page.screenshot({
+    path: join(repo, "tests/e2e/screenshots/page-open.png"),
+    fullPage: true,
+  });
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -50,8 +53,12 @@ test("the Fig. 14 pose set through the UI shows the core's joints and Jacobians"
   const inv = ref.inverseKinematics(design, limits, orientation)[0];
   for (let i = 0; i < 3; i++) assert.ok(Math.abs(theta[i] / DEG - inv.theta[i]) < 1e-12);
   const jac = ref.jacobians(design, limits, orientation, inv.theta);
-  assert.ok(Math.abs(Number(await page.getAttribute("#readouts", "data-det-a")) - jac.detA) < 1e-12);
-  assert.ok(Math.abs(Number(await page.getAttribute("#readouts", "data-det-b")) - jac.detB) < 1e-12);
+  assert.ok(
+    Math.abs(Number(await page.getAttribute("#readouts", "data-det-a")) - jac.detA) < 1e-12,
+  );
+  assert.ok(
+    Math.abs(Number(await page.getAttribute("#readouts", "data-det-b")) - jac.detB) < 1e-12,
+  );
   const cond = await dataNumbers(page, "cond");
   assert.ok(Math.abs(cond[0] - jac.condA) < 1e-9);
   assert.ok(Math.abs(cond[2] - jac.condJInv) < 1e-9);
@@ -85,9 +92,13 @@ test("direct kinematics lists the four solutions of Fig. 13 and switching redraw
   const before = await shoot(page, "#vertebra-canvas", "direct-solution-1");
   const poseBefore = await page.getAttribute("#vertebra-canvas", "data-pose");
   // Pick the assembly-mode twin (roll ≈ −1.568).
-  const twin = await page.locator("#solution-list .solution").evaluateAll((labels) =>
-    labels.findIndex((l) => l.textContent.includes("assembly −") && !l.textContent.includes("degenerate")),
-  );
+  const twin = await page
+    .locator("#solution-list .solution")
+    .evaluateAll((labels) =>
+      labels.findIndex(
+        (l) => l.textContent.includes("assembly −") && !l.textContent.includes("degenerate"),
+      ),
+    );
   assert.ok(twin >= 0);
   await page.check(`#solution-${twin}`);
   const poseAfter = await page.getAttribute("#vertebra-canvas", "data-pose");
@@ -109,9 +120,9 @@ test("inverse kinematics: four working modes, switching changes the joints and t
   await setNumber(page, "roll", (o.roll * DEG).toFixed(6));
   assert.equal(await page.locator("#solution-list .solution").count(), 4);
   const before = await shoot(page, "#vertebra-canvas", "inverse-mode-1");
-  const both = await page.locator("#solution-list .solution").evaluateAll((labels) =>
-    labels.findIndex((l) => l.textContent.includes("modes −−")),
-  );
+  const both = await page
+    .locator("#solution-list .solution")
+    .evaluateAll((labels) => labels.findIndex((l) => l.textContent.includes("modes −−")));
   await page.check(`#solution-${both}`);
   const theta = (await dataNumbers(page, "theta")).map((x) => x / DEG);
   assert.ok(Math.abs(theta[0] - paper.inverse[0].theta1[1]) < 2e-6);

@@ -85,6 +85,33 @@ function orientationDistance(a, b) {
   return 2 * Math.acos(Math.min(1, dot));
 }
 
+/** The live slice: half the rays of the full workspace, a coarser tolerance (≈ 1 ms). */
+export const LIVE_SLICE_OPTIONS = { rays: 180, tolerance: toRad(0.02) };
+
+/** A slice from the core (radians, typed arrays) in degrees, rays as {x, y, azimuth, tilt, bound}. */
+function sliceToUi(s, names) {
+  const points = Array.from(s.x, (x, k) => ({
+    x: toDeg(x),
+    y: toDeg(s.y[k]),
+    azimuth: toDeg(s.azimuth[k]),
+    tilt: toDeg(s.tilt[k]),
+    bound: s.boundBy[k] === 255 ? null : names[s.boundBy[k]],
+  }));
+  return {
+    torsion: toDeg(s.torsion),
+    center: s.center.map(toDeg),
+    centerJoints: s.centerJoints.map(toDeg),
+    starShaped: s.starShaped,
+    nonStarRays: Array.from(s.nonStarRays),
+    points,
+    joints: Array.from(s.joints, toDeg),
+    area: s.area * DEG_AREA,
+    centroid: s.centroid.map(toDeg),
+  };
+}
+const DEG_AREA = (180 / Math.PI) ** 2;
+const rangesDeg = (r) => r && r.map((pair) => pair.map(toDeg));
+
 const jointDistance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 export class Kinematics {
@@ -127,10 +154,6 @@ export class Kinematics {
 
   defaultLimitsUi() {
     return limitsToUi(wasm.defaultLimits());
-  }
-
-  paperLimitsUi() {
-    return limitsToUi(wasm.paperPrototypeLimits());
   }
 
   homeYpr() {
@@ -201,6 +224,53 @@ export class Kinematics {
     };
   }
 
+  /**
+   * One torsion slice of the workspace (Figs. 19–20) traced from `centerDeg`, in degrees; null
+   * when the centre itself is not a valid pose.
+   */
+  slice(torsionDeg, centerDeg = [0, 0], options = LIVE_SLICE_OPTIONS) {
+    const s = wasm.workspaceSlice(
+      this.design,
+      this.limits,
+      toRad(torsionDeg),
+      centerDeg.map(toRad),
+      options,
+    );
+    return s && sliceToUi(s, this.constraintNames);
+  }
+
+  /**
+   * The per-cell map of one torsion plane, degrees: det A and 1/κ(J⁻¹) (NaN where a leg cannot
+   * reach), cells centred at (x0 + i·dx, y0 + j·dy), row-major with y growing with the row.
+   */
+  torsionMap(torsionDeg, extentDeg, resolution = 48) {
+    const m = wasm.torsionMap(this.design, this.limits, toRad(torsionDeg), {
+      resolution,
+      extent: toRad(extentDeg),
+      center: [0, 0],
+    });
+    const dx = (2 * extentDeg) / resolution;
+    const inverseCondition = Float64Array.from(m.inverseCondition, (v, k) =>
+      Number.isNaN(m.detA[k]) ? Number.NaN : v,
+    );
+    return {
+      nx: resolution,
+      ny: resolution,
+      dx,
+      dy: dx,
+      x0: -extentDeg + dx / 2,
+      y0: -extentDeg + dx / 2,
+      detA: m.detA,
+      inverseCondition,
+      valid: m.valid,
+    };
+  }
+
+  /** A full-workspace computation (Fig. 18), one slice per `step()`; used by the worker. */
+  workspaceJob(options = {}) {
+    return new WorkspaceJob(this, options);
+  }
+
   /** The index of the candidate nearest to a previous orientation (continuity along a path). */
   nearestDirect(solutions, previous) {
     let best = -1;
@@ -227,5 +297,59 @@ export class Kinematics {
       }
     });
     return best;
+  }
+}
+
+/** Wraps the core's incremental `Workspace`; everything it returns is in degrees. */
+export class WorkspaceJob {
+  constructor(kin, options) {
+    this.names = kin.constraintNames;
+    this.handle = new wasm.Workspace(kin.design, kin.limits, options);
+  }
+
+  /** Computes one more slice; false when the sweep is over. */
+  step() {
+    return this.handle.step() !== null;
+  }
+
+  progress() {
+    const p = this.handle.progress();
+    return {
+      slices: p.slices,
+      maxSlices: p.maxSlices,
+      torsion: p.torsion === null ? null : toDeg(p.torsion),
+      done: p.done,
+    };
+  }
+
+  result() {
+    const r = this.handle.result();
+    return {
+      slices: r.slices.map((s) => sliceToUi(s, this.names)),
+      torsionRange: rangesDeg(r.torsionRange ? [r.torsionRange] : null)?.[0] ?? null,
+      jointRanges: rangesDeg(r.jointRanges),
+      jointRangesFromHome: rangesDeg(r.jointRangesFromHome),
+      homeJoints: r.homeJoints.map(toDeg),
+      starShaped: r.starShaped,
+      stopUp: r.stopUp,
+      stopDown: r.stopDown,
+    };
+  }
+
+  /** A surface ("workspace" or "joints") as positions in degrees and triangle indices. */
+  mesh(surface) {
+    const m = this.handle.mesh(surface);
+    return { positions: Float32Array.from(m.positions, toDeg), indices: Uint32Array.from(m.indices) };
+  }
+
+  /** The surface as ASCII STL or OBJ text (the core's units: radians). */
+  text(surface, format) {
+    return format === "stl"
+      ? this.handle.stl(surface, `vertebra_${surface}`)
+      : this.handle.obj(surface);
+  }
+
+  free() {
+    this.handle.free();
   }
 }

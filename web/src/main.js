@@ -1,9 +1,12 @@
 // Bootstraps the page: loads the wasm core, builds the views, wires the controls.
 
+import { setupDesignPanel } from "./design.js";
 import { loadKinematics } from "./kinematics.js";
 import { Player } from "./player.js";
+import { setupPlots } from "./plots.js";
 import { PoseController } from "./pose.js";
 import { VertebraView } from "./scene.js";
+import { WorkspacePanel } from "./workspace.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -37,7 +40,24 @@ async function start() {
   pose.onUserInput = () => player.stop();
 
   const app = { kin, view, pose, player };
-  void app;
+  const plots = setupPlots(app);
+  const workspace = new WorkspacePanel(app);
+  setupDesignPanel(app, {
+    // While a value is dragged: the pose and the current slice (≈ 1 ms) follow live.
+    onLive(kind) {
+      if (kind === "design") {
+        app.workspaceResult = null;
+        view.setDesign(kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]));
+        pose.home();
+      } else {
+        pose.refresh();
+      }
+      plots.update(true);
+    },
+    // When the change is finished: the full workspace, in the worker.
+    onFinish: () => workspace.compute(),
+  });
+  workspace.compute();
 
   status.textContent = "Ready.";
   status.dataset.ready = "true";

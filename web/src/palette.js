@@ -4,7 +4,11 @@
 export const CONSTRAINT_STYLE = {
   none: { color: "#999999", label: "nothing up to tilt 180°" },
   unreachable_leg1: { color: "#000000", label: "leg 1 cannot reach (no real inverse)" },
-  unreachable_leg2: { color: "#000000", dash: "7 4", label: "leg 2 cannot reach (no real inverse)" },
+  unreachable_leg2: {
+    color: "#000000",
+    dash: "7 4",
+    label: "leg 2 cannot reach (no real inverse)",
+  },
   working_mode_leg1: { color: "#7f7f7f", label: "leg 1 leaves its home working mode" },
   working_mode_leg2: { color: "#7f7f7f", dash: "7 4", label: "leg 2 leaves its home working mode" },
   leg3_singular: { color: "#f0e442", label: "leg 3 serial singularity (pitch → ±90°)" },

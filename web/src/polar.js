@@ -201,7 +201,8 @@ export class PolarPlot {
     if (kind !== "none") {
       const values = map[kind];
       let maxAbs = 0;
-      if (kind === "detA") for (const v of values) if (Number.isFinite(v)) maxAbs = Math.max(maxAbs, Math.abs(v));
+      if (kind === "detA")
+        for (const v of values) if (Number.isFinite(v)) maxAbs = Math.max(maxAbs, Math.abs(v));
       const s = this.scale();
       const w = f2(map.dx * s + 0.6);
       const h = f2(map.dy * s + 0.6);
@@ -244,7 +245,9 @@ export class PolarPlot {
    */
   draw({ slice, mirror, map, overlay, pose, torsion }) {
     const all = [...(slice?.points ?? []), ...(mirror?.points ?? [])];
-    this.fit(Math.max(0, ...all.map((p) => Math.hypot(p.x, p.y)), pose ? Math.hypot(pose.x, pose.y) : 0));
+    this.fit(
+      Math.max(0, ...all.map((p) => Math.hypot(p.x, p.y)), pose ? Math.hypot(pose.x, pose.y) : 0),
+    );
     if (map !== undefined) this.drawOverlay(map, overlay);
     this.drawBoundary(slice, this.layers.boundary);
     this.drawBoundary(mirror, this.layers.mirror, { dashed: true, mono: "#5b5b60" });
@@ -262,11 +265,31 @@ export class PolarPlot {
     g.replaceChildren();
     if (slice) {
       const [cx, cy] = this.toPx(slice.center[0], slice.center[1]);
-      el("path", { d: `M${f2(cx - 6)} ${f2(cy)}h12M${f2(cx)} ${f2(cy - 6)}v12`, stroke: "#5b5b60", "stroke-width": 1.5 }, g);
+      el(
+        "path",
+        {
+          d: `M${f2(cx - 6)} ${f2(cy)}h12M${f2(cx)} ${f2(cy - 6)}v12`,
+          stroke: "#5b5b60",
+          "stroke-width": 1.5,
+        },
+        g,
+      );
     }
     if (pose) {
       const [px, py] = this.toPx(pose.x, pose.y);
-      const c = el("circle", { cx: f2(px), cy: f2(py), r: 7, fill: "#d55e00", stroke: "#ffffff", "stroke-width": 2, id: "polar-pose" }, g);
+      const c = el(
+        "circle",
+        {
+          cx: f2(px),
+          cy: f2(py),
+          r: 7,
+          fill: "#d55e00",
+          stroke: "#ffffff",
+          "stroke-width": 2,
+          id: "polar-pose",
+        },
+        g,
+      );
       el("title", {}, c).textContent = "current pose";
     }
   }

@@ -145,7 +145,9 @@ export class PoseController {
     this.jac = kin.jacobians(this.ypr, this.theta);
     this.check = kin.checkPose(this.ypr, this.theta);
     const g = kin.geometry(this.ypr, this.theta);
-    const broken = this.reachable ? this.check.violations : ["unreachable_leg1", "unreachable_leg2"];
+    const broken = this.reachable
+      ? this.check.violations
+      : ["unreachable_leg1", "unreachable_leg2"];
     this.view.update(g, kin.limits.coneLimit, broken, {
       theta: this.theta,
       ypr: this.ypr,
@@ -166,7 +168,9 @@ export class PoseController {
     for (const [mode, rows] of Object.entries(this.sliders)) {
       // Leave the sliders being dragged alone; update the other representations.
       if (fromUser && mode === this.drive) continue;
-      rows.forEach((s, k) => s.set(values[mode][k]));
+      rows.forEach((s, k) => {
+        s.set(values[mode][k]);
+      });
     }
   }
 

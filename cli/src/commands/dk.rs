@@ -9,7 +9,7 @@ use clap::Args;
 #[derive(Args, Debug, Clone)]
 pub struct DkArgs {
     /// Joint angles θ1,θ2,θ3 (θ3 is the yaw of leg 3)
-    #[arg(long, value_name = "T1,T2,T3", value_parser = parse_theta, allow_hyphen_values = true)]
+    #[arg(long, value_name = "T1,T2,T3", value_parser = parse_theta, allow_hyphen_values = true, help_heading = "Joints")]
     theta: [f64; 3],
 }
 

@@ -13,7 +13,7 @@ pub struct JacobianArgs {
     #[command(flatten)]
     orientation: OrientationArgs,
     /// Joint angles θ1,θ2,θ3 of the pose [default: the home working mode's inverse solution]
-    #[arg(long, value_name = "T1,T2,T3", value_parser = parse_theta, allow_hyphen_values = true)]
+    #[arg(long, value_name = "T1,T2,T3", value_parser = parse_theta, allow_hyphen_values = true, help_heading = "Joints")]
     theta: Option<[f64; 3]>,
 }
 

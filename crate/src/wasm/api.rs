@@ -34,7 +34,10 @@ pub fn default_limits() -> Result<JsValue, JsError> {
 /// (`Constraint::code`).
 #[wasm_bindgen(js_name = constraintNames, unchecked_return_type = "ConstraintName[]")]
 pub fn constraint_names() -> Vec<String> {
-    Constraint::ALL.iter().map(|c| c.name().to_string()).collect()
+    Constraint::ALL
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect()
 }
 
 /// A validated, normalised copy of a design (unit axes re-normalised, `home` filled in); throws
@@ -147,7 +150,11 @@ pub(super) fn inverse_of(
     let l = limits(limits_spec)?;
     let r = ypr(orientation, "ypr")?.to_rotation();
     let s = crate::inverse_kinematics(d, &l, &r).map_err(|e| core_error(e, "ypr"))?;
-    to_js(&s.into_iter().map(types::InverseSolution::from).collect::<Vec<_>>())
+    to_js(
+        &s.into_iter()
+            .map(types::InverseSolution::from)
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// Every real direct solution of joint angles (up to 4; the paper's Fig. 13), valid home
@@ -169,7 +176,11 @@ pub(super) fn direct_of(
     let l = limits(limits_spec)?;
     let t = theta(joints)?;
     let s = crate::direct_kinematics(d, &l, t).map_err(|e| JsError::new(&e.to_string()))?;
-    to_js(&s.into_iter().map(types::DirectSolution::from).collect::<Vec<_>>())
+    to_js(
+        &s.into_iter()
+            .map(types::DirectSolution::from)
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// A, B, J⁻¹ = B⁻¹A, their determinants and condition numbers, and the singularity the pose is
@@ -224,7 +235,7 @@ pub(super) fn check_of(
     let v = crate::check_pose(d, &l, &r, t);
     to_js(&types::PoseCheck {
         valid: v.is_empty(),
-        violations: types::violations(v),
+        violations: super::convert::violations(v),
     })
 }
 

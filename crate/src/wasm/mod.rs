@@ -10,11 +10,15 @@
 //! input; a panic hook still reports to the console should one ever happen.
 
 mod api;
+mod convert;
 mod handle;
 pub mod types;
+mod workspace;
+pub mod workspace_types;
 
 pub use api::*;
 pub use handle::DesignHandle;
+pub use workspace::*;
 
 use crate::VertebraError;
 use serde::de::DeserializeOwned;
@@ -66,7 +70,7 @@ fn tidy(message: &str) -> String {
 }
 
 /// A finite number argument.
-pub(crate) fn number(value: &JsValue, arg: &str) -> Result<f64, JsError> {
+pub fn number(value: &JsValue, arg: &str) -> Result<f64, JsError> {
     match value.as_f64() {
         Some(x) if x.is_finite() => Ok(x),
         Some(_) => Err(JsError::new(&format!("{arg}: must be a finite number"))),
@@ -120,7 +124,9 @@ pub(crate) fn theta(value: &JsValue) -> Result<[f64; 3], JsError> {
     let types::Theta(t) = parse(value, "theta")?;
     for (i, x) in t.iter().enumerate() {
         if !x.is_finite() {
-            return Err(JsError::new(&format!("theta[{i}]: must be a finite number")));
+            return Err(JsError::new(&format!(
+                "theta[{i}]: must be a finite number"
+            )));
         }
     }
     Ok(t)

@@ -2,7 +2,7 @@
 
 use super::eval::Evaluator;
 use super::joints::joint_ranges;
-use super::slice::{trace, Tracer};
+use super::slice::{trace, Tracer, Warm};
 use super::{Slice, StopReason, Workspace, WorkspaceOptions};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
@@ -52,7 +52,8 @@ pub struct WorkspaceBuilder {
     up: Vec<Slice>,
     down: Vec<Slice>,
     phase: Phase,
-    slope: std::cell::Cell<Option<f64>>,
+    /// Per-ray margin slopes of slice 0, of the last upward and of the last downward slice.
+    slopes: [Vec<f64>; 3],
     stop_up: StopReason,
     stop_down: StopReason,
 }
@@ -77,12 +78,14 @@ impl WorkspaceBuilder {
         Ok(WorkspaceBuilder {
             design: *design,
             evaluator: Evaluator::new(design, &limits, 0.0),
-            dirs: (0..options.rays).map(|k| options.ray_direction(k)).collect(),
+            dirs: (0..options.rays)
+                .map(|k| options.ray_direction(k))
+                .collect(),
             options,
             up: Vec::new(),
             down: Vec::new(),
             phase: Phase::Up,
-            slope: std::cell::Cell::new(None),
+            slopes: [Vec::new(), Vec::new(), Vec::new()],
             stop_up: StopReason::TorsionLimit,
             stop_down: StopReason::TorsionLimit,
         })
@@ -90,7 +93,8 @@ impl WorkspaceBuilder {
 
     /// How far the sweep has got.
     pub fn progress(&self) -> Progress {
-        let per_side = (self.options.max_torsion / self.options.torsion_step + 1e-9).floor() as usize;
+        let per_side =
+            (self.options.max_torsion / self.options.torsion_step + 1e-9).floor() as usize;
         let last = match self.phase {
             Phase::Up => self.up.last(),
             _ => self.down.last().or(self.up.last()),
@@ -118,10 +122,18 @@ impl WorkspaceBuilder {
                         self.phase = Phase::Down;
                         continue;
                     }
-                    let previous = self.up.last();
-                    let center = previous.map_or([0.0, 0.0], |s| s.centroid);
-                    match self.trace(torsion, center, previous.map(|s| &s.boundary[..])) {
-                        Some(s) => {
+                    let warm = self.up.last().map(|p| Warm {
+                        previous: &p.boundary,
+                        before: j.checked_sub(2).map(|i| &self.up[i].boundary[..]),
+                        slopes: &self.slopes[1],
+                    });
+                    let center = self.up.last().map_or([0.0, 0.0], |s| s.centroid);
+                    match self.trace(torsion, center, warm) {
+                        Some((s, slopes)) => {
+                            if j == 0 {
+                                self.slopes[0] = slopes.clone();
+                            }
+                            self.slopes[1] = slopes;
                             self.up.push(s);
                             return self.up.last();
                         }
@@ -145,10 +157,20 @@ impl WorkspaceBuilder {
                         continue;
                     }
                     let previous = self.down.last().unwrap_or(first);
-                    let center = previous.centroid;
-                    let warm = Some(&previous.boundary[..]);
-                    match self.trace(torsion, center, warm) {
-                        Some(s) => {
+                    // The slice before: two down, or slice 0, or (mirror-wise) slice +1.
+                    let before = match self.down.len() {
+                        0 => self.up.get(1),
+                        1 => Some(first),
+                        m => self.down.get(m - 2),
+                    };
+                    let warm = Some(Warm {
+                        previous: &previous.boundary,
+                        before: before.map(|b| &b.boundary[..]),
+                        slopes: &self.slopes[if self.down.is_empty() { 0 } else { 2 }],
+                    });
+                    match self.trace(torsion, previous.centroid, warm) {
+                        Some((s, slopes)) => {
+                            self.slopes[2] = slopes;
                             self.down.push(s);
                             return self.down.last();
                         }
@@ -162,12 +184,7 @@ impl WorkspaceBuilder {
         }
     }
 
-    fn trace(
-        &self,
-        torsion: f64,
-        center: [f64; 2],
-        warm: Option<&[super::BoundaryPoint]>,
-    ) -> Option<Slice> {
+    fn trace(&self, torsion: f64, center: [f64; 2], warm: Option<Warm<'_>>) -> Option<(Slice, Vec<f64>)> {
         let ev = self.evaluator.with_torsion(torsion);
         let centre_point = ev.eval::<true>(center[0], center[1]);
         if !centre_point.valid() {
@@ -178,12 +195,7 @@ impl WorkspaceBuilder {
             tolerance: self.options.tolerance,
             scan_step: self.options.star_scan_step,
         };
-        // The margin's slope at the boundary aims the first steps of the next rays; a Cell
-        // lets the warm start borrow the previous slice meanwhile.
-        let mut slope = self.slope.get();
-        let s = trace(&tracer, &ev, torsion, (center, centre_point), warm, &mut slope);
-        self.slope.set(slope);
-        Some(s)
+        Some(trace(&tracer, &ev, torsion, (center, centre_point), warm))
     }
 
     /// Runs the sweep to the end and assembles the workspace.
@@ -201,9 +213,8 @@ impl WorkspaceBuilder {
         Workspace {
             star_shaped: slices.iter().all(|s| s.star_shaped),
             torsion_range,
-            joint_ranges: from_home.map(|r| {
-                [0, 1, 2].map(|i| [r[i][0] + home[i], r[i][1] + home[i]])
-            }),
+            joint_ranges: from_home
+                .map(|r| [0, 1, 2].map(|i| [r[i][0] + home[i], r[i][1] + home[i]])),
             joint_ranges_from_home: from_home,
             slices,
             stop_up: self.stop_up,
@@ -263,5 +274,5 @@ pub fn compute_slice(
         });
     }
     let b = WorkspaceBuilder::new(design, limits, options)?;
-    Ok(b.trace(torsion, center, None))
+    Ok(b.trace(torsion, center, None).map(|(s, _)| s))
 }

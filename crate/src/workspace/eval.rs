@@ -32,6 +32,9 @@ pub(crate) struct Point {
     /// a leg does not reach.
     trig: [f64; 6],
     reach: bool,
+    /// A polar distance around the point within which every point is invalid too (a leg
+    /// stays unreachable), 0 when unknown: lets the coarse scans skip ahead.
+    pub skip: f64,
 }
 
 impl Point {
@@ -48,12 +51,55 @@ impl Point {
     }
 }
 
+/// Per-leg constants of the check, reciprocals precomputed.
+#[derive(Clone, Copy, Debug)]
+struct LegConst {
+    pivot: Vec3,
+    axis: Vec3,
+    /// u_i and v_i = i_i × u_i.
+    crank: Vec3,
+    normal: Vec3,
+    /// H c_i / |c_i| · p_i: the platform point at home rotation factor, so C_i = M · this.
+    tip_home: Vec3,
+    crank_length: f64,
+    platform_radius: f64,
+    /// (L² − ρ²), 1/(2L), 1/ρ, 1/(Lρ), base_clearance/L.
+    k_offset: f64,
+    inv_2l: f64,
+    inv_rho: f64,
+    inv_l_rho: f64,
+    base_over_l: f64,
+    /// The knee cone axis in the crank's frame: axis = (a·c − b·s) u + (a·s + b·c) v + e i at
+    /// crank angle θ (c = cos θ, s = sin θ); [`Design::knee_cone_axis`] expanded.
+    cone: Vec3,
+}
+
+impl LegConst {
+    /// For a leg that cannot reach (|k| > n(1 + slack) with d = C − A): a polar distance
+    /// within which it still cannot. The polar plane maps to rotations 1-Lipschitz (a unit
+    /// step moves the platform by at most one radian: |ω| = 1 radially, 2 sin(tilt/2)/tilt
+    /// ≤ 1 across), so C moves by e ≤ p·distance; then |Δk| ≤ (2|d|e + e²)/(2L) and
+    /// |Δn| ≤ e, and the leg stays unreachable while e²/(2L) + e(|d|/L + 1 + slack) <
+    /// |k| − n(1 + slack).
+    #[inline]
+    fn unreachable_radius(&self, k: f64, n: f64, d_norm: f64) -> f64 {
+        let gap = k.abs() - n * (1.0 + TANGENT_SLACK);
+        if !(n > 0.0 && gap > 0.0) {
+            return 0.0;
+        }
+        let l = self.crank_length;
+        let b = d_norm / l + 1.0 + TANGENT_SLACK;
+        let e = l * (2.0 * gap / l) / (b + (b * b + 2.0 * gap / l).sqrt());
+        0.999 * e / self.platform_radius
+    }
+}
+
 /// The check of one design and limits on one torsion plane.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Evaluator {
     design: Design,
     home: Matrix3<f64>,
-    normals: [Vec3; 2],
+    legs: [LegConst; 2],
     cos_cone: f64,
     base_clearance: f64,
     rod_clearance: f64,
@@ -65,11 +111,32 @@ pub(crate) struct Evaluator {
 impl Evaluator {
     /// Limits are assumed validated.
     pub fn new(design: &Design, limits: &Limits, torsion: f64) -> Self {
-        let legs = design.legs();
+        let home = *design.home_rotation().matrix();
+        let legs = [0, 1].map(|i| {
+            let leg = &design.legs()[i];
+            let normal = leg.crank_normal();
+            let axis0 = design.knee_cone_axis(i, leg.crank_length * leg.crank);
+            let column = home.column(i);
+            LegConst {
+                pivot: leg.pivot,
+                axis: leg.axis,
+                crank: leg.crank,
+                normal,
+                tip_home: leg.platform_radius * Vec3::new(column[0], column[1], column[2]),
+                crank_length: leg.crank_length,
+                platform_radius: leg.platform_radius,
+                k_offset: leg.crank_length * leg.crank_length - leg.rod_length * leg.rod_length,
+                inv_2l: 0.5 / leg.crank_length,
+                inv_rho: 1.0 / leg.rod_length,
+                inv_l_rho: 1.0 / (leg.crank_length * leg.rod_length),
+                base_over_l: limits.base_clearance / leg.crank_length,
+                cone: Vec3::new(axis0.dot(&leg.crank), axis0.dot(&normal), axis0.dot(&leg.axis)),
+            }
+        });
         Evaluator {
             design: *design,
-            home: *design.home_rotation().matrix(),
-            normals: [legs[0].crank_normal(), legs[1].crank_normal()],
+            home,
+            legs,
             cos_cone: limits.cone_limit.cos(),
             base_clearance: limits.base_clearance,
             rod_clearance: limits.rod_clearance,
@@ -84,13 +151,15 @@ impl Evaluator {
         self
     }
 
-    /// `fixed_from_mobile` of the polar point (x, y): `TiltTorsion::from_polar(x, y,
-    /// torsion).to_rotation(home)` without atan2.
+    /// Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) of the polar point (x, y), without atan2;
+    /// `fixed_from_mobile` is this times home (`TiltTorsion::from_polar(x, y,
+    /// torsion).to_rotation(home)`).
     #[inline]
-    pub fn rotation(&self, x: f64, y: f64) -> Matrix3<f64> {
+    fn tilt_torsion(&self, x: f64, y: f64) -> Matrix3<f64> {
         let tilt = (x * x + y * y).sqrt();
         let (ca, sa) = if tilt > 0.0 {
-            (x / tilt, y / tilt)
+            let inv = 1.0 / tilt;
+            (x * inv, y * inv)
         } else {
             (1.0, 0.0)
         };
@@ -99,7 +168,7 @@ impl Evaluator {
         // cos and sin of (torsion − azimuth)
         let cg = c_tor * ca + s_tor * sa;
         let sg = s_tor * ca - c_tor * sa;
-        let m = Matrix3::new(
+        Matrix3::new(
             ca * ct * cg - sa * sg,
             -ca * ct * sg - sa * cg,
             ca * st,
@@ -109,8 +178,13 @@ impl Evaluator {
             -st * cg,
             st * sg,
             ct,
-        );
-        m * self.home
+        )
+    }
+
+    /// `fixed_from_mobile` of the polar point (x, y).
+    #[cfg(test)]
+    pub fn rotation(&self, x: f64, y: f64) -> Matrix3<f64> {
+        self.tilt_torsion(x, y) * self.home
     }
 
     /// Evaluates the polar point (x, y). With `FULL` every constraint is checked and the
@@ -118,12 +192,12 @@ impl Evaluator {
     /// coarse scans, where only validity matters).
     #[inline]
     pub fn eval<const FULL: bool>(&self, x: f64, y: f64) -> Point {
-        if FULL { EVALS_FULL.fetch_add(1, std::sync::atomic::Ordering::Relaxed); } else { EVALS_FAST.fetch_add(1, std::sync::atomic::Ordering::Relaxed); }
-        let m = self.rotation(x, y);
-        let legs = self.design.legs();
+        
+        let t = self.tilt_torsion(x, y);
         let mut trig = [0.0; 6];
         let mut v = Violations::EMPTY;
         let mut margin = f64::INFINITY;
+        let mut skip: f64 = 0.0;
         let mut states = [LegState {
             knee: Vec3::zeros(),
             tip: Vec3::zeros(),
@@ -132,38 +206,40 @@ impl Evaluator {
         }; 2];
         let unreachable = [Constraint::UnreachableLeg1, Constraint::UnreachableLeg2];
         for i in 0..2 {
-            let leg = &legs[i];
-            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+            let leg = &self.legs[i];
+            let tip = t * leg.tip_home;
             let d = tip - leg.pivot;
-            let len = leg.crank_length;
-            let k = (d.norm_squared() + len * len - leg.rod_length * leg.rod_length) / (2.0 * len);
+            let k = (d.norm_squared() + leg.k_offset) * leg.inv_2l;
             let a = d.dot(&leg.crank);
-            let b = d.dot(&self.normals[i]);
+            let b = d.dot(&leg.normal);
             let n = (a * a + b * b).sqrt();
             let q = k / n;
             let slack = 1.0 + TANGENT_SLACK - q.abs();
             if !(n > 0.0 && slack >= 0.0) {
                 v = v.with(unreachable[i]);
+                skip = skip.max(leg.unreachable_radius(k, n, d.norm()));
                 margin = margin.min(if n > 0.0 { slack } else { -1.0 });
                 if !FULL {
-                    return Point { violations: v, margin, trig, reach: false };
+                    return Point { violations: v, margin, trig, reach: false, skip };
                 }
                 continue;
             }
             // θ = α − β with cos α = a/n, sin α = b/n, cos β = q, sin β = √(1 − q²) ≥ 0.
             let qc = q.clamp(-1.0, 1.0);
             let sb = (1.0 - qc * qc).sqrt();
-            let (ca, sa) = (a / n, b / n);
+            let inv_n = 1.0 / n;
+            let (ca, sa) = (a * inv_n, b * inv_n);
             let (c, s) = (ca * qc + sa * sb, sa * qc - ca * sb);
             trig[2 * i] = c;
             trig[2 * i + 1] = s;
-            let l = len * (c * leg.crank + s * self.normals[i]);
+            let l = leg.crank_length * (c * leg.crank + s * leg.normal);
             let knee = leg.pivot + l;
             states[i] = LegState { knee, tip, l, r: tip - knee };
         }
         if !v.is_empty() {
-            return Point { violations: v, margin, trig, reach: false };
+            return Point { violations: v, margin, trig, reach: false, skip };
         }
+        let m = t * self.home;
         trig[4] = m[(0, 0)];
         trig[5] = m[(1, 0)];
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
@@ -172,26 +248,25 @@ impl Evaluator {
             [Constraint::WorkingModeLeg2, Constraint::ConeB2, Constraint::ConeC2, Constraint::BaseB2],
         ];
         for (i, s) in states.iter().enumerate() {
-            let leg = &legs[i];
-            let rho = leg.rod_length;
-            let b_ii = leg.axis.cross(&s.l).dot(&s.r);
-            let cos_b = self.design.knee_cone_axis(i, s.l).dot(&s.r);
-            let cos_c = s.r.dot(&z_m);
-            let sin_theta = trig[2 * i + 1];
+            let leg = &self.legs[i];
+            let (c, sn) = (trig[2 * i], trig[2 * i + 1]);
+            // B_ii = (i × l)·r with i × l = L (c v − s u) (DESIGN.md erratum).
+            let b_ii = leg.crank_length * (c * leg.normal - sn * leg.crank).dot(&s.r);
+            let e = leg.cone;
+            let cone_axis = (e.x * c - e.y * sn) * leg.crank + (e.x * sn + e.y * c) * leg.normal + e.z * leg.axis;
+            let cos_b = cone_axis.dot(&s.r) * leg.inv_rho;
+            let cos_c = s.r.dot(&z_m) * leg.inv_rho;
             let checks = [
-                (b_ii > 0.0, b_ii / (leg.crank_length * rho)),
-                (cos_b >= self.cos_cone * rho, cos_b / rho - self.cos_cone),
-                (cos_c >= self.cos_cone * rho, cos_c / rho - self.cos_cone),
-                (
-                    leg.crank_length * sin_theta >= -self.base_clearance,
-                    sin_theta + self.base_clearance / leg.crank_length,
-                ),
+                (b_ii > 0.0, b_ii * leg.inv_l_rho),
+                (cos_b >= self.cos_cone, cos_b - self.cos_cone),
+                (cos_c >= self.cos_cone, cos_c - self.cos_cone),
+                (leg.crank_length * sn >= -self.base_clearance, sn + leg.base_over_l),
             ];
             for (j, (ok, slack)) in checks.into_iter().enumerate() {
                 if !ok {
                     v = v.with(codes[i][j]);
                     if !FULL {
-                        return Point { violations: v, margin, trig, reach: true };
+                        return Point { violations: v, margin, trig, reach: true, skip: 0.0 };
                     }
                 }
                 margin = margin.min(slack);
@@ -206,7 +281,7 @@ impl Evaluator {
         if !(cos_pitch >= self.margin) {
             v = v.with(Constraint::Leg3Singular);
             if !FULL {
-                return Point { violations: v, margin, trig, reach: true };
+                return Point { violations: v, margin, trig, reach: true, skip: 0.0 };
             }
         }
         margin = margin.min(cos_pitch - self.margin);
@@ -215,7 +290,7 @@ impl Evaluator {
         if !(det >= self.margin) {
             v = v.with(Constraint::DetASign);
             if !FULL {
-                return Point { violations: v, margin, trig, reach: true };
+                return Point { violations: v, margin, trig, reach: true, skip: 0.0 };
             }
         }
         margin = margin.min(det - self.margin);
@@ -226,10 +301,7 @@ impl Evaluator {
         if FULL {
             margin = margin.min(gap_sq.sqrt() - self.rod_clearance);
         }
-        Point { violations: v, margin, trig, reach: true }
+        Point { violations: v, margin, trig, reach: true, skip: 0.0 }
     }
 }
 
-pub static EVALS_FULL: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static EVALS_FAST: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub fn bench_eval(n: usize) -> f64 { let ev = Evaluator::new(&Design::default(), &Limits::default(), 0.1); let t = std::time::Instant::now(); let mut acc = 0.0; for i in 0..n { let a = i as f64 * 0.001; let r = (i % 1000) as f64 * 0.0007; let p = ev.eval::<true>(r * a.cos(), r * a.sin()); acc += p.margin; } std::hint::black_box(acc); t.elapsed().as_nanos() as f64 / n as f64 }

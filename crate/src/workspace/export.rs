@@ -48,7 +48,10 @@ impl Mesh {
         out.extend_from_slice(&(self.triangle_count() as u32).to_le_bytes());
         for [a, b, c] in self.triangles() {
             let n = unit(face_normal(self.vertex(a), self.vertex(b), self.vertex(c)));
-            for x in n.into_iter().chain([a, b, c].into_iter().flat_map(|v| self.vertex(v))) {
+            for x in n
+                .into_iter()
+                .chain([a, b, c].into_iter().flat_map(|v| self.vertex(v)))
+            {
                 out.extend_from_slice(&(x as f32).to_le_bytes());
             }
             out.extend_from_slice(&[0, 0]);

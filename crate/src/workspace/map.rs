@@ -105,7 +105,9 @@ pub struct TorsionMap {
 impl TorsionMap {
     /// The first broken constraint of a cell, if any.
     pub fn first_broken_at(&self, index: usize) -> Option<Constraint> {
-        Constraint::ALL.get(self.first_broken[index] as usize).copied()
+        Constraint::ALL
+            .get(self.first_broken[index] as usize)
+            .copied()
     }
 }
 
@@ -147,7 +149,8 @@ pub fn torsion_map(
             let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&home);
             let (theta, v) = checker.inverse_home(&r);
             map.valid.push(v.is_empty());
-            map.first_broken.push(v.first().map_or(255, Constraint::code));
+            map.first_broken
+                .push(v.first().map_or(255, Constraint::code));
             match theta {
                 Some(theta) => {
                     let j = jacobians(design, &r, theta, limits.singularity_margin);

@@ -41,7 +41,11 @@ impl Mesh {
 
     /// Vertex `i`.
     pub fn vertex(&self, i: usize) -> [f64; 3] {
-        [self.positions[3 * i], self.positions[3 * i + 1], self.positions[3 * i + 2]]
+        [
+            self.positions[3 * i],
+            self.positions[3 * i + 1],
+            self.positions[3 * i + 2],
+        ]
     }
 
     /// The triangles as vertex-index triples.
@@ -243,7 +247,10 @@ pub fn joint_surface(workspace: &Workspace) -> Mesh {
     let home = workspace.home_joints;
     let rel = |t: &[f64; 3]| [0, 1, 2].map(|i| wrap(t[i] - home[i]));
     let s = &workspace.slices;
-    let rings: Vec<Vec<[f64; 3]>> = s.iter().map(|s| s.joints.iter().map(rel).collect()).collect();
+    let rings: Vec<Vec<[f64; 3]>> = s
+        .iter()
+        .map(|s| s.joints.iter().map(rel).collect())
+        .collect();
     let (Some(lo), Some(hi)) = (s.first(), s.last()) else {
         return Mesh::default();
     };

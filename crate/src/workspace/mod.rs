@@ -28,7 +28,7 @@ mod export;
 mod joints;
 mod map;
 mod mesh;
-mod slice;
+pub mod slice;
 
 pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};
 pub use joints::joint_ranges;
@@ -116,7 +116,11 @@ impl WorkspaceOptions {
         }
         let scan = finite("starScanStep", self.star_scan_step)?;
         if !(scan == 0.0 || (scan >= tol && scan <= 1.0)) {
-            return Err(out_of_range("starScanStep", "0 (off) or in [tolerance, 1]", scan));
+            return Err(out_of_range(
+                "starScanStep",
+                "0 (off) or in [tolerance, 1]",
+                scan,
+            ));
         }
         let max = finite("maxTorsion", self.max_torsion)?;
         if !(max > 0.0 && max <= PI) {

@@ -12,6 +12,10 @@ pub(crate) const COLD_STEP: f64 = PI / 180.0;
 /// The largest step of the warm bracket search before it doubles: 5°.
 const MAX_STEP: f64 = PI / 36.0;
 
+/// How far past an estimated boundary a trial is aimed, in tolerances: two trials aimed from
+/// both sides of an estimate good to (1 − 2·AIM) tolerance close the bracket.
+const AIM: f64 = 0.35;
+
 /// Where one ray leaves the valid set.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RayHit {
@@ -44,6 +48,15 @@ fn signed(p: &Point) -> f64 {
     }
 }
 
+/// The coarse star-shape scan of one ray: its step (0 = off), the ray's index and the angle
+/// between rays.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scan {
+    pub step: f64,
+    pub ray: usize,
+    pub ray_spacing: f64,
+}
+
 /// One ray of one slice: points centre + t·(dx, dy), 0 ≤ t ≤ t_max.
 pub(crate) struct Ray<'a> {
     pub ev: &'a Evaluator,
@@ -56,14 +69,20 @@ pub(crate) struct Ray<'a> {
 impl Ray<'_> {
     #[inline]
     fn at(&self, t: f64) -> Point {
-        self.ev
-            .eval::<true>(self.center[0] + t * self.dir[0], self.center[1] + t * self.dir[1])
+        C_FULL.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.ev.eval::<true>(
+            self.center[0] + t * self.dir[0],
+            self.center[1] + t * self.dir[1],
+        )
     }
 
     #[inline]
     fn valid_at(&self, t: f64) -> bool {
         self.ev
-            .eval::<false>(self.center[0] + t * self.dir[0], self.center[1] + t * self.dir[1])
+            .eval::<false>(
+                self.center[0] + t * self.dir[0],
+                self.center[1] + t * self.dir[1],
+            )
             .valid()
     }
 
@@ -85,16 +104,19 @@ impl Ray<'_> {
             let x = (lo.0 + step).min(self.t_max);
             let q = self.at(x);
             if !q.valid() {
-                return Bracket { lo, hi: Some((x, signed(&q), q.violations)) };
+                return Bracket {
+                    lo,
+                    hi: Some((x, signed(&q), q.violations)),
+                };
             }
             lo = (x, signed(&q), q);
         }
     }
 
-    /// The step the margin `f` predicts to the boundary, a half tolerance past it.
+    /// The step the margin `f` predicts to the boundary, [`AIM`] tolerance past it.
     fn predicted(&self, f: f64, slope: Option<f64>) -> f64 {
         let guess = slope.map_or(4.0 * self.tolerance, |s| f.abs() / s);
-        (guess + 0.5 * self.tolerance).clamp(0.5 * self.tolerance, MAX_STEP)
+        (guess + AIM * self.tolerance).clamp(AIM * self.tolerance, MAX_STEP)
     }
 
     /// A bracket near `guess`: walk outward from a valid guess, inward from an invalid one,
@@ -115,7 +137,10 @@ impl Ray<'_> {
                 let x = (lo.0 + step).min(self.t_max);
                 let q = self.at(x);
                 if !q.valid() {
-                    return Bracket { lo, hi: Some((x, signed(&q), q.violations)) };
+                    return Bracket {
+                        lo,
+                        hi: Some((x, signed(&q), q.violations)),
+                    };
                 }
                 step = self.predicted(q.margin, slope).max(2.0 * step);
                 lo = (x, signed(&q), q);
@@ -125,11 +150,17 @@ impl Ray<'_> {
         loop {
             let x = hi.0 - step;
             if x <= 0.0 {
-                return Bracket { lo: (0.0, signed(&center), center), hi: Some(hi) };
+                return Bracket {
+                    lo: (0.0, signed(&center), center),
+                    hi: Some(hi),
+                };
             }
             let q = self.at(x);
             if q.valid() {
-                return Bracket { lo: (x, signed(&q), q), hi: Some(hi) };
+                return Bracket {
+                    lo: (x, signed(&q), q),
+                    hi: Some(hi),
+                };
             }
             step = self.predicted(q.margin, slope).max(2.0 * step);
             hi = (x, signed(&q), q.violations);
@@ -141,7 +172,11 @@ impl Ray<'_> {
     /// not move last (so an accurate estimate closes the bracket in two evaluations), and a
     /// bisection whenever the same end moves three times in a row. Validity, not the margin,
     /// decides which end a trial replaces, so the result is a true bracket.
-    fn refine(&self, lo: (f64, f64, Point), hi: (f64, f64, Violations)) -> (f64, Point, f64, Violations, f64) {
+    fn refine(
+        &self,
+        lo: (f64, f64, Point),
+        hi: (f64, f64, Violations),
+    ) -> (f64, Point, f64, Violations, f64) {
         let (mut lo_t, mut flo, mut plo) = lo;
         let (mut hi_t, mut fhi, mut vhi) = hi;
         let tol = self.tolerance;
@@ -153,7 +188,7 @@ impl Ray<'_> {
                 lo_t + 0.5 * w
             } else {
                 let est = lo_t + w * (flo / (flo - fhi));
-                est + 0.45 * tol * f64::from(last)
+                est + AIM * tol * f64::from(last)
             };
             let edge = (0.25 * tol).min(0.25 * w);
             x = x.clamp(lo_t + edge, hi_t - edge);
@@ -184,40 +219,59 @@ impl Ray<'_> {
     }
 
     /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
-    /// starting from `guess` (or a cold march), then, if `scan_step` > 0, the coarse scan of
-    /// the whole ray (0 to the cap) that checks the slice is star-shaped along it: a valid
+    /// starting from `guess` (or a cold march), then, if `scan.step` > 0, the coarse scan of
+    /// the whole ray (centre to the cap) that checks the slice is star-shaped along it: a valid
     /// sample beyond the boundary means the ray re-enters; an invalid sample before it means
-    /// the warm start found a later exit, and the first one is refined instead.
-    pub fn hit(&self, guess: Option<f64>, slope: Option<f64>, center: Point, scan_step: f64) -> RayHit {
+    /// the warm start found a later exit, and the first one is refined instead. Inside, the
+    /// ray is sampled only where the rays are farther apart than the step (every m-th ray at
+    /// distance t, m = ⌊step/(t·Δα)⌋), so the samples are about `step` apart in the plane;
+    /// outside, samples skip ahead over whatever a leg provably cannot reach
+    /// ([`Point::skip`]).
+    pub fn hit(&self, guess: Option<f64>, slope: Option<f64>, center: Point, scan: Scan) -> RayHit {
         let b = match guess {
             Some(g) => self.bracket(g, slope, center),
             None => self.march(0.0, center, COLD_STEP),
         };
         let mut hit = self.finish(b);
-        if scan_step > 0.0 {
+        let step = scan.step;
+        if step > 0.0 {
             let mut prev = 0.0;
-            let mut t = scan_step;
+            let mut t = step;
             while t < hit.t {
-                if !self.valid_at(t) {
-                    let p = if prev > 0.0 { self.at(prev) } else { center };
-                    let q = self.at(t);
-                    let b = Bracket { lo: (prev, signed(&p), p), hi: Some((t, signed(&q), q.violations)) };
-                    hit = self.finish(b);
-                    hit.star = false;
-                    return hit;
+                let thin = (step / (t * scan.ray_spacing)).floor().max(1.0) as usize;
+                if scan.ray % thin == 0 {
+                    C_IN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    if !self.valid_at(t) {
+                        let p = if prev > 0.0 { self.at(prev) } else { center };
+                        let q = self.at(t);
+                        let b = Bracket {
+                            lo: (prev, signed(&p), p),
+                            hi: Some((t, signed(&q), q.violations)),
+                        };
+                        hit = self.finish(b);
+                        hit.star = false;
+                        return hit;
+                    }
+                    prev = t;
                 }
-                prev = t;
-                t += scan_step;
+                t += step;
             }
             if hit.bound_by.is_some() {
-                let start = hit.t + self.tolerance;
-                let samples = ((self.t_max - start) / scan_step).ceil().max(0.0) as usize;
-                for j in 1..=samples {
-                    let t = (start + j as f64 * scan_step).min(self.t_max);
-                    if self.valid_at(t) {
+                let mut t = hit.t + self.tolerance + step;
+                loop {
+                    let x = t.min(self.t_max);
+                    C_FAST.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let p = self
+                        .ev
+                        .eval::<false>(self.center[0] + x * self.dir[0], self.center[1] + x * self.dir[1]);
+                    if p.valid() {
                         hit.star = false;
                         break;
                     }
+                    if x >= self.t_max {
+                        break;
+                    }
+                    t = x + step.max(p.skip);
                 }
             }
         }
@@ -226,7 +280,13 @@ impl Ray<'_> {
 
     fn finish(&self, b: Bracket) -> RayHit {
         match b.hi {
-            None => RayHit { t: b.lo.0, point: b.lo.2, bound_by: None, slope: None, star: true },
+            None => RayHit {
+                t: b.lo.0,
+                point: b.lo.2,
+                bound_by: None,
+                slope: None,
+                star: true,
+            },
             Some(hi) => {
                 let (t, point, _, vhi, slope) = self.refine(b.lo, hi);
                 RayHit {
@@ -264,8 +324,14 @@ pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
     }
 }
 
-/// Warm start of one slice: the previous slice's boundary (absolute points), or none.
-pub(crate) type Warm<'a> = Option<&'a [BoundaryPoint]>;
+/// Warm start of one slice: the previous slice's boundary, the one before it (for a linear
+/// extrapolation in torsion), and the previous slice's per-ray margin slopes.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Warm<'a> {
+    pub previous: &'a [BoundaryPoint],
+    pub before: Option<&'a [BoundaryPoint]>,
+    pub slopes: &'a [f64],
+}
 
 /// What every slice of one computation shares.
 pub(crate) struct Tracer<'a> {
@@ -276,34 +342,56 @@ pub(crate) struct Tracer<'a> {
 }
 
 /// Traces the slice at the evaluator's torsion from `center` (valid, evaluated as
-/// `center_point`).
+/// `center_point`); returns it with the margin slope of each ray at its boundary (NaN where
+/// unknown), the next slice's warm start.
 pub(crate) fn trace(
     tracer: &Tracer<'_>,
     ev: &Evaluator,
     torsion: f64,
     (center, center_point): ([f64; 2], Point),
-    warm: Warm<'_>,
-    slope: &mut Option<f64>,
-) -> Slice {
+    warm: Option<Warm<'_>>,
+) -> (Slice, Vec<f64>) {
     let Tracer { dirs, tolerance, scan_step } = *tracer;
     let n = dirs.len();
-    let mut boundary = Vec::with_capacity(n);
+    let mut boundary: Vec<BoundaryPoint> = Vec::with_capacity(n);
     let mut joints = Vec::with_capacity(n);
+    let mut slopes = Vec::with_capacity(n);
     let mut non_star_rays = Vec::new();
-    let mut previous_t: Option<f64> = None;
+    let mut running_slope: Option<f64> = None;
+    let ray_spacing = 2.0 * PI / n as f64;
     for (k, dir) in dirs.iter().enumerate() {
         let ray = Ray { ev, center, dir: *dir, t_max: Ray::length_to_cap(center, *dir), tolerance };
-        // Warm start: the previous slice's point on this ray projected on it, else the
-        // previous ray's distance.
-        let guess = match warm {
-            Some(w) => Some((w[k].x - center[0]) * dir[0] + (w[k].y - center[1]) * dir[1]),
-            None => previous_t,
+        // Warm start: the previous slices' points on this ray, extrapolated linearly in
+        // torsion and projected on the ray; cold: the previous rays' distances, extrapolated.
+        let project = |p: [f64; 2]| (p[0] - center[0]) * dir[0] + (p[1] - center[1]) * dir[1];
+        let (guess, slope) = match warm {
+            Some(w) => {
+                let p = &w.previous[k];
+                let q = w.before.map_or(*p, |b| b[k]);
+                let guess = project([2.0 * p.x - q.x, 2.0 * p.y - q.y]);
+                let s = w.slopes[k];
+                (Some(guess), if s.is_finite() { Some(s) } else { running_slope })
+            }
+            None => {
+                let guess = match boundary.len() {
+                    0 => None,
+                    1 => Some(project([boundary[0].x, boundary[0].y])),
+                    m => {
+                        let (a, b) = (&boundary[m - 1], &boundary[m - 2]);
+                        let ta = (a.x - center[0]) * dirs[m - 1][0] + (a.y - center[1]) * dirs[m - 1][1];
+                        let tb = (b.x - center[0]) * dirs[m - 2][0] + (b.y - center[1]) * dirs[m - 2][1];
+                        Some(2.0 * ta - tb)
+                    }
+                };
+                (guess, running_slope)
+            }
         };
-        let hit = ray.hit(guess, *slope, center_point, scan_step);
+        let scan = Scan { step: scan_step, ray: k, ray_spacing };
+        let hit = ray.hit(guess, slope, center_point, scan);
         if hit.slope.is_some() {
-            *slope = hit.slope;
+            running_slope = hit.slope;
         }
-        previous_t = Some(hit.t);
+        slopes.push(hit.slope.unwrap_or(f64::NAN));
         if !hit.star {
             non_star_rays.push(k);
         }
@@ -319,7 +407,7 @@ pub(crate) fn trace(
         joints.push(hit.point.theta().unwrap_or([f64::NAN; 3]));
     }
     let (area, centroid) = area_centroid(&boundary);
-    Slice {
+    let slice = Slice {
         torsion,
         center,
         center_joints: center_point.theta().unwrap_or([f64::NAN; 3]),
@@ -329,5 +417,9 @@ pub(crate) fn trace(
         joints,
         area,
         centroid,
-    }
+    };
+    (slice, slopes)
 }
+pub static C_FULL: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub static C_FAST: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub static C_IN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);

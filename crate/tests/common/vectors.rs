@@ -11,7 +11,9 @@ use vertebra::{
 fn poses() -> Vec<TiltTorsion> {
     let mut state: u64 = 0x2008_4951_9d5e_c0de;
     let mut next = move || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     (0..24)
@@ -38,7 +40,8 @@ pub fn cases() -> Value {
             let inverse = inverse_kinematics(&design, &limits, &r).expect("valid input");
             let first = inverse.first();
             let jac = first.map(|s| jacobians(&design, &r, s.theta, limits.singularity_margin));
-            let direct = first.map(|s| direct_kinematics(&design, &limits, s.theta).expect("valid"));
+            let direct =
+                first.map(|s| direct_kinematics(&design, &limits, s.theta).expect("valid"));
             out.push(json!({
                 "design": preset.name(),
                 "tiltTorsion": tt,
@@ -61,7 +64,10 @@ pub fn assert_close(got: &Value, want: &Value, tol: f64, path: &str) {
     match (got, want) {
         (Value::Number(a), Value::Number(b)) => {
             let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            assert!((a - b).abs() <= tol * b.abs().max(1.0), "{path}: got {a}, want {b}");
+            assert!(
+                (a - b).abs() <= tol * b.abs().max(1.0),
+                "{path}: got {a}, want {b}"
+            );
         }
         (Value::Array(a), Value::Array(b)) => {
             assert_eq!(a.len(), b.len(), "{path}: length");
@@ -70,7 +76,13 @@ pub fn assert_close(got: &Value, want: &Value, tol: f64, path: &str) {
             }
         }
         (Value::Object(a), Value::Object(b)) => {
-            assert_eq!(a.len(), b.len(), "{path}: keys {:?} vs {:?}", a.keys(), b.keys());
+            assert_eq!(
+                a.len(),
+                b.len(),
+                "{path}: keys {:?} vs {:?}",
+                a.keys(),
+                b.keys()
+            );
             for (k, y) in b {
                 let x = a.get(k).unwrap_or_else(|| panic!("{path}.{k} missing"));
                 assert_close(x, y, tol, &format!("{path}.{k}"));

@@ -1,0 +1,221 @@
+//! The feasibility report of a swim: which vertebrae leave their workspace, when and by how
+//! much; the largest tail amplitude the design allows; and whether the paper's design envelope
+//! (±30° yaw, ±15° pitch, ±4° roll) fits in the workspace.
+
+use super::{orientation_of, Bend, Body, Gait, SwimOptions, VertebraSample};
+use crate::constraints::{PoseChecker, Violations};
+use serde::Serialize;
+
+/// One vertebra over the whole swim.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct VertebraReport {
+    /// 0 for the vertebra next to the head.
+    pub index: usize,
+    /// Arc length from the snout, body lengths.
+    pub position: f64,
+    /// True when some sample is invalid.
+    pub leaves_workspace: bool,
+    /// Time intervals [start, end] (seconds, sample times) during which it is invalid.
+    pub invalid_intervals: Vec<[f64; 2]>,
+    /// Fraction of the samples that are invalid.
+    pub invalid_fraction: f64,
+    /// The smallest signed distance to the boundary (radians; negative: how far out it went).
+    pub worst_distance: Option<f64>,
+    /// Every constraint broken at some sample.
+    pub broken: Violations,
+    /// Range [min, max] of θ1, θ2, θ3 over the samples where the legs reach.
+    pub joint_ranges: Option<[[f64; 2]; 3]>,
+}
+
+/// Whether the paper's per-vertebra design envelope fits inside the workspace, checked on a
+/// grid over the box (13 × 7 × 5 = 455 poses including its corners).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct EnvelopeReport {
+    /// Half-widths of the box: eel yaw, pitch, roll, radians (30°, 15°, 4°).
+    pub half_widths: [f64; 3],
+    /// True when every grid pose is valid.
+    pub fits: bool,
+    /// Fraction of the grid poses that are valid.
+    pub valid_fraction: f64,
+    /// The first invalid grid pose (eel yaw, pitch, roll) and what it breaks.
+    pub first_invalid: Option<([f64; 3], Violations)>,
+}
+
+/// The feasibility of a gait on a design.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FeasibilityReport {
+    /// True when no vertebra leaves its workspace.
+    pub feasible: bool,
+    /// Per vertebra, head first.
+    pub vertebrae: Vec<VertebraReport>,
+    /// The largest tail amplitude (radians, to 0.01°, at most π/2) for which this gait, all
+    /// else equal, keeps every vertebra valid over one cycle; `None` when even a zero amplitude
+    /// is infeasible (a dive pitch outside the workspace, say).
+    pub max_tail_amplitude: Option<f64>,
+    /// The paper's ±30°/±15°/±4° envelope.
+    pub paper_envelope: EnvelopeReport,
+}
+
+fn valid(checker: &PoseChecker, bend: &Bend) -> bool {
+    let r = orientation_of(bend, &checker.design().home_rotation());
+    checker
+        .evaluate_home::<false>(r.matrix())
+        .evaluation
+        .violations
+        .is_empty()
+}
+
+fn vertebra_report(
+    k: usize,
+    body: &Body,
+    times: &[f64],
+    column: &[&VertebraSample],
+) -> VertebraReport {
+    let mut intervals: Vec<[f64; 2]> = Vec::new();
+    let mut open = false;
+    let mut broken = Violations::EMPTY;
+    let mut ranges: Option<[[f64; 2]; 3]> = None;
+    for (t, s) in times.iter().zip(column) {
+        if !s.valid {
+            broken = s.violations.iter().fold(broken, Violations::with);
+            match (open, intervals.last_mut()) {
+                (true, Some(last)) => last[1] = *t,
+                _ => intervals.push([*t, *t]),
+            }
+        }
+        open = !s.valid;
+        if let Some(theta) = s.theta {
+            let r = ranges.get_or_insert([[f64::INFINITY, f64::NEG_INFINITY]; 3]);
+            for j in 0..3 {
+                r[j] = [r[j][0].min(theta[j]), r[j][1].max(theta[j])];
+            }
+        }
+    }
+    let invalid = column.iter().filter(|s| !s.valid).count();
+    VertebraReport {
+        index: k,
+        position: body.joint_position(k),
+        leaves_workspace: invalid > 0,
+        invalid_intervals: intervals,
+        invalid_fraction: invalid as f64 / column.len().max(1) as f64,
+        worst_distance: column
+            .iter()
+            .filter_map(|s| s.boundary_distance)
+            .reduce(f64::min),
+        broken,
+        joint_ranges: ranges,
+    }
+}
+
+fn feasible_over_a_cycle(checker: &PoseChecker, gait: &Gait, body: &Body, rate: f64) -> bool {
+    let period = if gait.frequency > 0.0 {
+        1.0 / gait.frequency
+    } else {
+        0.0
+    };
+    let steps = (period * rate).ceil().max(1.0) as usize;
+    (0..steps).all(|i| {
+        let t = i as f64 * period / steps as f64;
+        (0..body.vertebrae).all(|k| valid(checker, &gait.bend(body.joint_position(k), t)))
+    })
+}
+
+/// The largest feasible tail amplitude by bisection (assuming feasibility shrinks as the
+/// amplitude grows, which holds for a workspace that is star-shaped about home).
+fn max_tail_amplitude(checker: &PoseChecker, gait: &Gait, body: &Body, rate: f64) -> Option<f64> {
+    let with = |a: f64| Gait {
+        tail_amplitude: a,
+        ..*gait
+    };
+    let ok = |a: f64| feasible_over_a_cycle(checker, &with(a), body, rate);
+    let (mut lo, mut hi) = (0.0, std::f64::consts::FRAC_PI_2);
+    if !ok(lo) {
+        return None;
+    }
+    if ok(hi) {
+        return Some(hi);
+    }
+    while hi - lo > 0.01f64.to_radians() {
+        let mid = 0.5 * (lo + hi);
+        if ok(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
+}
+
+/// The paper's envelope, ±30° eel yaw, ±15° pitch, ±4° roll, on a 13 × 7 × 5 grid.
+fn paper_envelope(checker: &PoseChecker) -> EnvelopeReport {
+    let half_widths = [30f64, 15.0, 4.0].map(f64::to_radians);
+    let counts = [13usize, 7, 5];
+    let axis =
+        |j: usize, i: usize| half_widths[j] * (2.0 * i as f64 / (counts[j] - 1) as f64 - 1.0);
+    let mut total = 0;
+    let mut good = 0;
+    let mut first_invalid = None;
+    for a in 0..counts[0] {
+        for b in 0..counts[1] {
+            for c in 0..counts[2] {
+                let bend = Bend {
+                    yaw: axis(0, a),
+                    pitch: axis(1, b),
+                    roll: axis(2, c),
+                    yaw_rate: 0.0,
+                    pitch_rate: 0.0,
+                    roll_rate: 0.0,
+                };
+                total += 1;
+                let r = orientation_of(&bend, &checker.design().home_rotation());
+                let (_, v) = checker.inverse_home(&r);
+                if v.is_empty() {
+                    good += 1;
+                } else if first_invalid.is_none() {
+                    first_invalid = Some(([bend.yaw, bend.pitch, bend.roll], v));
+                }
+            }
+        }
+    }
+    EnvelopeReport {
+        half_widths,
+        fits: good == total,
+        valid_fraction: good as f64 / total as f64,
+        first_invalid,
+    }
+}
+
+/// The report of a simulated swim (`samples[i][k]` is vertebra k at `times[i]`).
+///
+/// ```
+/// use vertebra::{swim::{swim, Body, Gait, SwimOptions}, Design, Limits};
+/// let run = swim(&Design::default(), &Limits::default(), &Gait::default(), &Body::default(), &SwimOptions::default()).unwrap();
+/// let r = &run.report;
+/// assert_eq!(r.vertebrae.len(), 10);
+/// assert_eq!(r.feasible, r.vertebrae.iter().all(|v| !v.leaves_workspace));
+/// assert!(r.max_tail_amplitude.unwrap() > 0.0);
+/// ```
+pub fn feasibility(
+    checker: &PoseChecker,
+    gait: &Gait,
+    body: &Body,
+    options: &SwimOptions,
+    times: &[f64],
+    samples: &[Vec<VertebraSample>],
+) -> FeasibilityReport {
+    let vertebrae: Vec<VertebraReport> = (0..body.vertebrae)
+        .map(|k| {
+            let column: Vec<&VertebraSample> = samples.iter().map(|row| &row[k]).collect();
+            vertebra_report(k, body, times, &column)
+        })
+        .collect();
+    FeasibilityReport {
+        feasible: vertebrae.iter().all(|v| !v.leaves_workspace),
+        vertebrae,
+        max_tail_amplitude: max_tail_amplitude(checker, gait, body, options.rate),
+        paper_envelope: paper_envelope(checker),
+    }
+}

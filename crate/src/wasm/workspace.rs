@@ -1,0 +1,283 @@
+//! The workspace exports (the paper's last section, Figs. 18–21): one slice, an incremental
+//! `Workspace` a page or worker steps through (progress, cancel by dropping it), the joint
+//! space, closed meshes with STL/OBJ text, and torsion-plane maps. Bulk data is typed arrays.
+
+use super::workspace_types::{
+    MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
+};
+use super::{core_error, design, limits, number, parse, to_js};
+use crate::workspace::{self as ws, WorkspaceBuilder};
+use js_sys::Float64Array;
+use wasm_bindgen::prelude::*;
+
+/// `options`, where `undefined` or `null` means every default.
+fn options_or_default<T: serde::de::DeserializeOwned + Default>(
+    value: &JsValue,
+) -> Result<T, JsError> {
+    if value.is_undefined() || value.is_null() {
+        Ok(T::default())
+    } else {
+        parse(value, "options")
+    }
+}
+
+/// The default workspace options: the paper's resolution made finer (1° torsion step, 360
+/// rays, 0.01° tolerance, 2° star-shape scan, torsion up to π).
+#[wasm_bindgen(js_name = defaultWorkspaceOptions, unchecked_return_type = "WorkspaceOptions")]
+pub fn default_workspace_options() -> Result<JsValue, JsError> {
+    to_js(&WorkspaceOptions::from(ws::WorkspaceOptions::default()))
+}
+
+/// One torsion slice traced from `center` (polar plane (tilt cos azimuth, tilt sin azimuth)),
+/// cold: what a page recomputes while a torsion slider moves. `null` when the centre itself is
+/// not a valid pose.
+#[wasm_bindgen(js_name = workspaceSlice, unchecked_return_type = "SliceData | null")]
+pub fn workspace_slice(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] torsion: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "[number, number]")] center: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = design(&design_spec)?;
+    let l = limits(&limits_spec)?;
+    let torsion = number(&torsion, "torsion")?;
+    let center = pair(&center, "center")?;
+    let o = options_or_default::<WorkspaceOptions>(&options)?.to_core()?;
+    let slice = ws::compute_slice(&d, &l, torsion, center, &o).map_err(|e| {
+        let field = e.field().to_string();
+        JsError::new(&e.within_arg(&field))
+    })?;
+    match slice {
+        Some(s) => to_js(&SliceData::from(&s)),
+        None => Ok(JsValue::NULL),
+    }
+}
+
+/// Errors of calls whose core fields are already argument names (`torsion`, `center[0]`,
+/// `limits.coneLimit`) or option names (`rays`): the latter get `options.` in front.
+trait WithinArg {
+    fn within_arg(self, field: &str) -> String;
+}
+
+impl WithinArg for crate::VertebraError {
+    fn within_arg(self, field: &str) -> String {
+        let is_arg = ["torsion", "center", "limits"]
+            .iter()
+            .any(|a| field.starts_with(a));
+        if is_arg {
+            self.to_string()
+        } else {
+            self.within("options").to_string()
+        }
+    }
+}
+
+fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
+    #[derive(serde::Deserialize)]
+    struct Pair(#[serde(deserialize_with = "super::types::fixed")] [f64; 2]);
+    let Pair(p) = parse(value, arg)?;
+    for (i, x) in p.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(JsError::new(&format!("{arg}[{i}]: must be a finite number")));
+        }
+    }
+    Ok(p)
+}
+
+/// One torsion plane on a grid: validity, first broken constraint, det A and dexterity per
+/// cell, as typed arrays (the paper's Figs. 19–20 planes with colour overlays).
+#[wasm_bindgen(js_name = torsionMap, unchecked_return_type = "TorsionMapData")]
+pub fn torsion_map(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] torsion: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "MapOptions")] options: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = design(&design_spec)?;
+    let l = limits(&limits_spec)?;
+    let torsion = number(&torsion, "torsion")?;
+    let o = options_or_default::<MapOptions>(&options)?.to_core()?;
+    let map = ws::torsion_map(&d, &l, torsion, &o).map_err(|e| core_error(e, "options"))?;
+    to_js(&TorsionMapData::from(&map))
+}
+
+/// The whole workspace at once (`new Workspace(...).result()`).
+#[wasm_bindgen(js_name = computeWorkspace, unchecked_return_type = "WorkspaceData")]
+pub fn compute_workspace(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
+) -> Result<JsValue, JsError> {
+    WorkspaceHandle::new(design_spec, limits_spec, options)?.result()
+}
+
+/// The paper's workspace algorithm one slice at a time: `step()` computes the next slice
+/// (torsion 0, +step, … until the centre is invalid or the torsion limit, then −step, …) and
+/// returns it, `null` when the sweep is over; `progress()` says how far it is; `result()`,
+/// the meshes and the exports finish the sweep first. Cancel by calling `free()`.
+#[wasm_bindgen(js_name = Workspace)]
+pub struct WorkspaceHandle {
+    /// The sweep, until it is finished.
+    builder: Option<Box<WorkspaceBuilder>>,
+    /// The finished workspace.
+    done: Option<Box<ws::Workspace>>,
+    max_slices: usize,
+}
+
+#[wasm_bindgen(js_class = Workspace)]
+impl WorkspaceHandle {
+    /// Validates everything (throws an `Error` naming the field); computes nothing yet.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
+    ) -> Result<WorkspaceHandle, JsError> {
+        let d = design(&design_spec)?;
+        let l = limits(&limits_spec)?;
+        let o = options_or_default::<WorkspaceOptions>(&options)?.to_core()?;
+        let b = WorkspaceBuilder::new(&d, &l, &o).map_err(|e| core_error(e, "options"))?;
+        Ok(WorkspaceHandle {
+            max_slices: b.progress().max_slices,
+            builder: Some(Box::new(b)),
+            done: None,
+        })
+    }
+
+    /// Computes the next slice and returns it; `null` once the sweep is over.
+    #[wasm_bindgen(unchecked_return_type = "SliceData | null")]
+    pub fn step(&mut self) -> Result<JsValue, JsError> {
+        if let Some(b) = self.builder.as_mut() {
+            if let Some(s) = b.next_slice() {
+                return to_js(&SliceData::from(s));
+            }
+            self.finish()?;
+        }
+        Ok(JsValue::NULL)
+    }
+
+    /// How far the sweep has got.
+    #[wasm_bindgen(unchecked_return_type = "Progress")]
+    pub fn progress(&self) -> Result<JsValue, JsError> {
+        let p = match (&self.builder, &self.done) {
+            (Some(b), _) => b.progress().into(),
+            (None, w) => Progress {
+                slices: w.as_ref().map_or(0, |w| w.slices.len()),
+                max_slices: self.max_slices,
+                torsion: w
+                    .as_ref()
+                    .and_then(|w| w.torsion_range)
+                    .map(|[lo, hi]| if lo < 0.0 { lo } else { hi }),
+                done: true,
+            },
+        };
+        to_js(&p)
+    }
+
+    /// True once every slice is computed.
+    pub fn done(&self) -> bool {
+        match &self.builder {
+            Some(b) => b.progress().done,
+            None => true,
+        }
+    }
+
+    /// The whole workspace (finishing the sweep first): slices by increasing torsion, torsion
+    /// and joint ranges.
+    #[wasm_bindgen(unchecked_return_type = "WorkspaceData")]
+    pub fn result(&mut self) -> Result<JsValue, JsError> {
+        to_js(&WorkspaceData::from(self.finish()?))
+    }
+
+    /// The joint space: every boundary point's θ1, θ2, θ3 (flat, 3 per point, slices by
+    /// increasing torsion) with its slice's torsion, and the ranges (Fig. 21).
+    #[wasm_bindgen(js_name = jointSpace, unchecked_return_type = "JointSpace")]
+    pub fn joint_space(&mut self) -> Result<JsValue, JsError> {
+        let w = self.finish()?;
+        let joints: Vec<f64> = w
+            .slices
+            .iter()
+            .flat_map(|s| s.joints.iter().flatten().copied())
+            .collect();
+        let torsion: Vec<f64> = w
+            .slices
+            .iter()
+            .flat_map(|s| std::iter::repeat(s.torsion).take(s.joints.len()))
+            .collect();
+        to_js(&super::workspace_types::JointSpace {
+            joints: Float64Array::from(&joints[..]),
+            torsion: Float64Array::from(&torsion[..]),
+            ranges: w.joint_ranges,
+            ranges_from_home: w.joint_ranges_from_home,
+            home_joints: w.home_joints,
+        })
+    }
+
+    /// A closed mesh of `surface`: `"workspace"`, the boundary surface in (x, y, torsion)
+    /// (Fig. 18), or `"joints"`, the joint-space surface θ − home (Fig. 21).
+    #[wasm_bindgen(unchecked_return_type = "MeshData")]
+    pub fn mesh(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
+    ) -> Result<JsValue, JsError> {
+        to_js(&MeshData::from(&self.surface(&surface)?))
+    }
+
+    /// The mesh of `surface` as ASCII STL, solid named `name` (for CAD).
+    pub fn stl(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "string")] name: JsValue,
+    ) -> Result<String, JsError> {
+        let name = match name.as_string() {
+            Some(n) if n.chars().all(|c| c.is_ascii_graphic()) && n.len() <= 80 => n,
+            Some(_) => {
+                return Err(JsError::new(
+                    "name: must be at most 80 printable ASCII characters without spaces",
+                ))
+            }
+            None if name.is_undefined() || name.is_null() => "vertebra".to_string(),
+            None => return Err(JsError::new("name: must be a string")),
+        };
+        Ok(self.surface(&surface)?.to_stl(&name))
+    }
+
+    /// The mesh of `surface` as binary STL.
+    #[wasm_bindgen(js_name = stlBinary)]
+    pub fn stl_binary(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
+    ) -> Result<Vec<u8>, JsError> {
+        Ok(self.surface(&surface)?.to_stl_binary())
+    }
+
+    /// The mesh of `surface` as Wavefront OBJ.
+    pub fn obj(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
+    ) -> Result<String, JsError> {
+        Ok(self.surface(&surface)?.to_obj())
+    }
+}
+
+impl WorkspaceHandle {
+    /// Runs the sweep to its end once; afterwards the finished workspace.
+    fn finish(&mut self) -> Result<&ws::Workspace, JsError> {
+        if let Some(b) = self.builder.take() {
+            self.done = Some(Box::new(b.finish()));
+        }
+        self.done
+            .as_deref()
+            .ok_or_else(|| JsError::new("workspace: no result"))
+    }
+
+    fn surface(&mut self, surface: &JsValue) -> Result<ws::Mesh, JsError> {
+        let s: super::workspace_types::Surface = parse(surface, "surface")?;
+        let w = self.finish()?;
+        Ok(match s {
+            super::workspace_types::Surface::Workspace => ws::workspace_surface(w),
+            super::workspace_types::Surface::Joints => ws::joint_surface(w),
+        })
+    }
+}

@@ -1,0 +1,132 @@
+// The "Design & limits" panel (lil-gui): a preset or custom numbers (Eq. 1 and the legs), and the
+// mechanical limits (Figs. 15–17). Limits apply live while dragged; the full workspace is
+// recomputed in the worker when a change is finished.
+
+import GUI from "lil-gui";
+import "lil-gui.css";
+
+const AXES = ["x", "y", "z"];
+
+export function setupDesignPanel(app, { onLive, onFinish }) {
+  const { kin } = app;
+  const errorBox = document.getElementById("design-error");
+  const gui = new GUI({
+    container: document.getElementById("design-gui"),
+    title: "Design and limits",
+    injectStyles: false,
+    width: 460,
+  });
+
+  const choice = { preset: kin.presetName };
+  const limits = kin.limitsUi();
+  let spec = structuredClone(kin.design);
+  const report = (error) => {
+    errorBox.textContent = error ? `Rejected: ${error.message ?? error}` : "";
+  };
+
+  const presetCtl = gui
+    .add(choice, "preset", [...kin.presetNames, "custom"])
+    .name("design")
+    .onChange((name) => {
+      if (name === "custom") return;
+      kin.usePreset(name);
+      spec = structuredClone(kin.design);
+      refreshLegs();
+      report(null);
+      onLive("design");
+      onFinish("design");
+    });
+
+  const lim = gui.addFolder("Limits");
+  const applyLimits = (finish) => () => {
+    try {
+      kin.useLimits(limits);
+      report(null);
+      onLive("limits");
+      if (finish) onFinish("limits");
+    } catch (error) {
+      report(error);
+    }
+  };
+  const addLimit = (key, name, min, max, step) =>
+    lim
+      .add(limits, key, min, max, step)
+      .name(name)
+      .onChange(applyLimits(false))
+      .onFinishChange(applyLimits(true));
+  addLimit("coneLimitDeg", "cone half-angle (°)", 5, 90, 0.5);
+  addLimit("baseClearance", "knee below actuator (lim d)", -0.5, 1, 0.01);
+  addLimit("rodClearance", "rod–rod clearance", 0, 0.5, 0.01);
+  addLimit("singularityMargin", "singularity margin", 0, 0.5, 0.005);
+  const resetLimits = (values) => {
+    Object.assign(limits, values);
+    lim.controllersRecursive().forEach((c) => {
+      c.updateDisplay();
+    });
+    applyLimits(true)();
+  };
+  lim.add({ reset: () => resetLimits(kin.defaultLimitsUi()) }, "reset").name("default limits");
+
+  const legsFolder = gui.addFolder("Custom design (unit mechanism)").close();
+  const applyDesign = (finish) => () => {
+    try {
+      kin.useDesign(spec);
+      choice.preset = "custom";
+      presetCtl.updateDisplay();
+      report(null);
+      onLive("design");
+      if (finish) onFinish("design");
+    } catch (error) {
+      report(error);
+    }
+  };
+  const legControllers = [];
+  spec.legs.forEach((_, i) => {
+    const f = legsFolder.addFolder(`Leg ${i + 1}`);
+    const add = (obj, key, name, min, max) => {
+      const c = f
+        .add(obj, key, min, max, 0.01)
+        .name(name)
+        .onChange(applyDesign(false))
+        .onFinishChange(applyDesign(true));
+      legControllers.push(c);
+    };
+    const leg = () => spec.legs[i];
+    for (const [key, label] of [
+      ["pivot", `A${i + 1}`],
+      ["axis", `i${i + 1}`],
+      ["crank", `u${i + 1}`],
+    ]) {
+      AXES.forEach((a, k) => {
+        const proxy = {
+          get v() {
+            return leg()[key][k];
+          },
+          set v(x) {
+            leg()[key][k] = x;
+          },
+        };
+        add(proxy, "v", `${label}.${a}`, -2, 2);
+      });
+    }
+    for (const [key, label] of [
+      ["crankLength", `L${i + 1} crank`],
+      ["rodLength", `ρ${i + 1} rod`],
+      ["platformRadius", `p${i + 1} platform`],
+    ]) {
+      const proxy = {
+        get v() {
+          return leg()[key];
+        },
+        set v(x) {
+          leg()[key] = x;
+        },
+      };
+      add(proxy, "v", label, 0.05, 3);
+    }
+  });
+  const refreshLegs = () => {
+    for (const c of legControllers) c.updateDisplay();
+  };
+  return gui;
+}

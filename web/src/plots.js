@@ -1,0 +1,127 @@
+// Wires the cross-section plot to the pose: the slice at the platform's torsion, its −ψ mirror,
+// the 1/κ or det A overlay, clicks that move the platform, SVG/PNG export.
+
+import { download, SliderRow } from "./controls.js";
+import { PolarPlot } from "./polar.js";
+import { setupTabs } from "./tabs.js";
+
+const $ = (id) => document.getElementById(id);
+
+export function setupPlots(app) {
+  const { kin, pose, player } = app;
+  const plot = new PolarPlot($("polar-box"), $("polar-legend"));
+  const controls = document.querySelector("#pane-polar .plot-controls");
+  const torsionRow = new SliderRow(controls, {
+    id: "plot-torsion",
+    label: "torsion ψ",
+    min: -90,
+    max: 90,
+    step: 0.1,
+  });
+  controls.prepend(torsionRow.row);
+
+  const state = { torsion: null, slice: null, mirror: null, map: null, mapTorsion: null };
+  let mapTimer = 0;
+
+  const recomputeMap = () => {
+    const overlay = $("overlay").value;
+    state.map = kin.torsionMap(state.torsion, plot.radius);
+    state.mapTorsion = state.torsion;
+    plot.draw({ ...frame(), map: state.map, overlay });
+  };
+
+  const frame = () => ({
+    slice: state.slice,
+    mirror: $("mirror").checked ? state.mirror : null,
+    torsion: state.torsion,
+    pose: {
+      x: pose.tt.tilt * Math.cos(rad(pose.tt.azimuth)),
+      y: pose.tt.tilt * Math.sin(rad(pose.tt.azimuth)),
+    },
+    overlay: $("overlay").value,
+  });
+
+  /** Recomputes the slices for a torsion (≈ 1 ms each) and redraws; the map follows when idle. */
+  const update = (force = false) => {
+    const torsion = Math.round(pose.tt.torsion * 100) / 100;
+    if (force || torsion !== state.torsion) {
+      state.torsion = torsion;
+      const t0 = performance.now();
+      state.slice = kin.slice(torsion, centerFor(app.workspaceResult, torsion));
+      const m = centerFor(app.workspaceResult, -torsion);
+      state.mirror = mirrorSlice(kin.slice(-torsion, m));
+      state.sliceMs = performance.now() - t0;
+      plot.svg.dataset.sliceMs = state.sliceMs.toFixed(3);
+      clearTimeout(mapTimer);
+      // The overlay map costs more than a slice: recompute it once the torsion holds still.
+      mapTimer = setTimeout(recomputeMap, player.playing ? 400 : 60);
+    }
+    torsionRow.set(pose.tt.torsion);
+    plot.draw(frame());
+  };
+
+  pose.subscribe(() => update());
+  torsionRow.onInput = (torsion) => {
+    player.stop();
+    pose.setTiltTorsion({ ...pose.tt, torsion }, true);
+  };
+  plot.onPick = ({ azimuth, tilt }) => {
+    player.stop();
+    pose.setTiltTorsion({ azimuth, tilt, torsion: pose.tt.torsion }, true);
+  };
+  $("overlay").addEventListener("change", recomputeMap);
+  $("mirror").addEventListener("change", () => plot.draw(frame()));
+
+  const meta = () => ({
+    figure: "tilt-and-torsion cross-section (Chablat 2008, Figs. 19-20)",
+    generator: "vertebra web page",
+    design: kin.presetName,
+    designSpec: kin.design,
+    limits: kin.limitsUi(),
+    torsionDeg: state.torsion,
+    overlay: $("overlay").value,
+    rays: state.slice?.points.length ?? 0,
+  });
+  const name = () => `vertebra-section-psi${state.torsion.toFixed(1)}`;
+  $("export-svg").addEventListener("click", () =>
+    download(`${name()}.svg`, plot.toSvgText(meta()), "image/svg+xml"),
+  );
+  $("export-png").addEventListener("click", async () => {
+    download(`${name()}.png`, await plot.toPngBlob(meta()));
+  });
+
+  app.liveSlice = () => state.slice;
+  app.onWorkspace = (result) => {
+    app.workspaceResult = result;
+    update(true);
+  };
+  setupTabs();
+  update(true);
+  recomputeMap();
+  return { plot, update };
+}
+
+const rad = (deg) => (deg * Math.PI) / 180;
+
+/**
+ * Where a live slice's rays start: the centre the full workspace used at the nearest torsion
+ * (the paper's algorithm propagates centroids from ψ = 0), else the home pose.
+ */
+function centerFor(result, torsion) {
+  if (!result || result.slices.length === 0) return [0, 0];
+  let best = result.slices[0];
+  for (const s of result.slices) {
+    if (Math.abs(s.torsion - torsion) < Math.abs(best.torsion - torsion)) best = s;
+  }
+  return best.center;
+}
+
+/** The −ψ slice reflected by x → −x (azimuth → 180° − azimuth), to compare with +ψ (Fig. 19). */
+function mirrorSlice(slice) {
+  if (!slice) return null;
+  return {
+    ...slice,
+    center: [-slice.center[0], slice.center[1]],
+    points: slice.points.map((p) => ({ ...p, x: -p.x })),
+  };
+}

@@ -1,0 +1,132 @@
+// The 3D workspace (Fig. 18: stacked slices (tilt cos φ, tilt sin φ, ψ)) and the joint space
+// (Fig. 21: θ1, θ2, θ3) as surfaces, degrees on every axis, with the current pose as a ball.
+
+import {
+  AxesHelper,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  DirectionalLight,
+  DoubleSide,
+  GridHelper,
+  HemisphereLight,
+  LineBasicMaterial,
+  LineLoop,
+  Mesh,
+  MeshStandardMaterial,
+  PerspectiveCamera,
+  Scene,
+  SphereGeometry,
+  Vector3,
+  WebGLRenderer,
+} from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { softwareRenderer } from "./scene.js";
+
+export class SpaceView {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.renderer = new WebGLRenderer({ canvas, antialias: !softwareRenderer() });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.scene = new Scene();
+    this.scene.background = new Color(0xf4f2ee);
+    this.camera = new PerspectiveCamera(40, 1, 0.5, 5000);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.addEventListener("change", () => this.requestRender());
+    this.scene.add(new HemisphereLight(0xffffff, 0x8a8070, 1.5));
+    const sun = new DirectionalLight(0xffffff, 1.6);
+    sun.position.set(1, -2, 3);
+    this.scene.add(sun);
+    this.material = new MeshStandardMaterial({
+      color: 0x56b4e9,
+      roughness: 0.6,
+      side: DoubleSide,
+      transparent: true,
+      opacity: 0.72,
+      depthWrite: false,
+    });
+    this.surface = new Mesh(new BufferGeometry(), this.material);
+    this.scene.add(this.surface);
+    this.marker = new Mesh(
+      new SphereGeometry(1, 20, 14),
+      new MeshStandardMaterial({ color: 0xd55e00 }),
+    );
+    this.scene.add(this.marker);
+    this.ring = new LineLoop(new BufferGeometry(), new LineBasicMaterial({ color: 0x1d1d1f }));
+    this.scene.add(this.ring);
+    this.helpers = [];
+    new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
+    this.visible = false;
+  }
+
+  /** Shows a mesh {positions: Float64Array (degrees), indices: Uint32Array}; frames it on first show. */
+  setMesh(mesh, reframe) {
+    const g = new BufferGeometry();
+    g.setAttribute("position", new BufferAttribute(Float32Array.from(mesh.positions), 3));
+    g.setIndex(new BufferAttribute(Uint32Array.from(mesh.indices), 1));
+    g.computeVertexNormals();
+    g.computeBoundingSphere();
+    this.surface.geometry.dispose();
+    this.surface.geometry = g;
+    const { center, radius } = g.boundingSphere;
+    this.marker.scale.setScalar(Math.max(radius * 0.03, 0.5));
+    for (const h of this.helpers) this.scene.remove(h);
+    const size = Math.ceil((radius * 2.2) / 10) * 10;
+    const grid = new GridHelper(size, size / 10, 0xb9b2a5, 0xdedad2);
+    grid.rotation.x = Math.PI / 2; // into the xy plane (z up)
+    grid.position.set(center.x, center.y, center.z - radius);
+    const axes = new AxesHelper(radius * 1.2);
+    axes.position.copy(center).setZ(center.z - radius);
+    this.helpers = [grid, axes];
+    this.scene.add(grid, axes);
+    if (reframe || !this.framed) {
+      this.controls.target.copy(center);
+      this.camera.position.copy(center).add(new Vector3(1.6, -2.2, 1.2).multiplyScalar(radius));
+      this.camera.near = radius / 100;
+      this.camera.far = radius * 100;
+      this.camera.updateProjectionMatrix();
+      this.controls.update();
+      this.framed = true;
+    }
+    this.requestRender();
+  }
+
+  /** The current pose (degrees) and, for the workspace, the current slice's boundary ring. */
+  setPoint(p, ring = null) {
+    this.marker.position.set(p[0], p[1], p[2]);
+    if (ring) {
+      const g = new BufferGeometry();
+      g.setAttribute("position", new BufferAttribute(Float32Array.from(ring), 3));
+      this.ring.geometry.dispose();
+      this.ring.geometry = g;
+    }
+    this.ring.visible = Boolean(ring);
+    this.canvas.dataset.point = p.map((x) => x.toFixed(4)).join(",");
+    this.requestRender();
+  }
+
+  show(visible) {
+    this.visible = visible;
+    if (visible) this.resize();
+  }
+
+  resize() {
+    const box = this.canvas.parentElement;
+    const w = Math.max(box.clientWidth, 1);
+    const h = Math.max(box.clientHeight, 1);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  requestRender() {
+    if (this.pending || !this.visible) return;
+    this.pending = true;
+    requestAnimationFrame(() => {
+      this.pending = false;
+      this.renderer.render(this.scene, this.camera);
+    });
+  }
+}

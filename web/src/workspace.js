@@ -1,0 +1,188 @@
+// The full workspace: computed in the worker (progress bar), shown as the 3D workspace (Fig. 18)
+// and the joint space (Fig. 21), with the joint ranges and the downloads.
+
+import { download, fillList, fmt } from "./controls.js";
+import { SpaceView } from "./space.js";
+import { onTab } from "./tabs.js";
+
+const $ = (id) => document.getElementById(id);
+
+const EXPLAIN = {
+  workspace:
+    "The workspace without collisions (Fig. 18): every torsion slice's boundary stacked at its torsion ψ, axes (tilt·cos φ, tilt·sin φ, ψ) in degrees (x red, y green, z blue). The dark ring is the current torsion's slice, the orange ball the current pose. Computed as in the paper's algorithm: from ψ = 0 up and down by 1°, each slice's rays cast from the previous slice's centroid.",
+  joints:
+    "The joint space (Fig. 21): the workspace boundary mapped through the inverse kinematics (home working mode), axes θ₁, θ₂, θ₃ − home in degrees. The orange ball is the current joints. The paper reports θ₁, θ₂ ∈ [−17°, 38°], θ₃ ∈ [−35°, 35°] for its prototype's (unpublished) limits; the ranges below are for the limits set here.",
+};
+
+export class WorkspacePanel {
+  constructor(app) {
+    this.app = app;
+    this.view = new SpaceView($("space-canvas"));
+    this.surface = "workspace";
+    this.request = 0;
+    this.pendingExports = new Map();
+    this.worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
+    this.worker.onmessage = ({ data }) => this.message(data);
+    this.worker.onerror = (e) => this.fail(e.message ?? "the worker failed");
+    onTab((id) => {
+      const space = id === "tab-workspace" || id === "tab-joints";
+      this.view.show(space);
+      if (space) this.showSurface(id === "tab-joints" ? "joints" : "workspace");
+    });
+    app.pose.subscribe(() => this.updatePoint());
+    for (const format of ["stl", "obj"]) {
+      $(`export-${format}`).addEventListener("click", () => this.exportMesh(format));
+    }
+    $("export-csv").addEventListener("click", () => this.exportCsv());
+    $("export-json").addEventListener("click", () => this.exportJson());
+  }
+
+  /** Starts a fresh computation for the current design and limits (a running one is dropped). */
+  compute() {
+    const { kin } = this.app;
+    this.request += 1;
+    this.result = null;
+    this.params = { design: kin.presetName, designSpec: kin.design, limits: kin.limitsUi() };
+    $("workspace-progress").value = 0;
+    $("workspace-progress-text").textContent = "computing…";
+    document.body.dataset.workspace = "computing";
+    this.worker.postMessage({
+      type: "compute",
+      id: this.request,
+      design: kin.design,
+      limits: kin.limits,
+      options: {},
+    });
+  }
+
+  message(data) {
+    if (data.id !== this.request) return;
+    if (data.type === "progress") {
+      const f = Math.min(data.slices / Math.max(data.maxSlices, 1), 1);
+      // The sweep stops early at the workspace's torsion limits; show slices done.
+      $("workspace-progress").value = f;
+      $("workspace-progress-text").textContent =
+        `${data.slices} slices${data.torsion === null ? "" : `, at ψ = ${fmt(data.torsion)}°`}`;
+    } else if (data.type === "done") {
+      this.result = data.result;
+      this.surfaces = data.surfaces;
+      $("workspace-progress").value = 1;
+      const r = data.result.torsionRange;
+      $("workspace-progress-text").textContent =
+        `${data.result.slices.length} slices in ${(data.ms / 1000).toFixed(1)} s` +
+        (r ? `, torsion ψ ∈ [${fmt(r[0])}°, ${fmt(r[1])}°]` : "");
+      document.body.dataset.workspace = "done";
+      this.renderRanges();
+      this.showSurface(this.surface, true);
+      this.app.onWorkspace?.(data.result);
+    } else if (data.type === "export") {
+      this.pendingExports.get(data.id)?.(data.text);
+      this.pendingExports.delete(data.id);
+    } else if (data.type === "error") {
+      this.fail(data.message);
+    }
+  }
+
+  fail(message) {
+    $("workspace-progress-text").textContent = `failed: ${message}`;
+    document.body.dataset.workspace = "failed";
+  }
+
+  showSurface(surface, reframe = false) {
+    const changed = surface !== this.surface;
+    this.surface = surface;
+    $("space-explain").textContent = EXPLAIN[surface];
+    if (!this.surfaces) return;
+    this.view.setMesh(this.surfaces[surface], reframe || changed);
+    this.updatePoint();
+  }
+
+  updatePoint() {
+    const { pose } = this.app;
+    if (!this.result || !this.view.visible) return;
+    if (this.surface === "workspace") {
+      const { azimuth, tilt, torsion } = pose.tt;
+      const a = (azimuth * Math.PI) / 180;
+      const ring = this.app.liveSlice?.();
+      this.view.setPoint(
+        [tilt * Math.cos(a), tilt * Math.sin(a), torsion],
+        ring && ring.points.flatMap((p) => [p.x, p.y, ring.torsion]),
+      );
+    } else {
+      const h = this.result.homeJoints;
+      this.view.setPoint(pose.theta.map((t, i) => wrapDeg(t - h[i])));
+    }
+  }
+
+  renderRanges() {
+    const r = this.result;
+    const span = (p) => (p ? `[${fmt(p[0])}°, ${fmt(p[1])}°]` : "—");
+    const rows = [["torsion ψ", span(r.torsionRange)]];
+    if (r.jointRanges) {
+      ["θ₁", "θ₂", "θ₃"].forEach((name, i) => {
+        rows.push([name, span(r.jointRanges[i])]);
+      });
+      rows.push(["θ₃ − home", span(r.jointRangesFromHome?.[2])]);
+    }
+    fillList($("joint-ranges"), rows);
+    $("joint-ranges").dataset.ranges = JSON.stringify({
+      torsion: r.torsionRange,
+      joints: r.jointRanges,
+    });
+  }
+
+  async exportMesh(format) {
+    if (!this.result) return;
+    const id = this.request;
+    const text = await new Promise((resolve) => {
+      this.pendingExports.set(id, resolve);
+      this.worker.postMessage({ type: "export", id, surface: this.surface, format });
+    });
+    const header =
+      format === "obj"
+        ? `# vertebra ${this.surface} surface (units: radians), parameters: ${JSON.stringify(this.params)}\n`
+        : "";
+    download(`vertebra-${this.surface}.${format}`, header + text, "model/" + format);
+  }
+
+  exportCsv() {
+    if (!this.result) return;
+    const lines = [
+      `# vertebra workspace boundary (Chablat 2008, Figs. 18-21), degrees; parameters: ${JSON.stringify(this.params)}`,
+      "torsion_deg,ray,azimuth_deg,tilt_deg,x_deg,y_deg,bound_by,theta1_deg,theta2_deg,theta3_deg",
+    ];
+    for (const s of this.result.slices) {
+      s.points.forEach((p, k) => {
+        const j = s.joints.slice(3 * k, 3 * k + 3);
+        lines.push(
+          [s.torsion, k, p.azimuth, p.tilt, p.x, p.y, p.bound ?? "", ...j]
+            .map((v) => (typeof v === "number" ? +v.toFixed(6) : v))
+            .join(","),
+        );
+      });
+    }
+    download("vertebra-workspace.csv", `${lines.join("\n")}\n`, "text/csv");
+  }
+
+  exportJson() {
+    if (!this.result) return;
+    const { slices, ...summary } = this.result;
+    const json = {
+      about: "vertebra workspace boundary (Chablat 2008, Figs. 18-21); angles in degrees",
+      parameters: this.params,
+      ...summary,
+      slices: slices.map((s) => ({
+        torsion: s.torsion,
+        center: s.center,
+        starShaped: s.starShaped,
+        azimuth: s.points.map((p) => p.azimuth),
+        tilt: s.points.map((p) => p.tilt),
+        boundBy: s.points.map((p) => p.bound),
+        joints: s.joints,
+      })),
+    };
+    download("vertebra-workspace.json", JSON.stringify(json), "application/json");
+  }
+}
+
+const wrapDeg = (d) => ((((d + 180) % 360) + 360) % 360) - 180;
