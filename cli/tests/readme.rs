@@ -104,8 +104,11 @@ fn readme_examples_print_what_the_readme_shows() {
     }
 }
 
+/// Runs `vertebra ARGS`: the printed lines (stdout then stderr) and the exit status.
+type Runner<'a> = dyn Fn(&[String]) -> (Vec<String>, i32) + 'a;
+
 /// Rewrites the output under every `$ vertebra …` line of README.md's console blocks.
-fn update_readme(run: &dyn Fn(&[String]) -> (Vec<String>, i32)) {
+fn update_readme(run: &Runner) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
     let mut out = Vec::new();
     let mut in_console = false;

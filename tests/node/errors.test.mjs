@@ -55,6 +55,7 @@ const badDesigns = [
   [withField(['legs', 0, 'platformRadius'], {}), 'design.legs[0].platformRadius:'],
   [withField(['legs', 0], null), 'design.legs[0]:'],
   [withField(['home'], 'up'), 'design.home:'],
+  [withField(['home'], null), 'design.home:'],
   [withField(['home', 'roll'], NaN), 'design.home.roll:'],
 ];
 
@@ -173,7 +174,7 @@ test('bad workspace arguments name the field', () => {
     [{ extent: 0 }, 'options.extent:'],
     [{ center: [0] }, 'options.center:'],
     [{ center: [0, Infinity] }, 'options.center[1]:'],
-    [{ colour: 'red' }, 'options:'],
+    [{ colour: 'red' }, 'options.colour: unknown field'],
   ]) {
     throwsField(() => v.torsionMap(design, limits, 0, o), prefix);
   }

@@ -83,9 +83,14 @@ export class PolarPlot {
     container.append(this.svg);
     this.radius = 60;
     this.layers = {};
-    for (const name of ["background", "overlay", "grid", "loci", "mirror", "boundary", "marks"]) {
+    const defs = el("defs", {}, this.svg);
+    const clip = el("clipPath", { id: "polar-clip" }, defs);
+    this.clipCircle = el("circle", { cx: HALF, cy: HALF, r: HALF - PAD }, clip);
+    for (const name of ["background", "overlay", "grid", "loci", "boundary", "mirror", "marks"]) {
       this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
     }
+    this.layers.overlay.setAttribute("clip-path", "url(#polar-clip)");
+    this.layers.loci.setAttribute("clip-path", "url(#polar-clip)");
     this.svg.addEventListener("click", (e) => this.click(e));
     this.onPick = () => {};
     this.drawGrid();
@@ -109,9 +114,15 @@ export class PolarPlot {
     const step = this.radius > 60 ? 20 : 10;
     for (let r = step; r <= this.radius + 1e-9; r += step) {
       el("circle", { cx: HALF, cy: HALF, r: f2(r * s), fill: "none", stroke: "#d9d5cc" }, g);
+      // Ring labels along the 15° direction, clear of the spoke labels.
       const t = el(
         "text",
-        { x: f2(HALF + 3), y: f2(HALF - r * s - 3), "font-size": 11, fill: "#6b6b70" },
+        {
+          x: f2(HALF + r * s * Math.cos(0.26) + 2),
+          y: f2(HALF - r * s * Math.sin(0.26) - 2),
+          "font-size": 11,
+          fill: "#6b6b70",
+        },
         g,
       );
       t.textContent = `${r}°`;
@@ -152,10 +163,11 @@ export class PolarPlot {
   /** Sets the plot radius (degrees of tilt) so the slices fit. */
   fit(maxTilt) {
     const r = Math.max(30, Math.ceil((maxTilt * 1.1) / 10) * 10);
-    if (r !== this.radius) {
-      this.radius = r;
-      this.drawGrid();
-    }
+    if (r === this.radius) return false;
+    this.radius = r;
+    this.clipCircle.setAttribute("r", HALF - PAD);
+    this.drawGrid();
+    return true;
   }
 
   /** A slice's boundary: consecutive rays with the same stopping constraint share a polyline. */
@@ -178,7 +190,7 @@ export class PolarPlot {
           points: run.map((p) => this.toPx(p.x, p.y).map(f2).join(",")).join(" "),
           fill: "none",
           stroke: mono ?? style.color,
-          "stroke-width": dashed ? 1.6 : 3.2,
+          "stroke-width": dashed ? 1.3 : 3.6,
           "stroke-linejoin": "round",
           "stroke-dasharray": dashed ? "6 4" : (style.dash ?? "none"),
           "data-constraint": bound ?? "none",
@@ -250,12 +262,14 @@ export class PolarPlot {
     );
     if (map !== undefined) this.drawOverlay(map, overlay);
     this.drawBoundary(slice, this.layers.boundary);
-    this.drawBoundary(mirror, this.layers.mirror, { dashed: true, mono: "#5b5b60" });
+    this.drawBoundary(mirror, this.layers.mirror, { dashed: true, mono: "#1d1d1f" });
     this.title.textContent = slice
       ? `torsion ψ = ${torsion.toFixed(1)}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
       : `torsion ψ = ${torsion.toFixed(1)}°: no valid orientation at this torsion`;
     this.drawMarks(slice, pose);
     this.svg.dataset.torsion = torsion.toFixed(3);
+    this.svg.dataset.radius = String(this.radius);
+    this.svg.dataset.center = slice ? slice.center.join(",") : "";
     this.svg.dataset.revision = String((Number(this.svg.dataset.revision) || 0) + 1);
     this.drawLegend(slice);
   }

@@ -50,8 +50,10 @@ export class SpaceView {
     this.scene.add(this.surface);
     this.marker = new Mesh(
       new SphereGeometry(1, 20, 14),
-      new MeshStandardMaterial({ color: 0xd55e00 }),
+      // Drawn over the translucent surface so the pose is never hidden inside it.
+      new MeshStandardMaterial({ color: 0xd55e00, depthTest: false }),
     );
+    this.marker.renderOrder = 10;
     this.scene.add(this.marker);
     this.ring = new LineLoop(new BufferGeometry(), new LineBasicMaterial({ color: 0x1d1d1f }));
     this.scene.add(this.ring);

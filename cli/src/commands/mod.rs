@@ -9,6 +9,7 @@ use clap::Subcommand;
 pub mod dk;
 pub mod ik;
 pub mod jacobian;
+pub mod swim;
 
 /// What to compute.
 #[derive(Subcommand, Debug, Clone)]
@@ -19,6 +20,8 @@ pub enum Command {
     Dk(dk::DkArgs),
     /// Jacobians A, B, J⁻¹ of one pose, with determinants, condition numbers and singularity
     Jacobian(jacobian::JacobianArgs),
+    /// Swim the eel: an anguilliform gait on ten vertebrae, each checked against its workspace
+    Swim(swim::SwimArgs),
 }
 
 impl Command {
@@ -28,6 +31,7 @@ impl Command {
             Command::Ik(args) => ik::run(args, ctx),
             Command::Dk(args) => dk::run(args, ctx),
             Command::Jacobian(args) => jacobian::run(args, ctx),
+            Command::Swim(args) => swim::run(args, ctx),
         }
     }
 }

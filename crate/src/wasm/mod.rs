@@ -21,9 +21,11 @@ pub use handle::DesignHandle;
 pub use workspace::*;
 
 use crate::VertebraError;
+use types::Fields;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 /// Installs the panic hook (diagnostics only: no export is meant to panic).
 #[wasm_bindgen(start)]
@@ -69,6 +71,35 @@ fn tidy(message: &str) -> String {
         .replace("floating point", "number")
 }
 
+/// Rejects keys of a plain object that are not among `fields` (serde-wasm-bindgen reads only
+/// the fields it knows, so a typo such as `{ray: 90}` would otherwise pass silently).
+pub(crate) fn known_fields(value: &JsValue, fields: &[&str], path: &str) -> Result<(), JsError> {
+    if !value.is_object() || js_sys::Array::is_array(value) || value.is_function() {
+        return Ok(());
+    }
+    let keys = js_sys::Object::keys(value.unchecked_ref::<js_sys::Object>());
+    for key in keys.iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !fields.contains(&key.as_str()) {
+            return Err(JsError::new(&format!(
+                "{}: unknown field, expected one of {}",
+                join(path, &key),
+                fields.join(", ")
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The property `key` of `value` when it is a plain object, else `undefined`.
+fn property(value: &JsValue, key: &str) -> JsValue {
+    if value.is_object() {
+        js_sys::Reflect::get(value, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+    } else {
+        JsValue::UNDEFINED
+    }
+}
+
 /// A finite number argument.
 pub fn number(value: &JsValue, arg: &str) -> Result<f64, JsError> {
     match value.as_f64() {
@@ -99,12 +130,23 @@ pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
 
 /// The `design` argument, validated.
 pub(crate) fn design(value: &JsValue) -> Result<crate::Design, JsError> {
+    known_fields(value, types::DesignSpec::FIELDS, "design")?;
+    known_fields(&property(value, "home"), types::YawPitchRoll::FIELDS, "design.home")?;
+    let legs = property(value, "legs");
+    if js_sys::Array::is_array(&legs) {
+        let legs: &js_sys::Array = legs.unchecked_ref();
+        for i in 0..legs.length().min(2) {
+            let path = format!("design.legs[{i}]");
+            known_fields(&legs.get(i), types::RusLeg::FIELDS, &path)?;
+        }
+    }
     let spec: types::DesignSpec = parse(value, "design")?;
     crate::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
 }
 
 /// The `limits` argument, validated (missing fields take the defaults).
 pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
+    known_fields(value, types::Limits::FIELDS, "limits")?;
     let l: types::Limits = parse(value, "limits")?;
     crate::Limits::from(l)
         .validate()
@@ -113,6 +155,7 @@ pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
 
 /// The `ypr` argument, finite.
 pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<crate::YawPitchRoll, JsError> {
+    known_fields(value, types::YawPitchRoll::FIELDS, arg)?;
     let o: types::YawPitchRoll = parse(value, arg)?;
     crate::YawPitchRoll::from(o)
         .validate()

@@ -61,6 +61,16 @@ where
     d.deserialize_tuple(N, Fixed::<T, N>(PhantomData))
 }
 
+/// An optional field that, when present, must hold a value: `null` is rejected like any other
+/// wrong type instead of meaning "absent".
+pub(crate) fn present<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(d).map(Some)
+}
+
 /// Joint angles θ1, θ2, θ3 (θ3 = yaw), radians.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(transparent)]
@@ -118,7 +128,7 @@ pub struct DesignSpec {
     #[serde(deserialize_with = "fixed")]
     pub legs: [RusLeg; 2],
     /// The home orientation; T&T angles are measured from it.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "present")]
     #[tsify(optional)]
     pub home: Option<YawPitchRoll>,
 }
@@ -130,15 +140,19 @@ pub struct DesignSpec {
 pub struct Limits {
     /// Half-angle of the joint cones at B_i and C_i, radians, in (0, π].
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "present")]
     pub cone_limit: Option<f64>,
     /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance.
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "present")]
     pub base_clearance: Option<f64>,
     /// Least distance between the rods, ≥ 0.
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "present")]
     pub rod_clearance: Option<f64>,
     /// Distance kept from singularities, in [0, 1).
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "present")]
     pub singularity_margin: Option<f64>,
 }
 
@@ -310,4 +324,42 @@ pub struct PoseGeometry {
     /// fixed_from_mobile, row-major.
     #[tsify(type = "Mat3")]
     pub fixed_from_mobile: Mat3,
+}
+
+/// The JS field names of each input type, for [`super::known_fields`] (the wasm tests check
+/// them against the serialised keys).
+pub trait Fields {
+    /// The accepted keys.
+    const FIELDS: &'static [&'static str];
+}
+
+impl Fields for RusLeg {
+    const FIELDS: &'static [&'static str] = &[
+        "pivot",
+        "axis",
+        "crank",
+        "crankLength",
+        "rodLength",
+        "platformRadius",
+    ];
+}
+impl Fields for YawPitchRoll {
+    const FIELDS: &'static [&'static str] = &["yaw", "pitch", "roll"];
+}
+impl Fields for DesignSpec {
+    const FIELDS: &'static [&'static str] = &["legs", "home"];
+}
+impl Fields for Limits {
+    const FIELDS: &'static [&'static str] = &[
+        "coneLimit",
+        "baseClearance",
+        "rodClearance",
+        "singularityMargin",
+    ];
+}
+impl Fields for TiltTorsion {
+    const FIELDS: &'static [&'static str] = &["azimuth", "tilt", "torsion"];
+}
+impl Fields for Quaternion {
+    const FIELDS: &'static [&'static str] = &["w", "x", "y", "z"];
 }

@@ -5,18 +5,20 @@
 use super::workspace_types::{
     MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
 };
-use super::{core_error, design, limits, number, parse, to_js};
+use super::types::Fields;
+use super::{core_error, design, known_fields, limits, number, parse, to_js};
 use crate::workspace::{self as ws, WorkspaceBuilder};
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 /// `options`, where `undefined` or `null` means every default.
-fn options_or_default<T: serde::de::DeserializeOwned + Default>(
+fn options_or_default<T: serde::de::DeserializeOwned + Default + Fields>(
     value: &JsValue,
 ) -> Result<T, JsError> {
     if value.is_undefined() || value.is_null() {
         Ok(T::default())
     } else {
+        known_fields(value, T::FIELDS, "options")?;
         parse(value, "options")
     }
 }

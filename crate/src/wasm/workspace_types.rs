@@ -15,18 +15,23 @@ use wasm_bindgen::JsError;
 pub struct WorkspaceOptions {
     /// Distance between torsion slices, in (0, π].
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub torsion_step: Option<f64>,
     /// Rays per slice, an integer from 3 to 100 000.
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub rays: Option<f64>,
     /// Width of each ray's final bracket, in (0, 0.1].
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub tolerance: Option<f64>,
     /// Step of the star-shape scan, 0 (off) or in [tolerance, 1].
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub star_scan_step: Option<f64>,
     /// Largest |torsion| computed, in (0, π].
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub max_torsion: Option<f64>,
 }
 
@@ -37,9 +42,11 @@ pub struct WorkspaceOptions {
 pub struct MapOptions {
     /// Cells per side, an integer from 1 to 2000.
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub resolution: Option<f64>,
     /// Half-width of the square grid, radians, in (0, π].
     #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
     pub extent: Option<f64>,
     /// Centre of the grid in the polar plane.
     #[tsify(optional, type = "[number, number]")]
@@ -379,4 +386,17 @@ pub struct JointSpace {
     /// The design's home joints.
     #[tsify(type = "Vec3")]
     pub home_joints: [f64; 3],
+}
+
+impl super::types::Fields for WorkspaceOptions {
+    const FIELDS: &'static [&'static str] = &[
+        "torsionStep",
+        "rays",
+        "tolerance",
+        "starScanStep",
+        "maxTorsion",
+    ];
+}
+impl super::types::Fields for MapOptions {
+    const FIELDS: &'static [&'static str] = &["resolution", "extent", "center"];
 }

@@ -35,6 +35,9 @@ pub(crate) struct Point {
     /// A polar distance around the point within which every point is invalid too (a leg
     /// stays unreachable), 0 when unknown: lets the coarse scans skip ahead.
     pub skip: f64,
+    /// The normalised slack of each constraint by [`Constraint::code`] (≥ 0 when it holds),
+    /// NaN where not computed; `margin` is their minimum.
+    pub slacks: [f64; 13],
 }
 
 impl Point {
@@ -48,6 +51,16 @@ impl Point {
 
     pub fn valid(&self) -> bool {
         self.violations.is_empty()
+    }
+
+    /// The slack of `key` when computed, else the margin: the function a ray's search
+    /// follows (one constraint's slack is smooth where the minimum of all has kinks).
+    #[inline]
+    pub fn slack(&self, key: Option<Constraint>) -> f64 {
+        match key {
+            Some(c) if self.slacks[c.code() as usize].is_finite() => self.slacks[c.code() as usize],
+            _ => self.margin,
+        }
     }
 }
 
@@ -198,6 +211,7 @@ impl Evaluator {
         let mut v = Violations::EMPTY;
         let mut margin = f64::INFINITY;
         let mut skip: f64 = 0.0;
+        let mut slacks = [f64::NAN; 13];
         let mut states = [LegState {
             knee: Vec3::zeros(),
             tip: Vec3::zeros(),
@@ -218,12 +232,16 @@ impl Evaluator {
             if !(n > 0.0 && slack >= 0.0) {
                 v = v.with(unreachable[i]);
                 skip = skip.max(leg.unreachable_radius(k, n, d.norm()));
-                margin = margin.min(if n > 0.0 { slack } else { -1.0 });
+                let slack = if n > 0.0 { slack } else { -1.0 };
+                slacks[unreachable[i].code() as usize] = slack;
+                margin = margin.min(slack);
                 if !FULL {
-                    return Point { violations: v, margin, trig, reach: false, skip };
+                    return Point { violations: v, margin, trig, reach: false, skip, slacks };
                 }
                 continue;
             }
+            slacks[unreachable[i].code() as usize] = slack;
+            margin = margin.min(slack);
             // θ = α − β with cos α = a/n, sin α = b/n, cos β = q, sin β = √(1 − q²) ≥ 0.
             let qc = q.clamp(-1.0, 1.0);
             let sb = (1.0 - qc * qc).sqrt();
@@ -237,7 +255,7 @@ impl Evaluator {
             states[i] = LegState { knee, tip, l, r: tip - knee };
         }
         if !v.is_empty() {
-            return Point { violations: v, margin, trig, reach: false, skip };
+            return Point { violations: v, margin, trig, reach: false, skip, slacks };
         }
         let m = t * self.home;
         trig[4] = m[(0, 0)];
@@ -263,10 +281,11 @@ impl Evaluator {
                 (leg.crank_length * sn >= -self.base_clearance, sn + leg.base_over_l),
             ];
             for (j, (ok, slack)) in checks.into_iter().enumerate() {
+                slacks[codes[i][j].code() as usize] = slack;
                 if !ok {
                     v = v.with(codes[i][j]);
                     if !FULL {
-                        return Point { violations: v, margin, trig, reach: true, skip: 0.0 };
+                        return Point { violations: v, margin, trig, reach: true, skip: 0.0, slacks };
                     }
                 }
                 margin = margin.min(slack);
@@ -278,19 +297,21 @@ impl Evaluator {
         let (cy, sy) = if h > 0.0 { (m00 / h, m10 / h) } else { (1.0, 0.0) };
         let cos_pitch = cy * m00 + sy * m10;
         let sp = -m[(2, 0)];
+        slacks[Constraint::Leg3Singular.code() as usize] = cos_pitch - self.margin;
         if !(cos_pitch >= self.margin) {
             v = v.with(Constraint::Leg3Singular);
             if !FULL {
-                return Point { violations: v, margin, trig, reach: true, skip: 0.0 };
+                return Point { violations: v, margin, trig, reach: true, skip: 0.0, slacks };
             }
         }
         margin = margin.min(cos_pitch - self.margin);
         let w = Vec3::new(cy * sp, sy * sp, cos_pitch);
         let det = normalized_det(&self.design, &states, &w) * self.design.home_det_a_sign();
+        slacks[Constraint::DetASign.code() as usize] = det - self.margin;
         if !(det >= self.margin) {
             v = v.with(Constraint::DetASign);
             if !FULL {
-                return Point { violations: v, margin, trig, reach: true, skip: 0.0 };
+                return Point { violations: v, margin, trig, reach: true, skip: 0.0, slacks };
             }
         }
         margin = margin.min(det - self.margin);
@@ -299,9 +320,11 @@ impl Evaluator {
             v = v.with(Constraint::RodRod);
         }
         if FULL {
-            margin = margin.min(gap_sq.sqrt() - self.rod_clearance);
+            let slack = gap_sq.sqrt() - self.rod_clearance;
+            slacks[Constraint::RodRod.code() as usize] = slack;
+            margin = margin.min(slack);
         }
-        Point { violations: v, margin, trig, reach: true, skip: 0.0 }
+        Point { violations: v, margin, trig, reach: true, skip: 0.0, slacks }
     }
 }
 

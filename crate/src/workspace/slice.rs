@@ -40,11 +40,12 @@ struct Bracket {
 
 /// The margin clamped to the side its validity says (the margin only guides the search;
 /// validity is decided by the violations).
-fn signed(p: &Point) -> f64 {
+fn signed(p: &Point, key: Option<Constraint>) -> f64 {
+    let f = p.slack(key);
     if p.valid() {
-        p.margin.max(f64::MIN_POSITIVE)
+        f.max(f64::MIN_POSITIVE)
     } else {
-        p.margin.min(-f64::MIN_POSITIVE)
+        f.min(-f64::MIN_POSITIVE)
     }
 }
 
@@ -64,12 +65,15 @@ pub(crate) struct Ray<'a> {
     pub dir: [f64; 2],
     pub t_max: f64,
     pub tolerance: f64,
+    /// The constraint expected to stop the ray, whose slack the search follows.
+    pub key: Option<Constraint>,
 }
 
 impl Ray<'_> {
     #[inline]
     fn at(&self, t: f64) -> Point {
         C_FULL.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        if TRACE.load(std::sync::atomic::Ordering::Relaxed) { let p = self.ev.eval::<true>(self.center[0] + t * self.dir[0], self.center[1] + t * self.dir[1]); eprintln!("  t={t:.6} valid={} key={:?} f={:.3e} v={:?}", p.valid(), self.key, p.slack(self.key), p.violations.first()); }
         self.ev.eval::<true>(
             self.center[0] + t * self.dir[0],
             self.center[1] + t * self.dir[1],
@@ -96,7 +100,7 @@ impl Ray<'_> {
     /// A fixed march from `from` (valid, evaluated as `p`) by `step` until the first invalid
     /// point or the cap: the paper's "increasing the polar radius" with a coarse step.
     fn march(&self, from: f64, p: Point, step: f64) -> Bracket {
-        let mut lo = (from, signed(&p), p);
+        let mut lo = (from, signed(&p, self.key), p);
         loop {
             if lo.0 >= self.t_max {
                 return Bracket { lo, hi: None };
@@ -106,10 +110,10 @@ impl Ray<'_> {
             if !q.valid() {
                 return Bracket {
                     lo,
-                    hi: Some((x, signed(&q), q.violations)),
+                    hi: Some((x, signed(&q, self.key), q.violations)),
                 };
             }
-            lo = (x, signed(&q), q);
+            lo = (x, signed(&q, self.key), q);
         }
     }
 
@@ -127,9 +131,9 @@ impl Ray<'_> {
             return self.march(0.0, center, COLD_STEP);
         }
         let p = self.at(g);
-        let mut step = self.predicted(p.margin, slope);
+        let mut step = self.predicted(p.slack(self.key), slope);
         if p.valid() {
-            let mut lo = (g, signed(&p), p);
+            let mut lo = (g, signed(&p, self.key), p);
             loop {
                 if lo.0 >= self.t_max {
                     return Bracket { lo, hi: None };
@@ -139,31 +143,31 @@ impl Ray<'_> {
                 if !q.valid() {
                     return Bracket {
                         lo,
-                        hi: Some((x, signed(&q), q.violations)),
+                        hi: Some((x, signed(&q, self.key), q.violations)),
                     };
                 }
-                step = self.predicted(q.margin, slope).max(2.0 * step);
-                lo = (x, signed(&q), q);
+                step = self.predicted(q.slack(self.key), slope).max(2.0 * step);
+                lo = (x, signed(&q, self.key), q);
             }
         }
-        let mut hi = (g, signed(&p), p.violations);
+        let mut hi = (g, signed(&p, self.key), p.violations);
         loop {
             let x = hi.0 - step;
             if x <= 0.0 {
                 return Bracket {
-                    lo: (0.0, signed(&center), center),
+                    lo: (0.0, signed(&center, self.key), center),
                     hi: Some(hi),
                 };
             }
             let q = self.at(x);
             if q.valid() {
                 return Bracket {
-                    lo: (x, signed(&q), q),
+                    lo: (x, signed(&q, self.key), q),
                     hi: Some(hi),
                 };
             }
-            step = self.predicted(q.margin, slope).max(2.0 * step);
-            hi = (x, signed(&q), q.violations);
+            step = self.predicted(q.slack(self.key), slope).max(2.0 * step);
+            hi = (x, signed(&q, self.key), q.violations);
         }
     }
 
@@ -190,6 +194,7 @@ impl Ray<'_> {
                 let est = lo_t + w * (flo / (flo - fhi));
                 est + AIM * tol * f64::from(last)
             };
+            C_IN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             let edge = (0.25 * tol).min(0.25 * w);
             x = x.clamp(lo_t + edge, hi_t - edge);
             let q = self.at(x);
@@ -210,9 +215,9 @@ impl Ray<'_> {
             }
             last = side;
             if side > 0 {
-                (lo_t, flo, plo) = (x, signed(&q), q);
+                (lo_t, flo, plo) = (x, signed(&q, self.key), q);
             } else {
-                (hi_t, fhi, vhi) = (x, signed(&q), q.violations);
+                (hi_t, fhi, vhi) = (x, signed(&q, self.key), q.violations);
             }
         }
         (lo_t, plo, hi_t, vhi, (flo - fhi) / (hi_t - lo_t))
@@ -240,13 +245,12 @@ impl Ray<'_> {
             while t < hit.t {
                 let thin = (step / (t * scan.ray_spacing)).floor().max(1.0) as usize;
                 if scan.ray % thin == 0 {
-                    C_IN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                     if !self.valid_at(t) {
                         let p = if prev > 0.0 { self.at(prev) } else { center };
                         let q = self.at(t);
                         let b = Bracket {
-                            lo: (prev, signed(&p), p),
-                            hi: Some((t, signed(&q), q.violations)),
+                            lo: (prev, signed(&p, self.key), p),
+                            hi: Some((t, signed(&q, self.key), q.violations)),
                         };
                         hit = self.finish(b);
                         hit.star = false;
@@ -360,7 +364,12 @@ pub(crate) fn trace(
     let mut running_slope: Option<f64> = None;
     let ray_spacing = 2.0 * PI / n as f64;
     for (k, dir) in dirs.iter().enumerate() {
-        let ray = Ray { ev, center, dir: *dir, t_max: Ray::length_to_cap(center, *dir), tolerance };
+        let key = match warm {
+            Some(w) => w.previous[k].bound_by,
+            None => boundary.last().and_then(|b| b.bound_by),
+        };
+        let t_max = Ray::length_to_cap(center, *dir);
+        let ray = Ray { ev, center, dir: *dir, t_max, tolerance, key };
         // Warm start: the previous slices' points on this ray, extrapolated linearly in
         // torsion and projected on the ray; cold: the previous rays' distances, extrapolated.
         let project = |p: [f64; 2]| (p[0] - center[0]) * dir[0] + (p[1] - center[1]) * dir[1];
@@ -387,6 +396,7 @@ pub(crate) fn trace(
             }
         };
         let scan = Scan { step: scan_step, ray: k, ray_spacing };
+        if TRACE.load(std::sync::atomic::Ordering::Relaxed) { eprintln!("ray {k} guess {guess:?} slope {slope:?}"); }
         let hit = ray.hit(guess, slope, center_point, scan);
         if hit.slope.is_some() {
             running_slope = hit.slope;
@@ -423,3 +433,4 @@ pub(crate) fn trace(
 pub static C_FULL: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 pub static C_FAST: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 pub static C_IN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+pub static TRACE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);

@@ -1,0 +1,299 @@
+//! `vertebra swim`: the whole eel swimming (issue 6; the paper's "Biomimetic robotics"
+//! section): every vertebra's bend, joints, joint speeds and validity over time, and the
+//! feasibility report.
+
+use crate::error::CliError;
+use crate::options::{parse_finite, Context, Units};
+use crate::output::render;
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+use std::fmt::Write;
+use vertebra::swim::{
+    swim, Body, FeasibilityReport, Gait, SwimDirection, SwimOptions, SwimRun, VertebraSample,
+};
+
+/// Output format of `swim`.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// One JSON document: parameters, samples and report.
+    Json,
+    /// One row per vertebra and sample time, parameters and report summary as `#` lines.
+    Csv,
+}
+
+/// Arguments of `swim` (gait defaults: an eel cruising at 1 Hz).
+#[derive(Args, Debug, Clone)]
+pub struct SwimArgs {
+    /// Tail-beat frequency, Hz
+    #[arg(long, default_value_t = 1.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
+    frequency: f64,
+    /// Wavelength of the bending wave, body lengths
+    #[arg(long, default_value_t = 0.6, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
+    wavelength: f64,
+    /// Yaw amplitude of the last vertebra's bend (radians, or degrees with --deg) [default: 20°]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
+    tail_amplitude: Option<f64>,
+    /// Exponential growth rate of the amplitude toward the tail (0: uniform)
+    #[arg(long, default_value_t = 2.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
+    envelope_growth: f64,
+    /// Swim backward (the wave runs from tail to head)
+    #[arg(long, help_heading = "Gait")]
+    backward: bool,
+    /// Constant pitch bend of every vertebra, for diving (radians, or degrees with --deg)
+    #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
+    dive_pitch: f64,
+    /// Do not add the roll that cancels the torsion of yaw-then-pitch bending
+    #[arg(long, help_heading = "Gait")]
+    no_roll_compensation: bool,
+    /// Seconds simulated
+    #[arg(long, default_value_t = 1.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Sampling")]
+    duration: f64,
+    /// Samples per second
+    #[arg(long, default_value_t = 50.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Sampling")]
+    rate: f64,
+    /// Output format
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    format: Format,
+}
+
+impl SwimArgs {
+    fn gait(&self, units: Units) -> Gait {
+        let defaults = Gait::default();
+        Gait {
+            frequency: self.frequency,
+            wavelength: self.wavelength,
+            tail_amplitude: self
+                .tail_amplitude
+                .map_or(defaults.tail_amplitude, |a| units.input(a)),
+            envelope_growth: self.envelope_growth,
+            direction: if self.backward {
+                SwimDirection::Backward
+            } else {
+                SwimDirection::Forward
+            },
+            dive_pitch: units.input(self.dive_pitch),
+            roll_compensation: !self.no_roll_compensation,
+        }
+    }
+}
+
+/// The flag of a core field, for error messages.
+fn flag_of(field: &str) -> String {
+    let name = field.rsplit('.').next().unwrap_or(field);
+    let mut flag = String::from("--");
+    for c in name.chars() {
+        if c.is_ascii_uppercase() {
+            flag.push('-');
+            flag.push(c.to_ascii_lowercase());
+        } else {
+            flag.push(c);
+        }
+    }
+    flag
+}
+
+/// Runs the swim and prints it in the chosen format.
+pub fn run(args: &SwimArgs, ctx: &Context) -> Result<String, CliError> {
+    let gait = args.gait(ctx.units);
+    let body = Body::default();
+    let options = SwimOptions {
+        duration: args.duration,
+        rate: args.rate,
+    };
+    let run = swim(&ctx.design, &ctx.limits, &gait, &body, &options)
+        .map_err(|e| CliError::from_core(&flag_of(e.field()), &e))?;
+    match args.format {
+        Format::Json => render(
+            &SwimOutput::new(&run, ctx, &gait, &body, &options),
+            ctx.pretty,
+        ),
+        Format::Csv => csv(&run, ctx, &gait, &body, &options),
+    }
+}
+
+#[derive(Serialize)]
+struct Parameters<'a> {
+    design: vertebra::DesignSpec,
+    limits: vertebra::Limits,
+    gait: &'a Gait,
+    body: &'a Body,
+    duration: f64,
+    rate: f64,
+    /// The unit of the angles in the samples and report (parameters are in radians).
+    data_angle_unit: &'static str,
+}
+
+#[derive(Serialize)]
+struct SampleOut {
+    eel_yaw: f64,
+    eel_pitch: f64,
+    eel_roll: f64,
+    theta: Option<[f64; 3]>,
+    theta_dot: Option<[f64; 3]>,
+    valid: bool,
+    violations: Vec<&'static str>,
+    boundary_distance: Option<f64>,
+}
+
+impl SampleOut {
+    fn new(s: &VertebraSample, u: Units) -> Self {
+        SampleOut {
+            eel_yaw: u.output(s.bend.yaw),
+            eel_pitch: u.output(s.bend.pitch),
+            eel_roll: u.output(s.bend.roll),
+            theta: s.theta.map(|t| u.output3(t)),
+            theta_dot: s.theta_dot.map(|t| u.output3(t)),
+            valid: s.valid,
+            violations: s.violations.names(),
+            boundary_distance: s.boundary_distance.map(|d| u.output(d)),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct StepOut {
+    t: f64,
+    vertebrae: Vec<SampleOut>,
+}
+
+#[derive(Serialize)]
+struct VertebraReportOut {
+    index: usize,
+    position: f64,
+    leaves_workspace: bool,
+    invalid_intervals: Vec<[f64; 2]>,
+    invalid_fraction: f64,
+    worst_distance: Option<f64>,
+    broken: Vec<&'static str>,
+    joint_ranges: Option<[[f64; 2]; 3]>,
+}
+
+#[derive(Serialize)]
+struct EnvelopeOut {
+    half_widths: [f64; 3],
+    fits: bool,
+    valid_fraction: f64,
+    first_invalid: Option<([f64; 3], Vec<&'static str>)>,
+}
+
+#[derive(Serialize)]
+struct ReportOut {
+    feasible: bool,
+    vertebrae: Vec<VertebraReportOut>,
+    max_tail_amplitude: Option<f64>,
+    paper_envelope: EnvelopeOut,
+}
+
+impl ReportOut {
+    fn new(r: &FeasibilityReport, u: Units) -> Self {
+        ReportOut {
+            feasible: r.feasible,
+            vertebrae: r
+                .vertebrae
+                .iter()
+                .map(|v| VertebraReportOut {
+                    index: v.index,
+                    position: v.position,
+                    leaves_workspace: v.leaves_workspace,
+                    invalid_intervals: v.invalid_intervals.clone(),
+                    invalid_fraction: v.invalid_fraction,
+                    worst_distance: v.worst_distance.map(|d| u.output(d)),
+                    broken: v.broken.names(),
+                    joint_ranges: v.joint_ranges.map(|r| r.map(|p| p.map(|a| u.output(a)))),
+                })
+                .collect(),
+            max_tail_amplitude: r.max_tail_amplitude.map(|a| u.output(a)),
+            paper_envelope: EnvelopeOut {
+                half_widths: u.output3(r.paper_envelope.half_widths),
+                fits: r.paper_envelope.fits,
+                valid_fraction: r.paper_envelope.valid_fraction,
+                first_invalid: r
+                    .paper_envelope
+                    .first_invalid
+                    .map(|(b, v)| (u.output3(b), v.names())),
+            },
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct SwimOutput<'a> {
+    parameters: Parameters<'a>,
+    samples: Vec<StepOut>,
+    report: ReportOut,
+}
+
+impl<'a> SwimOutput<'a> {
+    fn new(run: &SwimRun, ctx: &Context, gait: &'a Gait, body: &'a Body, o: &SwimOptions) -> Self {
+        let u = ctx.units;
+        SwimOutput {
+            parameters: Parameters {
+                design: ctx.design.spec(),
+                limits: ctx.limits,
+                gait,
+                body,
+                duration: o.duration,
+                rate: o.rate,
+                data_angle_unit: if u.deg { "deg" } else { "rad" },
+            },
+            samples: run
+                .times
+                .iter()
+                .zip(&run.samples)
+                .map(|(t, row)| StepOut {
+                    t: *t,
+                    vertebrae: row.iter().map(|s| SampleOut::new(s, u)).collect(),
+                })
+                .collect(),
+            report: ReportOut::new(&run.report, u),
+        }
+    }
+}
+
+/// The CSV form: `#` lines with the parameters (JSON) and the report summary, then one row per
+/// sample time and vertebra.
+fn csv(
+    run: &SwimRun,
+    ctx: &Context,
+    gait: &Gait,
+    body: &Body,
+    o: &SwimOptions,
+) -> Result<String, CliError> {
+    let u = ctx.units;
+    let full = SwimOutput::new(run, ctx, gait, body, o);
+    let mut out = String::new();
+    let parameters = render(&full.parameters, false)?;
+    let report = render(&full.report, false)?;
+    // Writing to a String cannot fail.
+    let _ = writeln!(out, "# vertebra swim parameters: {parameters}");
+    let _ = writeln!(out, "# report: {report}");
+    out.push_str(
+        "t,vertebra,position,eel_yaw,eel_pitch,eel_roll,theta1,theta2,theta3,\
+         theta1_dot,theta2_dot,theta3_dot,valid,violations,boundary_distance",
+    );
+    let opt = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+    for (t, row) in run.times.iter().zip(&run.samples) {
+        for (k, s) in row.iter().enumerate() {
+            let theta = s.theta.map(|a| u.output3(a));
+            let rate = s.theta_dot.map(|a| u.output3(a));
+            let _ = write!(
+                out,
+                "\n{t},{k},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                body.joint_position(k),
+                u.output(s.bend.yaw),
+                u.output(s.bend.pitch),
+                u.output(s.bend.roll),
+                opt(theta.map(|a| a[0])),
+                opt(theta.map(|a| a[1])),
+                opt(theta.map(|a| a[2])),
+                opt(rate.map(|a| a[0])),
+                opt(rate.map(|a| a[1])),
+                opt(rate.map(|a| a[2])),
+                s.valid,
+                s.violations.names().join(";"),
+                opt(s.boundary_distance.map(|d| u.output(d))),
+            );
+        }
+    }
+    Ok(out)
+}

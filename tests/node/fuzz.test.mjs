@@ -1,0 +1,143 @@
+// A randomized loop of garbage calls: every export, arguments drawn from nasty JS values and
+// from valid inputs with one leaf replaced by garbage. A call may return or throw an `Error`
+// with a message; it must never trap (`WebAssembly.RuntimeError`) nor throw a non-Error.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import { vertebra as v } from './helpers.mjs';
+
+const CALLS = 100_000;
+
+// Deterministic xorshift so a failure can be replayed.
+let seed = 0x2008_4951;
+function rand() {
+  seed ^= seed << 13;
+  seed ^= seed >>> 17;
+  seed ^= seed << 5;
+  return (seed >>> 0) / 4294967296;
+}
+const pick = (xs) => xs[Math.floor(rand() * xs.length)];
+
+const numbers = [
+  0, -0, 1, -1, 0.5, 3, 7, 1e-300, 1e300, -1e300, Number.MAX_VALUE, Number.MIN_VALUE,
+  2 ** 53, 2 ** 32, 4.5, Math.PI, -Math.PI, NaN, Infinity, -Infinity,
+];
+const sparse = new Array(2 ** 32 - 1);
+const longArray = new Array(100_000).fill(0.5);
+const longTyped = new Float64Array(1_000_000);
+
+function garbage(depth = 0) {
+  switch (Math.floor(rand() * 16)) {
+    case 0:
+      return pick(numbers);
+    case 1:
+      return (rand() - 0.5) * 10 ** Math.floor(rand() * 8);
+    case 2:
+      return pick(['', 'x', 'parallel-actuators', 'workspace', 'joints', '1', '💥', 'a'.repeat(10_000)]);
+    case 3:
+      return pick([null, undefined, true, false]);
+    case 4:
+      return pick([10n, -(2n ** 70n), Symbol('s'), () => 1, new Date(0), new Map([[1, 2]]), /re/]);
+    case 5:
+      return pick([[], [0], [0, 0], [0, 0, 0], [0, 0, 0, 0], sparse, longArray, longTyped]);
+    case 6:
+      return pick([{}, { length: 3 }, Object.create(null), { yaw: 0, pitch: 0, roll: 0, extra: 1 }]);
+    case 7:
+      return new Float64Array(Math.floor(rand() * 5));
+    case 8:
+      return depth < 2 ? [garbage(depth + 1), garbage(depth + 1), garbage(depth + 1)] : 0;
+    case 9:
+      return depth < 2 ? { yaw: garbage(depth + 1), pitch: garbage(depth + 1), roll: 0 } : {};
+    default:
+      return mutate(pick(valid)(), depth);
+  }
+}
+
+const design = v.presetDesign('parallel-actuators');
+const limits = v.defaultLimits();
+const valid = [
+  () => v.presetDesign(pick(v.presetNames())),
+  () => v.defaultLimits(),
+  () => ({ yaw: rand() * 2, pitch: rand() - 0.5, roll: rand() - 0.5 }),
+  () => ({ azimuth: rand() * 6 - 3, tilt: rand(), torsion: rand() - 0.5 }),
+  () => ({ w: rand(), x: rand(), y: rand(), z: rand() }),
+  () => [rand() - 0.5, rand() - 0.5, rand() + 0.3],
+  () => ({ rays: 6, torsionStep: 0.6, tolerance: 0.01, starScanStep: 0.2 }),
+  () => ({ resolution: 3, extent: rand() + 0.1 }),
+];
+
+// A copy of `value` with one leaf (or the whole thing) replaced by garbage.
+function mutate(value, depth) {
+  if (depth >= 2 || value === null || typeof value !== 'object' || rand() < 0.2) {
+    return depth >= 2 ? pick(numbers) : garbage(depth + 1);
+  }
+  const copy = Array.isArray(value) ? [...value] : { ...value };
+  const keys = Object.keys(copy);
+  if (keys.length === 0) return copy;
+  const k = pick(keys);
+  copy[k] = rand() < 0.6 ? mutate(copy[k], depth + 1) : garbage(depth + 1);
+  return copy;
+}
+
+// Arguments: mostly plausible with one bad, sometimes all garbage.
+const arg = (good) => (rand() < 0.7 ? good() : garbage());
+const smallOptions = () => ({ rays: 6, torsionStep: 0.6 });
+const exports = [
+  () => v.presetNames(),
+  () => v.presetDesign(arg(() => pick(v.presetNames()))),
+  () => v.defaultLimits(),
+  () => v.constraintNames(),
+  () => v.validateDesign(garbage()),
+  () => v.homeOrientation(garbage()),
+  () => v.yprToTiltTorsion(arg(() => design), garbage()),
+  () => v.tiltTorsionToYpr(arg(() => design), garbage()),
+  () => v.yprToQuaternion(garbage()),
+  () => v.quaternionToYpr(garbage()),
+  () => v.inverseKinematics(arg(() => design), arg(() => limits), garbage()),
+  () => v.inverseKinematics(garbage(), arg(() => limits), valid[2]()),
+  () => v.directKinematics(arg(() => design), arg(() => limits), garbage()),
+  () => v.jacobians(arg(() => design), arg(() => limits), garbage(), garbage()),
+  () => v.checkPose(arg(() => design), garbage(), arg(valid[2]), arg(valid[5])),
+  () => v.poseGeometry(arg(() => design), garbage(), garbage()),
+  () => new v.Design(garbage()).free(),
+  () => v.Design.preset(garbage()).free(),
+  () => {
+    const h = new v.Design(design);
+    try {
+      return h.inverseKinematics(garbage(), garbage());
+    } finally {
+      h.free();
+    }
+  },
+  () => v.workspaceSlice(arg(() => design), arg(() => limits), garbage(), garbage(), smallOptions()),
+  () => v.workspaceSlice(arg(() => design), arg(() => limits), rand() - 0.5, [0, 0], mutate(smallOptions(), 0)),
+  () => v.torsionMap(arg(() => design), arg(() => limits), garbage(), { resolution: 2 }),
+  () => v.torsionMap(arg(() => design), arg(() => limits), 0, mutate({ resolution: 2, extent: 0.5 }, 0)),
+  () => {
+    const w = new v.Workspace(arg(() => design), arg(() => limits), mutate(smallOptions(), 0));
+    try {
+      w.step();
+      w.progress();
+      return pick([() => w.mesh(garbage()), () => w.obj(garbage()), () => w.stl(garbage(), garbage())])();
+    } finally {
+      w.free();
+    }
+  },
+];
+
+test(`${CALLS} garbage calls never trap`, () => {
+  let threw = 0;
+  for (let i = 0; i < CALLS; i++) {
+    const call = pick(exports);
+    try {
+      call();
+    } catch (e) {
+      threw++;
+      if (e instanceof WebAssembly.RuntimeError || !(e instanceof Error) || !e.message) {
+        assert.fail(`call ${i} (export #${exports.indexOf(call)}): ${e?.stack ?? e}`);
+      }
+    }
+  }
+  // The loop must exercise both outcomes, and the module must still work afterwards.
+  assert.ok(threw > CALLS / 10 && threw < CALLS, `threw ${threw} of ${CALLS}`);
+  assert.equal(v.inverseKinematics(design, limits, v.homeOrientation(design))[0].valid, true);
+});
