@@ -63,7 +63,7 @@ fn backward_swimming_reverses_the_phase_lag() {
     let fwd = json(&[
         "swim",
         "--duration",
-        "0",
+        "0.5",
         "--rate",
         "1",
         "--envelope-growth",
@@ -72,7 +72,7 @@ fn backward_swimming_reverses_the_phase_lag() {
     let bwd = json(&[
         "swim",
         "--duration",
-        "0",
+        "0.5",
         "--rate",
         "1",
         "--envelope-growth",
