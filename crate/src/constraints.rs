@@ -297,21 +297,12 @@ impl PoseChecker {
 /// mode: the verdict must not depend on the last bit of a libm's sin and cos.
 pub const WORKING_MODE_EPS: f64 = 1e-9;
 
-const UNREACHABLE: [Constraint; 2] = [Constraint::UnreachableLeg1, Constraint::UnreachableLeg2];
-const PER_LEG: [[Constraint; 4]; 2] = [
-    [
-        Constraint::WorkingModeLeg1,
-        Constraint::ConeB1,
-        Constraint::ConeC1,
-        Constraint::BaseB1,
-    ],
-    [
-        Constraint::WorkingModeLeg2,
-        Constraint::ConeB2,
-        Constraint::ConeC2,
-        Constraint::BaseB2,
-    ],
-];
+const UNREACHABLE: [Constraint; 2] = [Constraint::ALL[0], Constraint::ALL[1]];
+/// Working mode, cone at B, cone at C, base, of legs 1 and 2 (their order in [`Constraint::ALL`]).
+const PER_LEG: [[Constraint; 4]; 2] = {
+    let a = Constraint::ALL;
+    [[a[2], a[3], a[4], a[5]], [a[6], a[7], a[8], a[9]]]
+};
 
 /// cos and sin of the three joints θ1, θ2, θ3 (= yaw).
 #[derive(Clone, Copy, Debug, PartialEq)]

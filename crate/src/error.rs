@@ -184,3 +184,17 @@ pub(crate) fn positive(field: &str, value: f64) -> Result<f64, VertebraError> {
         })
     }
 }
+
+/// Checks that `value` is finite and not negative.
+pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, VertebraError> {
+    finite(field, value)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(VertebraError::OutOfRange {
+            field: field.to_string(),
+            expected: "non-negative",
+            got: value,
+        })
+    }
+}

@@ -83,6 +83,7 @@ test("a click on the plot moves the platform there", async () => {
   await pause(page);
   await setNumber(page, "plot-torsion", "0");
   const state = await plotState(page);
+  await page.locator("#polar-svg").scrollIntoViewIfNeeded();
   const box = await page.locator("#polar-svg").boundingBox();
   const s = (HALF - PAD) / Number(state.radius);
   const target = { x: -8, y: 6 }; // degrees in the polar plane

@@ -90,6 +90,9 @@ export class PolarPlot {
       this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
     }
     this.layers.overlay.setAttribute("clip-path", "url(#polar-clip)");
+    // Opaque, slightly overlapping cells under one group opacity: no seams between cells.
+    this.layers.overlay.setAttribute("opacity", "0.55");
+    this.layers.overlay.setAttribute("shape-rendering", "crispEdges");
     this.layers.loci.setAttribute("clip-path", "url(#polar-clip)");
     this.svg.addEventListener("click", (e) => this.click(e));
     this.onPick = () => {};
@@ -224,7 +227,7 @@ export class PolarPlot {
           if (!Number.isFinite(v)) continue;
           const [px, py] = this.toPx(map.x0 + (i - 0.5) * map.dx, map.y0 + (j + 0.5) * map.dy);
           const fill = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
-          el("rect", { x: f2(px), y: f2(py), width: w, height: h, fill, "fill-opacity": 0.55 }, g);
+          el("rect", { x: f2(px), y: f2(py), width: w, height: h, fill }, g);
         }
       }
     }
@@ -322,6 +325,21 @@ export class PolarPlot {
       span.append(sw, constraintLabel(name === "none" ? null : name));
       return span;
     });
+    const overlay = this.overlayState?.overlay;
+    if (overlay && overlay !== "none") {
+      const span = document.createElement("span");
+      const sw = document.createElement("span");
+      sw.className = "swatch";
+      sw.style.background =
+        overlay === "detA"
+          ? `linear-gradient(90deg, ${diverging(-1)}, ${diverging(0)}, ${diverging(1)})`
+          : `linear-gradient(90deg, ${[0, 0.25, 0.5, 0.75, 1].map(viridis).join(", ")})`;
+      span.append(
+        sw,
+        overlay === "detA" ? "det A: negative … 0 … positive" : "1/κ(J⁻¹): 0 singular … 1 isotropic",
+      );
+      items.push(span);
+    }
     this.legend.replaceChildren(...items);
   }
 

@@ -1,7 +1,7 @@
 //! The anguilliform gait: a wave of body bending travelling along the eel (the paper's
 //! "Biomimetic robotics" section, Figs. 1–2; refs [5], [11]).
 
-use crate::error::{finite, positive, VertebraError};
+use crate::error::{finite, non_negative, positive, VertebraError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -94,24 +94,10 @@ impl Gait {
     /// assert_eq!(g.validate().unwrap_err().field(), "wavelength");
     /// ```
     pub fn validate(self) -> Result<Self, VertebraError> {
-        finite("frequency", self.frequency)?;
-        if self.frequency < 0.0 {
-            return Err(VertebraError::OutOfRange {
-                field: "frequency".into(),
-                expected: "non-negative",
-                got: self.frequency,
-            });
-        }
+        non_negative("frequency", self.frequency)?;
         positive("wavelength", self.wavelength)?;
         finite("tailAmplitude", self.tail_amplitude)?;
-        finite("envelopeGrowth", self.envelope_growth)?;
-        if self.envelope_growth < 0.0 {
-            return Err(VertebraError::OutOfRange {
-                field: "envelopeGrowth".into(),
-                expected: "non-negative",
-                got: self.envelope_growth,
-            });
-        }
+        non_negative("envelopeGrowth", self.envelope_growth)?;
         finite("divePitch", self.dive_pitch)?;
         Ok(self)
     }

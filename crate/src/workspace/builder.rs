@@ -125,6 +125,7 @@ impl WorkspaceBuilder {
                     let warm = self.up.last().map(|p| Warm {
                         previous: &p.boundary,
                         before: j.checked_sub(2).map(|i| &self.up[i].boundary[..]),
+                        before2: j.checked_sub(3).map(|i| &self.up[i].boundary[..]),
                         slopes: &self.slopes[1],
                     });
                     let center = self.up.last().map_or([0.0, 0.0], |s| s.centroid);
@@ -157,15 +158,22 @@ impl WorkspaceBuilder {
                         continue;
                     }
                     let previous = self.down.last().unwrap_or(first);
-                    // The slice before: two down, or slice 0, or (mirror-wise) slice +1.
+                    // The slices before, continued through slice 0 to the upward ones.
                     let before = match self.down.len() {
                         0 => self.up.get(1),
                         1 => Some(first),
                         m => self.down.get(m - 2),
                     };
+                    let before2 = match self.down.len() {
+                        0 => self.up.get(2),
+                        1 => self.up.get(1),
+                        2 => Some(first),
+                        m => self.down.get(m - 3),
+                    };
                     let warm = Some(Warm {
                         previous: &previous.boundary,
                         before: before.map(|b| &b.boundary[..]),
+                        before2: before2.map(|b| &b.boundary[..]),
                         slopes: &self.slopes[if self.down.is_empty() { 0 } else { 2 }],
                     });
                     match self.trace(torsion, previous.centroid, warm) {

@@ -36,6 +36,8 @@ pub(crate) struct RayHit {
 struct Bracket {
     lo: (f64, f64, Point),
     hi: Option<(f64, f64, Violations)>,
+    /// +1 when the valid end was found last, −1 when the invalid one was.
+    last: i8,
 }
 
 /// The margin clamped to the side its validity says (the margin only guides the search;
@@ -103,7 +105,7 @@ impl Ray<'_> {
         let mut lo = (from, signed(&p, self.key), p);
         loop {
             if lo.0 >= self.t_max {
-                return Bracket { lo, hi: None };
+                return Bracket { lo, hi: None, last: 1 };
             }
             let x = (lo.0 + step).min(self.t_max);
             let q = self.at(x);
@@ -111,6 +113,7 @@ impl Ray<'_> {
                 return Bracket {
                     lo,
                     hi: Some((x, signed(&q, self.key), q.violations)),
+                    last: -1,
                 };
             }
             lo = (x, signed(&q, self.key), q);
@@ -123,10 +126,11 @@ impl Ray<'_> {
         (guess + AIM * self.tolerance).clamp(AIM * self.tolerance, MAX_STEP)
     }
 
-    /// A bracket near `guess`: walk outward from a valid guess, inward from an invalid one,
-    /// with steps the margin predicts, doubling when a prediction falls short.
+    /// A bracket near `guess` (an estimate of the boundary): first a point [`AIM`] tolerance
+    /// inside it, then walk outward from it if valid, inward if not, with steps the margin
+    /// predicts (aimed [`AIM`] past the boundary), doubling when a prediction falls short.
     fn bracket(&self, guess: f64, slope: Option<f64>, center: Point) -> Bracket {
-        let g = guess.min(self.t_max);
+        let g = (guess - AIM * self.tolerance).min(self.t_max);
         if !(g > 0.0) {
             return self.march(0.0, center, COLD_STEP);
         }
@@ -136,7 +140,7 @@ impl Ray<'_> {
             let mut lo = (g, signed(&p, self.key), p);
             loop {
                 if lo.0 >= self.t_max {
-                    return Bracket { lo, hi: None };
+                    return Bracket { lo, hi: None, last: 1 };
                 }
                 let x = (lo.0 + step).min(self.t_max);
                 let q = self.at(x);
@@ -144,10 +148,14 @@ impl Ray<'_> {
                     return Bracket {
                         lo,
                         hi: Some((x, signed(&q, self.key), q.violations)),
+                        last: -1,
                     };
                 }
-                step = self.predicted(q.slack(self.key), slope).max(2.0 * step);
-                lo = (x, signed(&q, self.key), q);
+                // The last two points measure the slope: a secant step, at least doubling.
+                let f = signed(&q, self.key);
+                let local = ((lo.1 - f) / (x - lo.0)).abs();
+                step = self.predicted(f, Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope)).max(2.0 * step);
+                lo = (x, f, q);
             }
         }
         let mut hi = (g, signed(&p, self.key), p.violations);
@@ -157,6 +165,7 @@ impl Ray<'_> {
                 return Bracket {
                     lo: (0.0, signed(&center, self.key), center),
                     hi: Some(hi),
+                    last: 1,
                 };
             }
             let q = self.at(x);
@@ -164,10 +173,13 @@ impl Ray<'_> {
                 return Bracket {
                     lo: (x, signed(&q, self.key), q),
                     hi: Some(hi),
+                    last: 1,
                 };
             }
-            step = self.predicted(q.slack(self.key), slope).max(2.0 * step);
-            hi = (x, signed(&q, self.key), q.violations);
+            let f = signed(&q, self.key);
+            let local = ((hi.1 - f) / (hi.0 - x)).abs();
+            step = self.predicted(f, Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope)).max(2.0 * step);
+            hi = (x, f, q.violations);
         }
     }
 
@@ -180,11 +192,13 @@ impl Ray<'_> {
         &self,
         lo: (f64, f64, Point),
         hi: (f64, f64, Violations),
+        mut last: i8,
     ) -> (f64, Point, f64, Violations, f64) {
         let (mut lo_t, mut flo, mut plo) = lo;
         let (mut hi_t, mut fhi, mut vhi) = hi;
+        // Unweighted values, for the slope.
+        let (mut raw_lo, mut raw_hi) = (flo, fhi);
         let tol = self.tolerance;
-        let mut last: i8 = 0; // +1: lo moved, −1: hi moved
         let mut same = 0;
         while hi_t - lo_t > tol {
             let w = hi_t - lo_t;
@@ -214,13 +228,14 @@ impl Ray<'_> {
                 same = 0;
             }
             last = side;
+            let f = signed(&q, self.key);
             if side > 0 {
-                (lo_t, flo, plo) = (x, signed(&q, self.key), q);
+                (lo_t, flo, plo, raw_lo) = (x, f, q, f);
             } else {
-                (hi_t, fhi, vhi) = (x, signed(&q, self.key), q.violations);
+                (hi_t, fhi, vhi, raw_hi) = (x, f, q.violations, f);
             }
         }
-        (lo_t, plo, hi_t, vhi, (flo - fhi) / (hi_t - lo_t))
+        (lo_t, plo, hi_t, vhi, (raw_lo - raw_hi) / (hi_t - lo_t))
     }
 
     /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
@@ -251,6 +266,7 @@ impl Ray<'_> {
                         let b = Bracket {
                             lo: (prev, signed(&p, self.key), p),
                             hi: Some((t, signed(&q, self.key), q.violations)),
+                            last: -1,
                         };
                         hit = self.finish(b);
                         hit.star = false;
@@ -292,7 +308,7 @@ impl Ray<'_> {
                 star: true,
             },
             Some(hi) => {
-                let (t, point, _, vhi, slope) = self.refine(b.lo, hi);
+                let (t, point, _, vhi, slope) = self.refine(b.lo, hi, b.last);
                 RayHit {
                     t,
                     point,
@@ -334,6 +350,8 @@ pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
 pub(crate) struct Warm<'a> {
     pub previous: &'a [BoundaryPoint],
     pub before: Option<&'a [BoundaryPoint]>,
+    /// The one before that (quadratic extrapolation).
+    pub before2: Option<&'a [BoundaryPoint]>,
     pub slopes: &'a [f64],
 }
 
@@ -376,8 +394,14 @@ pub(crate) fn trace(
         let (guess, slope) = match warm {
             Some(w) => {
                 let p = &w.previous[k];
-                let q = w.before.map_or(*p, |b| b[k]);
-                let guess = project([2.0 * p.x - q.x, 2.0 * p.y - q.y]);
+                let guess = match (w.before, w.before2) {
+                    (Some(b), Some(b2)) => {
+                        let (q, r) = (&b[k], &b2[k]);
+                        project([3.0 * (p.x - q.x) + r.x, 3.0 * (p.y - q.y) + r.y])
+                    }
+                    (Some(b), None) => project([2.0 * p.x - b[k].x, 2.0 * p.y - b[k].y]),
+                    _ => project([p.x, p.y]),
+                };
                 let s = w.slopes[k];
                 (Some(guess), if s.is_finite() { Some(s) } else { running_slope })
             }
