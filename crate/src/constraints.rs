@@ -14,9 +14,20 @@ use nalgebra::Matrix3;
 pub struct PoseChecker {
     design: Design,
     cos_cone: f64,
-    base_clearance: f64,
+    legs: [LegScales; 2],
     rod_clearance_sq: f64,
     margin: f64,
+}
+
+/// The per-leg factors that normalise each constraint's slack (precomputed reciprocals).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LegScales {
+    /// 1 / (L_i ρ_i): B_ii / (L_i ρ_i) is the cosine of the crank–rod angle's complement.
+    inv_l_rho: f64,
+    /// 1 / ρ_i: r_i·axis / ρ_i is the cosine of the rod's angle to a cone axis.
+    inv_rho: f64,
+    /// base_clearance / L_i: sin θ_i + this ≥ 0 is the crank–base constraint.
+    base_over_l: f64,
 }
 
 /// The state of legs 1 and 2 at one pose: B_i, C_i and the derived vectors of the paper's
@@ -95,7 +106,11 @@ impl PoseChecker {
         PoseChecker {
             design: *design,
             cos_cone: limits.cone_limit.cos(),
-            base_clearance: limits.base_clearance,
+            legs: design.legs().map(|leg| LegScales {
+                inv_l_rho: 1.0 / (leg.crank_length * leg.rod_length),
+                inv_rho: 1.0 / leg.rod_length,
+                base_over_l: limits.base_clearance / leg.crank_length,
+            }),
             rod_clearance_sq: limits.rod_clearance * limits.rod_clearance,
             margin: limits.singularity_margin,
         }
@@ -153,36 +168,20 @@ impl PoseChecker {
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
         for (i, s) in states.iter().enumerate() {
             let leg = &d.legs()[i];
-            let rho = leg.rod_length;
-            // B_ii = (l × r)·i = (i × l)·r: the working mode (DESIGN.md erratum).
-            let b_ii = leg.axis.cross(&s.l).dot(&s.r);
-            let cos_b = d.knee_cone_axis(i, s.l).dot(&s.r);
-            let cos_c = s.r.dot(&z_m);
-            let sin_theta = joints.sin[i];
-            let [wm, cone_b, cone_c, base] = PER_LEG[i];
+            let k = &self.legs[i];
+            // B_ii = (l × r)·i = (i × l)·r: the working mode (DESIGN.md erratum). A serially
+            // singular leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its
+            // working mode, whatever the rounding of its sign.
+            let mode = leg.axis.cross(&s.l).dot(&s.r) * k.inv_l_rho;
+            let cone_b = d.knee_cone_axis(i, s.l).dot(&s.r) * k.inv_rho - self.cos_cone;
+            let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
+            let base = joints.sin[i] + k.base_over_l;
+            let [c_mode, c_cone_b, c_cone_c, c_base] = PER_LEG[i];
             let checks = [
-                (
-                    wm,
-                    // A serially singular leg (B_ii = 0, e.g. the degenerate direct solutions)
-                    // is not in its working mode, whatever the rounding of its sign.
-                    b_ii > WORKING_MODE_EPS * leg.crank_length * rho,
-                    b_ii / (leg.crank_length * rho),
-                ),
-                (
-                    cone_b,
-                    cos_b >= self.cos_cone * rho,
-                    cos_b / rho - self.cos_cone,
-                ),
-                (
-                    cone_c,
-                    cos_c >= self.cos_cone * rho,
-                    cos_c / rho - self.cos_cone,
-                ),
-                (
-                    base,
-                    leg.crank_length * sin_theta >= -self.base_clearance,
-                    sin_theta + self.base_clearance / leg.crank_length,
-                ),
+                (c_mode, mode > WORKING_MODE_EPS, mode),
+                (c_cone_b, cone_b >= 0.0, cone_b),
+                (c_cone_c, cone_c >= 0.0, cone_c),
+                (c_base, base >= 0.0, base),
             ];
             for (c, ok, slack) in checks {
                 if !out.record::<FULL>(c, ok, slack) {

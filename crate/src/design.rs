@@ -419,7 +419,7 @@ impl Design {
     pub fn knee_cone_axis(&self, i: usize, l: Vec3) -> Vec3 {
         let leg = &self.legs[i];
         let c = self.knee_cone[i];
-        let l_hat = l / leg.crank_length;
+        let l_hat = l * (1.0 / leg.crank_length);
         c.x * l_hat + c.y * leg.axis.cross(&l_hat) + c.z * leg.axis
     }
 

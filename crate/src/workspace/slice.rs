@@ -421,7 +421,11 @@ pub(crate) fn trace(
         };
         let scan = Scan { step: scan_step, ray: k, ray_spacing };
         if TRACE.load(std::sync::atomic::Ordering::Relaxed) { eprintln!("ray {k} guess {guess:?} slope {slope:?}"); }
+        let before_n = C_FULL.load(std::sync::atomic::Ordering::Relaxed);
         let hit = ray.hit(guess, slope, center_point, scan);
+        let used = (C_FULL.load(std::sync::atomic::Ordering::Relaxed) - before_n).min(15);
+        HIST[used].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        if used >= 8 && TRACE2.load(std::sync::atomic::Ordering::Relaxed) { eprintln!("torsion {torsion:.4} ray {k} used {used} guess {guess:?} t {} warm {}", hit.t, warm.is_some()); }
         if hit.slope.is_some() {
             running_slope = hit.slope;
         }
@@ -458,3 +462,5 @@ pub static C_FULL: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsi
 pub static C_FAST: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 pub static C_IN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 pub static TRACE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+pub static HIST: [std::sync::atomic::AtomicUsize; 16] = [const { std::sync::atomic::AtomicUsize::new(0) }; 16];
+pub static TRACE2: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
