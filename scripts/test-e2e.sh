@@ -15,4 +15,6 @@ trap 'kill "$server" 2>/dev/null || true; rm -f "$url_file"' EXIT
 for _ in $(seq 50); do [ -s "$url_file" ] && break; sleep 0.1; done
 BASE_URL=$(cat "$url_file")
 echo "[test-e2e] serving web/dist at $BASE_URL" >&2
+# The page's pure modules (URL state schema, palette, export records) first: no browser needed.
+node --test tests/web/
 BASE_URL="$BASE_URL" node --test --test-concurrency=1 tests/e2e/

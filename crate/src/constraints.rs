@@ -164,6 +164,7 @@ impl PoseChecker {
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
+            slacks: [f64::NAN; 13],
         };
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
         for (i, s) in states.iter().enumerate() {
@@ -236,6 +237,7 @@ impl PoseChecker {
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
+            slacks: [f64::NAN; 13],
         };
         let mut states = [LegState::ZERO; 2];
         for (i, leg) in d.legs().iter().enumerate() {
@@ -343,6 +345,10 @@ pub struct Evaluation {
     pub violations: Violations,
     /// The smallest normalised slack.
     pub margin: f64,
+    /// Each constraint's normalised slack by [`Constraint::code`] (NaN where not evaluated):
+    /// the workspace search follows the slack of the constraint that stops a ray, smooth where
+    /// the minimum has kinks.
+    pub slacks: [f64; 13],
 }
 
 impl Evaluation {
@@ -350,6 +356,7 @@ impl Evaluation {
     #[inline]
     fn record<const FULL: bool>(&mut self, c: Constraint, ok: bool, slack: f64) -> bool {
         self.margin = self.margin.min(slack);
+        self.slacks[c as usize] = slack;
         if !ok {
             self.violations = self.violations.with(c);
         }

@@ -198,3 +198,16 @@ pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, VertebraError
         })
     }
 }
+
+/// Checks that a finite `value` lies in [lo, hi].
+pub(crate) fn within(field: &str, value: f64, lo: f64, hi: f64) -> Result<f64, VertebraError> {
+    if (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        Err(VertebraError::OutOfRange {
+            field: field.to_string(),
+            expected: "within its documented bounds (see the field's doc)",
+            got: value,
+        })
+    }
+}

@@ -46,6 +46,48 @@ impl Default for Limits {
 }
 
 impl Limits {
+    /// Limits chosen so that the parallel-actuators workspace (the paper's last section) comes
+    /// as close as it can to the ranges the paper quotes for its prototype, whose limits it
+    /// does not publish: base clearance L sin 17° = (√2/2) sin 17° ≈ 0.2067 (θ_i ≥ −17°
+    /// exactly, Fig. 17), a 35° cone, rods 0.1 apart, margin 0.05.
+    ///
+    /// The paper's θ3 is measured from home (yaw − π/4): its range is centred on 0 and home is
+    /// yaw = π/4. Found by a grid search over the cone (20°–45°), the rod clearance (0–1.4) and
+    /// the margin (0.05–1) at 0.5° torsion steps; the cone fixes θ_max, θ3 and torsion together
+    /// and the other two barely bind. At the paper's resolution (1°, 360 rays, 0.01°):
+    ///
+    /// | range | paper | these limits | residual |
+    /// |---|---|---|---|
+    /// | θ1, θ2 | [−17°, 38°] | [−17.00°, 38.13°] | +0.13° |
+    /// | θ3 − π/4 | [−35°, 35°] | [−30.44°, 30.18°] | 4.6°, 4.8° short |
+    /// | torsion | [−18°, 18°] | [−30°, 30°] | 12° too wide |
+    ///
+    /// No cone matches all three: in this model the torsion range and the θ3 range grow
+    /// together (θ3 ≈ torsion plus a few degrees at large tilt), so the paper's wide θ3 with a
+    /// narrow torsion cannot both hold: a 20° cone gives the paper's ±18° of torsion but
+    /// θ1 ≤ 21.9° and θ3 within ±18.1°. We match the actuated ranges θ1, θ2 instead. (The
+    /// least-squares cone over all eight bounds, 32.5°, is hardly better: residuals −2.6°,
+    /// −7°, +10°.)
+    ///
+    /// ```
+    /// use vertebra::{compute_workspace, Design, Limits, WorkspaceOptions};
+    /// let l = Limits::paper_prototype();
+    /// assert!((l.cone_limit_deg() - 35.0).abs() < 1e-12);
+    /// let o = WorkspaceOptions { rays: 36, torsion_step: 2f64.to_radians(), ..Default::default() };
+    /// let w = compute_workspace(&Design::default(), &l, &o).unwrap();
+    /// let [t1, _, t3] = w.joint_ranges_from_home.unwrap();
+    /// assert!((t1[0].to_degrees() + 17.0).abs() < 0.05 && (t1[1].to_degrees() - 38.0).abs() < 0.5);
+    /// assert!(t3[1].to_degrees() > 29.0 && t3[1].to_degrees() < 31.0);
+    /// ```
+    pub fn paper_prototype() -> Self {
+        Limits {
+            cone_limit: 35f64.to_radians(),
+            base_clearance: std::f64::consts::FRAC_1_SQRT_2 * 17f64.to_radians().sin(),
+            rod_clearance: 0.1,
+            singularity_margin: 0.05,
+        }
+    }
+
     /// The cone half-angle in degrees.
     ///
     /// ```

@@ -266,7 +266,7 @@ fn bad_input_throws_an_error_naming_the_field() {
     }
     let big = js_sys::Array::new_with_length(100_000_000);
     let m = message(wasm::direct_kinematics(js(&spec), js(&limits), big.into()));
-    assert!(m.starts_with("theta[0]:"), "{m}");
+    assert!(m.starts_with("theta: an array of 100000000 entries"), "{m}");
     let m = message(wasm::quaternion_to_ypr(js(
         &json!({"w": 0, "x": 0, "y": 0, "z": 0}),
     )));

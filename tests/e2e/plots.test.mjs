@@ -72,7 +72,9 @@ test("the torsion slider redraws the slice the core computes", async () => {
     return (performance.now() - t0) / 40;
   });
   const sliceMs = Number(await page.getAttribute("#polar-svg", "data-slice-ms"));
-  console.log(`# live update (2 slices + pose + SVG): ${ms.toFixed(2)} ms; slices alone ${sliceMs.toFixed(2)} ms`);
+  console.log(
+    `# live update (2 slices + pose + SVG): ${ms.toFixed(2)} ms; slices alone ${sliceMs.toFixed(2)} ms`,
+  );
   await page.locator("#polar-svg").screenshot({ path: "tests/e2e/screenshots/polar-12.png" });
   assert.deepEqual(problems, []);
   await context.close();
@@ -98,7 +100,10 @@ test("a click on the plot moves the platform there", async () => {
   assert.ok(Math.abs(tt[1] * Math.sin(tt[0] / DEG) - target.y) < tol, `y ${tt}`);
   assert.ok(Math.abs(tt[2]) < 1e-9);
   assert.notEqual(await page.getAttribute("#vertebra-canvas", "data-pose"), poseBefore);
-  const marker = await page.$eval("#polar-pose", (c) => [Number(c.getAttribute("cx")), Number(c.getAttribute("cy"))]);
+  const marker = await page.$eval("#polar-pose", (c) => [
+    Number(c.getAttribute("cx")),
+    Number(c.getAttribute("cy")),
+  ]);
   assert.ok(Math.hypot(marker[0] - (HALF + target.x * s), marker[1] - (HALF - target.y * s)) < 2);
   assert.deepEqual(problems, []);
   await context.close();
@@ -116,17 +121,23 @@ test("the −ψ slice mirrored lies on the +ψ slice (Fig. 19 symmetry)", async 
   const segDist = ([px, py], [ax, ay], [bx, by]) => {
     const dx = bx - ax;
     const dy = by - ay;
-    const t = Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy || 1)));
+    const t = Math.max(
+      0,
+      Math.min(1, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy || 1)),
+    );
     return Math.hypot(px - ax - t * dx, py - ay - t * dy);
   };
   let worst = 0;
   for (const p of mirror) {
     let d = Number.POSITIVE_INFINITY;
-    for (let k = 0; k + 1 < boundary.length; k++) d = Math.min(d, segDist(p, boundary[k], boundary[k + 1]));
+    for (let k = 0; k + 1 < boundary.length; k++)
+      d = Math.min(d, segDist(p, boundary[k], boundary[k + 1]));
     worst = Math.max(worst, d);
   }
   assert.ok(worst < 1.0, `mirror off by ${worst} px`);
-  await page.locator("#polar-svg").screenshot({ path: "tests/e2e/screenshots/polar-18-mirror.png" });
+  await page
+    .locator("#polar-svg")
+    .screenshot({ path: "tests/e2e/screenshots/polar-18-mirror.png" });
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -135,7 +146,10 @@ test("SVG and PNG exports produce files that parse", async () => {
   const { page, problems, context } = await openPage(env);
   await pause(page);
   await setNumber(page, "plot-torsion", "5");
-  const [svgDownload] = await Promise.all([page.waitForEvent("download"), page.click("#export-svg")]);
+  const [svgDownload] = await Promise.all([
+    page.waitForEvent("download"),
+    page.click("#export-svg"),
+  ]);
   assert.match(svgDownload.suggestedFilename(), /\.svg$/);
   const svgText = readFileSync(await svgDownload.path(), "utf8");
   const parsed = await page.evaluate((text) => {
@@ -153,7 +167,10 @@ test("SVG and PNG exports produce files that parse", async () => {
   assert.equal(parsed.meta.torsionDeg, 5);
   assert.equal(parsed.meta.design, "parallel-actuators");
 
-  const [pngDownload] = await Promise.all([page.waitForEvent("download"), page.click("#export-png")]);
+  const [pngDownload] = await Promise.all([
+    page.waitForEvent("download"),
+    page.click("#export-png"),
+  ]);
   const png = readFileSync(await pngDownload.path());
   assert.deepEqual([...png.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10]);
   assert.equal(png.readUInt32BE(16), 1200); // IHDR width
@@ -169,7 +186,8 @@ test("SVG and PNG exports produce files that parse", async () => {
     g.drawImage(img, 0, 0, 60, 60);
     const d = g.getImageData(0, 0, 60, 60).data;
     const colours = new Set();
-    for (let i = 0; i < d.length; i += 4) colours.add(`${d[i] >> 4},${d[i + 1] >> 4},${d[i + 2] >> 4}`);
+    for (let i = 0; i < d.length; i += 4)
+      colours.add(`${d[i] >> 4},${d[i + 1] >> 4},${d[i + 2] >> 4}`);
     return colours.size;
   }, png.toString("base64"));
   assert.ok(decoded > 10, "the PNG is nearly uniform");

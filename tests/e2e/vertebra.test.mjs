@@ -21,7 +21,10 @@ const dataNumbers = async (page, key) =>
 
 test("loads with no console or page error, interactive quickly, canvas not blank", async () => {
   const { page, problems, readyMs, context } = await openPage(env);
-  console.log(`# time to interactive: ${readyMs} ms`);
+  const inPage = Number(await page.getAttribute("body", "data-ready-ms"));
+  console.log(
+    `# time to interactive: ${inPage} ms from navigation start (${readyMs} ms seen by the test)`,
+  );
   await page.waitForTimeout(500);
   const shot = await shoot(page, "#vertebra-canvas", "vertebra-open");
   assert.ok(shot.std > 8, `canvas looks blank (luminance std ${shot.std.toFixed(2)})`);
@@ -29,6 +32,31 @@ test("loads with no console or page error, interactive quickly, canvas not blank
     path: join(repo, "tests/e2e/screenshots/page-open.png"),
     fullPage: true,
   });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("hovering a part names it", async () => {
+  const { page, problems, context } = await openPage(env);
+  await pause(page);
+  await page.click("#home-pose");
+  // Sweep the canvas until the label names leg 3 (the green column under the centre O).
+  const box = await page.locator("#vertebra-canvas").boundingBox();
+  const names = new Set();
+  for (let fx = 0.3; fx <= 0.7; fx += 0.04) {
+    for (let fy = 0.3; fy <= 0.8; fy += 0.05) {
+      await page.mouse.move(box.x + fx * box.width, box.y + fy * box.height);
+      if (await page.isVisible("#hover-label")) names.add(await page.textContent("#hover-label"));
+    }
+  }
+  assert.ok(
+    [...names].some((n) => n.startsWith("leg 3")),
+    [...names].join(" | "),
+  );
+  assert.ok(
+    [...names].some((n) => n.includes("leg 1") || n.includes("leg 2")),
+    [...names].join(" | "),
+  );
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -74,6 +102,50 @@ test("the Fig. 14 pose set through the UI shows the core's joints and Jacobians"
   await context.close();
 });
 
+test("tilt-and-torsion input gives the core's orientation and joints", async () => {
+  const { page, problems, context } = await openPage(env);
+  await pause(page);
+  await page.check('input[name="drive"][value="tt"]');
+  await setNumber(page, "azimuth", "120");
+  await setNumber(page, "tilt", "12");
+  await setNumber(page, "torsion", "-8");
+  const ref = await reference();
+  const design = ref.presetDesign("parallel-actuators");
+  const ypr = ref.tiltTorsionToYpr(design, {
+    azimuth: 120 / DEG,
+    tilt: 12 / DEG,
+    torsion: -8 / DEG,
+  });
+  const shown = (await dataNumbers(page, "ypr")).map((x) => x / DEG);
+  assert.ok(Math.abs(shown[0] - ypr.yaw) < 1e-12);
+  assert.ok(Math.abs(shown[1] - ypr.pitch) < 1e-12);
+  assert.ok(Math.abs(shown[2] - ypr.roll) < 1e-12);
+  const inv = ref.inverseKinematics(design, ref.defaultLimits(), ypr)[0];
+  const theta = (await dataNumbers(page, "theta")).map((x) => x / DEG);
+  for (let i = 0; i < 3; i++) assert.ok(Math.abs(theta[i] - inv.theta[i]) < 1e-12);
+  // The yaw/pitch/roll sliders follow the other representation.
+  assert.ok(Math.abs(Number(await page.inputValue("#yaw")) - ypr.yaw * DEG) < 0.01);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("out-of-range or unreachable input is clamped or reported, never an error", async () => {
+  const { page, problems, context } = await openPage(env);
+  await pause(page);
+  await page.check('input[name="drive"][value="tt"]');
+  await setNumber(page, "azimuth", "90");
+  await setNumber(page, "tilt", "500");
+  await setNumber(page, "torsion", "-1e9");
+  assert.equal(await page.inputValue("#tilt"), "90");
+  assert.equal(await page.inputValue("#torsion"), "-90");
+  assert.match(await page.getAttribute("#violations", "data-names"), /unreachable/);
+  assert.match(await page.textContent("#solution-list"), /No assembly reaches this pose/);
+  await page.click("#home-pose");
+  assert.equal(await page.getAttribute("#violations", "data-names"), "");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test("direct kinematics lists the four solutions of Fig. 13 and switching redraws the pose", async () => {
   const { page, problems, context } = await openPage(env);
   await pause(page);
@@ -89,6 +161,7 @@ test("direct kinematics lists the four solutions of Fig. 13 and switching redraw
   const ypr = (await dataNumbers(page, "ypr")).map((x) => x / DEG);
   assert.ok(Math.abs(ypr[1] - example.solutions[0].pitch) < 1e-5);
   assert.ok(Math.abs(ypr[2] - example.solutions[0].roll) < 1e-5);
+  assert.equal(await page.isVisible("#singular-banner"), false);
   const before = await shoot(page, "#vertebra-canvas", "direct-solution-1");
   const poseBefore = await page.getAttribute("#vertebra-canvas", "data-pose");
   // Pick the assembly-mode twin (roll ≈ −1.568).
@@ -105,6 +178,9 @@ test("direct kinematics lists the four solutions of Fig. 13 and switching redraw
   assert.notEqual(poseAfter, poseBefore);
   const roll = JSON.parse(poseAfter).ypr.roll / DEG;
   assert.ok(Math.abs(roll - example.solutions[1].roll) < 1e-5);
+  // The twin sits next to a serial singularity (det B ≈ 0): announced.
+  assert.equal(await page.isVisible("#singular-banner"), true);
+  assert.match(await page.textContent("#singular-banner"), /singularity/);
   const after = await shoot(page, "#vertebra-canvas", "direct-solution-twin");
   assert.ok(thumbDistance(before, after) > 0.5, "the drawing did not change");
   assert.deepEqual(problems, []);
@@ -150,7 +226,10 @@ test("Play animates at display rate inside the workspace", async () => {
         requestAnimationFrame(step);
       }),
   );
-  console.log(`# animation: ${fps.toFixed(1)} frames/s`);
+  const stepMs = await page.getAttribute("#play", "data-step-ms");
+  console.log(
+    `# animation: ${fps.toFixed(1)} frames/s; JS per step ${stepMs} ms (the rest is drawing)`,
+  );
   assert.notEqual(await page.getAttribute("#vertebra-canvas", "data-pose"), first);
   assert.equal(await page.getAttribute("#violations", "data-names"), "");
   assert.deepEqual(problems, []);

@@ -2,7 +2,7 @@
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { after, before, test } from "node:test";
-import { openPage, pause, setup, shoot } from "./harness.mjs";
+import { openPage, pause, setNumber, setup, shoot } from "./harness.mjs";
 import { reference } from "./reference.mjs";
 
 const DEG = 180 / Math.PI;
@@ -20,7 +20,9 @@ const done = (page) => page.waitForSelector("body[data-workspace='done']", { tim
 
 /** A lil-gui controller's input by its label. */
 const guiInput = (page, label, kind = "input") =>
-  page.locator(".lil-gui .controller", { has: page.locator(".name", { hasText: label }) }).locator(kind);
+  page
+    .locator(".lil-gui .lil-controller", { has: page.locator(".lil-name", { hasText: label }) })
+    .locator(kind);
 
 test("the workspace is computed in the worker and its ranges equal the core's", async () => {
   const { page, problems, context } = await openPage(env);
@@ -30,7 +32,8 @@ test("the workspace is computed in the worker and its ranges equal the core's", 
   const ranges = JSON.parse(await page.getAttribute("#joint-ranges", "data-ranges"));
   const w = ref.computeWorkspace(ref.presetDesign("parallel-actuators"), ref.defaultLimits());
   for (let i = 0; i < 3; i++) {
-    for (let k = 0; k < 2; k++) assert.ok(Math.abs(ranges.joints[i][k] - w.jointRanges[i][k] * DEG) < 1e-9);
+    for (let k = 0; k < 2; k++)
+      assert.ok(Math.abs(ranges.joints[i][k] - w.jointRanges[i][k] * DEG) < 1e-9);
   }
   assert.ok(Math.abs(ranges.torsion[1] - w.torsionRange[1] * DEG) < 1e-9);
   const text = await page.textContent("#joint-ranges");
@@ -45,7 +48,8 @@ test("the workspace is computed in the worker and its ranges equal the core's", 
   // The joint-space marker is the current joints minus home.
   const point = (await page.getAttribute("#space-canvas", "data-point")).split(",").map(Number);
   const theta = (await page.getAttribute("#readouts", "data-theta")).split(",").map(Number);
-  for (let i = 0; i < 3; i++) assert.ok(Math.abs(point[i] - (theta[i] - w.homeJoints[i] * DEG)) < 1e-3);
+  for (let i = 0; i < 3; i++)
+    assert.ok(Math.abs(point[i] - (theta[i] - w.homeJoints[i] * DEG)) < 1e-3);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -124,12 +128,17 @@ test("limits and design are editable: live slice, worker recompute, broken parts
         requestAnimationFrame(step);
       }),
   );
-  console.log(`# longest main-thread frame gap during the worker's recompute: ${gaps.toFixed(0)} ms`);
+  console.log(
+    `# longest main-thread frame gap during the worker's recompute: ${gaps.toFixed(0)} ms`,
+  );
   const ranges = JSON.parse(await page.getAttribute("#joint-ranges", "data-ranges"));
   const limits = { ...ref.defaultLimits(), coneLimit: 30 / DEG };
   const w = ref.computeWorkspace(ref.presetDesign("parallel-actuators"), limits);
   assert.ok(Math.abs(ranges.torsion[1] - w.torsionRange[1] * DEG) < 1e-9);
-  // A very small cone breaks the pose: the readout names the cones, the view shows red.
+  // A very small cone breaks a tilted pose: the readout names the cones, the view shows red.
+  await page.click("#home-pose");
+  await setNumber(page, "pitch", "10");
+  assert.equal(await page.getAttribute("#violations", "data-names"), "");
   await cone.fill("6");
   await cone.press("Enter");
   const broken = await page.getAttribute("#violations", "data-names");
@@ -145,12 +154,21 @@ test("limits and design are editable: live slice, worker recompute, broken parts
   const inv = ref.inverseKinematics(o, { ...limits, coneLimit: 6 / DEG }, home)[0];
   for (let i = 0; i < 3; i++) assert.ok(Math.abs(theta[i] - inv.theta[i] * DEG) < 1e-9);
   // A custom number the core rejects is reported and not used.
-  await page.click(".lil-gui .title:has-text('Custom design')");
-  // i1 = (0, 0, 0): not an axis.
+  await page.click(".lil-gui .lil-title:has-text('Custom design')");
+  // A custom number: a longer rod 1 is a usable design (the pose follows, the workspace too).
+  await guiInput(page, "ρ1 rod").fill("1.1");
+  await guiInput(page, "ρ1 rod").press("Enter");
+  assert.equal(await page.textContent("#design-error"), "");
+  assert.equal(await page.$eval(".lil-gui select", (s) => s.value), "custom");
+  await done(page);
+  // i1 = (0, 0, 0) is not an axis: rejected, naming the field, and the design is kept.
   await guiInput(page, "i1.x").fill("0");
   await guiInput(page, "i1.x").press("Enter");
-  assert.match(await page.textContent("#design-error"), /axis/);
-  assert.equal(await page.$eval(".lil-gui select", (s) => s.value), "orthogonal-axes");
+  const before = await page.getAttribute("#readouts", "data-theta");
+  await guiInput(page, "i1.y").fill("0");
+  await guiInput(page, "i1.y").press("Enter");
+  assert.match(await page.textContent("#design-error"), /legs\[0\]\.axis/);
+  assert.equal(await page.getAttribute("#readouts", "data-theta"), before);
   await page.locator("#pane-design").screenshot({ path: "tests/e2e/screenshots/design-panel.png" });
   assert.deepEqual(problems, []);
   await context.close();

@@ -1,9 +1,9 @@
 // A randomized loop of garbage calls: every export, arguments drawn from nasty JS values and
 // from valid inputs with one leaf replaced by garbage. A call may return or throw an `Error`
 // with a message; it must never trap (`WebAssembly.RuntimeError`) nor throw a non-Error.
-import assert from 'node:assert/strict';
-import { test } from 'node:test';
-import { vertebra as v } from './helpers.mjs';
+import assert from "node:assert/strict";
+import { test } from "node:test";
+import { vertebra as v } from "./helpers.mjs";
 
 const CALLS = 100_000;
 
@@ -18,8 +18,26 @@ function rand() {
 const pick = (xs) => xs[Math.floor(rand() * xs.length)];
 
 const numbers = [
-  0, -0, 1, -1, 0.5, 3, 7, 1e-300, 1e300, -1e300, Number.MAX_VALUE, Number.MIN_VALUE,
-  2 ** 53, 2 ** 32, 4.5, Math.PI, -Math.PI, NaN, Infinity, -Infinity,
+  0,
+  -0,
+  1,
+  -1,
+  0.5,
+  3,
+  7,
+  1e-300,
+  1e300,
+  -1e300,
+  Number.MAX_VALUE,
+  Number.MIN_VALUE,
+  2 ** 53,
+  2 ** 32,
+  4.5,
+  Math.PI,
+  -Math.PI,
+  NaN,
+  Infinity,
+  -Infinity,
 ];
 const sparse = new Array(2 ** 32 - 1);
 const longArray = new Array(100_000).fill(0.5);
@@ -32,15 +50,29 @@ function garbage(depth = 0) {
     case 1:
       return (rand() - 0.5) * 10 ** Math.floor(rand() * 8);
     case 2:
-      return pick(['', 'x', 'parallel-actuators', 'workspace', 'joints', '1', '💥', 'a'.repeat(10_000)]);
+      return pick([
+        "",
+        "x",
+        "parallel-actuators",
+        "workspace",
+        "joints",
+        "1",
+        "💥",
+        "a".repeat(10_000),
+      ]);
     case 3:
       return pick([null, undefined, true, false]);
     case 4:
-      return pick([10n, -(2n ** 70n), Symbol('s'), () => 1, new Date(0), new Map([[1, 2]]), /re/]);
+      return pick([10n, -(2n ** 70n), Symbol("s"), () => 1, new Date(0), new Map([[1, 2]]), /re/]);
     case 5:
       return pick([[], [0], [0, 0], [0, 0, 0], [0, 0, 0, 0], sparse, longArray, longTyped]);
     case 6:
-      return pick([{}, { length: 3 }, Object.create(null), { yaw: 0, pitch: 0, roll: 0, extra: 1 }]);
+      return pick([
+        {},
+        { length: 3 },
+        Object.create(null),
+        { yaw: 0, pitch: 0, roll: 0, extra: 1 },
+      ]);
     case 7:
       return new Float64Array(Math.floor(rand() * 5));
     case 8:
@@ -52,7 +84,7 @@ function garbage(depth = 0) {
   }
 }
 
-const design = v.presetDesign('parallel-actuators');
+const design = v.presetDesign("parallel-actuators");
 const limits = v.defaultLimits();
 const valid = [
   () => v.presetDesign(pick(v.presetNames())),
@@ -67,7 +99,7 @@ const valid = [
 
 // A copy of `value` with one leaf (or the whole thing) replaced by garbage.
 function mutate(value, depth) {
-  if (depth >= 2 || value === null || typeof value !== 'object' || rand() < 0.2) {
+  if (depth >= 2 || value === null || typeof value !== "object" || rand() < 0.2) {
     return depth >= 2 ? pick(numbers) : garbage(depth + 1);
   }
   const copy = Array.isArray(value) ? [...value] : { ...value };
@@ -88,16 +120,56 @@ const exports = [
   () => v.constraintNames(),
   () => v.validateDesign(garbage()),
   () => v.homeOrientation(garbage()),
-  () => v.yprToTiltTorsion(arg(() => design), garbage()),
-  () => v.tiltTorsionToYpr(arg(() => design), garbage()),
+  () =>
+    v.yprToTiltTorsion(
+      arg(() => design),
+      garbage(),
+    ),
+  () =>
+    v.tiltTorsionToYpr(
+      arg(() => design),
+      garbage(),
+    ),
   () => v.yprToQuaternion(garbage()),
   () => v.quaternionToYpr(garbage()),
-  () => v.inverseKinematics(arg(() => design), arg(() => limits), garbage()),
-  () => v.inverseKinematics(garbage(), arg(() => limits), valid[2]()),
-  () => v.directKinematics(arg(() => design), arg(() => limits), garbage()),
-  () => v.jacobians(arg(() => design), arg(() => limits), garbage(), garbage()),
-  () => v.checkPose(arg(() => design), garbage(), arg(valid[2]), arg(valid[5])),
-  () => v.poseGeometry(arg(() => design), garbage(), garbage()),
+  () =>
+    v.inverseKinematics(
+      arg(() => design),
+      arg(() => limits),
+      garbage(),
+    ),
+  () =>
+    v.inverseKinematics(
+      garbage(),
+      arg(() => limits),
+      valid[2](),
+    ),
+  () =>
+    v.directKinematics(
+      arg(() => design),
+      arg(() => limits),
+      garbage(),
+    ),
+  () =>
+    v.jacobians(
+      arg(() => design),
+      arg(() => limits),
+      garbage(),
+      garbage(),
+    ),
+  () =>
+    v.checkPose(
+      arg(() => design),
+      garbage(),
+      arg(valid[2]),
+      arg(valid[5]),
+    ),
+  () =>
+    v.poseGeometry(
+      arg(() => design),
+      garbage(),
+      garbage(),
+    ),
   () => new v.Design(garbage()).free(),
   () => v.Design.preset(garbage()).free(),
   () => {
@@ -108,16 +180,50 @@ const exports = [
       h.free();
     }
   },
-  () => v.workspaceSlice(arg(() => design), arg(() => limits), garbage(), garbage(), smallOptions()),
-  () => v.workspaceSlice(arg(() => design), arg(() => limits), rand() - 0.5, [0, 0], mutate(smallOptions(), 0)),
-  () => v.torsionMap(arg(() => design), arg(() => limits), garbage(), { resolution: 2 }),
-  () => v.torsionMap(arg(() => design), arg(() => limits), 0, mutate({ resolution: 2, extent: 0.5 }, 0)),
+  () =>
+    v.workspaceSlice(
+      arg(() => design),
+      arg(() => limits),
+      garbage(),
+      garbage(),
+      smallOptions(),
+    ),
+  () =>
+    v.workspaceSlice(
+      arg(() => design),
+      arg(() => limits),
+      rand() - 0.5,
+      [0, 0],
+      mutate(smallOptions(), 0),
+    ),
+  () =>
+    v.torsionMap(
+      arg(() => design),
+      arg(() => limits),
+      garbage(),
+      { resolution: 2 },
+    ),
+  () =>
+    v.torsionMap(
+      arg(() => design),
+      arg(() => limits),
+      0,
+      mutate({ resolution: 2, extent: 0.5 }, 0),
+    ),
   () => {
-    const w = new v.Workspace(arg(() => design), arg(() => limits), mutate(smallOptions(), 0));
+    const w = new v.Workspace(
+      arg(() => design),
+      arg(() => limits),
+      mutate(smallOptions(), 0),
+    );
     try {
       w.step();
       w.progress();
-      return pick([() => w.mesh(garbage()), () => w.obj(garbage()), () => w.stl(garbage(), garbage())])();
+      return pick([
+        () => w.mesh(garbage()),
+        () => w.obj(garbage()),
+        () => w.stl(garbage(), garbage()),
+      ])();
     } finally {
       w.free();
     }

@@ -1,28 +1,28 @@
 // Shared helpers for the node suite: the package as a user loads it, the shared vectors, and a
 // JSON-tree comparison with the same rule as the Rust tests (numbers to tol, relative above 1).
-import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
+import { readFileSync } from "node:fs";
+import { createRequire } from "node:module";
 
 const require = createRequire(import.meta.url);
-const root = new URL('../../', import.meta.url);
+const root = new URL("../../", import.meta.url);
 
 /** The nodejs-target package built by scripts/build-wasm.sh. */
-export const vertebra = require(new URL('crate/pkg-node/vertebra.js', root).pathname);
+export const vertebra = require(new URL("crate/pkg-node/vertebra.js", root).pathname);
 
 /** A file of tests/vectors/, parsed. */
 export function vectors(name) {
-  return JSON.parse(readFileSync(new URL(`tests/vectors/${name}`, root), 'utf8'));
+  return JSON.parse(readFileSync(new URL(`tests/vectors/${name}`, root), "utf8"));
 }
 
 /** The package's TypeScript declarations. */
 export function declarations() {
-  return readFileSync(new URL('crate/pkg-node/vertebra.d.ts', root), 'utf8');
+  return readFileSync(new URL("crate/pkg-node/vertebra.d.ts", root), "utf8");
 }
 
 /** Throws unless `got` equals `want` with numbers within tol (relative above 1). */
-export function assertClose(got, want, tol, path = '$') {
-  if (typeof want === 'number') {
-    if (typeof got !== 'number') throw new Error(`${path}: got ${got}, want ${want}`);
+export function assertClose(got, want, tol, path = "$") {
+  if (typeof want === "number") {
+    if (typeof got !== "number") throw new Error(`${path}: got ${got}, want ${want}`);
     if (!(Math.abs(got - want) <= tol * Math.max(Math.abs(want), 1))) {
       throw new Error(`${path}: got ${got}, want ${want} ± ${tol}`);
     }
@@ -33,8 +33,8 @@ export function assertClose(got, want, tol, path = '$') {
     want.forEach((w, i) => {
       assertClose(got[i], w, tol, `${path}[${i}]`);
     });
-  } else if (want !== null && typeof want === 'object') {
-    if (got === null || typeof got !== 'object') throw new Error(`${path}: got ${got}`);
+  } else if (want !== null && typeof want === "object") {
+    if (got === null || typeof got !== "object") throw new Error(`${path}: got ${got}`);
     const keys = Object.keys(want).sort();
     const gotKeys = Object.keys(got).sort();
     if (keys.join() !== gotKeys.join()) {
@@ -53,5 +53,5 @@ export function thrown(f) {
   } catch (e) {
     return e;
   }
-  throw new Error('expected an Error, the call returned');
+  throw new Error("expected an Error, the call returned");
 }

@@ -1,22 +1,20 @@
 // Every kinematics export of the package, as a user calls it, against the shared vectors
 // (native-computed numbers) to 1e-12 and the paper's worked examples.
-import assert from 'node:assert/strict';
-import { test } from 'node:test';
-import { assertClose, vectors, vertebra as v } from './helpers.mjs';
+import assert from "node:assert/strict";
+import { test } from "node:test";
+import { assertClose, vertebra as v, vectors } from "./helpers.mjs";
 
 const limits = v.defaultLimits();
-const design = v.presetDesign('parallel-actuators');
+const design = v.presetDesign("parallel-actuators");
 
 // Degenerate direct solutions (pitch = ±π/2) have leg 1 serially singular: B_11 is 0 up to
 // rounding, so their working-mode flag depends on the libm (see /tmp/coord/wasm-notes.md).
 function withoutNoise(direct) {
-  return direct?.map((s) =>
-    s.degenerate ? { ...s, valid: null, violations: null } : s,
-  );
+  return direct?.map((s) => (s.degenerate ? { ...s, valid: null, violations: null } : s));
 }
 
-test('poses.json: inverse, Jacobians and direct kinematics equal native to 1e-12', () => {
-  const p = vectors('poses.json');
+test("poses.json: inverse, Jacobians and direct kinematics equal native to 1e-12", () => {
+  const p = vectors("poses.json");
   assert.equal(p.cases.length, 72);
   for (const [k, c] of p.cases.entries()) {
     const d = v.presetDesign(c.design);
@@ -42,7 +40,7 @@ test('poses.json: inverse, Jacobians and direct kinematics equal native to 1e-12
 });
 
 test("paper.json: the paper's Figs. 13 and 14 and the presets' home poses", () => {
-  const p = vectors('paper.json');
+  const p = vectors("paper.json");
   for (const c of p.inverse) {
     const d = v.presetDesign(c.design);
     const s = v.inverseKinematics(d, limits, c.orientation);
@@ -79,8 +77,8 @@ test("paper.json: the paper's Figs. 13 and 14 and the presets' home poses", () =
   }
 });
 
-test('presets, limits and constraint names', () => {
-  assert.deepEqual(v.presetNames(), ['parallel-actuators', 'parallel-axes', 'orthogonal-axes']);
+test("presets, limits and constraint names", () => {
+  assert.deepEqual(v.presetNames(), ["parallel-actuators", "parallel-axes", "orthogonal-axes"]);
   for (const name of v.presetNames()) {
     const d = v.presetDesign(name);
     assert.equal(d.legs.length, 2);
@@ -96,8 +94,8 @@ test('presets, limits and constraint names', () => {
   });
   const names = v.constraintNames();
   assert.equal(names.length, 13);
-  assert.equal(names[0], 'unreachable_leg1');
-  assert.equal(names[12], 'rod_rod');
+  assert.equal(names[0], "unreachable_leg1");
+  assert.equal(names[12], "rod_rod");
   // A design with a missing home gets the default one; axes are re-normalised.
   const { home, ...noHome } = design;
   assert.deepEqual(v.validateDesign(noHome).home, home);
@@ -106,7 +104,7 @@ test('presets, limits and constraint names', () => {
   assert.deepEqual(v.validateDesign(sloppy).legs[0].axis, [1, 0, 0]);
 });
 
-test('orientation conversions round-trip', () => {
+test("orientation conversions round-trip", () => {
   const ypr = { yaw: 0.7, pitch: -0.3, roll: 0.2 };
   for (const name of v.presetNames()) {
     const d = v.presetDesign(name);
@@ -121,18 +119,26 @@ test('orientation conversions round-trip', () => {
   assertClose(Math.hypot(q.w, q.x, q.y, q.z), 1, 1e-15);
   assertClose(v.quaternionToYpr(q), ypr, 1e-12);
   assertClose(v.quaternionToYpr({ w: 2, x: 0, y: 0, z: 0 }), { yaw: 0, pitch: 0, roll: 0 }, 0);
-  assertClose(v.yprToQuaternion({ yaw: Math.PI / 2, pitch: 0, roll: 0 }), {
-    w: Math.SQRT1_2,
-    x: 0,
-    y: 0,
-    z: Math.SQRT1_2,
-  }, 1e-15);
+  assertClose(
+    v.yprToQuaternion({ yaw: Math.PI / 2, pitch: 0, roll: 0 }),
+    {
+      w: Math.SQRT1_2,
+      x: 0,
+      y: 0,
+      z: Math.SQRT1_2,
+    },
+    1e-15,
+  );
 });
 
-test('inverse then direct kinematics closes the loop; the handle agrees', () => {
+test("inverse then direct kinematics closes the loop; the handle agrees", () => {
   const h = new v.Design(design);
   for (let k = 0; k < 200; k++) {
-    const tt = { azimuth: (k * 0.731) % 6.28 - 3.14, tilt: (k % 7) * 0.05, torsion: ((k % 5) - 2) * 0.05 };
+    const tt = {
+      azimuth: ((k * 0.731) % 6.28) - 3.14,
+      tilt: (k % 7) * 0.05,
+      torsion: ((k % 5) - 2) * 0.05,
+    };
     const ypr = v.tiltTorsionToYpr(design, tt);
     const inverse = v.inverseKinematics(design, limits, ypr);
     assert.deepEqual(h.inverseKinematics(limits, ypr), inverse);
@@ -152,7 +158,7 @@ test('inverse then direct kinematics closes the loop; the handle agrees', () => 
   }
 });
 
-test('Jacobians: home is isotropic for A; singular poses give nulls, not Infinity', () => {
+test("Jacobians: home is isotropic for A; singular poses give nulls, not Infinity", () => {
   const home = v.homeOrientation(design);
   const j = v.jacobians(design, limits, home, [0, 0, Math.PI / 4]);
   assertClose(j.condA, 1, 1e-12);
@@ -162,12 +168,12 @@ test('Jacobians: home is isotropic for A; singular poses give nulls, not Infinit
   const s = v.jacobians(design, limits, lock, [0, 0, 0.3]);
   assert.equal(s.jInv, null);
   assert.equal(s.condJInv, null);
-  assert.ok(['serial', 'parallel_and_serial'].includes(s.singular));
+  assert.ok(["serial", "parallel_and_serial"].includes(s.singular));
   assert.equal(JSON.stringify(JSON.parse(JSON.stringify(s))), JSON.stringify(s));
   assert.deepEqual(new v.Design(design).jacobians(limits, lock, [0, 0, 0.3]), s);
 });
 
-test('pose geometry: rods and cranks have their lengths', () => {
+test("pose geometry: rods and cranks have their lengths", () => {
   const theta = [0.1, -0.05, 0.8];
   const s = v.directKinematics(design, limits, theta)[0];
   const g = v.poseGeometry(design, s.orientation, theta);
@@ -179,14 +185,18 @@ test('pose geometry: rods and cranks have their lengths', () => {
     assertClose(dist(g.tips[i], [0, 0, 0]), design.legs[i].platformRadius, 1e-12);
   }
   assert.deepEqual(Object.keys(g).sort(), [
-    'axes',
-    'fixedFromMobile',
-    'kneeConeAxes',
-    'knees',
-    'leg3Axes',
-    'pivots',
-    'platformNormal',
-    'tips',
+    "axes",
+    "fixedFromMobile",
+    "kneeConeAxes",
+    "knees",
+    "leg3Axes",
+    "pivots",
+    "platformNormal",
+    "tips",
   ]);
-  assertClose(g.platformNormal, g.fixedFromMobile.map((row) => row[2]), 0);
+  assertClose(
+    g.platformNormal,
+    g.fixedFromMobile.map((row) => row[2]),
+    0,
+  );
 });

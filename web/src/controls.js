@@ -39,8 +39,11 @@ export class SliderRow {
       this.onInput(Number(this.range.value), "range");
     });
     this.number.addEventListener("change", () => {
-      const v = Number(this.number.value);
-      if (!Number.isFinite(v)) return;
+      const typed = Number(this.number.value);
+      if (this.number.value.trim() === "" || !Number.isFinite(typed)) return;
+      // Typed values may leave the slider's range: keep them inside it.
+      const v = Math.min(this.max, Math.max(this.min, typed));
+      if (v !== typed) this.number.value = String(v);
       this.range.value = String(v);
       this.onInput(v, "number");
     });
@@ -63,6 +66,15 @@ export class SliderRow {
 
 /** Fills a <dl> with [term, value, optional class] rows. */
 export function fillList(dl, rows) {
+  if (dl.children.length === 2 * rows.length) {
+    rows.forEach(([term, value, cls], k) => {
+      dl.children[2 * k].textContent = term;
+      const dd = dl.children[2 * k + 1];
+      dd.textContent = value;
+      dd.className = cls ?? "";
+    });
+    return;
+  }
   dl.replaceChildren(
     ...rows.flatMap(([term, value, cls]) => {
       const dt = document.createElement("dt");

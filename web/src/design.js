@@ -7,6 +7,26 @@ import "lil-gui.css";
 
 const AXES = ["x", "y", "z"];
 
+const norm = (v) => Math.hypot(v[0], v[1], v[2]);
+
+/**
+ * Editing one component at a time cannot keep i_i a unit vector and u_i ⊥ i_i (DESIGN.md, "A
+ * design"), so the panel normalises i_i and projects u_i off i_i (Gram–Schmidt) after each
+ * edit. A zero axis or a crank along its axis is left as is, for the core to reject by name.
+ */
+function orthonormalise(spec) {
+  for (const leg of spec.legs) {
+    const n = norm(leg.axis);
+    if (n < 1e-9) continue;
+    leg.axis = leg.axis.map((x) => x / n);
+    const d = leg.crank.reduce((sum, x, k) => sum + x * leg.axis[k], 0);
+    const u = leg.crank.map((x, k) => x - d * leg.axis[k]);
+    const m = norm(u);
+    if (m < 1e-9) continue;
+    leg.crank = u.map((x) => x / m);
+  }
+}
+
 export function setupDesignPanel(app, { onLive, onFinish }) {
   const { kin } = app;
   const errorBox = document.getElementById("design-error");
@@ -70,6 +90,8 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
   const legsFolder = gui.addFolder("Custom design (unit mechanism)").close();
   const applyDesign = (finish) => () => {
     try {
+      orthonormalise(spec);
+      refreshLegs();
       kin.useDesign(spec);
       choice.preset = "custom";
       presetCtl.updateDisplay();

@@ -110,7 +110,30 @@ function sliceToUi(s, names) {
   };
 }
 const DEG_AREA = (180 / Math.PI) ** 2;
-const rangesDeg = (r) => r && r.map((pair) => pair.map(toDeg));
+
+/** A slice as typed arrays in degrees; boundBy keeps the codes (255 = none). */
+function sliceCompact(s) {
+  const deg = (a) => Float64Array.from(a, toDeg);
+  return {
+    torsion: toDeg(s.torsion),
+    center: s.center.map(toDeg),
+    starShaped: s.starShaped,
+    azimuth: deg(s.azimuth),
+    tilt: deg(s.tilt),
+    x: deg(s.x),
+    y: deg(s.y),
+    boundBy: Uint8Array.from(s.boundBy),
+    joints: deg(s.joints),
+  };
+}
+
+/** The buffers of compact slices, to transfer them from the worker. */
+export function sliceBuffers(slices) {
+  return slices.flatMap((s) =>
+    [s.azimuth, s.tilt, s.x, s.y, s.boundBy, s.joints].map((a) => a.buffer),
+  );
+}
+const rangesDeg = (r) => (r ? r.map((pair) => pair.map(toDeg)) : null);
 
 const jointDistance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
@@ -325,8 +348,10 @@ export class WorkspaceJob {
   result() {
     const r = this.handle.result();
     return {
-      slices: r.slices.map((s) => sliceToUi(s, this.names)),
-      torsionRange: rangesDeg(r.torsionRange ? [r.torsionRange] : null)?.[0] ?? null,
+      // Compact (typed arrays, degrees) so the worker can transfer them without a copy.
+      slices: r.slices.map(sliceCompact),
+      constraintNames: this.names,
+      torsionRange: r.torsionRange ? r.torsionRange.map(toDeg) : null,
       jointRanges: rangesDeg(r.jointRanges),
       jointRangesFromHome: rangesDeg(r.jointRangesFromHome),
       homeJoints: r.homeJoints.map(toDeg),
@@ -339,7 +364,10 @@ export class WorkspaceJob {
   /** A surface ("workspace" or "joints") as positions in degrees and triangle indices. */
   mesh(surface) {
     const m = this.handle.mesh(surface);
-    return { positions: Float32Array.from(m.positions, toDeg), indices: Uint32Array.from(m.indices) };
+    return {
+      positions: Float32Array.from(m.positions, toDeg),
+      indices: Uint32Array.from(m.indices),
+    };
   }
 
   /** The surface as ASCII STL or OBJ text (the core's units: radians). */
@@ -351,5 +379,139 @@ export class WorkspaceJob {
 
   free() {
     this.handle.free();
+  }
+}
+
+// ---- The swimming eel (issue 6): the core's `swim` and `swimFrame`, gait in degrees. ----
+
+/** The gait as the UI shows it: amplitudes in degrees, the rest as the core has it. */
+export function gaitToUi(g) {
+  return {
+    frequency: g.frequency,
+    wavelength: g.wavelength,
+    tailAmplitudeDeg: toDeg(g.tailAmplitude),
+    envelopeGrowth: g.envelopeGrowth,
+    direction: g.direction,
+    divePitchDeg: toDeg(g.divePitch),
+    rollCompensation: g.rollCompensation,
+  };
+}
+
+export function gaitFromUi(u) {
+  return {
+    frequency: u.frequency,
+    wavelength: u.wavelength,
+    tailAmplitude: toRad(u.tailAmplitudeDeg),
+    envelopeGrowth: u.envelopeGrowth,
+    direction: u.direction,
+    divePitch: toRad(u.divePitchDeg),
+    rollCompensation: u.rollCompensation,
+  };
+}
+
+const degOrNull = (x) => (x === null || x === undefined ? null : toDeg(x));
+
+/** The core's feasibility report with every angle in degrees. */
+function swimReportToUi(r) {
+  const e = r.paperEnvelope;
+  return {
+    feasible: r.feasible,
+    vertebrae: r.vertebrae.map((v) => ({
+      index: v.index,
+      position: v.position,
+      leavesWorkspace: v.leavesWorkspace,
+      invalidIntervals: v.invalidIntervals.map((pair) => Array.from(pair)),
+      invalidFraction: v.invalidFraction,
+      worstDistance: degOrNull(v.worstDistance),
+      broken: Array.from(v.broken),
+      jointRanges: rangesDeg(v.jointRanges),
+    })),
+    maxTailAmplitude: degOrNull(r.maxTailAmplitude),
+    paperEnvelope: {
+      halfWidths: e.halfWidths.map(toDeg),
+      fits: e.fits,
+      validFraction: e.validFraction,
+      firstInvalid: e.firstInvalid && {
+        bend: e.firstInvalid.bend.map(toDeg),
+        violations: Array.from(e.firstInvalid.violations),
+      },
+    },
+  };
+}
+
+/** The eel of the current design and limits; every call reads `kin.design` and `kin.limits`. */
+export class Swimmer {
+  constructor(kin) {
+    this.kin = kin;
+    this.body = wasm.defaultBody();
+  }
+
+  defaultGaitUi() {
+    return gaitToUi(wasm.defaultGait());
+  }
+
+  /** Constraint names of a violations bitset (bit c is constraintNames()[c]). */
+  names(bits) {
+    return this.kin.constraintNames.filter((_, c) => bits & (1 << c));
+  }
+
+  /**
+   * One cycle of the gait (`samples` instants; 1 s when the frequency is 0): the joint series of
+   * every vertebra in degrees and the feasibility report in degrees.
+   */
+  cycle(gaitUi, samples = 60) {
+    const period = gaitUi.frequency > 0 ? 1 / gaitUi.frequency : 1;
+    const run = wasm.swim(this.kin.design, this.kin.limits, gaitFromUi(gaitUi), this.body, {
+      duration: period,
+      rate: samples / period,
+    });
+    return {
+      n: run.vertebrae,
+      period,
+      times: run.times,
+      theta: Float64Array.from(run.theta, toDeg), // NaN where a leg cannot reach
+      valid: run.valid,
+      boundaryDistance: Float64Array.from(run.boundaryDistance, toDeg),
+      report: swimReportToUi(run.report),
+    };
+  }
+
+  /**
+   * The eel at time t (seconds), for drawing: world poses of the wrists (metres, z along the
+   * body at rest; rotations row-major), each vertebra's parts in its own frame (design units),
+   * validity, joints and tilt-and-torsion in degrees.
+   */
+  frame(gaitUi, t) {
+    const gait = gaitFromUi(gaitUi);
+    const key = JSON.stringify(gait);
+    // A validated eel (the core's `Eel`), rebuilt when the design, limits or gait change: each
+    // frame then skips re-validating them (≈ 60 µs of the ≈ 0.1 ms of `swimFrame`).
+    if (
+      this.eel?.design !== this.kin.design ||
+      this.eel.limits !== this.kin.limits ||
+      this.eel.key !== key
+    ) {
+      const handle = new wasm.Eel(this.kin.design, this.kin.limits, gait, this.body);
+      this.eel?.handle.free();
+      this.eel = { handle, design: this.kin.design, limits: this.kin.limits, key };
+    }
+    const f = this.eel.handle.frame(t);
+    return {
+      n: f.vertebrae,
+      t,
+      bendsDeg: Float64Array.from(f.bends, toDeg),
+      positions: f.positions,
+      rotations: f.rotations,
+      valid: f.valid,
+      violations: f.violations,
+      thetaDeg: Float64Array.from(f.theta, toDeg),
+      tiltTorsionDeg: Float64Array.from(f.tiltTorsion, toDeg),
+      knees: f.knees,
+      tips: f.tips,
+      fixedFromMobile: f.fixedFromMobile,
+      headLength: this.body.headLength,
+      tailLength: this.body.tailLength,
+      spacing: this.body.spacing,
+    };
   }
 }

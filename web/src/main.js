@@ -6,6 +6,8 @@ import { Player } from "./player.js";
 import { setupPlots } from "./plots.js";
 import { PoseController } from "./pose.js";
 import { VertebraView } from "./scene.js";
+import { startShare } from "./share/index.js";
+import { setupSwim } from "./swim/index.js";
 import { WorkspacePanel } from "./workspace.js";
 
 const $ = (id) => document.getElementById(id);
@@ -13,6 +15,8 @@ const $ = (id) => document.getElementById(id);
 async function start() {
   const status = $("status");
   const kin = await loadKinematics();
+  // Design and limits from the URL first: the views and the design panel read them from kin.
+  const share = startShare(kin);
   document.body.dataset.wasmMs = performance.now().toFixed(0);
   const view = new VertebraView($("vertebra-canvas"), $("hover-label"));
   view.setDesign(kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]));
@@ -58,14 +62,17 @@ async function start() {
     onFinish: () => workspace.compute(),
   });
   workspace.compute();
+  app.swim = setupSwim(app);
+  // The rest of the URL state: pose, solution, tab, plot options; "Copy link".
+  share.attach(app);
 
   status.textContent = "Ready.";
   status.dataset.ready = "true";
   document.body.dataset.ready = "true";
   // Time from navigation start to interactive, for the e2e measurement.
   document.body.dataset.readyMs = performance.now().toFixed(0);
-  // Move on open unless the visitor prefers reduced motion.
-  if (!window.matchMedia("(prefers-reduced-motion: reduce)").matches) player.start();
+  // Move on open unless the visitor prefers reduced motion or the link gives a pose.
+  if (share.autoplay()) player.start();
   return app;
 }
 

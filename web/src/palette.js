@@ -2,15 +2,17 @@
 // with the common colour-vision deficiencies), leg 2's variant dashed so colour is never the only cue.
 
 export const CONSTRAINT_STYLE = {
-  none: { color: "#999999", label: "nothing up to tilt 180°" },
+  none: { color: "#999999", dash: "2 3", label: "nothing up to tilt 180°" },
   unreachable_leg1: { color: "#000000", label: "leg 1 cannot reach (no real inverse)" },
   unreachable_leg2: {
     color: "#000000",
     dash: "7 4",
     label: "leg 2 cannot reach (no real inverse)",
   },
-  working_mode_leg1: { color: "#7f7f7f", label: "leg 1 leaves its home working mode" },
-  working_mode_leg2: { color: "#7f7f7f", dash: "7 4", label: "leg 2 leaves its home working mode" },
+  // Bluish green, not grey: grey sat within ΔE 12 of det A's purple for deuteranopes
+  // (tests/web/palette.test.mjs simulates the deficiencies).
+  working_mode_leg1: { color: "#009e73", label: "leg 1 leaves its home working mode" },
+  working_mode_leg2: { color: "#009e73", dash: "7 4", label: "leg 2 leaves its home working mode" },
   leg3_singular: { color: "#f0e442", label: "leg 3 serial singularity (pitch → ±90°)" },
   det_a_sign: { color: "#cc79a7", label: "parallel singularity (det A sign / margin, Fig. 7)" },
   cone_b1: { color: "#0072b2", label: "joint-limit cone at B₁ (Fig. 16)" },

@@ -31,6 +31,10 @@ export function partMaterial(color, options = {}) {
 export function setBroken(material, broken) {
   material.color.setHex(broken ? BROKEN : material.userData.baseColor);
   material.emissive.setHex(broken ? 0x400000 : 0x000000);
+  // A broken cone is drawn more opaque so the red reads even when the cone is narrow.
+  if (material.userData.baseOpacity !== undefined) {
+    material.opacity = broken ? 0.6 : material.userData.baseOpacity;
+  }
 }
 
 function named(mesh, name) {
@@ -71,6 +75,7 @@ export function limitCone(color, name) {
     side: DoubleSide,
     depthWrite: false,
   });
+  material.userData.baseOpacity = 0.22;
   return named(new Mesh(geometry, material), name);
 }
 

@@ -50,7 +50,11 @@ export class Player {
     const tick = (now) => {
       if (!this.playing) return;
       const u = ((now - this.started) / 1000 / PERIOD_S) % 1;
+      const t0 = performance.now();
       this.pose.setTiltTorsion(pathPoint(u, this.scale));
+      // JS cost of one animation step (kinematics, readouts, slice and plot), for measurements.
+      this.stepMs = 0.9 * (this.stepMs ?? 0) + 0.1 * (performance.now() - t0);
+      this.button.dataset.stepMs = this.stepMs.toFixed(2);
       this.frameTimes.push(now);
       if (this.frameTimes.length > 120) this.frameTimes.shift();
       this.raf = requestAnimationFrame(tick);

@@ -3,6 +3,7 @@
 
 import { download, SliderRow } from "./controls.js";
 import { PolarPlot } from "./polar.js";
+import { pngBlobWithParams } from "./share/export.js";
 import { setupTabs } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
@@ -20,13 +21,13 @@ export function setupPlots(app) {
   });
   controls.prepend(torsionRow.row);
 
-  const state = { torsion: null, slice: null, mirror: null, map: null, mapTorsion: null };
+  const state = { torsion: null, slice: null, mirror: null, map: null, tracedAt: 0 };
   let mapTimer = 0;
 
   const recomputeMap = () => {
     const overlay = $("overlay").value;
     state.map = kin.torsionMap(state.torsion, plot.radius);
-    state.mapTorsion = state.torsion;
+    state.mapRadius = plot.radius;
     plot.draw({ ...frame(), map: state.map, overlay });
   };
 
@@ -44,9 +45,17 @@ export function setupPlots(app) {
   /** Recomputes the slices for a torsion (≈ 1 ms each) and redraws; the map follows when idle. */
   const update = (force = false) => {
     const torsion = Math.round(pose.tt.torsion * 100) / 100;
+    const t0 = performance.now();
+    // While Play runs the torsion changes every frame: retrace the slices ten times a second
+    // and move only the pose marker in between (the 3D view keeps the display rate).
+    if (!force && torsion !== state.torsion && player.playing && t0 - state.tracedAt < 100) {
+      plot.drawMarks(state.slice, frame().pose);
+      torsionRow.set(pose.tt.torsion);
+      return;
+    }
     if (force || torsion !== state.torsion) {
       state.torsion = torsion;
-      const t0 = performance.now();
+      state.tracedAt = t0;
       state.slice = kin.slice(torsion, centerFor(app.workspaceResult, torsion));
       const m = centerFor(app.workspaceResult, -torsion);
       state.mirror = mirrorSlice(kin.slice(-torsion, m));
@@ -58,6 +67,10 @@ export function setupPlots(app) {
     }
     torsionRow.set(pose.tt.torsion);
     plot.draw(frame());
+    if (plot.radius !== state.mapRadius && state.mapRadius !== undefined) {
+      clearTimeout(mapTimer);
+      mapTimer = setTimeout(recomputeMap, 60);
+    }
   };
 
   pose.subscribe(() => update());
@@ -81,13 +94,15 @@ export function setupPlots(app) {
     torsionDeg: state.torsion,
     overlay: $("overlay").value,
     rays: state.slice?.points.length ?? 0,
+    link: app.shareLink?.(),
   });
   const name = () => `vertebra-section-psi${state.torsion.toFixed(1)}`;
   $("export-svg").addEventListener("click", () =>
     download(`${name()}.svg`, plot.toSvgText(meta()), "image/svg+xml"),
   );
   $("export-png").addEventListener("click", async () => {
-    download(`${name()}.png`, await plot.toPngBlob(meta()));
+    const m = meta();
+    download(`${name()}.png`, await pngBlobWithParams(await plot.toPngBlob(m), m));
   });
 
   app.liveSlice = () => state.slice;

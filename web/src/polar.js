@@ -2,6 +2,7 @@
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
 import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
+import { diverging, viridis, zeroContour } from "./ramps.js";
 
 const NS = "http://www.w3.org/2000/svg";
 const SIZE = 600;
@@ -16,59 +17,6 @@ function el(name, attrs = {}, parent = null) {
 }
 
 const f2 = (x) => x.toFixed(2);
-
-/** Marching squares: the segments where a grid field crosses zero (singularity loci). */
-export function zeroContour(map, field) {
-  const { nx, ny, x0, y0, dx, dy } = map;
-  const v = map[field];
-  const segs = [];
-  const at = (i, j) => v[j * nx + i];
-  const lerp = (a, b, fa, fb) => a + ((b - a) * fa) / (fa - fb);
-  for (let j = 0; j + 1 < ny; j++) {
-    for (let i = 0; i + 1 < nx; i++) {
-      const c = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
-      if (c.some((x) => !Number.isFinite(x))) continue;
-      const px = [x0 + i * dx, x0 + (i + 1) * dx, x0 + (i + 1) * dx, x0 + i * dx];
-      const py = [y0 + j * dy, y0 + j * dy, y0 + (j + 1) * dy, y0 + (j + 1) * dy];
-      const cuts = [];
-      for (let e = 0; e < 4; e++) {
-        const a = e;
-        const b = (e + 1) % 4;
-        if (c[a] < 0 !== c[b] < 0) {
-          cuts.push([lerp(px[a], px[b], c[a], c[b]), lerp(py[a], py[b], c[a], c[b])]);
-        }
-      }
-      if (cuts.length >= 2) segs.push([cuts[0], cuts[1]]);
-      if (cuts.length === 4) segs.push([cuts[2], cuts[3]]);
-    }
-  }
-  return segs;
-}
-
-/** A sequential colour-blind-safe ramp (viridis, 5 stops) for t in [0, 1]. */
-function viridis(t) {
-  const stops = [
-    [68, 1, 84],
-    [59, 82, 139],
-    [33, 145, 140],
-    [94, 201, 98],
-    [253, 231, 37],
-  ];
-  const u = Math.min(Math.max(t, 0), 1) * (stops.length - 1);
-  const k = Math.min(Math.floor(u), stops.length - 2);
-  const w = u - k;
-  const c = stops[k].map((a, i) => Math.round(a + (stops[k + 1][i] - a) * w));
-  return `rgb(${c.join(",")})`;
-}
-
-/** A diverging ramp (blue – white – orange) for t in [−1, 1]. */
-function diverging(t) {
-  const u = Math.min(Math.max(t, -1), 1);
-  const end = u < 0 ? [0, 114, 178] : [230, 159, 0];
-  const w = Math.abs(u);
-  const c = end.map((a) => Math.round(255 + (a - 255) * w));
-  return `rgb(${c.join(",")})`;
-}
 
 export class PolarPlot {
   constructor(container, legend) {
@@ -90,9 +38,7 @@ export class PolarPlot {
       this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
     }
     this.layers.overlay.setAttribute("clip-path", "url(#polar-clip)");
-    // Opaque, slightly overlapping cells under one group opacity: no seams between cells.
     this.layers.overlay.setAttribute("opacity", "0.55");
-    this.layers.overlay.setAttribute("shape-rendering", "crispEdges");
     this.layers.loci.setAttribute("clip-path", "url(#polar-clip)");
     this.svg.addEventListener("click", (e) => this.click(e));
     this.onPick = () => {};
@@ -117,6 +63,7 @@ export class PolarPlot {
     const step = this.radius > 60 ? 20 : 10;
     for (let r = step; r <= this.radius + 1e-9; r += step) {
       el("circle", { cx: HALF, cy: HALF, r: f2(r * s), fill: "none", stroke: "#d9d5cc" }, g);
+      if (r > this.radius - step / 2) continue; // the outer ring meets the spoke labels
       // Ring labels along the 15° direction, clear of the spoke labels.
       const t = el(
         "text",
@@ -214,22 +161,40 @@ export class PolarPlot {
     loci.replaceChildren();
     if (!map) return;
     if (kind !== "none") {
+      // One raster image of nx × ny cells (cheaper to repaint than thousands of rects; the
+      // exported SVG embeds it as a PNG data URL).
       const values = map[kind];
       let maxAbs = 0;
-      if (kind === "detA")
+      if (kind === "detA") {
         for (const v of values) if (Number.isFinite(v)) maxAbs = Math.max(maxAbs, Math.abs(v));
-      const s = this.scale();
-      const w = f2(map.dx * s + 0.6);
-      const h = f2(map.dy * s + 0.6);
+      }
+      const canvas = document.createElement("canvas");
+      canvas.width = map.nx;
+      canvas.height = map.ny;
+      const ctx = canvas.getContext("2d");
       for (let j = 0; j < map.ny; j++) {
         for (let i = 0; i < map.nx; i++) {
           const v = values[j * map.nx + i];
           if (!Number.isFinite(v)) continue;
-          const [px, py] = this.toPx(map.x0 + (i - 0.5) * map.dx, map.y0 + (j + 0.5) * map.dy);
-          const fill = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
-          el("rect", { x: f2(px), y: f2(py), width: w, height: h, fill }, g);
+          ctx.fillStyle = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
+          ctx.fillRect(i, map.ny - 1 - j, 1, 1); // row j grows with y, image rows grow down
         }
       }
+      const [left, top] = this.toPx(map.x0 - map.dx / 2, map.y0 + (map.ny - 0.5) * map.dy);
+      const [right, bottom] = this.toPx(map.x0 + (map.nx - 0.5) * map.dx, map.y0 - map.dy / 2);
+      el(
+        "image",
+        {
+          href: canvas.toDataURL("image/png"),
+          x: f2(left),
+          y: f2(top),
+          width: f2(right - left),
+          height: f2(bottom - top),
+          preserveAspectRatio: "none",
+          "data-overlay": kind,
+        },
+        g,
+      );
     }
     for (const [field, color, label] of [
       ["detA", "#1d1d1f", "parallel singularity det A = 0 (Fig. 7)"],
@@ -260,10 +225,14 @@ export class PolarPlot {
    */
   draw({ slice, mirror, map, overlay, pose, torsion }) {
     const all = [...(slice?.points ?? []), ...(mirror?.points ?? [])];
-    this.fit(
+    const refit = this.fit(
       Math.max(0, ...all.map((p) => Math.hypot(p.x, p.y)), pose ? Math.hypot(pose.x, pose.y) : 0),
     );
-    if (map !== undefined) this.drawOverlay(map, overlay);
+    if (map !== undefined) this.overlayState = { map, overlay };
+    // A new radius moves every cell: redraw the last map at the new scale.
+    if (map !== undefined || refit) {
+      this.drawOverlay(this.overlayState?.map, this.overlayState?.overlay);
+    }
     this.drawBoundary(slice, this.layers.boundary);
     this.drawBoundary(mirror, this.layers.mirror, { dashed: true, mono: "#1d1d1f" });
     this.title.textContent = slice
@@ -313,14 +282,20 @@ export class PolarPlot {
 
   drawLegend(slice) {
     const present = new Set((slice?.points ?? []).map((p) => p.bound ?? "none"));
+    // Rebuilt only when what it lists changes.
+    const key = `${[...present].sort().join()}|${this.overlayState?.overlay}`;
+    if (key === this.legendKey) return;
+    this.legendKey = key;
     const items = [...present].sort().map((name) => {
       const style = CONSTRAINT_STYLE[name === "none" ? null : name] ?? CONSTRAINT_STYLE.none;
       const span = document.createElement("span");
       span.title = constraintLabel(name === "none" ? null : name);
       const sw = document.createElement("span");
       sw.className = "swatch";
+      // The swatch repeats the line's own dash pattern ("on off" in px).
+      const [on, off] = (style.dash ?? "").split(" ").map(Number);
       sw.style.background = style.dash
-        ? `repeating-linear-gradient(90deg, ${style.color} 0 6px, transparent 6px 10px)`
+        ? `repeating-linear-gradient(90deg, ${style.color} 0 ${on}px, transparent ${on}px ${on + off}px)`
         : style.color;
       span.append(sw, constraintLabel(name === "none" ? null : name));
       return span;
@@ -336,7 +311,9 @@ export class PolarPlot {
           : `linear-gradient(90deg, ${[0, 0.25, 0.5, 0.75, 1].map(viridis).join(", ")})`;
       span.append(
         sw,
-        overlay === "detA" ? "det A: negative … 0 … positive" : "1/κ(J⁻¹): 0 singular … 1 isotropic",
+        overlay === "detA"
+          ? "det A: negative … 0 … positive"
+          : "1/κ(J⁻¹): 0 singular … 1 isotropic",
       );
       items.push(span);
     }

@@ -130,7 +130,8 @@ export class PoseController {
       const s = this.inverseSolutions[k];
       this.workingMode = s.workingMode;
       this.chosen = k;
-      this.theta = s.theta;
+      // θ₃ is the yaw itself, as in setOrientation (the core's θ₃ can differ by an ulp).
+      this.theta = [s.theta[0], s.theta[1], this.ypr.yaw];
     }
     this.publish(true);
   }
@@ -181,6 +182,25 @@ export class PoseController {
     this.el.solutionsLegend.textContent = direct
       ? `Direct kinematics: ${items.length} solution${items.length === 1 ? "" : "s"} (Fig. 13)`
       : `Inverse kinematics: ${items.length} working mode${items.length === 1 ? "" : "s"} (Fig. 14)`;
+    const text = (s, k) =>
+      (direct
+        ? `#${k + 1} yaw ${fmt(s.orientation.yaw)}°, pitch ${fmt(s.orientation.pitch)}°, roll ${fmt(s.orientation.roll)}° · assembly ${s.assemblyMode > 0 ? "+" : "−"}${s.degenerate ? " · degenerate (Q = 1)" : ""}`
+        : `#${k + 1} modes ${modeLabel(s.workingMode)} · θ₁ ${fmt(s.theta[0])}°, θ₂ ${fmt(s.theta[1])}°`) +
+      (s.valid ? "" : " · ✗ breaks limits");
+    // Same kind and count as drawn: update in place (keeps keyboard focus on a radio, and is
+    // cheap while Play runs).
+    const shape = `${direct ? "direct" : "inverse"}:${items.length}`;
+    if (items.length > 0 && list.dataset.shape === shape) {
+      items.forEach((s, k) => {
+        const label = list.children[k];
+        label.querySelector("input").checked = k === this.chosen;
+        label.querySelector("span").textContent = text(s, k);
+        label.classList.toggle("degenerate", Boolean(s.degenerate));
+        label.classList.toggle("invalid", !s.valid);
+      });
+      return;
+    }
+    list.dataset.shape = shape;
     const rows = items.map((s, k) => {
       const label = document.createElement("label");
       label.className = "solution";
@@ -192,11 +212,8 @@ export class PoseController {
       });
       input.id = `solution-${k}`;
       input.addEventListener("change", () => this.chooseSolution(k));
-      const text = direct
-        ? `#${k + 1} yaw ${fmt(s.orientation.yaw)}°, pitch ${fmt(s.orientation.pitch)}°, roll ${fmt(s.orientation.roll)}° · assembly ${s.assemblyMode > 0 ? "+" : "−"}${s.degenerate ? " · degenerate (Q = 1)" : ""}`
-        : `#${k + 1} modes ${modeLabel(s.workingMode)} · θ₁ ${fmt(s.theta[0])}°, θ₂ ${fmt(s.theta[1])}°`;
       const span = document.createElement("span");
-      span.textContent = `${text}${s.valid ? "" : " · ✗ breaks limits"}`;
+      span.textContent = text(s, k);
       if (s.degenerate) label.classList.add("degenerate");
       if (!s.valid) label.classList.add("invalid");
       label.append(input, span);

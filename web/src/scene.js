@@ -47,10 +47,10 @@ const BROKEN_PARTS = {
   working_mode_leg2: ["crank1", "rod1"],
   leg3_singular: ["leg3"],
   det_a_sign: ["platform"],
-  cone_b1: ["coneB0"],
-  cone_b2: ["coneB1"],
-  cone_c1: ["coneC0"],
-  cone_c2: ["coneC1"],
+  cone_b1: ["coneB0", "rod0"],
+  cone_b2: ["coneB1", "rod1"],
+  cone_c1: ["coneC0", "rod0"],
+  cone_c2: ["coneC1", "rod1"],
   base_b1: ["crank0"],
   base_b2: ["crank1"],
   rod_rod: ["rod0", "rod1"],
@@ -70,9 +70,11 @@ export class VertebraView {
   constructor(canvas, hoverLabel) {
     this.canvas = canvas;
     this.hoverLabel = hoverLabel;
-    // Multisampling costs a software renderer (SwiftShader) about half its frame rate.
-    this.renderer = new WebGLRenderer({ canvas, antialias: !softwareRenderer() });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    // On a software renderer (SwiftShader) drawing is fill-rate bound: no multisampling (about
+    // half its frame rate) and three pixels rendered for four shown.
+    const software = softwareRenderer();
+    this.renderer = new WebGLRenderer({ canvas, antialias: !software });
+    this.renderer.setPixelRatio(software ? 0.75 : Math.min(window.devicePixelRatio, 2));
     this.scene = new Scene();
     this.scene.background = new Color(0xf4f2ee);
     this.camera = new PerspectiveCamera(40, 1, 0.05, 100);
@@ -123,7 +125,7 @@ export class VertebraView {
       SEMI_MAJOR,
       SEMI_MINOR,
       PLATE_THICKNESS,
-      this.material("platform", 0xd8cfbf, { transparent: true, opacity: 0.7 }),
+      this.material("platform", 0xd8cfbf, { transparent: true, opacity: 0.55 }),
       "mobile platform (through C₁, C₂ and O)",
       -Math.PI / 4, // in the mobile frame the actuators' x is (x_m − y_m)/√2 at home
     );
@@ -164,7 +166,6 @@ export class VertebraView {
         coneC: limitCone(0xe69f00, `joint-limit cone at C${n} (Fig. 16)`),
       };
       this.materials[`coneB${i}`] = leg.coneB.material;
-      this.materials[`coneB${i}`].userData.baseColor = 0x56b4e9;
       this.materials[`coneC${i}`] = leg.coneC.material;
       for (const m of Object.values(leg)) s.add(m);
       return leg;

@@ -51,11 +51,16 @@ export class SpaceView {
     this.marker = new Mesh(
       new SphereGeometry(1, 20, 14),
       // Drawn over the translucent surface so the pose is never hidden inside it.
-      new MeshStandardMaterial({ color: 0xd55e00, depthTest: false }),
+      // (transparent, so it is sorted after the surface and drawn last, by renderOrder).
+      new MeshStandardMaterial({ color: 0xd55e00, depthTest: false, transparent: true }),
     );
     this.marker.renderOrder = 10;
     this.scene.add(this.marker);
-    this.ring = new LineLoop(new BufferGeometry(), new LineBasicMaterial({ color: 0x1d1d1f }));
+    this.ring = new LineLoop(
+      new BufferGeometry(),
+      new LineBasicMaterial({ color: 0x1d1d1f, depthTest: false, transparent: true }),
+    );
+    this.ring.renderOrder = 9;
     this.scene.add(this.ring);
     this.helpers = [];
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
@@ -72,7 +77,7 @@ export class SpaceView {
     this.surface.geometry.dispose();
     this.surface.geometry = g;
     const { center, radius } = g.boundingSphere;
-    this.marker.scale.setScalar(Math.max(radius * 0.03, 0.5));
+    this.marker.scale.setScalar(Math.max(radius * 0.045, 0.5));
     for (const h of this.helpers) this.scene.remove(h);
     const size = Math.ceil((radius * 2.2) / 10) * 10;
     const grid = new GridHelper(size, size / 10, 0xb9b2a5, 0xdedad2);

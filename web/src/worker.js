@@ -2,7 +2,7 @@
 // freezes. Messages in: {type: "compute", id, design, limits, options} and
 // {type: "export", id, surface, format}; out: progress, done (with meshes), export, error.
 
-import { loadKinematics } from "./kinematics.js";
+import { loadKinematics, sliceBuffers } from "./kinematics.js";
 
 let job = null;
 let current = 0;
@@ -24,10 +24,10 @@ async function compute({ id, design, limits, options }) {
   }
   const result = job.result();
   const surfaces = { workspace: job.mesh("workspace"), joints: job.mesh("joints") };
-  postMessage(
-    { type: "done", id, result, surfaces, ms: performance.now() - started },
-    Object.values(surfaces).flatMap((m) => [m.positions.buffer, m.indices.buffer]),
-  );
+  postMessage({ type: "done", id, result, surfaces, ms: performance.now() - started }, [
+    ...Object.values(surfaces).flatMap((m) => [m.positions.buffer, m.indices.buffer]),
+    ...sliceBuffers(result.slices),
+  ]);
 }
 
 self.onmessage = async ({ data }) => {

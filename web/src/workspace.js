@@ -2,6 +2,7 @@
 // and the joint space (Fig. 21), with the joint ranges and the downloads.
 
 import { download, fillList, fmt } from "./controls.js";
+import { stlWithParams } from "./share/export.js";
 import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
 
@@ -43,6 +44,11 @@ export class WorkspacePanel {
     this.request += 1;
     this.result = null;
     this.params = { design: kin.presetName, designSpec: kin.design, limits: kin.limitsUi() };
+    // The link that reopens the page in its state at export time (share/index.js).
+    Object.defineProperty(this.params, "link", {
+      enumerable: true,
+      get: () => this.app.shareLink?.(),
+    });
     $("workspace-progress").value = 0;
     $("workspace-progress-text").textContent = "computing…";
     document.body.dataset.workspace = "computing";
@@ -106,7 +112,7 @@ export class WorkspacePanel {
       const ring = this.app.liveSlice?.();
       this.view.setPoint(
         [tilt * Math.cos(a), tilt * Math.sin(a), torsion],
-        ring && ring.points.flatMap((p) => [p.x, p.y, ring.torsion]),
+        ring ? ring.points.flatMap((p) => [p.x, p.y, ring.torsion]) : null,
       );
     } else {
       const h = this.result.homeJoints;
@@ -142,7 +148,8 @@ export class WorkspacePanel {
       format === "obj"
         ? `# vertebra ${this.surface} surface (units: radians), parameters: ${JSON.stringify(this.params)}\n`
         : "";
-    download(`vertebra-${this.surface}.${format}`, header + text, "model/" + format);
+    const body = format === "stl" ? stlWithParams(text, this.params) : text;
+    download(`vertebra-${this.surface}.${format}`, header + body, `model/${format}`);
   }
 
   exportCsv() {
@@ -151,22 +158,21 @@ export class WorkspacePanel {
       `# vertebra workspace boundary (Chablat 2008, Figs. 18-21), degrees; parameters: ${JSON.stringify(this.params)}`,
       "torsion_deg,ray,azimuth_deg,tilt_deg,x_deg,y_deg,bound_by,theta1_deg,theta2_deg,theta3_deg",
     ];
+    const names = this.result.constraintNames;
     for (const s of this.result.slices) {
-      s.points.forEach((p, k) => {
-        const j = s.joints.slice(3 * k, 3 * k + 3);
-        lines.push(
-          [s.torsion, k, p.azimuth, p.tilt, p.x, p.y, p.bound ?? "", ...j]
-            .map((v) => (typeof v === "number" ? +v.toFixed(6) : v))
-            .join(","),
-        );
-      });
+      for (let k = 0; k < s.x.length; k++) {
+        const bound = s.boundBy[k] === 255 ? "" : names[s.boundBy[k]];
+        const row = [s.torsion, k, s.azimuth[k], s.tilt[k], s.x[k], s.y[k], bound];
+        row.push(...s.joints.subarray(3 * k, 3 * k + 3));
+        lines.push(row.map((v) => (typeof v === "number" ? +v.toFixed(6) : v)).join(","));
+      }
     }
     download("vertebra-workspace.csv", `${lines.join("\n")}\n`, "text/csv");
   }
 
   exportJson() {
     if (!this.result) return;
-    const { slices, ...summary } = this.result;
+    const { slices, constraintNames: names, ...summary } = this.result;
     const json = {
       about: "vertebra workspace boundary (Chablat 2008, Figs. 18-21); angles in degrees",
       parameters: this.params,
@@ -175,10 +181,10 @@ export class WorkspacePanel {
         torsion: s.torsion,
         center: s.center,
         starShaped: s.starShaped,
-        azimuth: s.points.map((p) => p.azimuth),
-        tilt: s.points.map((p) => p.tilt),
-        boundBy: s.points.map((p) => p.bound),
-        joints: s.joints,
+        azimuth: Array.from(s.azimuth),
+        tilt: Array.from(s.tilt),
+        boundBy: Array.from(s.boundBy, (c) => (c === 255 ? null : names[c])),
+        joints: Array.from(s.joints),
       })),
     };
     download("vertebra-workspace.json", JSON.stringify(json), "application/json");

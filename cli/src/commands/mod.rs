@@ -9,7 +9,10 @@ use clap::Subcommand;
 pub mod dk;
 pub mod ik;
 pub mod jacobian;
+pub mod map;
+pub mod surface;
 pub mod swim;
+pub mod workspace;
 
 /// What to compute.
 #[derive(Subcommand, Debug, Clone)]
@@ -22,6 +25,12 @@ pub enum Command {
     Jacobian(jacobian::JacobianArgs),
     /// Swim the eel: an anguilliform gait on ten vertebrae, each checked against its workspace
     Swim(swim::SwimArgs),
+    /// The workspace, slice by slice: each ray's boundary, stopping constraint and joints
+    Workspace(workspace::WorkspaceArgs),
+    /// The workspace (or joint-space) surface as a closed triangle mesh, STL or OBJ
+    Surface(surface::SurfaceArgs),
+    /// One torsion plane on a grid: validity, first broken constraint, det A, 1/κ(J⁻¹)
+    Map(map::MapArgs),
 }
 
 impl Command {
@@ -32,6 +41,9 @@ impl Command {
             Command::Dk(args) => dk::run(args, ctx),
             Command::Jacobian(args) => jacobian::run(args, ctx),
             Command::Swim(args) => swim::run(args, ctx),
+            Command::Workspace(args) => workspace::run(args, ctx),
+            Command::Surface(args) => surface::run(args, ctx),
+            Command::Map(args) => map::run(args, ctx),
         }
     }
 }

@@ -2,7 +2,7 @@
 //! (the paper's Figs. 1 and 6; DESIGN.md, "The eel").
 
 use super::gait::Bend;
-use crate::error::{positive, VertebraError};
+use crate::error::{positive, within, VertebraError};
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
@@ -21,7 +21,8 @@ use serde::{Deserialize, Serialize};
 pub struct Body {
     /// Number of vertebrae (wrists), ≥ 1.
     pub vertebrae: usize,
-    /// Distance between successive wrist centres, metres.
+    /// Distance between successive wrist centres, metres (this and the lengths below are
+    /// in (0, 1000]).
     pub spacing: f64,
     /// Head length, from the snout to the first wrist centre, metres.
     pub head_length: f64,
@@ -55,9 +56,13 @@ impl Body {
                 got: self.vertebrae as f64,
             });
         }
-        positive("spacing", self.spacing)?;
-        positive("headLength", self.head_length)?;
-        positive("tailLength", self.tail_length)?;
+        for (field, value) in [
+            ("spacing", self.spacing),
+            ("headLength", self.head_length),
+            ("tailLength", self.tail_length),
+        ] {
+            within(field, positive(field, value)?, 1e-6, 1e3)?;
+        }
         Ok(self)
     }
 

@@ -1,9 +1,9 @@
 //! The anguilliform gait: a wave of body bending travelling along the eel (the paper's
 //! "Biomimetic robotics" section, Figs. 1–2; refs [5], [11]).
 
-use crate::error::{finite, non_negative, positive, VertebraError};
+use crate::error::{finite, non_negative, positive, within, VertebraError};
 use serde::{Deserialize, Serialize};
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 /// Which way the bending wave travels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -37,17 +37,17 @@ pub enum SwimDirection {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields, default)]
 pub struct Gait {
-    /// Tail-beat frequency f, Hz (eels cruise at about 1 Hz).
+    /// Tail-beat frequency f, Hz, in [0, 1000] (eels cruise at about 1 Hz).
     pub frequency: f64,
-    /// Wavelength λ of the bending wave, in body lengths (about 0.6 for eels).
+    /// Wavelength λ of the bending wave, in body lengths, in [0.001, 1000] (about 0.6 for eels).
     pub wavelength: f64,
-    /// Yaw amplitude of the last vertebra's bend, radians.
+    /// Yaw amplitude of the last vertebra's bend, radians, in [−π, π].
     pub tail_amplitude: f64,
-    /// Exponential growth rate of the amplitude from head to tail, ≥ 0 (0: uniform).
+    /// Exponential growth rate of the amplitude from head to tail, in [0, 100] (0: uniform).
     pub envelope_growth: f64,
     /// Forward or backward swimming.
     pub direction: SwimDirection,
-    /// Constant pitch bend of every vertebra (diving), radians.
+    /// Constant pitch bend of every vertebra (diving), radians, in [−π, π].
     pub dive_pitch: f64,
     /// Add the roll that cancels the torsion of yaw-then-pitch bending.
     pub roll_compensation: bool,
@@ -92,13 +92,29 @@ impl Gait {
     /// ```
     /// let g = vertebra::swim::Gait { wavelength: 0.0, ..Default::default() };
     /// assert_eq!(g.validate().unwrap_err().field(), "wavelength");
+    /// let g = vertebra::swim::Gait { frequency: 1e308, ..Default::default() };
+    /// assert_eq!(g.validate().unwrap_err().field(), "frequency");
     /// ```
     pub fn validate(self) -> Result<Self, VertebraError> {
-        non_negative("frequency", self.frequency)?;
-        positive("wavelength", self.wavelength)?;
-        finite("tailAmplitude", self.tail_amplitude)?;
-        non_negative("envelopeGrowth", self.envelope_growth)?;
-        finite("divePitch", self.dive_pitch)?;
+        // The bounds keep every phase and amplitude finite and meaningful (a frequency of
+        // 1e308 or a wavelength of 5e-324 would turn the bends into NaN).
+        within(
+            "frequency",
+            non_negative("frequency", self.frequency)?,
+            0.0,
+            1e3,
+        )?;
+        within(
+            "wavelength",
+            positive("wavelength", self.wavelength)?,
+            1e-3,
+            1e3,
+        )?;
+        let amplitude = finite("tailAmplitude", self.tail_amplitude)?;
+        within("tailAmplitude", amplitude, -PI, PI)?;
+        let growth = non_negative("envelopeGrowth", self.envelope_growth)?;
+        within("envelopeGrowth", growth, 0.0, 100.0)?;
+        within("divePitch", finite("divePitch", self.dive_pitch)?, -PI, PI)?;
         Ok(self)
     }
 

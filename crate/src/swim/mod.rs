@@ -149,6 +149,9 @@ pub fn sample(checker: &PoseChecker, bend: Bend) -> VertebraSample {
 pub fn boundary_distance(checker: &PoseChecker, r: &Rotation) -> Option<f64> {
     let home = checker.design().home_rotation();
     let tt = TiltTorsion::from_rotation(r, &home);
+    if !(tt.tilt.is_finite() && tt.azimuth.is_finite() && tt.torsion.is_finite()) {
+        return None;
+    }
     let valid = |tilt: f64| {
         let p = TiltTorsion::new(tt.azimuth, tilt, tt.torsion).to_rotation(&home);
         checker

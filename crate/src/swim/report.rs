@@ -116,7 +116,8 @@ fn feasible_over_a_cycle(checker: &PoseChecker, gait: &Gait, body: &Body, rate: 
     } else {
         0.0
     };
-    let steps = (period * rate).ceil().max(1.0) as usize;
+    // At most 10 000 instants per cycle, whatever the frequency.
+    let steps = (period * rate).ceil().clamp(1.0, 1e4) as usize;
     (0..steps).all(|i| {
         let t = i as f64 * period / steps as f64;
         (0..body.vertebrae).all(|k| valid(checker, &gait.bend(body.joint_position(k), t)))

@@ -3,7 +3,7 @@
 //! the `Design` handle ([`super::handle`]) that validates once.
 
 use super::types::{self, Fields, PresetName, Quaternion};
-use super::{core_error, design, known_fields, limits, parse, theta, to_js, ypr};
+use super::{core_error, known_fields, parse, to_js};
 use crate::orientation::from_quaternion;
 use crate::{Constraint, Design, Preset, TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
@@ -44,9 +44,9 @@ pub fn constraint_names() -> Vec<String> {
 /// an `Error` naming the field when the design is not usable.
 #[wasm_bindgen(js_name = validateDesign, unchecked_return_type = "DesignSpec")]
 pub fn validate_design(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
 ) -> Result<JsValue, JsError> {
-    spec_of(&design(&design_spec)?)
+    spec_of(&super::design(&design)?)
 }
 
 pub(super) fn spec_of(d: &Design) -> Result<JsValue, JsError> {
@@ -56,9 +56,9 @@ pub(super) fn spec_of(d: &Design) -> Result<JsValue, JsError> {
 /// The home orientation of a design.
 #[wasm_bindgen(js_name = homeOrientation, unchecked_return_type = "YawPitchRoll")]
 pub fn home_orientation(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
 ) -> Result<JsValue, JsError> {
-    home_of(&design(&design_spec)?)
+    home_of(&super::design(&design)?)
 }
 
 pub(super) fn home_of(d: &Design) -> Result<JsValue, JsError> {
@@ -68,14 +68,14 @@ pub(super) fn home_of(d: &Design) -> Result<JsValue, JsError> {
 /// Leg-3 angles to tilt-and-torsion relative to the design's home (the paper's Fig. 3).
 #[wasm_bindgen(js_name = yprToTiltTorsion, unchecked_return_type = "TiltTorsion")]
 pub fn ypr_to_tilt_torsion(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] orientation: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
 ) -> Result<JsValue, JsError> {
-    ypr_to_tt_of(&design(&design_spec)?, &orientation)
+    ypr_to_tt_of(&super::design(&design)?, &ypr)
 }
 
-pub(super) fn ypr_to_tt_of(d: &Design, orientation: &JsValue) -> Result<JsValue, JsError> {
-    let r = ypr(orientation, "ypr")?.to_rotation();
+pub(super) fn ypr_to_tt_of(d: &Design, ypr: &JsValue) -> Result<JsValue, JsError> {
+    let r = super::ypr(ypr, "ypr")?.to_rotation();
     to_js(&types::TiltTorsion::from(TiltTorsion::from_rotation(
         &r,
         &d.home_rotation(),
@@ -85,10 +85,10 @@ pub(super) fn ypr_to_tt_of(d: &Design, orientation: &JsValue) -> Result<JsValue,
 /// Tilt-and-torsion relative to the design's home to leg-3 angles.
 #[wasm_bindgen(js_name = tiltTorsionToYpr, unchecked_return_type = "YawPitchRoll")]
 pub fn tilt_torsion_to_ypr(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "TiltTorsion")] tt: JsValue,
 ) -> Result<JsValue, JsError> {
-    tt_to_ypr_of(&design(&design_spec)?, &tt)
+    tt_to_ypr_of(&super::design(&design)?, &tt)
 }
 
 pub(super) fn tt_to_ypr_of(d: &Design, tt: &JsValue) -> Result<JsValue, JsError> {
@@ -104,9 +104,9 @@ pub(super) fn tt_to_ypr_of(d: &Design, tt: &JsValue) -> Result<JsValue, JsError>
 /// The unit quaternion of leg-3 angles.
 #[wasm_bindgen(js_name = yprToQuaternion, unchecked_return_type = "Quaternion")]
 pub fn ypr_to_quaternion(
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] orientation: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
 ) -> Result<JsValue, JsError> {
-    to_js(&Quaternion::of(&ypr(&orientation, "ypr")?.to_rotation()))
+    to_js(&Quaternion::of(&super::ypr(&ypr, "ypr")?.to_rotation()))
 }
 
 /// The leg-3 angles of a quaternion (normalised first; a zero quaternion throws).
@@ -137,20 +137,20 @@ pub fn quaternion_to_ypr(
 /// mode first, each checked against the limits. Empty when unreachable.
 #[wasm_bindgen(js_name = inverseKinematics, unchecked_return_type = "InverseSolution[]")]
 pub fn inverse_kinematics(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] orientation: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
 ) -> Result<JsValue, JsError> {
-    inverse_of(&design(&design_spec)?, &limits_spec, &orientation)
+    inverse_of(&super::design(&design)?, &limits, &ypr)
 }
 
 pub(super) fn inverse_of(
     d: &Design,
-    limits_spec: &JsValue,
-    orientation: &JsValue,
+    limits: &JsValue,
+    ypr: &JsValue,
 ) -> Result<JsValue, JsError> {
-    let l = limits(limits_spec)?;
-    let r = ypr(orientation, "ypr")?.to_rotation();
+    let l = super::limits(limits)?;
+    let r = super::ypr(ypr, "ypr")?.to_rotation();
     let s = crate::inverse_kinematics(d, &l, &r).map_err(|e| core_error(e, "ypr"))?;
     to_js(
         &s.into_iter()
@@ -163,20 +163,20 @@ pub(super) fn inverse_of(
 /// assembly mode first.
 #[wasm_bindgen(js_name = directKinematics, unchecked_return_type = "DirectSolution[]")]
 pub fn direct_kinematics(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] joints: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    direct_of(&design(&design_spec)?, &limits_spec, &joints)
+    direct_of(&super::design(&design)?, &limits, &theta)
 }
 
 pub(super) fn direct_of(
     d: &Design,
-    limits_spec: &JsValue,
-    joints: &JsValue,
+    limits: &JsValue,
+    theta: &JsValue,
 ) -> Result<JsValue, JsError> {
-    let l = limits(limits_spec)?;
-    let t = theta(joints)?;
+    let l = super::limits(limits)?;
+    let t = super::theta(theta)?;
     let s = crate::direct_kinematics(d, &l, t).map_err(|e| JsError::new(&e.to_string()))?;
     to_js(
         &s.into_iter()
@@ -189,23 +189,23 @@ pub(super) fn direct_of(
 /// at or near (within `limits.singularityMargin`) (the paper's Eqs. (7)–(9)).
 #[wasm_bindgen(unchecked_return_type = "Jacobians")]
 pub fn jacobians(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] orientation: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] joints: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    jacobians_of(&design(&design_spec)?, &limits_spec, &orientation, &joints)
+    jacobians_of(&super::design(&design)?, &limits, &ypr, &theta)
 }
 
 pub(super) fn jacobians_of(
     d: &Design,
-    limits_spec: &JsValue,
-    orientation: &JsValue,
-    joints: &JsValue,
+    limits: &JsValue,
+    ypr: &JsValue,
+    theta: &JsValue,
 ) -> Result<JsValue, JsError> {
-    let l = limits(limits_spec)?;
-    let r = ypr(orientation, "ypr")?.to_rotation();
-    let t = theta(joints)?;
+    let l = super::limits(limits)?;
+    let r = super::ypr(ypr, "ypr")?.to_rotation();
+    let t = super::theta(theta)?;
     to_js(&types::Jacobians::from(crate::jacobians(
         d,
         &r,
@@ -217,23 +217,23 @@ pub(super) fn jacobians_of(
 /// Every constraint the pose (orientation with joints) breaks.
 #[wasm_bindgen(js_name = checkPose, unchecked_return_type = "PoseCheck")]
 pub fn check_pose(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] orientation: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] joints: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    check_of(&design(&design_spec)?, &limits_spec, &orientation, &joints)
+    check_of(&super::design(&design)?, &limits, &ypr, &theta)
 }
 
 pub(super) fn check_of(
     d: &Design,
-    limits_spec: &JsValue,
-    orientation: &JsValue,
-    joints: &JsValue,
+    limits: &JsValue,
+    ypr: &JsValue,
+    theta: &JsValue,
 ) -> Result<JsValue, JsError> {
-    let l = limits(limits_spec)?;
-    let r = ypr(orientation, "ypr")?.to_rotation();
-    let t = theta(joints)?;
+    let l = super::limits(limits)?;
+    let r = super::ypr(ypr, "ypr")?.to_rotation();
+    let t = super::theta(theta)?;
     let v = crate::check_pose(d, &l, &r, t);
     to_js(&types::PoseCheck {
         valid: v.is_empty(),
@@ -245,19 +245,19 @@ pub(super) fn check_of(
 /// axes, platform normal, rotation), fixed frame, O at the origin.
 #[wasm_bindgen(js_name = poseGeometry, unchecked_return_type = "PoseGeometry")]
 pub fn pose_geometry(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] orientation: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] joints: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    geometry_of(&design(&design_spec)?, &orientation, &joints)
+    geometry_of(&super::design(&design)?, &ypr, &theta)
 }
 
 pub(super) fn geometry_of(
     d: &Design,
-    orientation: &JsValue,
-    joints: &JsValue,
+    ypr: &JsValue,
+    theta: &JsValue,
 ) -> Result<JsValue, JsError> {
-    let r = ypr(orientation, "ypr")?.to_rotation();
-    let t = theta(joints)?;
+    let r = super::ypr(ypr, "ypr")?.to_rotation();
+    let t = super::theta(theta)?;
     to_js(&types::PoseGeometry::from(crate::pose_geometry(d, &r, t)))
 }

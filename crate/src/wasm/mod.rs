@@ -12,18 +12,20 @@
 mod api;
 mod convert;
 mod handle;
+mod swim;
 pub mod types;
 mod workspace;
 pub mod workspace_types;
 
 pub use api::*;
 pub use handle::DesignHandle;
+pub use swim::*;
 pub use workspace::*;
 
 use crate::VertebraError;
-use types::Fields;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use types::Fields;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -47,13 +49,77 @@ pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
     JsError::new(&e.within(arg).to_string())
 }
 
-/// Deserialises argument `arg` into `T`, naming the offending field on failure.
+/// Deserialises argument `arg` into `T`, naming the offending field on failure. The value's
+/// shape is checked first ([`check_shape`]) so that serde never formats a huge value into a
+/// message.
 pub(crate) fn parse<T: DeserializeOwned>(value: &JsValue, arg: &str) -> Result<T, JsError> {
+    check_shape(value, &mut arg.to_string(), 0)?;
     let de = serde_wasm_bindgen::Deserializer::from(value.clone());
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = join(arg, &e.path().to_string());
         JsError::new(&format!("{path}: {}", tidy(&e.into_inner().to_string())))
     })
+}
+
+/// The most entries an input array may have (inputs are small: vectors, pairs, legs).
+pub const MAX_ARRAY: u32 = 1024;
+/// The most keys an input object may have.
+pub const MAX_KEYS: u32 = 64;
+const MAX_DEPTH: usize = 8;
+
+/// Rejects, naming the path, what no input of this API can be and what would make serde slow:
+/// arrays (plain or typed) longer than [`MAX_ARRAY`] (a sparse `new Array(2 ** 32 - 1)` would
+/// otherwise be formatted into an error message, entry by entry), objects with more than
+/// [`MAX_KEYS`] keys, nesting deeper than 8 (cycles).
+fn check_shape(value: &JsValue, path: &mut String, depth: usize) -> Result<(), JsError> {
+    if depth > MAX_DEPTH {
+        return Err(JsError::new(&format!("{path}: nested too deeply")));
+    }
+    if let Some(array) = value.dyn_ref::<js_sys::Array>() {
+        let len = array.length();
+        if len > MAX_ARRAY {
+            return Err(JsError::new(&format!(
+                "{path}: an array of {len} entries is too long (at most {MAX_ARRAY})"
+            )));
+        }
+        let base = path.len();
+        for i in 0..len {
+            path.push_str(&format!("[{i}]"));
+            check_shape(&array.get(i), path, depth + 1)?;
+            path.truncate(base);
+        }
+    } else if js_sys::ArrayBuffer::is_view(value) {
+        let len = js_sys::Reflect::get(value, &JsValue::from_str("length"))
+            .ok()
+            .and_then(|l| l.as_f64())
+            .unwrap_or(0.0);
+        if len > f64::from(MAX_ARRAY) {
+            return Err(JsError::new(&format!(
+                "{path}: a typed array of {len} entries is too long (at most {MAX_ARRAY})"
+            )));
+        }
+    } else if value.is_object() && !value.is_function() {
+        let object = value.unchecked_ref::<js_sys::Object>();
+        let keys = js_sys::Object::keys(object);
+        if keys.length() > MAX_KEYS {
+            return Err(JsError::new(&format!(
+                "{path}: an object with {} keys is too big (at most {MAX_KEYS})",
+                keys.length()
+            )));
+        }
+        let base = path.len();
+        for key in keys.iter() {
+            let Some(name) = key.as_string() else {
+                continue;
+            };
+            let v = js_sys::Reflect::get(value, &key).unwrap_or(JsValue::UNDEFINED);
+            path.push('.');
+            path.push_str(&name);
+            check_shape(&v, path, depth + 1)?;
+            path.truncate(base);
+        }
+    }
+    Ok(())
 }
 
 /// serde-wasm-bindgen's messages, readable: no `Error: ` prefix, no `JsValue(...)` dumps, no
@@ -67,14 +133,24 @@ fn tidy(message: &str) -> String {
         let expected = rest.split_once("), expected ").map_or("", |(_, e)| e);
         return format!("invalid type: object, expected {expected}");
     }
-    m.replace("unit value", "null or undefined")
-        .replace("floating point", "number")
+    let m = m
+        .replace("unit value", "null or undefined")
+        .replace("floating point", "number");
+    // A long string argument must not make a long message.
+    match m.char_indices().nth(200) {
+        Some((cut, _)) => format!("{}…", &m[..cut]),
+        None => m,
+    }
 }
 
 /// Rejects keys of a plain object that are not among `fields` (serde-wasm-bindgen reads only
 /// the fields it knows, so a typo such as `{ray: 90}` would otherwise pass silently).
 pub(crate) fn known_fields(value: &JsValue, fields: &[&str], path: &str) -> Result<(), JsError> {
-    if !value.is_object() || js_sys::Array::is_array(value) || value.is_function() {
+    if !value.is_object()
+        || js_sys::Array::is_array(value)
+        || js_sys::ArrayBuffer::is_view(value)
+        || value.is_function()
+    {
         return Ok(());
     }
     let keys = js_sys::Object::keys(value.unchecked_ref::<js_sys::Object>());
@@ -131,7 +207,11 @@ pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
 /// The `design` argument, validated.
 pub(crate) fn design(value: &JsValue) -> Result<crate::Design, JsError> {
     known_fields(value, types::DesignSpec::FIELDS, "design")?;
-    known_fields(&property(value, "home"), types::YawPitchRoll::FIELDS, "design.home")?;
+    known_fields(
+        &property(value, "home"),
+        types::YawPitchRoll::FIELDS,
+        "design.home",
+    )?;
     let legs = property(value, "legs");
     if js_sys::Array::is_array(&legs) {
         let legs: &js_sys::Array = legs.unchecked_ref();

@@ -2,11 +2,11 @@
 //! `Workspace` a page or worker steps through (progress, cancel by dropping it), the joint
 //! space, closed meshes with STL/OBJ text, and torsion-plane maps. Bulk data is typed arrays.
 
+use super::types::Fields;
 use super::workspace_types::{
     MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
 };
-use super::types::Fields;
-use super::{core_error, design, known_fields, limits, number, parse, to_js};
+use super::{core_error, known_fields, number, parse, to_js};
 use crate::workspace::{self as ws, WorkspaceBuilder};
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
@@ -35,14 +35,14 @@ pub fn default_workspace_options() -> Result<JsValue, JsError> {
 /// not a valid pose.
 #[wasm_bindgen(js_name = workspaceSlice, unchecked_return_type = "SliceData | null")]
 pub fn workspace_slice(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] torsion: JsValue,
     #[wasm_bindgen(unchecked_param_type = "[number, number]")] center: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
+    let d = super::design(&design)?;
+    let l = super::limits(&limits)?;
     let torsion = number(&torsion, "torsion")?;
     let center = pair(&center, "center")?;
     let o = options_or_default::<WorkspaceOptions>(&options)?.to_core()?;
@@ -81,7 +81,9 @@ fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
     let Pair(p) = parse(value, arg)?;
     for (i, x) in p.iter().enumerate() {
         if !x.is_finite() {
-            return Err(JsError::new(&format!("{arg}[{i}]: must be a finite number")));
+            return Err(JsError::new(&format!(
+                "{arg}[{i}]: must be a finite number"
+            )));
         }
     }
     Ok(p)
@@ -91,13 +93,13 @@ fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
 /// cell, as typed arrays (the paper's Figs. 19–20 planes with colour overlays).
 #[wasm_bindgen(js_name = torsionMap, unchecked_return_type = "TorsionMapData")]
 pub fn torsion_map(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] torsion: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "MapOptions")] options: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
+    let d = super::design(&design)?;
+    let l = super::limits(&limits)?;
     let torsion = number(&torsion, "torsion")?;
     let o = options_or_default::<MapOptions>(&options)?.to_core()?;
     let map = ws::torsion_map(&d, &l, torsion, &o).map_err(|e| core_error(e, "options"))?;
@@ -107,11 +109,11 @@ pub fn torsion_map(
 /// The whole workspace at once (`new Workspace(...).result()`).
 #[wasm_bindgen(js_name = computeWorkspace, unchecked_return_type = "WorkspaceData")]
 pub fn compute_workspace(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
 ) -> Result<JsValue, JsError> {
-    WorkspaceHandle::new(design_spec, limits_spec, options)?.result()
+    WorkspaceHandle::new(design, limits, options)?.result()
 }
 
 /// The paper's workspace algorithm one slice at a time: `step()` computes the next slice
@@ -132,12 +134,12 @@ impl WorkspaceHandle {
     /// Validates everything (throws an `Error` naming the field); computes nothing yet.
     #[wasm_bindgen(constructor)]
     pub fn new(
-        #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
     ) -> Result<WorkspaceHandle, JsError> {
-        let d = design(&design_spec)?;
-        let l = limits(&limits_spec)?;
+        let d = super::design(&design)?;
+        let l = super::limits(&limits)?;
         let o = options_or_default::<WorkspaceOptions>(&options)?.to_core()?;
         let b = WorkspaceBuilder::new(&d, &l, &o).map_err(|e| core_error(e, "options"))?;
         Ok(WorkspaceHandle {
@@ -167,10 +169,13 @@ impl WorkspaceHandle {
             (None, w) => Progress {
                 slices: w.as_ref().map_or(0, |w| w.slices.len()),
                 max_slices: self.max_slices,
-                torsion: w
-                    .as_ref()
-                    .and_then(|w| w.torsion_range)
-                    .map(|[lo, hi]| if lo < 0.0 { lo } else { hi }),
+                torsion: w.as_ref().and_then(|w| w.torsion_range).map(|[lo, hi]| {
+                    if lo < 0.0 {
+                        lo
+                    } else {
+                        hi
+                    }
+                }),
                 done: true,
             },
         };

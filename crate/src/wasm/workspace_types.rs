@@ -9,7 +9,7 @@ use tsify::Tsify;
 use wasm_bindgen::JsError;
 
 /// How finely the workspace is computed, radians; a missing field takes its default
-/// (`defaultWorkspaceOptions()`: 1° torsion step, 360 rays, 0.01° tolerance, 2° star scan, π).
+/// (`defaultWorkspaceOptions()`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct WorkspaceOptions {
@@ -29,6 +29,10 @@ pub struct WorkspaceOptions {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub star_scan_step: Option<f64>,
+    /// How far beyond each ray's boundary the star-shape scan looks, in [0, 2π].
+    #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
+    pub star_scan_extent: Option<f64>,
     /// Largest |torsion| computed, in (0, π].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
@@ -63,7 +67,9 @@ fn count(x: f64, field: &str) -> Result<usize, JsError> {
     if x.is_finite() && x.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&x) {
         Ok(x as usize)
     } else {
-        Err(JsError::new(&format!("{field}: must be a whole number, got {x}")))
+        Err(JsError::new(&format!(
+            "{field}: must be a whole number, got {x}"
+        )))
     }
 }
 
@@ -73,15 +79,13 @@ impl WorkspaceOptions {
         let d = ws::WorkspaceOptions::default();
         let o = ws::WorkspaceOptions {
             torsion_step: self.torsion_step.unwrap_or(d.torsion_step),
-            rays: self
-                .rays
-                .map_or(Ok(d.rays), |r| count(r, "options.rays"))?,
+            rays: self.rays.map_or(Ok(d.rays), |r| count(r, "options.rays"))?,
             tolerance: self.tolerance.unwrap_or(d.tolerance),
             star_scan_step: self.star_scan_step.unwrap_or(d.star_scan_step),
+            star_scan_extent: self.star_scan_extent.unwrap_or(d.star_scan_extent),
             max_torsion: self.max_torsion.unwrap_or(d.max_torsion),
         };
-        o.validate()
-            .map_err(|e| super::core_error(e, "options"))
+        o.validate().map_err(|e| super::core_error(e, "options"))
     }
 }
 
@@ -92,6 +96,7 @@ impl From<ws::WorkspaceOptions> for WorkspaceOptions {
             rays: Some(o.rays as f64),
             tolerance: Some(o.tolerance),
             star_scan_step: Some(o.star_scan_step),
+            star_scan_extent: Some(o.star_scan_extent),
             max_torsion: Some(o.max_torsion),
         }
     }
@@ -108,8 +113,7 @@ impl MapOptions {
             extent: self.extent.unwrap_or(d.extent),
             center: self.center.unwrap_or(d.center),
         };
-        o.validate()
-            .map_err(|e| super::core_error(e, "options"))
+        o.validate().map_err(|e| super::core_error(e, "options"))
     }
 }
 
@@ -394,6 +398,7 @@ impl super::types::Fields for WorkspaceOptions {
         "rays",
         "tolerance",
         "starScanStep",
+        "starScanExtent",
         "maxTorsion",
     ];
 }

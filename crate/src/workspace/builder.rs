@@ -2,7 +2,7 @@
 
 use super::eval::Evaluator;
 use super::joints::joint_ranges;
-use super::slice::{trace, Tracer, Warm};
+use super::slice::{trace, RayMemo, Tracer, Warm};
 use super::{Slice, StopReason, Workspace, WorkspaceOptions};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
@@ -52,8 +52,9 @@ pub struct WorkspaceBuilder {
     up: Vec<Slice>,
     down: Vec<Slice>,
     phase: Phase,
-    /// Per-ray margin slopes of slice 0, of the last upward and of the last downward slice.
-    slopes: [Vec<f64>; 3],
+    /// The rays' memos of each slice of `up` and `down`.
+    up_memos: Vec<Vec<RayMemo>>,
+    down_memos: Vec<Vec<RayMemo>>,
     stop_up: StopReason,
     stop_down: StopReason,
 }
@@ -85,7 +86,8 @@ impl WorkspaceBuilder {
             up: Vec::new(),
             down: Vec::new(),
             phase: Phase::Up,
-            slopes: [Vec::new(), Vec::new(), Vec::new()],
+            up_memos: Vec::new(),
+            down_memos: Vec::new(),
             stop_up: StopReason::TorsionLimit,
             stop_down: StopReason::TorsionLimit,
         })
@@ -124,17 +126,12 @@ impl WorkspaceBuilder {
                     }
                     let warm = self.up.last().map(|p| Warm {
                         previous: &p.boundary,
-                        before: j.checked_sub(2).map(|i| &self.up[i].boundary[..]),
-                        before2: j.checked_sub(3).map(|i| &self.up[i].boundary[..]),
-                        slopes: &self.slopes[1],
+                        memos: [1, 2, 3].map(|i| j.checked_sub(i).map(|i| &self.up_memos[i][..])),
                     });
                     let center = self.up.last().map_or([0.0, 0.0], |s| s.centroid);
                     match self.trace(torsion, center, warm) {
-                        Some((s, slopes)) => {
-                            if j == 0 {
-                                self.slopes[0] = slopes.clone();
-                            }
-                            self.slopes[1] = slopes;
+                        Some((s, memos)) => {
+                            self.up_memos.push(memos);
                             self.up.push(s);
                             return self.up.last();
                         }
@@ -158,27 +155,22 @@ impl WorkspaceBuilder {
                         continue;
                     }
                     let previous = self.down.last().unwrap_or(first);
-                    // The slices before, continued through slice 0 to the upward ones.
-                    let before = match self.down.len() {
-                        0 => self.up.get(1),
-                        1 => Some(first),
-                        m => self.down.get(m - 2),
-                    };
-                    let before2 = match self.down.len() {
-                        0 => self.up.get(2),
-                        1 => self.up.get(1),
-                        2 => Some(first),
-                        m => self.down.get(m - 3),
+                    // The slices before, most recent first: down ones, then slice 0 and up.
+                    let m = self.down.len();
+                    let memo = |i: usize| {
+                        if i < m {
+                            Some(&self.down_memos[m - 1 - i][..])
+                        } else {
+                            self.up_memos.get(i - m).map(|v| &v[..])
+                        }
                     };
                     let warm = Some(Warm {
                         previous: &previous.boundary,
-                        before: before.map(|b| &b.boundary[..]),
-                        before2: before2.map(|b| &b.boundary[..]),
-                        slopes: &self.slopes[if self.down.is_empty() { 0 } else { 2 }],
+                        memos: [memo(0), memo(1), memo(2)],
                     });
                     match self.trace(torsion, previous.centroid, warm) {
-                        Some((s, slopes)) => {
-                            self.slopes[2] = slopes;
+                        Some((s, memos)) => {
+                            self.down_memos.push(memos);
                             self.down.push(s);
                             return self.down.last();
                         }
@@ -192,7 +184,12 @@ impl WorkspaceBuilder {
         }
     }
 
-    fn trace(&self, torsion: f64, center: [f64; 2], warm: Option<Warm<'_>>) -> Option<(Slice, Vec<f64>)> {
+    fn trace(
+        &self,
+        torsion: f64,
+        center: [f64; 2],
+        warm: Option<Warm<'_>>,
+    ) -> Option<(Slice, Vec<RayMemo>)> {
         let ev = self.evaluator.with_torsion(torsion);
         let centre_point = ev.eval::<true>(center[0], center[1]);
         if !centre_point.valid() {
@@ -202,6 +199,7 @@ impl WorkspaceBuilder {
             dirs: &self.dirs,
             tolerance: self.options.tolerance,
             scan_step: self.options.star_scan_step,
+            scan_extent: self.options.star_scan_extent,
         };
         Some(trace(&tracer, &ev, torsion, (center, centre_point), warm))
     }

@@ -23,12 +23,12 @@
 //! ```
 
 mod builder;
-pub mod eval;
+mod eval;
 mod export;
 mod joints;
 mod map;
 mod mesh;
-pub mod slice;
+mod slice;
 
 pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};
 pub use joints::joint_ranges;
@@ -56,17 +56,20 @@ use std::f64::consts::PI;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields, default)]
 pub struct WorkspaceOptions {
-    /// Distance between torsion slices (the paper's 360°/n_ψ), in (0, π].
+    /// Distance between torsion slices (the paper's 360°/n_ψ), in [1e-4, π].
     pub torsion_step: f64,
     /// Rays per slice (the paper's n_φ), ray k at angle 2πk/rays from the centre, 3 to 100 000.
     pub rays: usize,
     /// Each boundary point is valid and the point `tolerance` farther along its ray is past
-    /// the first exit: the width of the final bracket, in (0, 0.1].
+    /// the first exit: the width of the final bracket, in [1e-9, 0.1].
     pub tolerance: f64,
     /// Step of the coarse scan of each whole ray (centre to tilt = π) that detects slices not
     /// star-shaped from their centre, ≥ 0; 0 turns the scan off (faster, and then a ray's
     /// boundary is the exit nearest its warm start rather than the first from the centre).
     pub star_scan_step: f64,
+    /// How far beyond each ray's boundary the scan looks for valid points, ≥ 0 (π reaches the
+    /// tilt cap on every ray).
+    pub star_scan_extent: f64,
     /// The largest |torsion| computed, in (0, π] (the paper goes to 180°).
     pub max_torsion: f64,
 }
@@ -78,6 +81,7 @@ impl Default for WorkspaceOptions {
             rays: 360,
             tolerance: 0.01f64.to_radians(),
             star_scan_step: 2f64.to_radians(),
+            star_scan_extent: 10f64.to_radians(),
             max_torsion: PI,
         }
     }
@@ -104,15 +108,17 @@ impl WorkspaceOptions {
     /// ```
     pub fn validate(self) -> Result<Self, VertebraError> {
         let step = finite("torsionStep", self.torsion_step)?;
-        if !(step > 0.0 && step <= PI) {
-            return Err(out_of_range("torsionStep", "in (0, π]", step));
+        // Bounded below so a sweep ends (≤ 63 000 slices) and a bracket can shrink to the
+        // tolerance in floating point.
+        if !(step >= 1e-4 && step <= PI) {
+            return Err(out_of_range("torsionStep", "in [1e-4, π]", step));
         }
         if !(3..=100_000).contains(&self.rays) {
             return Err(out_of_range("rays", "from 3 to 100000", self.rays as f64));
         }
         let tol = finite("tolerance", self.tolerance)?;
-        if !(tol > 0.0 && tol <= 0.1) {
-            return Err(out_of_range("tolerance", "in (0, 0.1]", tol));
+        if !(tol >= 1e-9 && tol <= 0.1) {
+            return Err(out_of_range("tolerance", "in [1e-9, 0.1]", tol));
         }
         let scan = finite("starScanStep", self.star_scan_step)?;
         if !(scan == 0.0 || (scan >= tol && scan <= 1.0)) {
@@ -121,6 +127,10 @@ impl WorkspaceOptions {
                 "0 (off) or in [tolerance, 1]",
                 scan,
             ));
+        }
+        let extent = finite("starScanExtent", self.star_scan_extent)?;
+        if !(0.0..=2.0 * PI).contains(&extent) {
+            return Err(out_of_range("starScanExtent", "in [0, 2π]", extent));
         }
         let max = finite("maxTorsion", self.max_torsion)?;
         if !(max > 0.0 && max <= PI) {

@@ -14,13 +14,15 @@ const MAX_STEP: f64 = PI / 36.0;
 
 /// How far past an estimated boundary a trial is aimed, in tolerances: two trials aimed from
 /// both sides of an estimate good to (1 − 2·AIM) tolerance close the bracket.
-const AIM: f64 = 0.35;
+const AIM: f64 = 0.25;
 
 /// Where one ray leaves the valid set.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RayHit {
     /// Distance from the centre of the last valid point found.
     pub t: f64,
+    /// The boundary's best estimate (secant root in the final bracket).
+    pub root: f64,
     /// The evaluation there.
     pub point: Point,
     /// The first broken constraint at the invalid end of the final bracket (None when the ray
@@ -35,7 +37,7 @@ pub(crate) struct RayHit {
 /// A valid end (t, margin, evaluation) and an invalid one (t, margin, violations).
 struct Bracket {
     lo: (f64, f64, Point),
-    hi: Option<(f64, f64, Violations)>,
+    hi: Option<(f64, f64, Point)>,
     /// +1 when the valid end was found last, −1 when the invalid one was.
     last: i8,
 }
@@ -56,6 +58,8 @@ fn signed(p: &Point, key: Option<Constraint>) -> f64 {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Scan {
     pub step: f64,
+    /// How far beyond the boundary the ray is scanned.
+    pub extent: f64,
     pub ray: usize,
     pub ray_spacing: f64,
 }
@@ -74,8 +78,6 @@ pub(crate) struct Ray<'a> {
 impl Ray<'_> {
     #[inline]
     fn at(&self, t: f64) -> Point {
-        C_FULL.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        if TRACE.load(std::sync::atomic::Ordering::Relaxed) { let p = self.ev.eval::<true>(self.center[0] + t * self.dir[0], self.center[1] + t * self.dir[1]); eprintln!("  t={t:.6} valid={} key={:?} f={:.3e} v={:?}", p.valid(), self.key, p.slack(self.key), p.violations.first()); }
         self.ev.eval::<true>(
             self.center[0] + t * self.dir[0],
             self.center[1] + t * self.dir[1],
@@ -105,14 +107,18 @@ impl Ray<'_> {
         let mut lo = (from, signed(&p, self.key), p);
         loop {
             if lo.0 >= self.t_max {
-                return Bracket { lo, hi: None, last: 1 };
+                return Bracket {
+                    lo,
+                    hi: None,
+                    last: 1,
+                };
             }
             let x = (lo.0 + step).min(self.t_max);
             let q = self.at(x);
             if !q.valid() {
                 return Bracket {
                     lo,
-                    hi: Some((x, signed(&q, self.key), q.violations)),
+                    hi: Some((x, signed(&q, self.key), q)),
                     last: -1,
                 };
             }
@@ -130,7 +136,7 @@ impl Ray<'_> {
     /// inside it, then walk outward from it if valid, inward if not, with steps the margin
     /// predicts (aimed [`AIM`] past the boundary), doubling when a prediction falls short.
     fn bracket(&self, guess: f64, slope: Option<f64>, center: Point) -> Bracket {
-        let g = (guess - AIM * self.tolerance).min(self.t_max);
+        let g = guess.min(self.t_max);
         if !(g > 0.0) {
             return self.march(0.0, center, COLD_STEP);
         }
@@ -140,25 +146,34 @@ impl Ray<'_> {
             let mut lo = (g, signed(&p, self.key), p);
             loop {
                 if lo.0 >= self.t_max {
-                    return Bracket { lo, hi: None, last: 1 };
+                    return Bracket {
+                        lo,
+                        hi: None,
+                        last: 1,
+                    };
                 }
                 let x = (lo.0 + step).min(self.t_max);
                 let q = self.at(x);
                 if !q.valid() {
                     return Bracket {
                         lo,
-                        hi: Some((x, signed(&q, self.key), q.violations)),
+                        hi: Some((x, signed(&q, self.key), q)),
                         last: -1,
                     };
                 }
                 // The last two points measure the slope: a secant step, at least doubling.
                 let f = signed(&q, self.key);
                 let local = ((lo.1 - f) / (x - lo.0)).abs();
-                step = self.predicted(f, Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope)).max(2.0 * step);
+                step = self
+                    .predicted(
+                        f,
+                        Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
+                    )
+                    .max(2.0 * step);
                 lo = (x, f, q);
             }
         }
-        let mut hi = (g, signed(&p, self.key), p.violations);
+        let mut hi = (g, signed(&p, self.key), p);
         loop {
             let x = hi.0 - step;
             if x <= 0.0 {
@@ -178,8 +193,13 @@ impl Ray<'_> {
             }
             let f = signed(&q, self.key);
             let local = ((hi.1 - f) / (hi.0 - x)).abs();
-            step = self.predicted(f, Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope)).max(2.0 * step);
-            hi = (x, f, q.violations);
+            step = self
+                .predicted(
+                    f,
+                    Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
+                )
+                .max(2.0 * step);
+            hi = (x, f, q);
         }
     }
 
@@ -191,14 +211,18 @@ impl Ray<'_> {
     fn refine(
         &self,
         lo: (f64, f64, Point),
-        hi: (f64, f64, Violations),
+        hi: (f64, f64, Point),
         mut last: i8,
-    ) -> (f64, Point, f64, Violations, f64) {
-        let (mut lo_t, mut flo, mut plo) = lo;
-        let (mut hi_t, mut fhi, mut vhi) = hi;
-        // Unweighted values, for the slope.
-        let (mut raw_lo, mut raw_hi) = (flo, fhi);
+    ) -> (f64, Point, f64, Violations, f64, f64) {
+        let (mut lo_t, _, mut plo) = lo;
+        let (mut hi_t, _, mut phi) = hi;
         let tol = self.tolerance;
+        // Follow the slack of what breaks at the invalid end (it changes at corners).
+        let mut key = self
+            .key
+            .filter(|k| phi.violations.contains(*k))
+            .or(phi.violations.first());
+        let (mut flo, mut fhi) = (signed(&plo, key), signed(&phi, key));
         let mut same = 0;
         while hi_t - lo_t > tol {
             let w = hi_t - lo_t;
@@ -208,7 +232,6 @@ impl Ray<'_> {
                 let est = lo_t + w * (flo / (flo - fhi));
                 est + AIM * tol * f64::from(last)
             };
-            C_IN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             let edge = (0.25 * tol).min(0.25 * w);
             x = x.clamp(lo_t + edge, hi_t - edge);
             let q = self.at(x);
@@ -228,14 +251,24 @@ impl Ray<'_> {
                 same = 0;
             }
             last = side;
-            let f = signed(&q, self.key);
             if side > 0 {
-                (lo_t, flo, plo, raw_lo) = (x, f, q, f);
+                (lo_t, plo, flo) = (x, q, signed(&q, key));
             } else {
-                (hi_t, fhi, vhi, raw_hi) = (x, f, q.violations, f);
+                (hi_t, phi) = (x, q);
+                if !key.is_some_and(|k| q.violations.contains(k)) {
+                    key = q.violations.first();
+                    flo = signed(&plo, key);
+                    same = 0;
+                }
+                fhi = signed(&q, key);
             }
         }
-        (lo_t, plo, hi_t, vhi, (raw_lo - raw_hi) / (hi_t - lo_t))
+        let (flo, fhi) = (signed(&plo, key), signed(&phi, key));
+        let slope = (flo - fhi) / (hi_t - lo_t);
+        // The secant root inside the final bracket: far more accurate than either end, it is
+        // what the next slices extrapolate from.
+        let root = lo_t + (hi_t - lo_t) * (flo / (flo - fhi)).clamp(0.0, 1.0);
+        (lo_t, plo, hi_t, phi.violations, slope, root)
     }
 
     /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
@@ -245,8 +278,7 @@ impl Ray<'_> {
     /// the warm start found a later exit, and the first one is refined instead. Inside, the
     /// ray is sampled only where the rays are farther apart than the step (every m-th ray at
     /// distance t, m = ⌊step/(t·Δα)⌋), so the samples are about `step` apart in the plane;
-    /// outside, samples skip ahead over whatever a leg provably cannot reach
-    /// ([`Point::skip`]).
+    /// outside likewise, up to `scan.extent` beyond the boundary.
     pub fn hit(&self, guess: Option<f64>, slope: Option<f64>, center: Point, scan: Scan) -> RayHit {
         let b = match guess {
             Some(g) => self.bracket(g, slope, center),
@@ -265,7 +297,7 @@ impl Ray<'_> {
                         let q = self.at(t);
                         let b = Bracket {
                             lo: (prev, signed(&p, self.key), p),
-                            hi: Some((t, signed(&q, self.key), q.violations)),
+                            hi: Some((t, signed(&q, self.key), q)),
                             last: -1,
                         };
                         hit = self.finish(b);
@@ -277,21 +309,25 @@ impl Ray<'_> {
                 t += step;
             }
             if hit.bound_by.is_some() {
+                let end = (hit.t + scan.extent).min(self.t_max);
                 let mut t = hit.t + self.tolerance + step;
-                loop {
-                    let x = t.min(self.t_max);
-                    C_FAST.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let p = self
-                        .ev
-                        .eval::<false>(self.center[0] + x * self.dir[0], self.center[1] + x * self.dir[1]);
-                    if p.valid() {
-                        hit.star = false;
+                while t < end + step {
+                    let x = t.min(end);
+                    let thin = (step / (x * scan.ray_spacing)).floor().max(1.0) as usize;
+                    if scan.ray % thin == 0 {
+                        let p = self.ev.eval::<false>(
+                            self.center[0] + x * self.dir[0],
+                            self.center[1] + x * self.dir[1],
+                        );
+                        if p.valid() {
+                            hit.star = false;
+                            break;
+                        }
+                    }
+                    if x >= end {
                         break;
                     }
-                    if x >= self.t_max {
-                        break;
-                    }
-                    t = x + step.max(p.skip);
+                    t = x + step;
                 }
             }
         }
@@ -302,15 +338,17 @@ impl Ray<'_> {
         match b.hi {
             None => RayHit {
                 t: b.lo.0,
+                root: b.lo.0,
                 point: b.lo.2,
                 bound_by: None,
                 slope: None,
                 star: true,
             },
             Some(hi) => {
-                let (t, point, _, vhi, slope) = self.refine(b.lo, hi, b.last);
+                let (t, point, _, vhi, slope, root) = self.refine(b.lo, hi, b.last);
                 RayHit {
                     t,
+                    root,
                     point,
                     bound_by: vhi.first(),
                     slope: (slope.is_finite() && slope > 0.0).then_some(slope),
@@ -319,6 +357,28 @@ impl Ray<'_> {
             }
         }
     }
+}
+
+/// Where the ray from `c` along `d` crosses the closed polygon `poly`, searching the edges
+/// outward from edge `k` (the ray's own index, where it crosses when the centre has moved
+/// little); None if it crosses none.
+fn ray_polygon(c: [f64; 2], d: [f64; 2], poly: &[[f64; 2]], k: usize) -> Option<f64> {
+    let n = poly.len();
+    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+    let edge = |j: usize| {
+        let p = poly[j % n];
+        let q = poly[(j + 1) % n];
+        let e = [q[0] - p[0], q[1] - p[1]];
+        let denom = cross(d, e);
+        if denom == 0.0 {
+            return None;
+        }
+        let w = [p[0] - c[0], p[1] - c[1]];
+        let t = cross(w, e) / denom;
+        let s = cross(w, d) / denom;
+        ((0.0..=1.0).contains(&s) && t >= 0.0).then_some(t)
+    };
+    (0..n.div_ceil(2)).find_map(|i| edge(k + i).or_else(|| edge(k + n - 1 - i)))
 }
 
 /// Area and area centroid of the polygon (x_k, y_k) (shoelace); the vertex mean when the area
@@ -344,15 +404,21 @@ pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
     }
 }
 
-/// Warm start of one slice: the previous slice's boundary, the one before it (for a linear
-/// extrapolation in torsion), and the previous slice's per-ray margin slopes.
+/// What a traced ray leaves for the next slices: its boundary's best estimate (absolute
+/// polar point) and the margin slope there (NaN if unknown).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RayMemo {
+    pub root: [f64; 2],
+    pub slope: f64,
+}
+
+/// Warm start of one slice: the previous slice (for each ray's stopping constraint) and the
+/// memos of the last three slices, most recent first (for a quadratic extrapolation in
+/// torsion).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Warm<'a> {
     pub previous: &'a [BoundaryPoint],
-    pub before: Option<&'a [BoundaryPoint]>,
-    /// The one before that (quadratic extrapolation).
-    pub before2: Option<&'a [BoundaryPoint]>,
-    pub slopes: &'a [f64],
+    pub memos: [Option<&'a [RayMemo]>; 3],
 }
 
 /// What every slice of one computation shares.
@@ -361,49 +427,76 @@ pub(crate) struct Tracer<'a> {
     pub dirs: &'a [[f64; 2]],
     pub tolerance: f64,
     pub scan_step: f64,
+    pub scan_extent: f64,
 }
 
 /// Traces the slice at the evaluator's torsion from `center` (valid, evaluated as
-/// `center_point`); returns it with the margin slope of each ray at its boundary (NaN where
-/// unknown), the next slice's warm start.
+/// `center_point`); returns it with its rays' memos, the next slices' warm start.
 pub(crate) fn trace(
     tracer: &Tracer<'_>,
     ev: &Evaluator,
     torsion: f64,
     (center, center_point): ([f64; 2], Point),
     warm: Option<Warm<'_>>,
-) -> (Slice, Vec<f64>) {
-    let Tracer { dirs, tolerance, scan_step } = *tracer;
+) -> (Slice, Vec<RayMemo>) {
+    let Tracer {
+        dirs,
+        tolerance,
+        scan_step,
+        scan_extent,
+    } = *tracer;
     let n = dirs.len();
     let mut boundary: Vec<BoundaryPoint> = Vec::with_capacity(n);
     let mut joints = Vec::with_capacity(n);
-    let mut slopes = Vec::with_capacity(n);
+    let mut memos = Vec::with_capacity(n);
     let mut non_star_rays = Vec::new();
     let mut running_slope: Option<f64> = None;
     let ray_spacing = 2.0 * PI / n as f64;
+    // The previous slices' boundaries extrapolated (linearly or quadratically) in torsion,
+    // ray by ray: the warm start is where each ray crosses that polygon.
+    let extrapolated: Vec<[f64; 2]> = match warm {
+        None => Vec::new(),
+        Some(w) => (0..n)
+            .map(|k| {
+                let at = |i: usize| w.memos[i].map(|m| m[k].root);
+                match (at(0), at(1), at(2)) {
+                    (Some(p), Some(q), Some(r)) => [0, 1].map(|i| 3.0 * (p[i] - q[i]) + r[i]),
+                    (Some(p), Some(q), None) => [0, 1].map(|i| 2.0 * p[i] - q[i]),
+                    (Some(p), _, _) => p,
+                    _ => [w.previous[k].x, w.previous[k].y],
+                }
+            })
+            .collect(),
+    };
     for (k, dir) in dirs.iter().enumerate() {
         let key = match warm {
             Some(w) => w.previous[k].bound_by,
             None => boundary.last().and_then(|b| b.bound_by),
         };
         let t_max = Ray::length_to_cap(center, *dir);
-        let ray = Ray { ev, center, dir: *dir, t_max, tolerance, key };
+        let ray = Ray {
+            ev,
+            center,
+            dir: *dir,
+            t_max,
+            tolerance,
+            key,
+        };
         // Warm start: the previous slices' points on this ray, extrapolated linearly in
         // torsion and projected on the ray; cold: the previous rays' distances, extrapolated.
         let project = |p: [f64; 2]| (p[0] - center[0]) * dir[0] + (p[1] - center[1]) * dir[1];
         let (guess, slope) = match warm {
             Some(w) => {
-                let p = &w.previous[k];
-                let guess = match (w.before, w.before2) {
-                    (Some(b), Some(b2)) => {
-                        let (q, r) = (&b[k], &b2[k]);
-                        project([3.0 * (p.x - q.x) + r.x, 3.0 * (p.y - q.y) + r.y])
-                    }
-                    (Some(b), None) => project([2.0 * p.x - b[k].x, 2.0 * p.y - b[k].y]),
-                    _ => project([p.x, p.y]),
-                };
-                let s = w.slopes[k];
-                (Some(guess), if s.is_finite() { Some(s) } else { running_slope })
+                let s = w.memos[0].map_or(f64::NAN, |m| m[k].slope);
+                let guess = ray_polygon(center, *dir, &extrapolated, k);
+                (
+                    guess,
+                    if s.is_finite() {
+                        Some(s)
+                    } else {
+                        running_slope
+                    },
+                )
             }
             None => {
                 let guess = match boundary.len() {
@@ -411,25 +504,30 @@ pub(crate) fn trace(
                     1 => Some(project([boundary[0].x, boundary[0].y])),
                     m => {
                         let (a, b) = (&boundary[m - 1], &boundary[m - 2]);
-                        let ta = (a.x - center[0]) * dirs[m - 1][0] + (a.y - center[1]) * dirs[m - 1][1];
-                        let tb = (b.x - center[0]) * dirs[m - 2][0] + (b.y - center[1]) * dirs[m - 2][1];
+                        let ta =
+                            (a.x - center[0]) * dirs[m - 1][0] + (a.y - center[1]) * dirs[m - 1][1];
+                        let tb =
+                            (b.x - center[0]) * dirs[m - 2][0] + (b.y - center[1]) * dirs[m - 2][1];
                         Some(2.0 * ta - tb)
                     }
                 };
                 (guess, running_slope)
             }
         };
-        let scan = Scan { step: scan_step, ray: k, ray_spacing };
-        if TRACE.load(std::sync::atomic::Ordering::Relaxed) { eprintln!("ray {k} guess {guess:?} slope {slope:?}"); }
-        let before_n = C_FULL.load(std::sync::atomic::Ordering::Relaxed);
+        let scan = Scan {
+            step: scan_step,
+            extent: scan_extent,
+            ray: k,
+            ray_spacing,
+        };
         let hit = ray.hit(guess, slope, center_point, scan);
-        let used = (C_FULL.load(std::sync::atomic::Ordering::Relaxed) - before_n).min(15);
-        HIST[used].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        if used >= 8 && TRACE2.load(std::sync::atomic::Ordering::Relaxed) { eprintln!("torsion {torsion:.4} ray {k} used {used} guess {guess:?} t {} warm {}", hit.t, warm.is_some()); }
         if hit.slope.is_some() {
             running_slope = hit.slope;
         }
-        slopes.push(hit.slope.unwrap_or(f64::NAN));
+        memos.push(RayMemo {
+            root: [center[0] + hit.root * dir[0], center[1] + hit.root * dir[1]],
+            slope: hit.slope.unwrap_or(f64::NAN),
+        });
         if !hit.star {
             non_star_rays.push(k);
         }
@@ -456,11 +554,5 @@ pub(crate) fn trace(
         area,
         centroid,
     };
-    (slice, slopes)
+    (slice, memos)
 }
-pub static C_FULL: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static C_FAST: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static C_IN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-pub static TRACE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-pub static HIST: [std::sync::atomic::AtomicUsize; 16] = [const { std::sync::atomic::AtomicUsize::new(0) }; 16];
-pub static TRACE2: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);

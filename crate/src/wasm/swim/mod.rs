@@ -1,0 +1,339 @@
+//! The eel exports (issue 6; the paper's "Biomimetic robotics" section, Figs. 1–2, 6): the whole
+//! swim of ten vertebrae with its feasibility report (`swim`), and one instant of it, cheap
+//! enough for every animation frame (`swimFrame`). Series cross as typed arrays, time-major:
+//! entry `(i, k)` of an `[time × vertebra]` array is at `i·n + k`, of a `[time × vertebra × 3]`
+//! array at `(i·n + k)·3 + j`. Radians, seconds, metres.
+
+mod types;
+
+pub use types::*;
+
+use super::types::Fields;
+use super::{core_error, design, known_fields, limits, number, parse, to_js};
+use crate::swim::{self as core, VertebraSample};
+use crate::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
+use js_sys::{Float64Array, Uint16Array, Uint8Array};
+use wasm_bindgen::prelude::*;
+
+/// Argument `arg` as `T`, where `undefined` or `null` means every default.
+fn or_default<T: serde::de::DeserializeOwned + Default + Fields>(
+    value: &JsValue,
+    arg: &str,
+) -> Result<T, JsError> {
+    if value.is_undefined() || value.is_null() {
+        Ok(T::default())
+    } else if js_sys::Array::is_array(value) {
+        // serde would read an array as the fields in order.
+        Err(JsError::new(&format!(
+            "{arg}: invalid type: array, expected an object"
+        )))
+    } else {
+        known_fields(value, T::FIELDS, arg)?;
+        parse(value, arg)
+    }
+}
+
+/// `x` within `[lo, hi]`, naming `field` otherwise.
+fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
+    if (lo..=hi).contains(&x) {
+        Ok(())
+    } else {
+        Err(JsError::new(&format!(
+            "{field}: must be in [{lo}, {hi}], got {x}"
+        )))
+    }
+}
+
+// The core accepts any finite gait, but a huge frequency, amplitude or time, or a vanishing
+// wavelength, gives NaN bends, on which the boundary search of `swim` never ends (a frozen
+// page): the binding keeps every bend finite with physical bounds.
+fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
+    let g = core::Gait::from(or_default::<Gait>(value, "gait")?)
+        .validate()
+        .map_err(|e| core_error(e, "gait"))?;
+    within("gait.frequency", g.frequency, 0.0, MAX_FREQUENCY)?;
+    within("gait.wavelength", g.wavelength, 1e-3, 1e3)?;
+    within(
+        "gait.tailAmplitude",
+        g.tail_amplitude.abs(),
+        0.0,
+        std::f64::consts::TAU,
+    )?;
+    within("gait.envelopeGrowth", g.envelope_growth, 0.0, 1e3)?;
+    within(
+        "gait.divePitch",
+        g.dive_pitch.abs(),
+        0.0,
+        std::f64::consts::PI,
+    )?;
+    Ok(g)
+}
+
+fn body(value: &JsValue) -> Result<core::Body, JsError> {
+    let b = or_default::<Body>(value, "body")?.to_core()?;
+    within("body.spacing", b.spacing, 1e-6, 1e3)?;
+    within("body.headLength", b.head_length, 1e-6, 1e3)?;
+    within("body.tailLength", b.tail_length, 1e-6, 1e3)?;
+    Ok(b)
+}
+
+/// Largest tail-beat frequency accepted, Hz.
+pub const MAX_FREQUENCY: f64 = 1e3;
+/// Largest |t| `swimFrame` accepts, seconds (f·t stays far from overflow).
+pub const MAX_TIME: f64 = 1e9;
+
+/// Most vertebra samples one `swim` call computes (≈ 200 pose checks each: about a second).
+pub const MAX_SWIM_SAMPLES: usize = 200_000;
+/// Most pose checks per cycle the report's amplitude search may make (vertebrae × rate / f).
+pub const MAX_CYCLE_CHECKS: f64 = 1e6;
+
+fn options(value: &JsValue, g: &core::Gait, b: &core::Body) -> Result<core::SwimOptions, JsError> {
+    let o = or_default::<SwimOptions>(value, "options")?;
+    let d = core::SwimOptions::default();
+    let o = core::SwimOptions {
+        duration: o.duration.unwrap_or(d.duration),
+        rate: o.rate.unwrap_or(d.rate),
+    }
+    .validate()
+    .map_err(|e| core_error(e, "options"))?;
+    if o.samples() * b.vertebrae > MAX_SWIM_SAMPLES {
+        return Err(JsError::new(&format!(
+            "options.duration: at most {MAX_SWIM_SAMPLES} vertebra samples (vertebrae × (duration × rate + 1)), got {}",
+            o.samples() * b.vertebrae
+        )));
+    }
+    // The report samples one cycle (1/f s) at `rate` for every vertebra, ~15 times over.
+    if g.frequency > 0.0 && (o.rate / g.frequency).ceil() * b.vertebrae as f64 > MAX_CYCLE_CHECKS {
+        return Err(JsError::new(&format!(
+            "gait.frequency: too low for options.rate {} (one cycle must have at most {MAX_CYCLE_CHECKS} vertebra samples), got {}",
+            o.rate, g.frequency
+        )));
+    }
+    Ok(o)
+}
+
+/// The default gait: 1 Hz, wavelength 0.6 body lengths, 20° tail amplitude, envelope growth 2,
+/// forward, no dive, roll compensation on.
+#[wasm_bindgen(js_name = defaultGait, unchecked_return_type = "Gait")]
+pub fn default_gait() -> Result<JsValue, JsError> {
+    to_js(&Gait::from(core::Gait::default()))
+}
+
+/// The default body: the prototype's 10 vertebrae 0.1 m apart, 0.25 m head, 0.35 m tail.
+#[wasm_bindgen(js_name = defaultBody, unchecked_return_type = "Body")]
+pub fn default_body() -> Result<JsValue, JsError> {
+    to_js(&Body::from(core::Body::default()))
+}
+
+/// One vertebra over a swim.
+fn triples(v: Option<[f64; 3]>) -> [f64; 3] {
+    v.unwrap_or([f64::NAN; 3])
+}
+
+/// Simulates the gait on the body (every vertebra every 1/rate s for `duration` s) and reports
+/// its feasibility. `gait`, `body` and `options` may be omitted for the defaults. At most
+/// 200 000 vertebra samples per call.
+#[wasm_bindgen(unchecked_return_type = "SwimData")]
+pub fn swim(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = design(&design_spec)?;
+    let l = limits(&limits_spec)?;
+    let g = gait(&gait_spec)?;
+    let b = body(&body_spec)?;
+    let o = options(&options_spec, &g, &b)?;
+    let run = core::swim(&d, &l, &g, &b, &o).map_err(|e| JsError::new(&e.to_string()))?;
+    let all = || run.samples.iter().flatten();
+    let column =
+        |f: fn(&VertebraSample) -> f64| Float64Array::from(&all().map(f).collect::<Vec<_>>()[..]);
+    let theta: Vec<f64> = all().flat_map(|s| triples(s.theta)).collect();
+    let theta_dot: Vec<f64> = all().flat_map(|s| triples(s.theta_dot)).collect();
+    let valid: Vec<u8> = all().map(|s| u8::from(s.valid)).collect();
+    let bits: Vec<u16> = all().map(|s| s.violations.bits()).collect();
+    to_js(&SwimData {
+        vertebrae: b.vertebrae,
+        times: Float64Array::from(&run.times[..]),
+        eel_yaw: column(|s| s.bend.yaw),
+        eel_pitch: column(|s| s.bend.pitch),
+        eel_roll: column(|s| s.bend.roll),
+        theta: Float64Array::from(&theta[..]),
+        theta_dot: Float64Array::from(&theta_dot[..]),
+        valid: Uint8Array::from(&valid[..]),
+        violations: Uint16Array::from(&bits[..]),
+        boundary_distance: column(|s| s.boundary_distance.unwrap_or(f64::NAN)),
+        report: FeasibilityReport::from(&run.report),
+    })
+}
+
+/// The eel at one instant, for drawing: the chain of vertebrae in the world (metres, z along
+/// the body at rest, the head's frame is the world) and, per vertebra in its own fixed frame
+/// (design units), what the wrist's parts need.
+/// The eel at time `t` (seconds): each wrist's bend, inverse kinematics, validity and parts,
+/// and the body's chain of poses (about 0.1 ms for 10 vertebrae, most of it checking the arguments: `Eel` checks them once). `gait` and `body` may be
+/// `null` or `undefined` for the defaults.
+#[wasm_bindgen(js_name = swimFrame, unchecked_return_type = "SwimFrame")]
+pub fn swim_frame(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Gait | null | undefined")] gait_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Body | null | undefined")] body_spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = design(&design_spec)?;
+    let l = limits(&limits_spec)?;
+    let g = gait(&gait_spec)?;
+    let b = body(&body_spec)?;
+    let t = time(&t)?;
+    frame_of(&PoseChecker::new(&d, &l), &g, &b, t)
+}
+
+fn time(t: &JsValue) -> Result<f64, JsError> {
+    let t = number(t, "t")?;
+    within("t", t.abs(), 0.0, MAX_TIME).map_err(|_| {
+        JsError::new(&format!(
+            "t: must be in [-{MAX_TIME}, {MAX_TIME}] s, got {t}"
+        ))
+    })?;
+    Ok(t)
+}
+
+/// The frame at `t` of a validated gait and body.
+fn frame_of(
+    checker: &PoseChecker,
+    g: &core::Gait,
+    b: &core::Body,
+    t: f64,
+) -> Result<JsValue, JsError> {
+    let d = checker.design();
+    let home = d.home_rotation();
+    let n = b.vertebrae;
+    let bends: Vec<core::Bend> = (0..n).map(|k| g.bend(b.joint_position(k), t)).collect();
+    let poses = core::body_poses(b, &bends);
+    let mut out = FrameBuffers::with_capacity(n);
+    for (bend, pose) in bends.iter().zip(&poses) {
+        let r = core::orientation_of(bend, &home);
+        let (theta, violations) = checker.inverse_home(&r);
+        let theta_dot = theta.and_then(|th| {
+            crate::jacobian::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
+                .map(|v| [v.x, v.y, v.z])
+        });
+        // The rod ends depend on the orientation only; the knees need the joints.
+        let geometry = pose_geometry(d, &r, theta.unwrap_or([0.0, 0.0, 0.0]));
+        let tt = TiltTorsion::from_rotation(&r, &home);
+        out.bends.extend([bend.yaw, bend.pitch, bend.roll]);
+        out.positions
+            .extend([pose.position.x, pose.position.y, pose.position.z]);
+        out.rotations.extend(pose.rotation.iter().flatten());
+        out.valid.push(u8::from(violations.is_empty()));
+        out.violations.push(violations.bits());
+        out.theta.extend(triples(theta));
+        out.theta_dot.extend(triples(theta_dot));
+        out.tilt_torsion.extend([tt.azimuth, tt.tilt, tt.torsion]);
+        for knee in geometry.knees {
+            let k = if theta.is_some() {
+                [knee.x, knee.y, knee.z]
+            } else {
+                [f64::NAN; 3]
+            };
+            out.knees.extend(k);
+        }
+        for tip in geometry.tips {
+            out.tips.extend([tip.x, tip.y, tip.z]);
+        }
+        out.fixed_from_mobile
+            .extend(geometry.fixed_from_mobile.iter().flatten());
+    }
+    to_js(&SwimFrame {
+        vertebrae: n,
+        t,
+        bends: Float64Array::from(&out.bends[..]),
+        positions: Float64Array::from(&out.positions[..]),
+        rotations: Float64Array::from(&out.rotations[..]),
+        valid: Uint8Array::from(&out.valid[..]),
+        violations: Uint16Array::from(&out.violations[..]),
+        theta: Float64Array::from(&out.theta[..]),
+        theta_dot: Float64Array::from(&out.theta_dot[..]),
+        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
+        knees: Float64Array::from(&out.knees[..]),
+        tips: Float64Array::from(&out.tips[..]),
+        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
+    })
+}
+
+#[derive(Default)]
+struct FrameBuffers {
+    bends: Vec<f64>,
+    positions: Vec<f64>,
+    rotations: Vec<f64>,
+    valid: Vec<u8>,
+    violations: Vec<u16>,
+    theta: Vec<f64>,
+    theta_dot: Vec<f64>,
+    tilt_torsion: Vec<f64>,
+    knees: Vec<f64>,
+    tips: Vec<f64>,
+    fixed_from_mobile: Vec<f64>,
+}
+
+impl FrameBuffers {
+    fn with_capacity(n: usize) -> Self {
+        FrameBuffers {
+            bends: Vec::with_capacity(3 * n),
+            positions: Vec::with_capacity(3 * n),
+            rotations: Vec::with_capacity(9 * n),
+            valid: Vec::with_capacity(n),
+            violations: Vec::with_capacity(n),
+            theta: Vec::with_capacity(3 * n),
+            theta_dot: Vec::with_capacity(3 * n),
+            tilt_torsion: Vec::with_capacity(3 * n),
+            knees: Vec::with_capacity(6 * n),
+            tips: Vec::with_capacity(6 * n),
+            fixed_from_mobile: Vec::with_capacity(9 * n),
+        }
+    }
+}
+
+// The bit of a constraint in `violations` is its code: the page decodes with `constraintNames()`.
+const _: () = assert!(Constraint::ALL.len() <= 16);
+
+/// A validated eel (design, limits, gait and body checked once): `frame(t)` is `swimFrame`
+/// without re-validating its arguments, for animation. Call `free()` when done.
+#[wasm_bindgen(js_name = Eel)]
+pub struct EelHandle {
+    checker: PoseChecker,
+    gait: core::Gait,
+    body: core::Body,
+}
+
+#[wasm_bindgen(js_class = Eel)]
+impl EelHandle {
+    /// Validates everything like `swimFrame` (throws an `Error` naming the field).
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
+    ) -> Result<EelHandle, JsError> {
+        let d = design(&design_spec)?;
+        let l = limits(&limits_spec)?;
+        Ok(EelHandle {
+            checker: PoseChecker::new(&d, &l),
+            gait: gait(&gait_spec)?,
+            body: body(&body_spec)?,
+        })
+    }
+
+    /// The eel at time `t` (seconds), as `swimFrame`.
+    #[wasm_bindgen(unchecked_return_type = "SwimFrame")]
+    pub fn frame(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+    ) -> Result<JsValue, JsError> {
+        frame_of(&self.checker, &self.gait, &self.body, time(&t)?)
+    }
+}

@@ -1,0 +1,284 @@
+//! The workspace binding inside wasm (`wasm-pack test --node crate`): the typed arrays hold
+//! exactly the core's numbers, the incremental handle equals the one-shot computation, the
+//! meshes and maps cross intact, and the option types track the core's.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
+use serde_json::{json, Value};
+use vertebra::wasm::{self, types::Fields, workspace_types as wt};
+use vertebra::workspace::{self as ws, WorkspaceOptions};
+use vertebra::{Design, Limits};
+use wasm_bindgen::{JsCast, JsError, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn js(v: &Value) -> JsValue {
+    wasm::to_js(v).map_err(JsValue::from).expect("serialisable")
+}
+
+fn ok(r: Result<JsValue, JsError>) -> JsValue {
+    r.map_err(JsValue::from).expect("no error")
+}
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    Reflect::get(v, &JsValue::from_str(key)).expect("an object")
+}
+
+fn f64s(v: &JsValue, key: &str) -> Vec<f64> {
+    get(v, key)
+        .dyn_into::<Float64Array>()
+        .expect("a Float64Array")
+        .to_vec()
+}
+
+fn design() -> JsValue {
+    ok(wasm::preset_design(JsValue::from_str("parallel-actuators")))
+}
+
+fn small() -> (Value, WorkspaceOptions) {
+    let options = json!({"rays": 24, "torsionStep": 0.1});
+    let core = WorkspaceOptions {
+        rays: 24,
+        torsion_step: 0.1,
+        ..Default::default()
+    };
+    (options, core)
+}
+
+/// A slice as JS sees it equals the core's slice, number for number.
+fn assert_slice(js_slice: &JsValue, s: &ws::Slice) {
+    let num = |k: &str| get(js_slice, k).as_f64().unwrap();
+    assert_eq!(num("torsion"), s.torsion);
+    assert_eq!(num("area"), s.area);
+    assert_eq!(
+        f64s(js_slice, "x"),
+        s.boundary.iter().map(|p| p.x).collect::<Vec<_>>()
+    );
+    assert_eq!(
+        f64s(js_slice, "y"),
+        s.boundary.iter().map(|p| p.y).collect::<Vec<_>>()
+    );
+    assert_eq!(
+        f64s(js_slice, "tilt"),
+        s.boundary.iter().map(|p| p.tilt).collect::<Vec<_>>()
+    );
+    assert_eq!(
+        f64s(js_slice, "azimuth"),
+        s.boundary.iter().map(|p| p.azimuth).collect::<Vec<_>>()
+    );
+    let joints: Vec<f64> = s.joints.iter().flatten().copied().collect();
+    assert_eq!(f64s(js_slice, "joints"), joints);
+    let bound = get(js_slice, "boundBy")
+        .dyn_into::<Uint8Array>()
+        .unwrap()
+        .to_vec();
+    assert_eq!(bound, s.bound_codes());
+    let rays = get(js_slice, "nonStarRays")
+        .dyn_into::<Uint32Array>()
+        .unwrap()
+        .to_vec();
+    assert_eq!(
+        rays,
+        s.non_star_rays
+            .iter()
+            .map(|&k| k as u32)
+            .collect::<Vec<_>>()
+    );
+    assert_eq!(get(js_slice, "starShaped").as_bool(), Some(s.star_shaped));
+}
+
+#[test]
+fn a_slice_crosses_as_the_cores_numbers() {
+    let (options, core) = small();
+    let limits = ok(wasm::default_limits());
+    let got = ok(wasm::workspace_slice(
+        design(),
+        limits,
+        JsValue::from_f64(0.1),
+        js(&json!([0.0, 0.0])),
+        js(&options),
+    ));
+    let want = ws::compute_slice(
+        &Design::default(),
+        &Limits::default(),
+        0.1,
+        [0.0, 0.0],
+        &core,
+    )
+    .unwrap()
+    .unwrap();
+    assert_eq!(f64s(&got, "x").len(), 24);
+    assert_slice(&got, &want);
+    // A centre outside the workspace is `null`, not an error.
+    let none = ok(wasm::workspace_slice(
+        design(),
+        ok(wasm::default_limits()),
+        JsValue::from_f64(0.0),
+        js(&json!([2.0, 0.0])),
+        JsValue::UNDEFINED,
+    ));
+    assert!(none.is_null());
+}
+
+#[test]
+fn stepping_equals_the_one_shot_workspace() {
+    let (options, core) = small();
+    let want = ws::compute_workspace(&Design::default(), &Limits::default(), &core).unwrap();
+    let mut w = wasm::WorkspaceHandle::new(design(), ok(wasm::default_limits()), js(&options))
+        .map_err(JsValue::from)
+        .unwrap();
+    let mut stepped = Vec::new();
+    loop {
+        let s = ok(w.step());
+        if s.is_null() {
+            break;
+        }
+        stepped.push(s);
+        assert!(!w.done() || stepped.len() == want.slices.len());
+    }
+    assert!(w.done());
+    assert_eq!(stepped.len(), want.slices.len());
+    let progress: Value = serde_wasm_bindgen::from_value(ok(w.progress())).unwrap();
+    assert_eq!(progress["slices"], json!(want.slices.len()));
+    assert_eq!(progress["done"], json!(true));
+    // Stepping order is 0, +, +, …, −, −, …; the result is sorted by torsion.
+    let result = ok(w.result());
+    let slices: js_sys::Array = get(&result, "slices").dyn_into().unwrap();
+    assert_eq!(slices.length() as usize, want.slices.len());
+    for (i, s) in want.slices.iter().enumerate() {
+        assert_slice(&slices.get(i as u32), s);
+    }
+    let data: Value = serde_json::to_value(
+        serde_wasm_bindgen::from_value::<Value>(get(&result, "jointRanges")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(data, serde_json::to_value(want.joint_ranges).unwrap());
+    let mesh = ok(w.mesh(JsValue::from_str("workspace")));
+    let core_mesh = ws::workspace_surface(&want);
+    assert_eq!(f64s(&mesh, "positions"), core_mesh.positions);
+    assert_eq!(f64s(&mesh, "normals"), core_mesh.vertex_normals());
+    let indices = get(&mesh, "indices")
+        .dyn_into::<Uint32Array>()
+        .unwrap()
+        .to_vec();
+    assert_eq!(indices, core_mesh.indices);
+    let joints = ws::joint_surface(&want);
+    assert_eq!(
+        w.obj(JsValue::from_str("joints"))
+            .map_err(JsValue::from)
+            .unwrap(),
+        joints.to_obj()
+    );
+    assert_eq!(
+        w.stl(JsValue::from_str("joints"), JsValue::from_str("j"))
+            .map_err(JsValue::from)
+            .unwrap(),
+        joints.to_stl("j")
+    );
+    assert_eq!(
+        w.stl_binary(JsValue::from_str("workspace"))
+            .map_err(JsValue::from)
+            .unwrap(),
+        core_mesh.to_stl_binary()
+    );
+}
+
+#[test]
+fn a_torsion_map_crosses_as_the_cores_numbers() {
+    let options = json!({"resolution": 9, "extent": 0.8});
+    let core = ws::MapOptions {
+        resolution: 9,
+        extent: 0.8,
+        ..Default::default()
+    };
+    let got = ok(wasm::torsion_map(
+        design(),
+        ok(wasm::default_limits()),
+        JsValue::from_f64(0.05),
+        js(&options),
+    ));
+    let want = ws::torsion_map(&Design::default(), &Limits::default(), 0.05, &core).unwrap();
+    let valid = get(&got, "valid")
+        .dyn_into::<Uint8Array>()
+        .unwrap()
+        .to_vec();
+    assert_eq!(
+        valid,
+        want.valid.iter().map(|&v| u8::from(v)).collect::<Vec<_>>()
+    );
+    assert!(valid.contains(&1) && valid.contains(&0));
+    let first = get(&got, "firstBroken")
+        .dyn_into::<Uint8Array>()
+        .unwrap()
+        .to_vec();
+    assert_eq!(first, want.first_broken);
+    let same = |a: Vec<f64>, b: &[f64]| {
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(b) {
+            assert!(x == y || (x.is_nan() && y.is_nan()), "{x} vs {y}");
+        }
+    };
+    same(f64s(&got, "detA"), &want.det_a);
+    same(f64s(&got, "inverseCondition"), &want.inverse_condition);
+}
+
+#[test]
+fn option_types_track_the_core() {
+    let keys = |v: Value| {
+        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+        k.sort();
+        k
+    };
+    let sorted = |f: &[&str]| {
+        let mut k: Vec<String> = f.iter().map(|s| s.to_string()).collect();
+        k.sort();
+        k
+    };
+    // Same keys, same numbers (`rays` is an integer in the core, a number on the JS side).
+    let same_numbers = |a: Value, b: Value| {
+        assert_eq!(keys(a.clone()), keys(b.clone()));
+        for (k, x) in a.as_object().unwrap() {
+            assert_eq!(x.as_f64(), b[k].as_f64(), "{k}");
+        }
+    };
+    let core = WorkspaceOptions::default();
+    same_numbers(
+        serde_json::to_value(core).unwrap(),
+        serde_json::to_value(wt::WorkspaceOptions::from(core)).unwrap(),
+    );
+    assert_eq!(
+        keys(serde_json::to_value(core).unwrap()),
+        sorted(wt::WorkspaceOptions::FIELDS)
+    );
+    let map = ws::MapOptions::default();
+    assert_eq!(
+        keys(serde_json::to_value(map).unwrap()),
+        sorted(wt::MapOptions::FIELDS)
+    );
+    use vertebra::wasm::types;
+    let d = Design::default();
+    assert_eq!(
+        keys(serde_json::to_value(d.spec()).unwrap()),
+        sorted(types::DesignSpec::FIELDS)
+    );
+    assert_eq!(
+        keys(serde_json::to_value(d.spec().legs[0]).unwrap()),
+        sorted(types::RusLeg::FIELDS)
+    );
+    assert_eq!(
+        keys(serde_json::to_value(Limits::default()).unwrap()),
+        sorted(types::Limits::FIELDS)
+    );
+    assert_eq!(
+        keys(serde_json::to_value(d.home()).unwrap()),
+        sorted(types::YawPitchRoll::FIELDS)
+    );
+    let tt = vertebra::TiltTorsion::new(0.0, 0.0, 0.0);
+    assert_eq!(
+        keys(serde_json::to_value(tt).unwrap()),
+        sorted(types::TiltTorsion::FIELDS)
+    );
+    // The defaults the JS side reports are the core's.
+    let defaults: Value =
+        serde_wasm_bindgen::from_value(ok(wasm::default_workspace_options())).unwrap();
+    assert_eq!(defaults, serde_json::to_value(core).unwrap());
+}

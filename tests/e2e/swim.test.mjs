@@ -1,0 +1,91 @@
+// The Swim tab (issue 6): the eel animates (two screenshots differ), the report is in words,
+// a huge tail amplitude makes vertebrae red and the report infeasible, the animation stops in
+// other tabs, no console error. Also measures the per-frame cost of swimFrame from JS.
+import assert from "node:assert/strict";
+import { after, before, test } from "node:test";
+import { openPage, setNumber, setup, shoot, thumbDistance } from "./harness.mjs";
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const frames = (page) => page.getAttribute("#swim-canvas", "data-frames").then(Number);
+
+test("the eel swims, its report reads, a huge amplitude turns vertebrae red", async () => {
+  const { page, problems, context } = await openPage(env);
+  assert.equal(await page.isVisible("#pane-swim"), false);
+  await page.click("#tab-swim");
+  await page.waitForSelector("#swim-report[data-feasible]", { timeout: 10000 });
+  await page.waitForFunction(
+    () => Number(document.querySelector("#swim-canvas").dataset.frames) > 10,
+  );
+
+  // It animates: the picture changes between two instants.
+  const a = await shoot(page, "#swim-canvas", "swim-a");
+  await page.waitForTimeout(400);
+  const b = await shoot(page, "#swim-canvas", "swim-b");
+  assert.ok(a.std > 8, "the eel view is blank");
+  assert.ok(thumbDistance(a, b) > 0.05, `the eel does not move (${thumbDistance(a, b)})`);
+
+  // The default gait (20° tail) is feasible on the paper's design; the report says so in words.
+  const text = await page.textContent("#swim-report");
+  assert.match(text, /Feasible: all 10 vertebrae stay inside/);
+  assert.match(text, /Largest feasible tail amplitude for this gait: \d+\.\d\d°/);
+  assert.match(text, /paper's (per-vertebra )?envelope \(±30° yaw, ±15° pitch, ±4° roll\)/);
+  assert.equal(await page.getAttribute("#swim-report", "data-feasible"), "true");
+  const max = Number(await page.getAttribute("#swim-report", "data-max-tail-amplitude"));
+  assert.ok(max > 20 && max < 60, `max tail amplitude ${max}`);
+  await shoot(page, "#pane-swim", "swim-pane");
+
+  // The joint plot has its three series and the section its dot.
+  assert.equal(await page.locator("#swim-joints path[data-joint]").count(), 3);
+  assert.ok(await page.isVisible("#swim-section-dot"));
+
+  // 55° at the tail: infeasible, the tail vertebrae are red some of the time.
+  await setNumber(page, "swim-tailAmplitudeDeg", 55);
+  await page.waitForSelector("#swim-report[data-feasible='false']", { timeout: 5000 });
+  const bad = await page.textContent("#swim-report");
+  assert.match(bad, /Not feasible: \d+ of 10 vertebrae leave their workspace/);
+  assert.match(bad, /the current 55\.0° is too much/);
+  const leaving = (await page.getAttribute("#swim-report", "data-leaving")).split(",").map(Number);
+  assert.ok(leaving.includes(10), `leaving: ${leaving}`);
+  await page.selectOption("#swim-vertebra", "9");
+  await page.waitForFunction(
+    () => Number(document.querySelector("#swim-canvas").dataset.invalid) > 0,
+    null,
+    {
+      timeout: 5000,
+    },
+  );
+  assert.ok((await page.locator("#swim-joints rect[data-invalid]").count()) > 0);
+  await shoot(page, "#swim-canvas", "swim-red");
+  await shoot(page, "#pane-swim", "swim-pane-red");
+
+  // Measurement: swimFrame from JS and the whole frame update, running means.
+  const us = Number(await page.getAttribute("#swim-canvas", "data-swim-frame-us"));
+  const ms = Number(await page.getAttribute("#swim-canvas", "data-frame-ms"));
+  console.log(
+    `swimFrame ${us.toFixed(1)} µs per call from JS; frame update (swimFrame + three.js + plots) ${ms.toFixed(2)} ms`,
+  );
+  assert.ok(us > 0 && ms > 0);
+
+  // Another tab: the animation stops (no frames while hidden).
+  await page.click("#tab-polar");
+  await page.waitForTimeout(100);
+  const stopped = await frames(page);
+  await page.waitForTimeout(500);
+  assert.equal(await frames(page), stopped, "the eel animates in another tab");
+  // Back: it resumes.
+  await page.click("#tab-swim");
+  await page.waitForFunction(
+    (n) => Number(document.querySelector("#swim-canvas").dataset.frames) > n + 5,
+    stopped,
+  );
+
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -1,0 +1,84 @@
+// The package as shipped: every export is covered by this suite, and the generated TypeScript
+// declarations type every argument and result (no `any`), naming the types the page uses.
+import assert from "node:assert/strict";
+import { test } from "node:test";
+import { declarations, vertebra as v } from "./helpers.mjs";
+
+// Exports this suite exercises (kinematics.test, workspace.test, errors.test, fuzz.test), plus
+// those other suites own (swim.test).
+const covered = new Set([
+  "presetNames",
+  "presetDesign",
+  "defaultLimits",
+  "constraintNames",
+  "validateDesign",
+  "homeOrientation",
+  "yprToTiltTorsion",
+  "tiltTorsionToYpr",
+  "yprToQuaternion",
+  "quaternionToYpr",
+  "inverseKinematics",
+  "directKinematics",
+  "jacobians",
+  "checkPose",
+  "poseGeometry",
+  "Design",
+  "defaultWorkspaceOptions",
+  "workspaceSlice",
+  "computeWorkspace",
+  "Workspace",
+  "torsionMap",
+  "start",
+]);
+
+test("every export of the package is covered by a test", () => {
+  const names = Object.keys(v).filter((n) => !n.startsWith("__"));
+  const swim = names.filter((n) => /swim|gait|body|eel/i.test(n));
+  const uncovered = names.filter((n) => !covered.has(n) && !swim.includes(n));
+  assert.deepEqual(uncovered, []);
+  for (const n of covered) assert.ok(n in v, `${n} is not exported`);
+});
+
+test("the .d.ts types every export, generated from the Rust types", () => {
+  const dts = declarations();
+  assert.doesNotMatch(dts, /\bany\b/, "an `any` in the declarations");
+  for (const type of [
+    "DesignSpec",
+    "RusLeg",
+    "Limits",
+    "YawPitchRoll",
+    "TiltTorsion",
+    "Quaternion",
+    "InverseSolution",
+    "DirectSolution",
+    "Jacobians",
+    "PoseCheck",
+    "PoseGeometry",
+    "ConstraintName",
+    "PresetName",
+    "WorkspaceOptions",
+    "MapOptions",
+    "SliceData",
+    "WorkspaceData",
+    "MeshData",
+    "TorsionMapData",
+    "JointSpace",
+    "Progress",
+    "Surface",
+  ]) {
+    assert.match(dts, new RegExp(`export (interface|type) ${type}\\b`), `${type} is not declared`);
+  }
+  for (const sig of [
+    "export function inverseKinematics(design: DesignSpec, limits: Limits, ypr: YawPitchRoll): InverseSolution[];",
+    "export function presetDesign(name: PresetName): DesignSpec;",
+    "export function workspaceSlice(design: DesignSpec, limits: Limits, torsion: number, center: [number, number], options?: WorkspaceOptions): SliceData | null;",
+    "export function torsionMap(design: DesignSpec, limits: Limits, torsion: number, options?: MapOptions): TorsionMapData;",
+    "export function directKinematics(design: DesignSpec, limits: Limits, theta: Theta): DirectSolution[];",
+  ]) {
+    assert.ok(dts.includes(sig), `missing: ${sig}`);
+  }
+  assert.match(dts, /x: Float64Array;/);
+  assert.match(dts, /boundBy: Uint8Array;/);
+  assert.match(dts, /indices: Uint32Array;/);
+  assert.match(dts, /step\(\): SliceData \| null;/);
+});
