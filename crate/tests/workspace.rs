@@ -280,8 +280,8 @@ fn meshes_are_closed_and_outward() {
     // Its vertices are the joints of the boundary, from home.
     let s = &w.slices[0];
     let v0 = j.vertex(0);
-    for i in 0..3 {
-        assert!((v0[i] - (s.joints[0][i] - w.home_joints[i])).abs() < 1e-12);
+    for (i, v) in v0.iter().enumerate() {
+        assert!((v - (s.joints[0][i] - w.home_joints[i])).abs() < 1e-12);
     }
     // Writers.
     let stl = m.to_stl("ws");

@@ -154,6 +154,8 @@ for (const [name, policy] of [
       await page.click("#export-png");
       assert.match((await download).suggestedFilename(), /\.png$/);
       await page.click("#copy-link");
+      // Chrome fetches the favicon again after the address changes: let it finish first.
+      await page.waitForLoadState("networkidle");
       await page.goto(`${srv.url}?embed=1&view=vertebra`);
       await page.waitForSelector("body[data-ready='true']");
       assert.deepEqual(await cspViolations(page), []);

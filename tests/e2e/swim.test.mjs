@@ -24,12 +24,18 @@ test("the eel swims, its report reads, a huge amplitude turns vertebrae red", as
     () => Number(document.querySelector("#swim-canvas").dataset.frames) > 10,
   );
 
-  // It animates: the picture changes between two instants.
+  // It animates: the picture changes between two instants. (Shots are ~1 s apart on a slow
+  // machine and the gait is 1 Hz, so two shots may catch the same phase: try a few instants.)
   const a = await shoot(page, "#swim-canvas", "swim-a");
-  await page.waitForTimeout(400);
-  const b = await shoot(page, "#swim-canvas", "swim-b");
+  const t0 = Number(await page.getAttribute("#swim-canvas", "data-t"));
   assert.ok(a.std > 8, "the eel view is blank");
-  assert.ok(thumbDistance(a, b) > 0.05, `the eel does not move (${thumbDistance(a, b)})`);
+  let moved = 0;
+  for (let k = 0; k < 6 && moved <= 0.05; k++) {
+    await page.waitForTimeout(150 + 70 * k);
+    moved = Math.max(moved, thumbDistance(a, await shoot(page, "#swim-canvas", "swim-b")));
+  }
+  assert.ok(moved > 0.05, `the eel does not move (${moved})`);
+  assert.ok(Number(await page.getAttribute("#swim-canvas", "data-t")) > t0, "time stands still");
 
   // The default gait (20° tail) is feasible on the paper's design; the report says so in words.
   const text = await page.textContent("#swim-report");
@@ -86,6 +92,27 @@ test("the eel swims, its report reads, a huge amplitude turns vertebrae red", as
     stopped,
   );
 
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("a gait set before the tab is first opened (a shared link) is used, without errors", async () => {
+  const { page, problems, context } = await openPage(env);
+  await page.evaluate(() => {
+    const box = document.getElementById("swim-tailAmplitudeDeg");
+    box.value = "45";
+    box.dispatchEvent(new Event("change"));
+  });
+  await page.waitForSelector("#swim-report[data-feasible='false']", {
+    state: "attached",
+    timeout: 5000,
+  });
+  assert.equal(await page.isVisible("#swim-canvas"), false);
+  await page.click("#tab-swim");
+  await page.waitForFunction(
+    () => Number(document.querySelector("#swim-canvas").dataset.frames) > 3,
+  );
+  assert.match(await page.textContent("#swim-report"), /the current 45\.0° is too much/);
   assert.deepEqual(problems, []);
   await context.close();
 });

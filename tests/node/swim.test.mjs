@@ -298,6 +298,20 @@ test("defaults round-trip and the types are declared", () => {
   const a = v.swim(design, limits, g, v.defaultBody(), { duration: 0.1 });
   const b = v.swim(design, limits, undefined, undefined, { duration: 0.1 });
   assert.deepEqual(Array.from(a.theta), Array.from(b.theta));
+  // The accepted fields (named by the unknown-field error) are exactly the defaults' keys.
+  const accepted = (f) => thrown(f).message.split("expected one of ")[1].split(", ").sort();
+  assert.deepEqual(
+    accepted(() => v.swim(design, limits, { nope: 1 })),
+    Object.keys(g).sort(),
+  );
+  assert.deepEqual(
+    accepted(() => v.swim(design, limits, {}, { nope: 1 })),
+    Object.keys(v.defaultBody()).sort(),
+  );
+  assert.deepEqual(
+    accepted(() => v.swim(design, limits, {}, {}, { nope: 1 })),
+    ["duration", "rate"],
+  );
   const d = declarations();
   for (const s of [
     "export function swim(",

@@ -144,11 +144,7 @@ pub fn inverse_kinematics(
     inverse_of(&super::design(&design)?, &limits, &ypr)
 }
 
-pub(super) fn inverse_of(
-    d: &Design,
-    limits: &JsValue,
-    ypr: &JsValue,
-) -> Result<JsValue, JsError> {
+pub(super) fn inverse_of(d: &Design, limits: &JsValue, ypr: &JsValue) -> Result<JsValue, JsError> {
     let l = super::limits(limits)?;
     let r = super::ypr(ypr, "ypr")?.to_rotation();
     let s = crate::inverse_kinematics(d, &l, &r).map_err(|e| core_error(e, "ypr"))?;
@@ -170,11 +166,7 @@ pub fn direct_kinematics(
     direct_of(&super::design(&design)?, &limits, &theta)
 }
 
-pub(super) fn direct_of(
-    d: &Design,
-    limits: &JsValue,
-    theta: &JsValue,
-) -> Result<JsValue, JsError> {
+pub(super) fn direct_of(d: &Design, limits: &JsValue, theta: &JsValue) -> Result<JsValue, JsError> {
     let l = super::limits(limits)?;
     let t = super::theta(theta)?;
     let s = crate::direct_kinematics(d, &l, t).map_err(|e| JsError::new(&e.to_string()))?;
@@ -252,11 +244,7 @@ pub fn pose_geometry(
     geometry_of(&super::design(&design)?, &ypr, &theta)
 }
 
-pub(super) fn geometry_of(
-    d: &Design,
-    ypr: &JsValue,
-    theta: &JsValue,
-) -> Result<JsValue, JsError> {
+pub(super) fn geometry_of(d: &Design, ypr: &JsValue, theta: &JsValue) -> Result<JsValue, JsError> {
     let r = super::ypr(ypr, "ypr")?.to_rotation();
     let t = super::theta(theta)?;
     to_js(&types::PoseGeometry::from(crate::pose_geometry(d, &r, t)))

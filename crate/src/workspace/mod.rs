@@ -110,18 +110,18 @@ impl WorkspaceOptions {
         let step = finite("torsionStep", self.torsion_step)?;
         // Bounded below so a sweep ends (≤ 63 000 slices) and a bracket can shrink to the
         // tolerance in floating point.
-        if !(step >= 1e-4 && step <= PI) {
+        if !(1e-4..=PI).contains(&step) {
             return Err(out_of_range("torsionStep", "in [1e-4, π]", step));
         }
         if !(3..=100_000).contains(&self.rays) {
             return Err(out_of_range("rays", "from 3 to 100000", self.rays as f64));
         }
         let tol = finite("tolerance", self.tolerance)?;
-        if !(tol >= 1e-9 && tol <= 0.1) {
+        if !(1e-9..=0.1).contains(&tol) {
             return Err(out_of_range("tolerance", "in [1e-9, 0.1]", tol));
         }
         let scan = finite("starScanStep", self.star_scan_step)?;
-        if !(scan == 0.0 || (scan >= tol && scan <= 1.0)) {
+        if !(scan == 0.0 || (tol..=1.0).contains(&scan)) {
             return Err(out_of_range(
                 "starScanStep",
                 "0 (off) or in [tolerance, 1]",

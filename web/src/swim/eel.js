@@ -149,7 +149,7 @@ export class EelView {
     this.scene.add(sun);
     const grid = new GridHelper(3, 30, 0xb8c4c8, 0xd6dee0);
     grid.rotation.x = Math.PI / 2; // into the scene's xy plane, below the eel
-    grid.position.set(-0.75, 0, -0.12);
+    grid.position.set(-0.5, 0, -0.12);
     this.scene.add(grid);
     this.eel = new Group();
     this.eel.matrixAutoUpdate = false;
@@ -163,8 +163,8 @@ export class EelView {
 
   resetView() {
     // From above and a little to the side: the lateral wave shows, and so do the legs.
-    this.camera.position.set(-0.72, -0.62, 0.92);
-    this.controls.target.set(-0.72, 0, 0);
+    this.camera.position.set(-0.5, -0.56, 0.7);
+    this.controls.target.set(-0.5, 0, 0);
     this.controls.update();
   }
 
@@ -191,7 +191,7 @@ export class EelView {
     this.tail.matrixAutoUpdate = false;
     this.tailLength = body.tailLength;
     this.eel.add(this.head, this.tail);
-    this.choose(this.chosen >= 0 && this.chosen < n ? this.chosen : n - 1);
+    this.choose(Math.min(Math.max(this.chosen, 0), n - 1));
   }
 
   choose(k) {

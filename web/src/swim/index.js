@@ -130,38 +130,46 @@ export function setupSwim(app) {
     cycle: null,
     sliceTorsion: null,
     sliceAt: 0,
+    chosen: -1,
     frames: 0,
     frameUs: 0,
     updateMs: 0,
   };
   let timer = 0;
 
-  function rebuild() {
+  /** The design's home joints and the vertebra chooser (no WebGL). */
+  function prepare() {
     state.design = kin.design;
     state.limits = kin.limits;
-    const home = kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]);
     state.home = kin.inverse(kin.homeYpr()).find((s) => s.workingMode.every((m) => m === 1))
       ?.theta ?? [0, 0, 0];
+    const n = swimmer.body.vertebrae;
+    if (!(state.chosen >= 0 && state.chosen < n)) state.chosen = n - 1; // the tail's
+    chooser.replaceChildren();
+    for (let k = 0; k < n; k++) {
+      const role = k === 0 ? " (head)" : k === n - 1 ? " (tail)" : "";
+      element("option", { value: String(k), textContent: `${k + 1}${role}` }, chooser);
+    }
+    chooser.value = String(state.chosen);
+    state.sliceTorsion = null;
+  }
+
+  /** Everything for the current design and limits, the WebGL view on the first call. */
+  function rebuild() {
+    prepare();
+    const home = kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]);
     view ??= new EelView(canvas);
     view.build(swimmer.body.vertebrae, home.pivots, swimmer.body);
-    chooser.replaceChildren();
-    for (let k = 0; k < swimmer.body.vertebrae; k++) {
-      element(
-        "option",
-        {
-          value: String(k),
-          textContent: `${k + 1}${k === 0 ? " (head)" : k === swimmer.body.vertebrae - 1 ? " (tail)" : ""}`,
-        },
-        chooser,
-      );
-    }
-    chooser.value = String(view.chosen);
-    state.sliceTorsion = null;
+    view.choose(state.chosen);
+    view.design = kin.design;
     recompute();
   }
 
+  const stale = () => !view || view.design !== kin.design || kin.limits !== state.limits;
+
   /** The report and the joint series of one cycle (≈ 40 ms): after the sliders rest. */
   function recompute() {
+    if (kin.design !== state.design || kin.limits !== state.limits) prepare();
     try {
       state.cycle = swimmer.cycle(gait);
     } catch (error) {
@@ -191,7 +199,7 @@ export function setupSwim(app) {
 
   function drawJoints() {
     if (!state.cycle) return;
-    joints.draw(state.cycle, view.chosen, app.workspaceResult?.jointRanges ?? null, state.home);
+    joints.draw(state.cycle, state.chosen, app.workspaceResult?.jointRanges ?? null, state.home);
   }
 
   function changed() {
@@ -201,7 +209,7 @@ export function setupSwim(app) {
   }
 
   function frame(dt) {
-    if (kin.design !== state.design || kin.limits !== state.limits) rebuild();
+    if (stale()) rebuild();
     state.t += dt;
     const t0 = performance.now();
     let f;
@@ -213,7 +221,7 @@ export function setupSwim(app) {
     }
     const t1 = performance.now();
     view.update(f);
-    const k = view.chosen;
+    const k = state.chosen;
     const tt = {
       azimuth: f.tiltTorsionDeg[3 * k],
       tilt: f.tiltTorsionDeg[3 * k + 1],
@@ -270,15 +278,16 @@ export function setupSwim(app) {
   play.textContent = state.running ? "Pause" : "Play";
   play.setAttribute("aria-pressed", String(state.running));
   chooser.addEventListener("change", () => {
-    view?.choose(Number(chooser.value));
+    state.chosen = Number(chooser.value);
+    view?.choose(state.chosen);
     state.sliceTorsion = null;
     drawJoints();
-    if (!state.running) frame(0);
+    if (!state.running && state.visible) frame(0);
   });
   onTab((id) => {
     state.visible = id === "tab-swim";
     if (!state.visible) return;
-    if (state.design === null) rebuild();
+    if (stale()) rebuild();
     else drawJoints(); // the workspace's joint ranges may have arrived meanwhile
     view.resize();
     frame(0);

@@ -13,6 +13,7 @@ use super::{core_error, design, known_fields, limits, number, parse, to_js};
 use crate::swim::{self as core, VertebraSample};
 use crate::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
+use std::f64::consts::{PI, TAU};
 use wasm_bindgen::prelude::*;
 
 /// Argument `arg` as `T`, where `undefined` or `null` means every default.
@@ -53,19 +54,9 @@ fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
         .map_err(|e| core_error(e, "gait"))?;
     within("gait.frequency", g.frequency, 0.0, MAX_FREQUENCY)?;
     within("gait.wavelength", g.wavelength, 1e-3, 1e3)?;
-    within(
-        "gait.tailAmplitude",
-        g.tail_amplitude.abs(),
-        0.0,
-        std::f64::consts::TAU,
-    )?;
+    within("gait.tailAmplitude", g.tail_amplitude, -TAU, TAU)?;
     within("gait.envelopeGrowth", g.envelope_growth, 0.0, 1e3)?;
-    within(
-        "gait.divePitch",
-        g.dive_pitch.abs(),
-        0.0,
-        std::f64::consts::PI,
-    )?;
+    within("gait.divePitch", g.dive_pitch, -PI, PI)?;
     Ok(g)
 }
 
