@@ -79,6 +79,9 @@ fn zero_amplitude_is_the_home_pose_everywhere() {
     assert!(run.report.feasible);
 }
 
+// Heavy (thousands of swims' worth of samples): native only; the wasm binding's node tests
+// (tests/node/swim.test.mjs) check the same properties through the page's API.
+#[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn joint_speeds_match_finite_differences_of_the_joint_series() {
     let d = Design::default();
@@ -121,6 +124,9 @@ fn joint_speeds_match_finite_differences_of_the_joint_series() {
     assert!(checked > 10_000);
 }
 
+// Heavy (thousands of swims' worth of samples): native only; the wasm binding's node tests
+// (tests/node/swim.test.mjs) check the same properties through the page's API.
+#[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn the_reports_infeasible_vertebrae_really_are_invalid() {
     // The orthogonal-axes design cannot take the default gait at the tail (see the swim demo).

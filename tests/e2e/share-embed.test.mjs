@@ -92,8 +92,10 @@ test("embedded in iframes on another origin: embed mode, single views, no scroll
   await page.waitForFunction((y) => window.scrollY > y, y0, { timeout: 5000 });
   // The embedded whole page computes its workspace in its worker.
   await whole.waitForSelector("body[data-workspace='done']", { timeout: 60000 });
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({ path: join(screenshots, "share-course-page.png"), fullPage: true });
+  // Each frame as the course page shows it (element shots: a full-page shot misses WebGL frames).
+  for (const id of ["whole", "polar", "vertebra"]) {
+    await page.locator(`#${id}`).screenshot({ path: join(screenshots, `share-embed-${id}.png`) });
+  }
   assert.deepEqual(await cspViolations(page), []);
   assert.deepEqual(problems, []);
   await context.close();
@@ -154,8 +156,6 @@ for (const [name, policy] of [
       await page.click("#export-png");
       assert.match((await download).suggestedFilename(), /\.png$/);
       await page.click("#copy-link");
-      // Chrome fetches the favicon again after the address changes: let it finish first.
-      await page.waitForLoadState("networkidle");
       await page.goto(`${srv.url}?embed=1&view=vertebra`);
       await page.waitForSelector("body[data-ready='true']");
       assert.deepEqual(await cspViolations(page), []);

@@ -46,9 +46,12 @@ export async function open(
       problems.push(`console ${m.type()}: ${m.text()} (${m.location()?.url ?? ""})`);
   });
   page.on("pageerror", (e) => problems.push(`pageerror: ${e.message}`));
-  page.on("requestfailed", (r) =>
-    problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText}`),
-  );
+  page.on("requestfailed", (r) => {
+    const error = r.failure()?.errorText;
+    // Chrome's own favicon fetch, cancelled by a navigation: not a request of the page.
+    if (error === "net::ERR_ABORTED" && r.url().endsWith("/favicon.svg")) return;
+    problems.push(`requestfailed: ${r.url()} ${error}`);
+  });
   page.on("request", (r) => {
     const u = r.url();
     if (u.startsWith("blob:") || u.startsWith("data:")) return;

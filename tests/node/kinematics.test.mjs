@@ -92,6 +92,16 @@ test("presets, limits and constraint names", () => {
     rodClearance: 0.1,
     singularityMargin: 0.05,
   });
+  const paper = v.paperPrototypeLimits();
+  assert.equal(paper.coneLimit, (35 * Math.PI) / 180);
+  assert.deepEqual(v.validateDesign(design), design);
+  // The paper's prototype limits reproduce its θ1, θ2 ∈ [−17°, 38°] (DESIGN.md, Workspace).
+  const deg = (x) => (x * 180) / Math.PI;
+  const ranges = v.computeWorkspace(design, paper).jointRangesFromHome;
+  for (const i of [0, 1]) {
+    assertClose(deg(ranges[i][0]), -17, 0.05 / 17);
+    assertClose(deg(ranges[i][1]), 38, 0.5 / 38);
+  }
   const names = v.constraintNames();
   assert.equal(names.length, 13);
   assert.equal(names[0], "unreachable_leg1");

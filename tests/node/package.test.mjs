@@ -10,6 +10,7 @@ const covered = new Set([
   "presetNames",
   "presetDesign",
   "defaultLimits",
+  "paperPrototypeLimits",
   "constraintNames",
   "validateDesign",
   "homeOrientation",

@@ -52,7 +52,8 @@ impl SwimOptions {
     pub fn validate(self) -> Result<Self, VertebraError> {
         positive("duration", self.duration)?;
         positive("rate", self.rate)?;
-        if self.samples() > 1_000_000 {
+        // Counted in f64: on wasm32 a usize cast of a huge product would saturate.
+        if (self.duration * self.rate).floor() + 1.0 > 1e6 {
             return Err(VertebraError::OutOfRange {
                 field: "rate".into(),
                 expected: "at most 1e6 samples in all (duration × rate)",
@@ -62,9 +63,9 @@ impl SwimOptions {
         Ok(self)
     }
 
-    /// The number of samples, t = 0, 1/rate, … ≤ duration.
+    /// The number of samples, t = 0, 1/rate, … ≤ duration (at most 1e6 once validated).
     pub fn samples(&self) -> usize {
-        (self.duration * self.rate).floor() as usize + 1
+        ((self.duration * self.rate).floor().clamp(0.0, 1e6) as usize).saturating_add(1)
     }
 
     /// The sample times.

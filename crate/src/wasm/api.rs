@@ -30,6 +30,13 @@ pub fn default_limits() -> Result<JsValue, JsError> {
     to_js(&types::Limits::from(crate::Limits::default()))
 }
 
+/// The limits that reproduce the paper's prototype ranges (θ1, θ2 ∈ [−17°, 38°]; see
+/// `Limits::paper_prototype` in the core).
+#[wasm_bindgen(js_name = paperPrototypeLimits, unchecked_return_type = "Limits")]
+pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
+    to_js(&types::Limits::from(crate::Limits::paper_prototype()))
+}
+
 /// The constraint names; the index of a name is the code used in typed arrays
 /// (`Constraint::code`).
 #[wasm_bindgen(js_name = constraintNames, unchecked_return_type = "ConstraintName[]")]

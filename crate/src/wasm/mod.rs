@@ -53,7 +53,7 @@ pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
 /// shape is checked first ([`check_shape`]) so that serde never formats a huge value into a
 /// message.
 pub(crate) fn parse<T: DeserializeOwned>(value: &JsValue, arg: &str) -> Result<T, JsError> {
-    check_shape(value, &mut arg.to_string(), 0)?;
+    check_shape(value, arg)?;
     let de = serde_wasm_bindgen::Deserializer::from(value.clone());
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = join(arg, &e.path().to_string());
@@ -65,61 +65,64 @@ pub(crate) fn parse<T: DeserializeOwned>(value: &JsValue, arg: &str) -> Result<T
 pub const MAX_ARRAY: u32 = 1024;
 /// The most keys an input object may have.
 pub const MAX_KEYS: u32 = 64;
-const MAX_DEPTH: usize = 8;
+const MAX_DEPTH: u32 = 8;
+
+// The shape check walks the argument in JS: one call instead of several per value.
+#[wasm_bindgen(inline_js = r#"
+export function vertebraShapeError(value, path, maxArray, maxKeys, maxDepth) {
+  const walk = (v, p, depth) => {
+    if (v === null || typeof v !== 'object') return null;
+    if (depth > maxDepth) return `${p}: nested too deeply`;
+    if (Array.isArray(v)) {
+      if (v.length > maxArray) return `${p}: an array of ${v.length} entries is too long (at most ${maxArray})`;
+      for (let i = 0; i < v.length; i++) {
+        const e = walk(v[i], `${p}[${i}]`, depth + 1);
+        if (e !== null) return e;
+      }
+      return null;
+    }
+    if (ArrayBuffer.isView(v)) {
+      const n = v.length ?? v.byteLength;
+      return n > maxArray ? `${p}: a typed array of ${n} entries is too long (at most ${maxArray})` : null;
+    }
+    const keys = Object.keys(v);
+    if (keys.length > maxKeys) return `${p}: an object with ${keys.length} keys is too big (at most ${maxKeys})`;
+    for (const k of keys) {
+      const e = walk(v[k], `${p}.${k}`, depth + 1);
+      if (e !== null) return e;
+    }
+    return null;
+  };
+  try {
+    return walk(value, path, 0);
+  } catch (e) {
+    return `${path}: cannot be read (${e})`;
+  }
+}
+"#)]
+extern "C" {
+    #[wasm_bindgen(js_name = vertebraShapeError)]
+    fn shape_error(
+        value: &JsValue,
+        path: &str,
+        max_array: u32,
+        max_keys: u32,
+        depth: u32,
+    ) -> Option<String>;
+}
 
 /// Rejects, naming the path, what no input of this API can be and what would make serde slow:
 /// arrays (plain or typed) longer than [`MAX_ARRAY`] (a sparse `new Array(2 ** 32 - 1)` would
 /// otherwise be formatted into an error message, entry by entry), objects with more than
-/// [`MAX_KEYS`] keys, nesting deeper than 8 (cycles).
-fn check_shape(value: &JsValue, path: &mut String, depth: usize) -> Result<(), JsError> {
-    if depth > MAX_DEPTH {
-        return Err(JsError::new(&format!("{path}: nested too deeply")));
+/// [`MAX_KEYS`] keys, nesting deeper than 8 (cycles), objects whose getters throw.
+fn check_shape(value: &JsValue, path: &str) -> Result<(), JsError> {
+    if !value.is_object() {
+        return Ok(());
     }
-    if let Some(array) = value.dyn_ref::<js_sys::Array>() {
-        let len = array.length();
-        if len > MAX_ARRAY {
-            return Err(JsError::new(&format!(
-                "{path}: an array of {len} entries is too long (at most {MAX_ARRAY})"
-            )));
-        }
-        let base = path.len();
-        for i in 0..len {
-            path.push_str(&format!("[{i}]"));
-            check_shape(&array.get(i), path, depth + 1)?;
-            path.truncate(base);
-        }
-    } else if js_sys::ArrayBuffer::is_view(value) {
-        let len = js_sys::Reflect::get(value, &JsValue::from_str("length"))
-            .ok()
-            .and_then(|l| l.as_f64())
-            .unwrap_or(0.0);
-        if len > f64::from(MAX_ARRAY) {
-            return Err(JsError::new(&format!(
-                "{path}: a typed array of {len} entries is too long (at most {MAX_ARRAY})"
-            )));
-        }
-    } else if value.is_object() && !value.is_function() {
-        let object = value.unchecked_ref::<js_sys::Object>();
-        let keys = js_sys::Object::keys(object);
-        if keys.length() > MAX_KEYS {
-            return Err(JsError::new(&format!(
-                "{path}: an object with {} keys is too big (at most {MAX_KEYS})",
-                keys.length()
-            )));
-        }
-        let base = path.len();
-        for key in keys.iter() {
-            let Some(name) = key.as_string() else {
-                continue;
-            };
-            let v = js_sys::Reflect::get(value, &key).unwrap_or(JsValue::UNDEFINED);
-            path.push('.');
-            path.push_str(&name);
-            check_shape(&v, path, depth + 1)?;
-            path.truncate(base);
-        }
+    match shape_error(value, path, MAX_ARRAY, MAX_KEYS, MAX_DEPTH) {
+        Some(message) => Err(JsError::new(&message)),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// serde-wasm-bindgen's messages, readable: no `Error: ` prefix, no `JsValue(...)` dumps, no

@@ -28,6 +28,7 @@ mod export;
 mod joints;
 mod map;
 mod mesh;
+mod ray;
 mod slice;
 
 pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};

@@ -121,7 +121,8 @@ class Share {
 
     this.addControls();
     if (v.embed) {
-      for (const box of [$("vertebra-box"), $("space-box")]) if (box) releaseWheel(box);
+      for (const box of [$("vertebra-box"), $("space-box"), $("swim-box")])
+        if (box) releaseWheel(box);
       addFullPageLink(() => this.href({ embed: false, view: "all" }));
     }
     this.showRejected();

@@ -1,0 +1,360 @@
+//! One ray of a slice: its boundary bracketed and refined to the tolerance (the paper's
+//! "increasing the polar radius … until a point appears where at least one constraint is
+//! broken", by bisection-safeguarded regula falsi instead of a fixed march), and the coarse scan
+//! that detects a ray leaving and re-entering the valid set.
+
+use super::eval::{Evaluator, Point};
+use crate::constraints::{Constraint, Violations};
+use std::f64::consts::PI;
+
+/// The fixed march of a ray with no warm start (the first ray of a cold slice): 1°.
+pub(crate) const COLD_STEP: f64 = PI / 180.0;
+/// The largest step of the warm bracket search before it doubles: 5°.
+const MAX_STEP: f64 = PI / 36.0;
+
+/// How far past an estimated boundary a trial is aimed, in tolerances: two trials aimed from
+/// both sides of an estimate good to (1 − 2·AIM) tolerance close the bracket.
+const AIM: f64 = 0.25;
+
+/// Where one ray leaves the valid set.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RayHit {
+    /// Distance from the centre of the last valid point found.
+    pub t: f64,
+    /// The boundary's best estimate (secant root in the final bracket).
+    pub root: f64,
+    /// The evaluation there.
+    pub point: Point,
+    /// The first broken constraint at the invalid end of the final bracket (None when the ray
+    /// reached the tilt cap, tilt = π, still valid).
+    pub bound_by: Option<Constraint>,
+    /// |d margin / dt| across the final bracket, to aim the next ray's first steps.
+    pub slope: Option<f64>,
+    /// False when the coarse scan found the ray leaving and re-entering the valid set.
+    pub star: bool,
+}
+
+/// A valid end (t, margin, evaluation) and an invalid one (t, margin, violations).
+struct Bracket {
+    lo: (f64, f64, Point),
+    hi: Option<(f64, f64, Point)>,
+    /// +1 when the valid end was found last, −1 when the invalid one was.
+    last: i8,
+}
+
+/// The margin clamped to the side its validity says (the margin only guides the search;
+/// validity is decided by the violations).
+fn signed(p: &Point, key: Option<Constraint>) -> f64 {
+    let f = p.slack(key);
+    if p.valid() {
+        f.max(f64::MIN_POSITIVE)
+    } else {
+        f.min(-f64::MIN_POSITIVE)
+    }
+}
+
+/// The coarse star-shape scan of one ray: its step (0 = off), the ray's index and the angle
+/// between rays.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scan {
+    pub step: f64,
+    /// How far beyond the boundary the ray is scanned.
+    pub extent: f64,
+    pub ray: usize,
+    pub ray_spacing: f64,
+}
+
+/// One ray of one slice: points centre + t·(dx, dy), 0 ≤ t ≤ t_max.
+pub(crate) struct Ray<'a> {
+    pub ev: &'a Evaluator,
+    pub center: [f64; 2],
+    pub dir: [f64; 2],
+    pub t_max: f64,
+    pub tolerance: f64,
+    /// The constraint expected to stop the ray, whose slack the search follows.
+    pub key: Option<Constraint>,
+}
+
+impl Ray<'_> {
+    #[inline]
+    fn at(&self, t: f64) -> Point {
+        self.ev.eval::<true>(
+            self.center[0] + t * self.dir[0],
+            self.center[1] + t * self.dir[1],
+        )
+    }
+
+    #[inline]
+    fn valid_at(&self, t: f64) -> bool {
+        self.ev
+            .eval::<false>(
+                self.center[0] + t * self.dir[0],
+                self.center[1] + t * self.dir[1],
+            )
+            .valid()
+    }
+
+    /// The ray length from `center` to the circle tilt = π (|center| ≤ π).
+    pub fn length_to_cap(center: [f64; 2], dir: [f64; 2]) -> f64 {
+        let b = center[0] * dir[0] + center[1] * dir[1];
+        let c = center[0] * center[0] + center[1] * center[1] - PI * PI;
+        (-b + (b * b - c).max(0.0).sqrt()).max(0.0)
+    }
+
+    /// A fixed march from `from` (valid, evaluated as `p`) by `step` until the first invalid
+    /// point or the cap: the paper's "increasing the polar radius" with a coarse step.
+    fn march(&self, from: f64, p: Point, step: f64) -> Bracket {
+        let mut lo = (from, signed(&p, self.key), p);
+        loop {
+            if lo.0 >= self.t_max {
+                return Bracket {
+                    lo,
+                    hi: None,
+                    last: 1,
+                };
+            }
+            let x = (lo.0 + step).min(self.t_max);
+            let q = self.at(x);
+            if !q.valid() {
+                return Bracket {
+                    lo,
+                    hi: Some((x, signed(&q, self.key), q)),
+                    last: -1,
+                };
+            }
+            lo = (x, signed(&q, self.key), q);
+        }
+    }
+
+    /// The step the margin `f` predicts to the boundary, [`AIM`] tolerance past it.
+    fn predicted(&self, f: f64, slope: Option<f64>) -> f64 {
+        let guess = slope.map_or(4.0 * self.tolerance, |s| f.abs() / s);
+        (guess + AIM * self.tolerance).clamp(AIM * self.tolerance, MAX_STEP)
+    }
+
+    /// A bracket near `guess` (an estimate of the boundary): first a point [`AIM`] tolerance
+    /// inside it, then walk outward from it if valid, inward if not, with steps the margin
+    /// predicts (aimed [`AIM`] past the boundary), doubling when a prediction falls short.
+    fn bracket(&self, guess: f64, slope: Option<f64>, center: Point) -> Bracket {
+        let g = guess.min(self.t_max);
+        if !(g > 0.0) {
+            return self.march(0.0, center, COLD_STEP);
+        }
+        let p = self.at(g);
+        let mut step = self.predicted(p.slack(self.key), slope);
+        if p.valid() {
+            let mut lo = (g, signed(&p, self.key), p);
+            loop {
+                if lo.0 >= self.t_max {
+                    return Bracket {
+                        lo,
+                        hi: None,
+                        last: 1,
+                    };
+                }
+                let x = (lo.0 + step).min(self.t_max);
+                let q = self.at(x);
+                if !q.valid() {
+                    return Bracket {
+                        lo,
+                        hi: Some((x, signed(&q, self.key), q)),
+                        last: -1,
+                    };
+                }
+                // The last two points measure the slope: a secant step, at least doubling.
+                let f = signed(&q, self.key);
+                let local = ((lo.1 - f) / (x - lo.0)).abs();
+                step = self
+                    .predicted(
+                        f,
+                        Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
+                    )
+                    .max(2.0 * step);
+                lo = (x, f, q);
+            }
+        }
+        let mut hi = (g, signed(&p, self.key), p);
+        loop {
+            let x = hi.0 - step;
+            if x <= 0.0 {
+                return Bracket {
+                    lo: (0.0, signed(&center, self.key), center),
+                    hi: Some(hi),
+                    last: 1,
+                };
+            }
+            let q = self.at(x);
+            if q.valid() {
+                return Bracket {
+                    lo: (x, signed(&q, self.key), q),
+                    hi: Some(hi),
+                    last: 1,
+                };
+            }
+            let f = signed(&q, self.key);
+            let local = ((hi.1 - f) / (hi.0 - x)).abs();
+            step = self
+                .predicted(
+                    f,
+                    Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
+                )
+                .max(2.0 * step);
+            hi = (x, f, q);
+        }
+    }
+
+    /// Shrinks a bracket to at most the tolerance: regula falsi on the margin with the
+    /// Illinois weighting, each trial aimed a little past its estimate toward the end that did
+    /// not move last (so an accurate estimate closes the bracket in two evaluations), and a
+    /// bisection whenever the same end moves three times in a row. Validity, not the margin,
+    /// decides which end a trial replaces, so the result is a true bracket.
+    fn refine(
+        &self,
+        lo: (f64, f64, Point),
+        hi: (f64, f64, Point),
+        mut last: i8,
+    ) -> (f64, Point, f64, Violations, f64, f64) {
+        let (mut lo_t, _, mut plo) = lo;
+        let (mut hi_t, _, mut phi) = hi;
+        let tol = self.tolerance;
+        // Follow the slack of what breaks at the invalid end (it changes at corners).
+        let mut key = self
+            .key
+            .filter(|k| phi.violations.contains(*k))
+            .or(phi.violations.first());
+        let (mut flo, mut fhi) = (signed(&plo, key), signed(&phi, key));
+        let mut same = 0;
+        while hi_t - lo_t > tol {
+            let w = hi_t - lo_t;
+            let mut x = if same >= 2 {
+                lo_t + 0.5 * w
+            } else {
+                let est = lo_t + w * (flo / (flo - fhi));
+                est + AIM * tol * f64::from(last)
+            };
+            let edge = (0.25 * tol).min(0.25 * w);
+            x = x.clamp(lo_t + edge, hi_t - edge);
+            let q = self.at(x);
+            let side: i8 = if q.valid() { 1 } else { -1 };
+            if side == last {
+                same += 1;
+                // Illinois: halve the stale end's weight.
+                if side > 0 {
+                    fhi *= 0.5;
+                } else {
+                    flo *= 0.5;
+                }
+            } else {
+                same = 0;
+            }
+            if same >= 3 {
+                same = 0;
+            }
+            last = side;
+            if side > 0 {
+                (lo_t, plo, flo) = (x, q, signed(&q, key));
+            } else {
+                (hi_t, phi) = (x, q);
+                if !key.is_some_and(|k| q.violations.contains(k)) {
+                    key = q.violations.first();
+                    flo = signed(&plo, key);
+                    same = 0;
+                }
+                fhi = signed(&q, key);
+            }
+        }
+        let (flo, fhi) = (signed(&plo, key), signed(&phi, key));
+        let slope = (flo - fhi) / (hi_t - lo_t);
+        // The secant root inside the final bracket: far more accurate than either end, it is
+        // what the next slices extrapolate from.
+        let root = lo_t + (hi_t - lo_t) * (flo / (flo - fhi)).clamp(0.0, 1.0);
+        (lo_t, plo, hi_t, phi.violations, slope, root)
+    }
+
+    /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
+    /// starting from `guess` (or a cold march), then, if `scan.step` > 0, the coarse scan of
+    /// the whole ray (centre to the cap) that checks the slice is star-shaped along it: a valid
+    /// sample beyond the boundary means the ray re-enters; an invalid sample before it means
+    /// the warm start found a later exit, and the first one is refined instead. Inside, the
+    /// ray is sampled only where the rays are farther apart than the step (every m-th ray at
+    /// distance t, m = ⌊step/(t·Δα)⌋), so the samples are about `step` apart in the plane;
+    /// outside likewise, up to `scan.extent` beyond the boundary.
+    pub fn hit(&self, guess: Option<f64>, slope: Option<f64>, center: Point, scan: Scan) -> RayHit {
+        let b = match guess {
+            Some(g) => self.bracket(g, slope, center),
+            None => self.march(0.0, center, COLD_STEP),
+        };
+        let mut hit = self.finish(b);
+        let step = scan.step;
+        if step > 0.0 {
+            let mut prev = 0.0;
+            let mut t = step;
+            while t < hit.t {
+                let thin = (step / (t * scan.ray_spacing)).floor().max(1.0) as usize;
+                if scan.ray % thin == 0 {
+                    if !self.valid_at(t) {
+                        let p = if prev > 0.0 { self.at(prev) } else { center };
+                        let q = self.at(t);
+                        let b = Bracket {
+                            lo: (prev, signed(&p, self.key), p),
+                            hi: Some((t, signed(&q, self.key), q)),
+                            last: -1,
+                        };
+                        hit = self.finish(b);
+                        hit.star = false;
+                        return hit;
+                    }
+                    prev = t;
+                }
+                t += step;
+            }
+            if hit.bound_by.is_some() {
+                let end = (hit.t + scan.extent).min(self.t_max);
+                let mut t = hit.t + self.tolerance + step;
+                while t < end + step {
+                    let x = t.min(end);
+                    let thin = (step / (x * scan.ray_spacing)).floor().max(1.0) as usize;
+                    if scan.ray % thin == 0 {
+                        let p = self.ev.eval::<false>(
+                            self.center[0] + x * self.dir[0],
+                            self.center[1] + x * self.dir[1],
+                        );
+                        if p.valid() {
+                            hit.star = false;
+                            break;
+                        }
+                    }
+                    if x >= end {
+                        break;
+                    }
+                    t = x + step;
+                }
+            }
+        }
+        hit
+    }
+
+    fn finish(&self, b: Bracket) -> RayHit {
+        match b.hi {
+            None => RayHit {
+                t: b.lo.0,
+                root: b.lo.0,
+                point: b.lo.2,
+                bound_by: None,
+                slope: None,
+                star: true,
+            },
+            Some(hi) => {
+                let (t, point, _, vhi, slope, root) = self.refine(b.lo, hi, b.last);
+                RayHit {
+                    t,
+                    root,
+                    point,
+                    bound_by: vhi.first(),
+                    slope: (slope.is_finite() && slope > 0.0).then_some(slope),
+                    star: true,
+                }
+            }
+        }
+    }
+}
