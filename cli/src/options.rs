@@ -21,6 +21,12 @@ pub struct CommonArgs {
     #[arg(long, global = true, value_name = "FILE")]
     pub design_file: Option<PathBuf>,
 
+    /// Starting limits, before the flags below: `default`, or `paper-prototype` (chosen so the
+    /// joint ranges come close to the paper's prototype: 35° cones, θ_i ≥ −17°)
+    #[arg(long, global = true, value_name = "NAME", default_value = "default",
+          value_parser = parse_limits_preset)]
+    pub limits: Limits,
+
     /// Half-angle of the joint-limit cones at B_i and C_i, degrees [default: 45]
     #[arg(long, global = true, value_name = "DEG", value_parser = parse_finite,
           allow_hyphen_values = true)]
@@ -111,7 +117,7 @@ impl CommonArgs {
     }
 
     fn limits(&self) -> Result<Limits, CliError> {
-        let defaults = Limits::default();
+        let defaults = self.limits;
         let limits = Limits {
             cone_limit: self
                 .cone_limit_deg
@@ -270,6 +276,17 @@ pub fn parse_preset(s: &str) -> Result<Preset, String> {
         let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
         format!("unknown design `{s}`, expected one of {}", names.join(", "))
     })
+}
+
+/// The limits preset named `s`: `default` or `paper-prototype`.
+pub fn parse_limits_preset(s: &str) -> Result<Limits, String> {
+    match s {
+        "default" => Ok(Limits::default()),
+        "paper-prototype" => Ok(Limits::paper_prototype()),
+        other => Err(format!(
+            "unknown limits `{other}`, expected one of default, paper-prototype"
+        )),
+    }
 }
 
 #[cfg(test)]

@@ -90,17 +90,61 @@ fn readme_examples_print_what_the_readme_shows() {
         let (printed, code) = run(&shown.args);
         let hint = "rerun with VERTEBRA_UPDATE_README=1 to refresh README.md";
         assert_eq!(
-            printed,
-            shown.output,
+            printed.len(),
+            shown.output.len(),
             "vertebra {} ({hint})",
             shown.args.join(" ")
         );
+        for (got, want) in printed.iter().zip(&shown.output) {
+            same_output(
+                got,
+                want,
+                &format!("vertebra {} ({hint})", shown.args.join(" ")),
+            );
+        }
         assert_eq!(
             code,
             shown.code,
             "vertebra {} ({hint})",
             shown.args.join(" ")
         );
+    }
+}
+
+/// A printed line equals the README's: JSON lines number for number to 1e-12 (the last bit of a
+/// float depends on the build: optimisation level, libm), anything else exactly.
+fn same_output(got: &str, want: &str, what: &str) {
+    match (
+        serde_json::from_str::<serde_json::Value>(got),
+        serde_json::from_str::<serde_json::Value>(want),
+    ) {
+        (Ok(g), Ok(w)) => same_json(&g, &w, what),
+        _ => assert_eq!(got, want, "{what}"),
+    }
+}
+
+fn same_json(got: &serde_json::Value, want: &serde_json::Value, what: &str) {
+    use serde_json::Value;
+    match (got, want) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            assert!(
+                (a - b).abs() <= 1e-12 * b.abs().max(1.0),
+                "{what}: {a} vs {b}"
+            );
+        }
+        (Value::Array(a), Value::Array(b)) => {
+            assert_eq!(a.len(), b.len(), "{what}");
+            a.iter().zip(b).for_each(|(x, y)| same_json(x, y, what));
+        }
+        (Value::Object(a), Value::Object(b)) => {
+            let keys = |o: &serde_json::Map<String, Value>| o.keys().cloned().collect::<Vec<_>>();
+            assert_eq!(keys(a), keys(b), "{what}");
+            a.values()
+                .zip(b.values())
+                .for_each(|(x, y)| same_json(x, y, what));
+        }
+        _ => assert_eq!(got, want, "{what}"),
     }
 }
 

@@ -10,7 +10,7 @@ criterion::criterion_main!(native::benches);
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
-    use criterion::{criterion_group, criterion_main, Criterion};
+    use criterion::{criterion_group, Criterion};
     use std::hint::black_box;
     use vertebra::{
         direct_kinematics, inverse_kinematics, jacobians, Design, Limits, PoseChecker, Rotation,

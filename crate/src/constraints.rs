@@ -28,6 +28,9 @@ struct LegScales {
     inv_rho: f64,
     /// base_clearance / L_i: sin θ_i + this ≥ 0 is the crank–base constraint.
     base_over_l: f64,
+    /// 1 / (2 L_i) and L_i² − ρ_i²: k = (|d|² + L_i² − ρ_i²) / (2 L_i) of the leg's inverse.
+    inv_2l: f64,
+    l2_minus_rho2: f64,
 }
 
 /// The state of legs 1 and 2 at one pose: B_i, C_i and the derived vectors of the paper's
@@ -110,6 +113,9 @@ impl PoseChecker {
                 inv_l_rho: 1.0 / (leg.crank_length * leg.rod_length),
                 inv_rho: 1.0 / leg.rod_length,
                 base_over_l: limits.base_clearance / leg.crank_length,
+                inv_2l: 0.5 / leg.crank_length,
+                l2_minus_rho2: leg.crank_length * leg.crank_length
+                    - leg.rod_length * leg.rod_length,
             }),
             rod_clearance_sq: limits.rod_clearance * limits.rod_clearance,
             margin: limits.singularity_margin,
@@ -244,11 +250,13 @@ impl PoseChecker {
             let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
             let dv = tip - leg.pivot;
             let len = leg.crank_length;
-            let k = (dv.norm_squared() + len * len - leg.rod_length * leg.rod_length) / (2.0 * len);
+            let scales = &self.legs[i];
+            let k = (dv.norm_squared() + scales.l2_minus_rho2) * scales.inv_2l;
             let normal = d.crank_normal(i);
             let (a, b) = (dv.dot(&leg.crank), dv.dot(&normal));
             let n = (a * a + b * b).sqrt();
-            let q = k / n;
+            let inv_n = 1.0 / n;
+            let q = k * inv_n;
             let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
             let reaches = n > 0.0 && slack >= 0.0;
             if !out.record::<FULL>(UNREACHABLE[i], reaches, if n > 0.0 { slack } else { -1.0 }) {
@@ -262,7 +270,7 @@ impl PoseChecker {
             }
             let qc = q.clamp(-1.0, 1.0);
             let sb = (1.0 - qc * qc).sqrt();
-            let (c, s) = ((a * qc + b * sb) / n, (b * qc - a * sb) / n);
+            let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
             joints.cos[i] = c;
             joints.sin[i] = s;
             let l = len * (c * leg.crank + s * normal);

@@ -104,20 +104,20 @@ impl VertebraError {
     /// assert_eq!(e.field(), "limits.coneLimit");
     /// ```
     pub fn within(mut self, parent: &str) -> Self {
-        let field = match &mut self {
+        let path = if self.field().starts_with('[') {
+            format!("{parent}{}", self.field())
+        } else {
+            format!("{parent}.{}", self.field())
+        };
+        match &mut self {
             Self::NotFinite { field }
             | Self::OutOfRange { field, .. }
             | Self::NotUnit { field, .. }
             | Self::NotPerpendicular { field, .. }
             | Self::WrongLength { field, .. }
             | Self::Unknown { field, .. }
-            | Self::Unbuildable { field, .. } => field,
-        };
-        *field = if field.starts_with('[') {
-            format!("{parent}{field}")
-        } else {
-            format!("{parent}.{field}")
-        };
+            | Self::Unbuildable { field, .. } => *field = path,
+        }
         self
     }
 }

@@ -200,18 +200,7 @@ impl TiltTorsion {
         let (sa, ca) = self.azimuth.sin_cos();
         let (st, ct) = self.tilt.sin_cos();
         let (sg, cg) = (self.torsion - self.azimuth).sin_cos();
-        // Rz(a) Ry(t) Rz(g), expanded.
-        let m = nalgebra::Matrix3::new(
-            ca * ct * cg - sa * sg,
-            -ca * ct * sg - sa * cg,
-            ca * st,
-            sa * ct * cg + ca * sg,
-            -sa * ct * sg + ca * cg,
-            sa * st,
-            -st * cg,
-            st * sg,
-            ct,
-        );
+        let m = tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg));
         Rotation::from_matrix_unchecked(m * home.matrix())
     }
 
@@ -252,6 +241,28 @@ impl TiltTorsion {
             }
         }
     }
+}
+
+/// Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) expanded, from the (cos, sin) of the azimuth, the
+/// tilt and torsion − azimuth: the T&T formula of the paper's Fig. 3, shared by
+/// [`TiltTorsion::to_rotation`] and the workspace's trigonometry-free inner loop.
+#[inline]
+pub(crate) fn tilt_torsion_matrix(
+    (ca, sa): (f64, f64),
+    (ct, st): (f64, f64),
+    (cg, sg): (f64, f64),
+) -> nalgebra::Matrix3<f64> {
+    nalgebra::Matrix3::new(
+        ca * ct * cg - sa * sg,
+        -ca * ct * sg - sa * cg,
+        ca * st,
+        sa * ct * cg + ca * sg,
+        -sa * ct * sg + ca * cg,
+        sa * st,
+        -st * cg,
+        st * sg,
+        ct,
+    )
 }
 
 /// The unit quaternion of a rotation (w, x, y, z), for renderers and interpolation.

@@ -6,7 +6,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use vertebra::closed_form::angle_diff;
 use vertebra::swim::{swim, Body, Gait, SwimDirection, SwimOptions};
-use vertebra::{Design, Limits, PoseChecker, Preset};
+use vertebra::{Design, Limits};
 
 /// The time within one period at which joint k's bend peaks.
 fn peak_time(gait: &Gait, body: &Body, k: usize) -> f64 {
@@ -129,6 +129,7 @@ fn joint_speeds_match_finite_differences_of_the_joint_series() {
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn the_reports_infeasible_vertebrae_really_are_invalid() {
+    use vertebra::{PoseChecker, Preset};
     // The orthogonal-axes design cannot take the default gait at the tail (see the swim demo).
     let d = Design::preset(Preset::OrthogonalAxes);
     let limits = Limits::default();

@@ -81,17 +81,7 @@ impl Evaluator {
         let (s_tor, c_tor) = self.torsion_sc;
         let cg = c_tor * ca + s_tor * sa;
         let sg = s_tor * ca - c_tor * sa;
-        Matrix3::new(
-            ca * ct * cg - sa * sg,
-            -ca * ct * sg - sa * cg,
-            ca * st,
-            sa * ct * cg + ca * sg,
-            -sa * ct * sg + ca * cg,
-            sa * st,
-            -st * cg,
-            st * sg,
-            ct,
-        ) * self.home
+        crate::orientation::tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg)) * self.home
     }
 
     /// Evaluates the polar point (x, y); without `FULL` the check stops at the first broken
