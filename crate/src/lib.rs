@@ -36,6 +36,8 @@ pub mod jacobian;
 pub mod kinematics;
 pub mod limits;
 pub mod orientation;
+pub mod preset;
+pub mod segment;
 pub mod swim;
 pub mod violations;
 #[cfg(target_arch = "wasm32")]
