@@ -296,6 +296,11 @@ test("every control has an accessible name; readouts are live regions", async ()
   });
   assert.deepEqual(unnamed, []);
   assert.equal(await page.getAttribute("#readouts", "aria-live"), "polite");
+  // Playing silences the per-frame readouts for screen readers, stopping restores them.
+  await page.click("#play");
+  assert.equal(await page.getAttribute("#readouts", "aria-live"), "off");
+  await page.click("#play");
+  assert.equal(await page.getAttribute("#readouts", "aria-live"), "polite");
   assert.equal(await page.getAttribute("#status", "role"), "status");
   await context.close();
 });

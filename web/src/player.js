@@ -47,6 +47,9 @@ export class Player {
     this.frameTimes = [];
     this.button.textContent = "Pause";
     this.button.setAttribute("aria-pressed", "true");
+    // The readouts change every frame while playing: announcing them would flood a screen
+    // reader, so their live regions are silenced until the animation stops.
+    setLiveReadouts(false);
     const tick = (now) => {
       if (!this.playing) return;
       const u = ((now - this.started) / 1000 / PERIOD_S) % 1;
@@ -68,11 +71,19 @@ export class Player {
     cancelAnimationFrame(this.raf);
     this.button.textContent = "Play";
     this.button.setAttribute("aria-pressed", "false");
+    setLiveReadouts(true);
   }
 
   /** Frames per second over the last recorded frames. */
   fps() {
     const t = this.frameTimes ?? [];
     return t.length < 2 ? 0 : ((t.length - 1) * 1000) / (t[t.length - 1] - t[0]);
+  }
+}
+
+/** Turns the readouts' live regions on (polite) or off. */
+function setLiveReadouts(on) {
+  for (const id of ["readouts", "violations"]) {
+    document.getElementById(id)?.setAttribute("aria-live", on ? "polite" : "off");
   }
 }
