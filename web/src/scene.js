@@ -66,29 +66,61 @@ export function softwareRenderer() {
   return /swiftshader|llvmpipe|software/i.test(name);
 }
 
+/**
+ * A three.js viewport in the paper's frame (z up) on `canvas`: renderer (no multisampling on a
+ * software renderer, where drawing is fill-rate bound; `softwareRatio` pixels rendered per pixel
+ * shown there), scene, perspective camera (`camera` = [fov, near, far]), orbit controls and a
+ * hemisphere, an ambient and a directional light. Shared by the vertebra, workspace and eel views.
+ */
+export function createViewport(
+  canvas,
+  { background, camera: [fov, near, far], lights, softwareRatio },
+) {
+  const software = softwareRenderer();
+  const renderer = new WebGLRenderer({ canvas, antialias: !software });
+  const ratio = Math.min(window.devicePixelRatio, 2);
+  renderer.setPixelRatio(software && softwareRatio ? softwareRatio : ratio);
+  const scene = new Scene();
+  scene.background = new Color(background);
+  const view = new PerspectiveCamera(fov, 1, near, far);
+  view.up.set(0, 0, 1); // the paper's z is up
+  const controls = new OrbitControls(view, canvas);
+  scene.add(new HemisphereLight(0xffffff, lights.ground, lights.hemisphere));
+  if (lights.ambient) scene.add(new AmbientLight(0xffffff, lights.ambient));
+  const sun = new DirectionalLight(0xffffff, lights.sun);
+  sun.position.set(...lights.sunAt);
+  scene.add(sun);
+  return { renderer, scene, camera: view, controls };
+}
+
+/** Sizes a view's renderer and camera to its canvas's parent box. */
+export function fitToBox({ canvas, renderer, camera }) {
+  const box = canvas.parentElement;
+  const w = Math.max(box.clientWidth, 1);
+  const h = Math.max(box.clientHeight, 1);
+  renderer.setSize(w, h, false);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+}
+
 export class VertebraView {
   constructor(canvas, hoverLabel) {
     this.canvas = canvas;
     this.hoverLabel = hoverLabel;
-    // On a software renderer (SwiftShader) drawing is fill-rate bound: no multisampling (about
-    // half its frame rate) and three pixels rendered for four shown.
-    const software = softwareRenderer();
-    this.renderer = new WebGLRenderer({ canvas, antialias: !software });
-    this.renderer.setPixelRatio(software ? 0.75 : Math.min(window.devicePixelRatio, 2));
-    this.scene = new Scene();
-    this.scene.background = new Color(0xf4f2ee);
-    this.camera = new PerspectiveCamera(40, 1, 0.05, 100);
-    this.camera.up.set(0, 0, 1); // the paper's z is up
-    this.controls = new OrbitControls(this.camera, canvas);
+    // On a software renderer (SwiftShader) drawing is fill-rate bound: three pixels rendered
+    // for four shown.
+    Object.assign(
+      this,
+      createViewport(canvas, {
+        background: 0xf4f2ee,
+        camera: [40, 0.05, 100],
+        lights: { ground: 0x8a8070, hemisphere: 1.6, ambient: 0.4, sun: 1.8, sunAt: [3, -2, 6] },
+        softwareRatio: 0.75,
+      }),
+    );
     this.controls.target.set(0, 0, -0.4);
     this.controls.addEventListener("change", () => this.requestRender());
     this.resetView();
-
-    this.scene.add(new HemisphereLight(0xffffff, 0x8a8070, 1.6));
-    this.scene.add(new AmbientLight(0xffffff, 0.4));
-    const sun = new DirectionalLight(0xffffff, 1.8);
-    sun.position.set(3, -2, 6);
-    this.scene.add(sun);
 
     this.materials = {};
     this.buildParts();
@@ -238,12 +270,7 @@ export class VertebraView {
   }
 
   resize() {
-    const box = this.canvas.parentElement;
-    const w = Math.max(box.clientWidth, 1);
-    const h = Math.max(box.clientHeight, 1);
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    fitToBox(this);
     this.requestRender();
   }
 

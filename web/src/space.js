@@ -5,39 +5,29 @@ import {
   AxesHelper,
   BufferAttribute,
   BufferGeometry,
-  Color,
-  DirectionalLight,
   DoubleSide,
   GridHelper,
-  HemisphereLight,
   LineBasicMaterial,
   LineLoop,
   Mesh,
   MeshStandardMaterial,
-  PerspectiveCamera,
-  Scene,
   SphereGeometry,
   Vector3,
-  WebGLRenderer,
 } from "three";
-import { OrbitControls } from "three/addons/controls/OrbitControls.js";
-import { softwareRenderer } from "./scene.js";
+import { createViewport, fitToBox } from "./scene.js";
 
 export class SpaceView {
   constructor(canvas) {
     this.canvas = canvas;
-    this.renderer = new WebGLRenderer({ canvas, antialias: !softwareRenderer() });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-    this.scene = new Scene();
-    this.scene.background = new Color(0xf4f2ee);
-    this.camera = new PerspectiveCamera(40, 1, 0.5, 5000);
-    this.camera.up.set(0, 0, 1);
-    this.controls = new OrbitControls(this.camera, canvas);
+    Object.assign(
+      this,
+      createViewport(canvas, {
+        background: 0xf4f2ee,
+        camera: [40, 0.5, 5000],
+        lights: { ground: 0x8a8070, hemisphere: 1.5, sun: 1.6, sunAt: [1, -2, 3] },
+      }),
+    );
     this.controls.addEventListener("change", () => this.requestRender());
-    this.scene.add(new HemisphereLight(0xffffff, 0x8a8070, 1.5));
-    const sun = new DirectionalLight(0xffffff, 1.6);
-    sun.position.set(1, -2, 3);
-    this.scene.add(sun);
     this.material = new MeshStandardMaterial({
       color: 0x56b4e9,
       roughness: 0.6,
@@ -119,12 +109,7 @@ export class SpaceView {
   }
 
   resize() {
-    const box = this.canvas.parentElement;
-    const w = Math.max(box.clientWidth, 1);
-    const h = Math.max(box.clientHeight, 1);
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    fitToBox(this);
     this.requestRender();
   }
 

@@ -4,25 +4,17 @@
 // `swimFrame` (Swimmer.frame); a vertebra outside its workspace turns red.
 
 import {
-  AmbientLight,
-  Color,
   ConeGeometry,
-  DirectionalLight,
   GridHelper,
   Group,
-  HemisphereLight,
   Matrix4,
   Mesh,
-  PerspectiveCamera,
-  Scene,
   SphereGeometry,
   TorusGeometry,
   Vector3,
-  WebGLRenderer,
 } from "three";
-import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { ball, bar, ellipticPlate, partMaterial, placeBar, setBroken } from "../parts.js";
-import { softwareRenderer } from "../scene.js";
+import { createViewport, fitToBox } from "../scene.js";
 
 // One design unit (ρ = p = 1) is 50 mm: the prototype's 150 × 100 mm section (Fig. 6) has
 // semi-axes 1.5 and 1.0 units, its major axis along the actuators' x (scene.js does the same).
@@ -134,19 +126,15 @@ export class EelView {
   /** `geometry`: the design's home geometry from the facade (pivots as Vector3, design units). */
   constructor(canvas) {
     this.canvas = canvas;
-    this.renderer = new WebGLRenderer({ canvas, antialias: !softwareRenderer() });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-    this.scene = new Scene();
-    this.scene.background = new Color(0xeef3f5);
-    this.camera = new PerspectiveCamera(35, 2, 0.01, 50);
-    this.camera.up.set(0, 0, 1);
-    this.controls = new OrbitControls(this.camera, canvas);
+    Object.assign(
+      this,
+      createViewport(canvas, {
+        background: 0xeef3f5,
+        camera: [35, 0.01, 50],
+        lights: { ground: 0x7d8a90, hemisphere: 1.5, ambient: 0.4, sun: 1.8, sunAt: [1, -2, 4] },
+      }),
+    );
     this.resetView();
-    this.scene.add(new HemisphereLight(0xffffff, 0x7d8a90, 1.5));
-    this.scene.add(new AmbientLight(0xffffff, 0.4));
-    const sun = new DirectionalLight(0xffffff, 1.8);
-    sun.position.set(1, -2, 4);
-    this.scene.add(sun);
     const grid = new GridHelper(3, 30, 0xb8c4c8, 0xd6dee0);
     grid.rotation.x = Math.PI / 2; // into the scene's xy plane, below the eel
     grid.position.set(-0.5, 0, -0.12);
@@ -227,12 +215,7 @@ export class EelView {
   }
 
   resize() {
-    const box = this.canvas.parentElement;
-    const w = Math.max(box.clientWidth, 1);
-    const h = Math.max(box.clientHeight, 1);
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    fitToBox(this);
     this.renderer.render(this.scene, this.camera);
   }
 }
