@@ -13,7 +13,6 @@ use super::{core_error, design, known_fields, limits, number, parse, to_js};
 use crate::swim::{self as core, VertebraSample};
 use crate::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
-use std::f64::consts::{PI, TAU};
 use wasm_bindgen::prelude::*;
 
 /// Argument `arg` as `T`, where `undefined` or `null` means every default.
@@ -45,31 +44,18 @@ fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
     }
 }
 
-// The core accepts any finite gait, but a huge frequency, amplitude or time, or a vanishing
-// wavelength, gives NaN bends, on which the boundary search of `swim` never ends (a frozen
-// page): the binding keeps every bend finite with physical bounds.
+// The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
+// physical bounds keep every bend finite, so that the boundary search of `swim` always ends.
 fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
-    let g = core::Gait::from(or_default::<Gait>(value, "gait")?)
+    core::Gait::from(or_default::<Gait>(value, "gait")?)
         .validate()
-        .map_err(|e| core_error(e, "gait"))?;
-    within("gait.frequency", g.frequency, 0.0, MAX_FREQUENCY)?;
-    within("gait.wavelength", g.wavelength, 1e-3, 1e3)?;
-    within("gait.tailAmplitude", g.tail_amplitude, -TAU, TAU)?;
-    within("gait.envelopeGrowth", g.envelope_growth, 0.0, 1e3)?;
-    within("gait.divePitch", g.dive_pitch, -PI, PI)?;
-    Ok(g)
+        .map_err(|e| core_error(e, "gait"))
 }
 
 fn body(value: &JsValue) -> Result<core::Body, JsError> {
-    let b = or_default::<Body>(value, "body")?.to_core()?;
-    within("body.spacing", b.spacing, 1e-6, 1e3)?;
-    within("body.headLength", b.head_length, 1e-6, 1e3)?;
-    within("body.tailLength", b.tail_length, 1e-6, 1e3)?;
-    Ok(b)
+    or_default::<Body>(value, "body")?.to_core()
 }
 
-/// Largest tail-beat frequency accepted, Hz.
-pub const MAX_FREQUENCY: f64 = 1e3;
 /// Largest |t| `swimFrame` accepts, seconds (f·t stays far from overflow).
 pub const MAX_TIME: f64 = 1e9;
 
