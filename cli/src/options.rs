@@ -5,8 +5,8 @@
 
 use crate::error::CliError;
 use clap::Args;
-use std::path::{Path, PathBuf};
-use vertebra::{Design, DesignSpec, Limits, Preset, Rotation, TiltTorsion, YawPitchRoll};
+use std::path::PathBuf;
+use vertebra::{Design, Limits, Preset, Rotation, TiltTorsion, YawPitchRoll};
 
 /// Options of every command (global: they may come before or after the subcommand).
 #[derive(Args, Debug, Clone)]
@@ -17,8 +17,9 @@ pub struct CommonArgs {
           value_parser = parse_preset, conflicts_with = "design_file")]
     pub design: Preset,
 
-    /// Custom design: a JSON file holding a DesignSpec (camelCase keys, as `vertebra::DesignSpec`)
-    #[arg(long, global = true, value_name = "FILE")]
+    /// Custom design: a JSON file holding a DesignSpec (camelCase keys, as `vertebra::DesignSpec`),
+    /// at most 1 MiB; `-` reads stdin
+    #[arg(long, global = true, value_name = "FILE", allow_hyphen_values = true)]
     pub design_file: Option<PathBuf>,
 
     /// Starting limits, before the flags below: `default`, or `paper-prototype` (chosen so the
@@ -54,6 +55,12 @@ pub struct CommonArgs {
     /// Indent the JSON output
     #[arg(long, global = true)]
     pub pretty: bool,
+
+    /// Work budget of workspace, surface, map and swim: pose checks plus output numbers, in
+    /// [1, 1e12]; a job whose estimate is over it is refused before it starts [default: 1e8]
+    #[arg(long, global = true, value_name = "UNITS", value_parser = parse_finite,
+          allow_hyphen_values = true)]
+    pub max_work: Option<f64>,
 }
 
 /// Radians or degrees at the edges; radians inside.
@@ -99,13 +106,15 @@ pub struct Context {
     pub units: Units,
     /// Indent the JSON output.
     pub pretty: bool,
+    /// The work budget of a job (`max_work` of its options).
+    pub max_work: f64,
 }
 
 impl CommonArgs {
     /// Builds and validates the design and the limits.
     pub fn context(&self) -> Result<Context, CliError> {
         let design = match &self.design_file {
-            Some(path) => load_design(path)?,
+            Some(path) => crate::design_file::load_design(path)?,
             None => Design::preset(self.design),
         };
         Ok(Context {
@@ -113,7 +122,14 @@ impl CommonArgs {
             limits: self.limits()?,
             units: Units { deg: self.deg },
             pretty: self.pretty,
+            max_work: self.max_work(),
         })
+    }
+
+    /// `--max-work` as given (checked by the job's options), or the default budget.
+    fn max_work(&self) -> f64 {
+        self.max_work
+            .unwrap_or(vertebra::budget::DEFAULT_MAX_WORK)
     }
 
     fn limits(&self) -> Result<Limits, CliError> {
@@ -143,34 +159,6 @@ impl CommonArgs {
             other => CliError::from_core(&format!("limits.{other}"), &e),
         })
     }
-}
-
-/// Reads, parses and validates a design file. Errors name the field inside the file
-/// (`design file legs[1].crankLength: must be positive, got -1`), or `--design-file` when the
-/// file cannot be read or is not JSON.
-pub fn load_design(path: &Path) -> Result<Design, CliError> {
-    let shown = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::new("--design-file", format!("cannot read `{shown}`: {e}")))?;
-    let de = &mut serde_json::Deserializer::from_str(&text);
-    let spec: DesignSpec = serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner();
-        if inner.is_data() {
-            let field = if path == "." {
-                "design file".to_string()
-            } else {
-                format!("design file {path}")
-            };
-            CliError::new(field, inner.to_string())
-        } else {
-            CliError::new(
-                "--design-file",
-                format!("`{shown}` is not valid JSON: {inner}"),
-            )
-        }
-    })?;
-    Design::new(spec).map_err(|e| CliError::from_core(&format!("design file {}", e.field()), &e))
 }
 
 /// One orientation, as leg-3 angles or as tilt-and-torsion relative to the design's home.
@@ -254,6 +242,31 @@ pub fn parse_finite(s: &str) -> Result<f64, String> {
         Ok(x)
     } else {
         Err(format!("must be a finite number, got {s}"))
+    }
+}
+
+/// A whole number (a count such as `--rays`); negative and fractional values are named.
+pub fn parse_count(s: &str) -> Result<usize, String> {
+    let t = s.trim();
+    if let Ok(n) = t.parse::<usize>() {
+        return Ok(n);
+    }
+    match t.parse::<f64>() {
+        Ok(x) if x.is_finite() => Err(format!("must be a whole number ≥ 0, got {t}")),
+        _ => Err(format!("not a whole number: `{s}`")),
+    }
+}
+
+/// A flag in degrees checked against the range of a core field (bounds shown and enforced
+/// in degrees, see [`vertebra::budget::Range::degrees`]); the value in radians.
+pub fn check_degrees(flag: &str, deg: f64, range: &vertebra::budget::Range) -> Result<f64, CliError> {
+    if range.contains_degrees(deg) {
+        Ok(range.radians_of(deg))
+    } else {
+        Err(CliError::new(
+            flag,
+            format!("must be {}, got {deg}", range.degrees_text()),
+        ))
     }
 }
 

@@ -145,6 +145,48 @@ pub fn render<T: Serialize>(value: &T, pretty: bool) -> Result<String, CliError>
     text.map_err(|e| CliError::new("output", e.to_string()))
 }
 
+/// Writes `value` as JSON to `out` as it is serialised (never built whole in memory), then a
+/// newline.
+pub fn write_json<T: Serialize>(
+    out: &mut dyn std::io::Write,
+    value: &T,
+    pretty: bool,
+) -> Result<(), CliError> {
+    let result = if pretty {
+        serde_json::to_writer_pretty(&mut *out, value)
+    } else {
+        serde_json::to_writer(&mut *out, value)
+    };
+    result.map_err(|e| match e.io_error_kind() {
+        Some(kind) => CliError::output(&std::io::Error::from(kind)),
+        None => CliError::new("output", e.to_string()),
+    })?;
+    writeln!(out).map_err(|e| CliError::output(&e))
+}
+
+/// A JSON array produced item by item from a fresh iterator when serialised, so the array is
+/// never held in memory.
+pub struct Seq<F>(pub F);
+
+impl<F, I> Serialize for Seq<F>
+where
+    F: Fn() -> I,
+    I: IntoIterator,
+    I::Item: Serialize,
+{
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq((self.0)())
+    }
+}
+
+/// `writeln!` to stdout, a failure as [`CliError::output`].
+#[macro_export]
+macro_rules! out {
+    ($out:expr, $($arg:tt)*) => {
+        writeln!($out, $($arg)*).map_err(|e| $crate::error::CliError::output(&e))
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -73,6 +73,24 @@ pub enum VertebraError {
         /// What goes wrong at home.
         reason: String,
     },
+    /// A value that is fine alone but not with another field's (the reason names both).
+    Inconsistent {
+        /// The offending field (the one given, when the other kept its default).
+        field: String,
+        /// What is wrong, naming the other field.
+        reason: String,
+    },
+    /// A job whose estimated cost ([`crate::budget::WorkEstimate`]) is over its budget.
+    OverBudget {
+        /// The option that makes the job expensive (`maxWork` when none does).
+        field: String,
+        /// True when the memory ceiling is passed, false when the work budget is.
+        memory: bool,
+        /// The estimate: work units, or bytes.
+        estimate: f64,
+        /// The limit it passes: `maxWork`, or [`crate::budget::MEMORY_CEILING`] bytes.
+        limit: f64,
+    },
 }
 
 impl VertebraError {
@@ -91,7 +109,9 @@ impl VertebraError {
             | Self::NotPerpendicular { field, .. }
             | Self::WrongLength { field, .. }
             | Self::Unknown { field, .. }
-            | Self::Unbuildable { field, .. } => field,
+            | Self::Unbuildable { field, .. }
+            | Self::Inconsistent { field, .. }
+            | Self::OverBudget { field, .. } => field,
         }
     }
 
@@ -116,7 +136,9 @@ impl VertebraError {
             | Self::NotPerpendicular { field, .. }
             | Self::WrongLength { field, .. }
             | Self::Unknown { field, .. }
-            | Self::Unbuildable { field, .. } => *field = path,
+            | Self::Unbuildable { field, .. }
+            | Self::Inconsistent { field, .. }
+            | Self::OverBudget { field, .. } => *field = path,
         }
         self
     }
@@ -153,7 +175,32 @@ impl fmt::Display for VertebraError {
                 f,
                 "{field}: unknown value `{got}`, expected one of {expected}"
             ),
-            Self::Unbuildable { field, reason } => write!(f, "{field}: {reason}"),
+            Self::Unbuildable { field, reason } | Self::Inconsistent { field, reason } => {
+                write!(f, "{field}: {reason}")
+            }
+            Self::OverBudget {
+                field,
+                memory: false,
+                estimate,
+                limit,
+            } => write!(
+                f,
+                "{field}: this job needs about {estimate:.2e} units of work (pose checks and \
+                 output numbers, estimated), over the budget of {limit:e}; lower it, or raise \
+                 maxWork (at most 1e12)"
+            ),
+            Self::OverBudget {
+                field,
+                memory: true,
+                estimate,
+                limit,
+            } => write!(
+                f,
+                "{field}: this job's result would hold about {:.0} MiB, over the memory \
+                 ceiling of {:.0} MiB",
+                estimate / 1048576.0,
+                limit / 1048576.0
+            ),
         }
     }
 }
@@ -185,29 +232,14 @@ pub(crate) fn positive(field: &str, value: f64) -> Result<f64, VertebraError> {
     }
 }
 
-/// Checks that `value` is finite and not negative.
-pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, VertebraError> {
-    finite(field, value)?;
-    if value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(VertebraError::OutOfRange {
-            field: field.to_string(),
-            expected: "non-negative",
-            got: value,
-        })
-    }
-}
-
-/// Checks that a finite `value` lies in [lo, hi].
-pub(crate) fn within(field: &str, value: f64, lo: f64, hi: f64) -> Result<f64, VertebraError> {
-    if (lo..=hi).contains(&value) {
-        Ok(value)
-    } else {
-        Err(VertebraError::OutOfRange {
-            field: field.to_string(),
-            expected: "within its documented bounds (see the field's doc)",
-            got: value,
-        })
+/// Checks a value against its entry in a table of ranges ([`crate::budget::Range`]).
+pub(crate) fn in_table(
+    table: &'static [crate::budget::Range],
+    field: &str,
+    value: f64,
+) -> Result<f64, VertebraError> {
+    match crate::budget::find(table, field) {
+        Some(r) => r.check(value),
+        None => finite(field, value),
     }
 }

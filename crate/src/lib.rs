@@ -27,6 +27,7 @@
 // constraint instead of silently passing.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod budget;
 pub mod closed_form;
 pub mod constraints;
 pub mod design;

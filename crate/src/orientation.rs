@@ -26,6 +26,7 @@ pub const GIMBAL_EPS: f64 = 1e-12;
 /// assert!((back.yaw - 0.3).abs() < 1e-12 && (back.pitch + 0.2).abs() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct YawPitchRoll {
     /// Rotation about the fixed z axis (θ3), radians.
     pub yaw: f64,

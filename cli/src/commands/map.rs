@@ -2,11 +2,12 @@
 //! torsion plane"): per cell validity, the first broken constraint, det A and 1/κ(J⁻¹).
 
 use crate::error::CliError;
-use crate::options::{parse_finite, Context};
-use crate::output::render;
+use crate::options::{check_degrees, parse_count, parse_finite, Context};
+use crate::out;
+use crate::output::{write_json, Seq};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
-use std::fmt::Write;
+use std::io::Write;
 use vertebra::torsion_map;
 use vertebra::workspace::MapOptions;
 
@@ -25,10 +26,10 @@ pub struct MapArgs {
     /// The torsion of the plane (radians, or degrees with --deg)
     #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
     torsion: f64,
-    /// Cells per side
-    #[arg(long, default_value_t = 101)]
+    /// Cells per side, from 1 to 2000
+    #[arg(long, default_value_t = 101, value_parser = parse_count, allow_hyphen_values = true)]
     resolution: usize,
-    /// Half-width of the square grid around --center, degrees
+    /// Half-width of the square grid around --center, degrees, in (0, 180]
     #[arg(long, default_value_t = 60.0, value_parser = parse_finite, allow_hyphen_values = true)]
     extent_deg: f64,
     /// Centre of the grid in the polar plane, X,Y (radians, or degrees with --deg)
@@ -63,78 +64,80 @@ struct Cell {
 }
 
 #[derive(Serialize)]
-struct MapOut {
+struct MapOut<C> {
     angle_unit: &'static str,
     torsion: f64,
     resolution: usize,
     extent: f64,
     center: [f64; 2],
     /// Row-major: row (y) by row, x growing within a row.
-    cells: Vec<Cell>,
+    cells: C,
 }
 
-/// Computes the map and prints it.
-pub fn run(args: &MapArgs, ctx: &Context) -> Result<String, CliError> {
+/// Computes the map and streams it.
+pub fn run(args: &MapArgs, ctx: &Context, out: &mut dyn Write) -> Result<(), CliError> {
     let u = ctx.units;
+    let extent_range = MapOptions::RANGES
+        .iter()
+        .find(|r| r.field == "extent")
+        .expect("extent is in the table");
     let grid = MapOptions {
         resolution: args.resolution,
-        extent: args.extent_deg.to_radians(),
+        extent: check_degrees("--extent-deg", args.extent_deg, extent_range)?,
         center: args.center.map(|c| u.input(c)),
+        max_work: ctx.max_work,
     };
-    let m =
-        torsion_map(&ctx.design, &ctx.limits, u.input(args.torsion), &grid).map_err(|e| match e
-            .field()
-        {
-            "resolution" => CliError::from_core("--resolution", &e),
-            "extent" => CliError::new(
-                "--extent-deg",
-                format!("must be in (0, 180], got {}", args.extent_deg),
-            ),
-            f if f.starts_with("center") => CliError::from_core("--center", &e),
-            other => CliError::from_core(other, &e),
-        })?;
-    let mut cells = Vec::with_capacity(m.valid.len());
-    for row in 0..grid.resolution {
-        for col in 0..grid.resolution {
-            let i = row * grid.resolution + col;
-            let [x, y] = grid.cell_center(col, row);
-            cells.push(Cell {
-                x: u.output(x),
-                y: u.output(y),
-                valid: m.valid[i],
-                first_broken: m.first_broken_at(i).map(|c| c.name()),
-                det_a: m.det_a[i].is_finite().then_some(m.det_a[i]),
-                inverse_condition: m.inverse_condition[i],
-            });
+    let flag = |field: &str| match field {
+        "resolution" => "--resolution".to_string(),
+        "extent" => "--extent-deg".to_string(),
+        "maxWork" => "--max-work".to_string(),
+        f if f.starts_with("center") => "--center".to_string(),
+        "torsion" => "--torsion".to_string(),
+        other => other.to_string(),
+    };
+    let m = torsion_map(&ctx.design, &ctx.limits, u.input(args.torsion), &grid)
+        .map_err(|e| CliError::from_core(&flag(e.field()), &e))?;
+    let cell = |i: usize| {
+        let (row, col) = (i / grid.resolution, i % grid.resolution);
+        let [x, y] = grid.cell_center(col, row);
+        Cell {
+            x: u.output(x),
+            y: u.output(y),
+            valid: m.valid[i],
+            first_broken: m.first_broken_at(i).map(|c| c.name()),
+            det_a: m.det_a[i].is_finite().then_some(m.det_a[i]),
+            inverse_condition: m.inverse_condition[i],
         }
-    }
+    };
+    let n = m.valid.len();
     match args.format {
-        Format::Json => render(
+        Format::Json => write_json(
+            out,
             &MapOut {
                 angle_unit: if u.deg { "deg" } else { "rad" },
                 torsion: u.output(m.torsion),
                 resolution: grid.resolution,
                 extent: u.output(grid.extent),
                 center: grid.center.map(|c| u.output(c)),
-                cells,
+                cells: Seq(|| (0..n).map(cell)),
             },
             ctx.pretty,
         ),
         Format::Csv => {
-            let mut s = String::from("x,y,valid,first_broken,det_a,inverse_condition");
-            for c in &cells {
+            out!(out, "x,y,valid,first_broken,det_a,inverse_condition")?;
+            for c in (0..n).map(cell) {
                 let det = c.det_a.map_or(String::new(), |d| d.to_string());
-                let _ = write!(
-                    s,
-                    "\n{},{},{},{},{det},{}",
+                out!(
+                    out,
+                    "{},{},{},{},{det},{}",
                     c.x,
                     c.y,
                     c.valid,
                     c.first_broken.unwrap_or(""),
                     c.inverse_condition
-                );
+                )?;
             }
-            Ok(s)
+            Ok(())
         }
     }
 }

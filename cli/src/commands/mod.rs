@@ -1,10 +1,12 @@
 //! The subcommands. Each lives in its own file with its arguments (a clap `Args` struct) and a
-//! `run` that returns the JSON text to print. Adding one: a file here, a variant of [`Command`] and
+//! `run` that writes its output to stdout as it is produced (small outputs are built as a
+//! string first). Adding one: a file here, a variant of [`Command`] and
 //! a line in [`Command::run`].
 
 use crate::error::CliError;
 use crate::options::Context;
 use clap::Subcommand;
+use std::io::Write;
 
 pub mod dk;
 pub mod ik;
@@ -34,16 +36,17 @@ pub enum Command {
 }
 
 impl Command {
-    /// Runs the command against `ctx`.
-    pub fn run(&self, ctx: &Context) -> Result<String, CliError> {
-        match self {
-            Command::Ik(args) => ik::run(args, ctx),
-            Command::Dk(args) => dk::run(args, ctx),
-            Command::Jacobian(args) => jacobian::run(args, ctx),
-            Command::Swim(args) => swim::run(args, ctx),
-            Command::Workspace(args) => workspace::run(args, ctx),
-            Command::Surface(args) => surface::run(args, ctx),
-            Command::Map(args) => map::run(args, ctx),
-        }
+    /// Runs the command against `ctx`, writing to `out`.
+    pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), CliError> {
+        let text = match self {
+            Command::Ik(args) => ik::run(args, ctx)?,
+            Command::Dk(args) => dk::run(args, ctx)?,
+            Command::Jacobian(args) => jacobian::run(args, ctx)?,
+            Command::Swim(args) => return swim::run(args, ctx, out),
+            Command::Workspace(args) => return workspace::run(args, ctx, out),
+            Command::Surface(args) => return surface::run(args, ctx, out),
+            Command::Map(args) => return map::run(args, ctx, out),
+        };
+        crate::out!(out, "{text}")
     }
 }

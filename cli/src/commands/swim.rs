@@ -3,11 +3,12 @@
 //! feasibility report.
 
 use crate::error::CliError;
-use crate::options::{parse_finite, Context, Units};
-use crate::output::render;
+use crate::options::{check_degrees, parse_finite, Context, Units};
+use crate::out;
+use crate::output::{render, write_json, Seq};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
-use std::fmt::Write;
+use std::io::Write;
 use vertebra::swim::{
     swim, Body, FeasibilityReport, Gait, SwimDirection, SwimOptions, SwimRun, VertebraSample,
 };
@@ -24,31 +25,33 @@ pub enum Format {
 /// Arguments of `swim` (gait defaults: an eel cruising at 1 Hz).
 #[derive(Args, Debug, Clone)]
 pub struct SwimArgs {
-    /// Tail-beat frequency, Hz
+    /// Tail-beat frequency, Hz, in [0, 1000]
     #[arg(long, default_value_t = 1.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
     frequency: f64,
-    /// Wavelength of the bending wave, body lengths
+    /// Wavelength of the bending wave, body lengths, in [0.001, 1000]
     #[arg(long, default_value_t = 0.6, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
     wavelength: f64,
-    /// Yaw amplitude of the last vertebra's bend (radians, or degrees with --deg) [default: 20°]
+    /// Yaw amplitude of the last vertebra's bend (radians, or degrees with --deg), in
+    /// [-π, π] ([-180, 180]°) [default: 20°]
     #[arg(long, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
     tail_amplitude: Option<f64>,
-    /// Exponential growth rate of the amplitude toward the tail (0: uniform)
+    /// Exponential growth rate of the amplitude toward the tail (0: uniform), in [0, 100]
     #[arg(long, default_value_t = 2.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
     envelope_growth: f64,
     /// Swim backward (the wave runs from tail to head)
     #[arg(long, help_heading = "Gait")]
     backward: bool,
-    /// Constant pitch bend of every vertebra, for diving (radians, or degrees with --deg)
+    /// Constant pitch bend of every vertebra, for diving (radians, or degrees with --deg), in
+    /// [-π, π] ([-180, 180]°)
     #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Gait")]
     dive_pitch: f64,
     /// Do not add the roll that cancels the torsion of yaw-then-pitch bending
     #[arg(long, help_heading = "Gait")]
     no_roll_compensation: bool,
-    /// Seconds simulated
+    /// Seconds simulated, positive (at most 1e6 samples in all)
     #[arg(long, default_value_t = 1.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Sampling")]
     duration: f64,
-    /// Samples per second
+    /// Samples per second, positive
     #[arg(long, default_value_t = 50.0, value_parser = parse_finite, allow_hyphen_values = true, help_heading = "Sampling")]
     rate: f64,
     /// Output format
@@ -57,23 +60,39 @@ pub struct SwimArgs {
 }
 
 impl SwimArgs {
-    fn gait(&self, units: Units) -> Gait {
+    /// The gait; with --deg the angle flags are checked in degrees (so a message echoes the
+    /// value as given).
+    fn gait(&self, units: Units) -> Result<Gait, CliError> {
         let defaults = Gait::default();
-        Gait {
+        let angle = |flag: &str, field: &str, value: f64| {
+            if units.deg {
+                let range = Gait::RANGES
+                    .iter()
+                    .find(|r| r.field == field)
+                    .expect("a field of the table");
+                check_degrees(flag, value, range)
+            } else {
+                Ok(value)
+            }
+        };
+        let tail_amplitude = match self.tail_amplitude {
+            Some(a) => angle("--tail-amplitude", "tailAmplitude", a)?,
+            None => defaults.tail_amplitude,
+        };
+        let dive_pitch = angle("--dive-pitch", "divePitch", self.dive_pitch)?;
+        Ok(Gait {
             frequency: self.frequency,
             wavelength: self.wavelength,
-            tail_amplitude: self
-                .tail_amplitude
-                .map_or(defaults.tail_amplitude, |a| units.input(a)),
+            tail_amplitude,
             envelope_growth: self.envelope_growth,
             direction: if self.backward {
                 SwimDirection::Backward
             } else {
                 SwimDirection::Forward
             },
-            dive_pitch: units.input(self.dive_pitch),
+            dive_pitch,
             roll_compensation: !self.no_roll_compensation,
-        }
+        })
     }
 }
 
@@ -92,22 +111,24 @@ fn flag_of(field: &str) -> String {
     flag
 }
 
-/// Runs the swim and prints it in the chosen format.
-pub fn run(args: &SwimArgs, ctx: &Context) -> Result<String, CliError> {
-    let gait = args.gait(ctx.units);
+/// Runs the swim and streams it in the chosen format.
+pub fn run(args: &SwimArgs, ctx: &Context, out: &mut dyn Write) -> Result<(), CliError> {
+    let gait = args.gait(ctx.units)?;
     let body = Body::default();
     let options = SwimOptions {
         duration: args.duration,
         rate: args.rate,
+        max_work: ctx.max_work,
     };
     let run = swim(&ctx.design, &ctx.limits, &gait, &body, &options)
         .map_err(|e| CliError::from_core(&flag_of(e.field()), &e))?;
     match args.format {
-        Format::Json => render(
+        Format::Json => write_json(
+            out,
             &SwimOutput::new(&run, ctx, &gait, &body, &options),
             ctx.pretty,
         ),
-        Format::Csv => csv(&run, ctx, &gait, &body, &options),
+        Format::Csv => csv(&run, ctx, &gait, &body, &options, out),
     }
 }
 
@@ -216,15 +237,23 @@ impl ReportOut {
     }
 }
 
+type Steps<'a> = Box<dyn Fn() -> Box<dyn Iterator<Item = StepOut> + 'a> + 'a>;
+
 #[derive(Serialize)]
 struct SwimOutput<'a> {
     parameters: Parameters<'a>,
-    samples: Vec<StepOut>,
+    samples: Seq<Steps<'a>>,
     report: ReportOut,
 }
 
 impl<'a> SwimOutput<'a> {
-    fn new(run: &SwimRun, ctx: &Context, gait: &'a Gait, body: &'a Body, o: &SwimOptions) -> Self {
+    fn new(
+        run: &'a SwimRun,
+        ctx: &Context,
+        gait: &'a Gait,
+        body: &'a Body,
+        o: &SwimOptions,
+    ) -> Self {
         let u = ctx.units;
         SwimOutput {
             parameters: Parameters {
@@ -236,49 +265,46 @@ impl<'a> SwimOutput<'a> {
                 rate: o.rate,
                 data_angle_unit: if u.deg { "deg" } else { "rad" },
             },
-            samples: run
-                .times
-                .iter()
-                .zip(&run.samples)
-                .map(|(t, row)| StepOut {
+            samples: Seq(Box::new(move || {
+                Box::new(run.times.iter().zip(&run.samples).map(move |(t, row)| StepOut {
                     t: *t,
                     vertebrae: row.iter().map(|s| SampleOut::new(s, u)).collect(),
-                })
-                .collect(),
+                }))
+            })),
             report: ReportOut::new(&run.report, u),
         }
     }
 }
 
-/// The CSV form: `#` lines with the parameters (JSON) and the report summary, then one row per
-/// sample time and vertebra.
+/// The CSV form, streamed: `#` lines with the parameters (JSON) and the report summary,
+/// then one row per sample time and vertebra.
 fn csv(
     run: &SwimRun,
     ctx: &Context,
     gait: &Gait,
     body: &Body,
     o: &SwimOptions,
-) -> Result<String, CliError> {
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
     let u = ctx.units;
     let full = SwimOutput::new(run, ctx, gait, body, o);
-    let mut out = String::new();
     let parameters = render(&full.parameters, false)?;
     let report = render(&full.report, false)?;
-    // Writing to a String cannot fail.
-    let _ = writeln!(out, "# vertebra swim parameters: {parameters}");
-    let _ = writeln!(out, "# report: {report}");
-    out.push_str(
+    out!(out, "# vertebra swim parameters: {parameters}")?;
+    out!(out, "# report: {report}")?;
+    out!(
+        out,
         "t,vertebra,position,eel_yaw,eel_pitch,eel_roll,theta1,theta2,theta3,\
-         theta1_dot,theta2_dot,theta3_dot,valid,violations,boundary_distance",
-    );
+         theta1_dot,theta2_dot,theta3_dot,valid,violations,boundary_distance"
+    )?;
     let opt = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
     for (t, row) in run.times.iter().zip(&run.samples) {
         for (k, s) in row.iter().enumerate() {
             let theta = s.theta.map(|a| u.output3(a));
             let rate = s.theta_dot.map(|a| u.output3(a));
-            let _ = write!(
+            out!(
                 out,
-                "\n{t},{k},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{t},{k},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 body.joint_position(k),
                 u.output(s.bend.yaw),
                 u.output(s.bend.pitch),
@@ -292,8 +318,8 @@ fn csv(
                 s.valid,
                 s.violations.names().join(";"),
                 opt(s.boundary_distance.map(|d| u.output(d))),
-            );
+            )?;
         }
     }
-    Ok(out)
+    Ok(())
 }

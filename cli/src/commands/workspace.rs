@@ -2,83 +2,130 @@
 //! by slice, with each boundary point's stopping constraint and joints, and the ranges.
 
 use crate::error::CliError;
-use crate::options::{parse_finite, Context, Units};
-use crate::output::render;
+use crate::options::{check_degrees, parse_count, parse_finite, Context, Units};
+use crate::out;
+use crate::output::{write_json, Seq};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
-use std::fmt::Write;
+use std::io::Write;
 use vertebra::workspace::StopReason;
-use vertebra::{compute_workspace, VertebraError, Workspace, WorkspaceOptions};
+use vertebra::{VertebraError, Workspace, WorkspaceBuilder, WorkspaceOptions};
 
-/// How finely the workspace is computed (shared by `workspace` and `surface`).
+/// How finely the workspace is computed (shared by `workspace` and `surface`). The ranges are
+/// those of `WorkspaceOptions::RANGES` in degrees, rounded inward (a test compares them).
 #[derive(Args, Debug, Clone)]
 #[command(next_help_heading = "Workspace resolution")]
 pub struct ResolutionArgs {
-    /// Distance between torsion slices, degrees
+    /// Distance between torsion slices, degrees, in [0.00573, 180]
     #[arg(long, default_value_t = 1.0, value_parser = parse_finite, allow_hyphen_values = true)]
     torsion_step_deg: f64,
-    /// Rays per slice (ray k at angle 360°·k/rays from the slice's centre)
-    #[arg(long, default_value_t = 360)]
+    /// Rays per slice, from 3 to 100000 (ray k at angle 360°·k/rays from the slice's centre)
+    #[arg(long, default_value_t = 360, value_parser = parse_count, allow_hyphen_values = true)]
     rays: usize,
     /// Each boundary point is valid and the point this much farther along its ray is not,
-    /// degrees
+    /// degrees, in [5.73e-8, 5.729]
     #[arg(long, default_value_t = 0.01, value_parser = parse_finite, allow_hyphen_values = true)]
     tolerance_deg: f64,
-    /// Step of the coarse scan that detects slices not star-shaped from their centre, degrees
-    /// (0: no scan)
+    /// Step of the coarse scan that detects slices not star-shaped from their centre, degrees,
+    /// 0 (off) or in [5.73e-8, 57.29], and at least --tolerance-deg
     #[arg(long, default_value_t = 2.0, value_parser = parse_finite, allow_hyphen_values = true)]
     star_scan_step_deg: f64,
-    /// How far beyond each boundary the scan looks, degrees (180: up to tilt = 180°)
+    /// How far beyond each boundary the scan looks, degrees, in [0, 360] (180: up to
+    /// tilt = 180°)
     #[arg(long, default_value_t = 10.0, value_parser = parse_finite, allow_hyphen_values = true)]
     star_scan_extent_deg: f64,
-    /// The largest |torsion| computed, degrees
+    /// The largest |torsion| computed, degrees, in (0, 180]
     #[arg(long, default_value_t = 180.0, value_parser = parse_finite, allow_hyphen_values = true)]
     max_torsion_deg: f64,
 }
 
+/// The degree flags of the resolution and their core fields.
+pub const RESOLUTION_FLAGS: [(&str, &str); 5] = [
+    ("--torsion-step-deg", "torsionStep"),
+    ("--tolerance-deg", "tolerance"),
+    ("--star-scan-step-deg", "starScanStep"),
+    ("--star-scan-extent-deg", "starScanExtent"),
+    ("--max-torsion-deg", "maxTorsion"),
+];
+
+/// The flag of a core field of `WorkspaceOptions`.
+fn flag_of(field: &str) -> &str {
+    match field {
+        "rays" => "--rays",
+        "maxWork" => "--max-work",
+        f => RESOLUTION_FLAGS
+            .iter()
+            .find(|(_, core)| *core == f)
+            .map_or(f, |(flag, _)| flag),
+    }
+}
+
+/// Which surface or workspace job the budget is checked for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Job {
+    /// `workspace`.
+    Workspace,
+    /// `surface`: the workspace and its mesh.
+    Surface,
+}
+
 impl ResolutionArgs {
-    /// The core's options (validated there).
-    pub fn options(&self) -> WorkspaceOptions {
-        WorkspaceOptions {
-            torsion_step: self.torsion_step_deg.to_radians(),
-            rays: self.rays,
-            tolerance: self.tolerance_deg.to_radians(),
-            star_scan_step: self.star_scan_step_deg.to_radians(),
-            star_scan_extent: self.star_scan_extent_deg.to_radians(),
-            max_torsion: self.max_torsion_deg.to_radians(),
+    /// The core's options: each degree flag checked against its range in degrees (so a
+    /// message's range is the one enforced, in the flag's unit), then the core's checks.
+    pub fn options(&self, ctx: &Context) -> Result<WorkspaceOptions, CliError> {
+        let given = [
+            self.torsion_step_deg,
+            self.tolerance_deg,
+            self.star_scan_step_deg,
+            self.star_scan_extent_deg,
+            self.max_torsion_deg,
+        ];
+        let mut rad = [0.0; 5];
+        for (k, (flag, field)) in RESOLUTION_FLAGS.iter().enumerate() {
+            let range = WorkspaceOptions::range(field).expect("a field of the table");
+            rad[k] = check_degrees(flag, given[k], range)?;
         }
+        let o = WorkspaceOptions {
+            torsion_step: rad[0],
+            rays: self.rays,
+            tolerance: rad[1],
+            star_scan_step: rad[2],
+            star_scan_extent: rad[3],
+            max_torsion: rad[4],
+            max_work: ctx.max_work,
+        };
+        o.validate().map_err(|e| self.error(&e))
     }
 
-    /// The workspace of `ctx`'s design and limits; a bad option exits 2 naming its flag.
-    pub fn compute(&self, ctx: &Context) -> Result<Workspace, CliError> {
-        compute_workspace(&ctx.design, &ctx.limits, &self.options()).map_err(|e| self.error(&e))
+    /// The workspace of `ctx`'s design and limits, slice by slice (Ctrl-C stops it between
+    /// slices); a bad option or a job over budget exits 2 naming its flag.
+    pub fn compute(&self, ctx: &Context, job: Job) -> Result<Workspace, CliError> {
+        let o = self.options(ctx)?;
+        match job {
+            Job::Workspace => o.check_budget(),
+            Job::Surface => o.check_surface_budget(),
+        }
+        .map_err(|e| self.error(&e))?;
+        let mut b = WorkspaceBuilder::new(&ctx.design, &ctx.limits, &o).map_err(|e| self.error(&e))?;
+        crate::interrupt::install();
+        while b.next_slice().is_some() {
+            crate::interrupt::check()?;
+        }
+        Ok(b.finish())
     }
 
     fn error(&self, e: &VertebraError) -> CliError {
-        // The core speaks radians; these flags are in degrees.
-        let deg = |flag: &str, value: f64, range: &str| {
-            CliError::new(flag, format!("must be {range}, got {value}"))
-        };
-        match e.field() {
-            "torsionStep" => deg(
-                "--torsion-step-deg",
-                self.torsion_step_deg,
-                "in [0.0057, 180]",
+        let flag = flag_of(e.field());
+        match e {
+            // Cross-field: the core names the field given; the message, in degrees.
+            VertebraError::Inconsistent { .. } => CliError::new(
+                flag,
+                format!(
+                    "--star-scan-step-deg ({}) must be 0 (off) or at least --tolerance-deg ({})",
+                    self.star_scan_step_deg, self.tolerance_deg
+                ),
             ),
-            "rays" => CliError::from_core("--rays", e),
-            "tolerance" => deg("--tolerance-deg", self.tolerance_deg, "in [5.7e-8, 5.73]"),
-            "starScanStep" => deg(
-                "--star-scan-step-deg",
-                self.star_scan_step_deg,
-                "0 (off) or in [--tolerance-deg, 57.3]",
-            ),
-            "starScanExtent" => deg(
-                "--star-scan-extent-deg",
-                self.star_scan_extent_deg,
-                "in [0, 360]",
-            ),
-            "maxTorsion" => deg("--max-torsion-deg", self.max_torsion_deg, "in (0, 180]"),
-            other => CliError::from_core(other, e),
+            _ => CliError::from_core(flag, e),
         }
     }
 }
@@ -123,10 +170,10 @@ struct SliceOut {
 }
 
 #[derive(Serialize)]
-struct WorkspaceOut {
+struct WorkspaceOut<S> {
     /// The unit of every angle below.
     angle_unit: &'static str,
-    slices: Vec<SliceOut>,
+    slices: S,
     torsion_range: Option<[f64; 2]>,
     joint_ranges: Option<[[f64; 2]; 3]>,
     /// θ − home joints (θ3 − π/4 on the presets): the form of the paper's ranges.
@@ -140,12 +187,9 @@ fn ranges(r: Option<[[f64; 2]; 3]>, u: Units) -> Option<[[f64; 2]; 3]> {
     r.map(|r| r.map(|x| x.map(|a| u.output(a))))
 }
 
-/// The JSON form of a workspace, angles in `u`.
-fn json(w: &Workspace, u: Units, pretty: bool) -> Result<String, CliError> {
-    let slices = w
-        .slices
-        .iter()
-        .map(|s| SliceOut {
+/// A slice in JSON form, angles in `u`.
+fn slice_out(s: &vertebra::Slice, u: Units) -> SliceOut {
+    SliceOut {
             torsion: u.output(s.torsion),
             center: s.center.map(|a| u.output(a)),
             star_shaped: s.star_shaped,
@@ -163,9 +207,13 @@ fn json(w: &Workspace, u: Units, pretty: bool) -> Result<String, CliError> {
                 })
                 .collect(),
             joints: s.joints.iter().map(|t| u.output3(*t)).collect(),
-        })
-        .collect();
-    let out = WorkspaceOut {
+    }
+}
+
+/// Streams the JSON form of a workspace, angles in `u`.
+fn json(w: &Workspace, u: Units, pretty: bool, out: &mut dyn Write) -> Result<(), CliError> {
+    let slices = Seq(|| w.slices.iter().map(|s| slice_out(s, u)));
+    let doc = WorkspaceOut {
         angle_unit: if u.deg { "deg" } else { "rad" },
         slices,
         torsion_range: w.torsion_range.map(|r| r.map(|a| u.output(a))),
@@ -175,7 +223,7 @@ fn json(w: &Workspace, u: Units, pretty: bool) -> Result<String, CliError> {
         stop_up: w.stop_up,
         stop_down: w.stop_down,
     };
-    render(&out, pretty)
+    write_json(out, &doc, pretty)
 }
 
 fn stop_name(s: StopReason) -> &'static str {
@@ -185,17 +233,16 @@ fn stop_name(s: StopReason) -> &'static str {
     }
 }
 
-/// The CSV form: a row per boundary point, in slice then ray order.
-fn csv(w: &Workspace, u: Units) -> String {
-    let mut s = String::new();
+/// The CSV form, streamed: a row per boundary point, in slice then ray order.
+fn csv(w: &Workspace, u: Units, out: &mut dyn Write) -> Result<(), CliError> {
     let unit = if u.deg { "deg" } else { "rad" };
-    let _ = writeln!(s, "# vertebra workspace, angles in {unit}");
+    out!(out, "# vertebra workspace, angles in {unit}")?;
     let fmt2 = |r: Option<[f64; 2]>| {
         r.map_or("none".to_string(), |[a, b]| {
             format!("{},{}", u.output(a), u.output(b))
         })
     };
-    let _ = writeln!(s, "# torsion_range,{}", fmt2(w.torsion_range));
+    out!(out, "# torsion_range,{}", fmt2(w.torsion_range))?;
     for (name, r) in [
         ("joint_ranges", w.joint_ranges),
         ("joint_ranges_from_home", w.joint_ranges_from_home),
@@ -206,21 +253,24 @@ fn csv(w: &Workspace, u: Units) -> String {
                 .collect::<Vec<_>>()
                 .join(",")
         });
-        let _ = writeln!(s, "# {name},{text}");
+        out!(out, "# {name},{text}")?;
     }
-    let _ = writeln!(
-        s,
+    out!(
+        out,
         "# star_shaped,{}\n# stop_up,{}\n# stop_down,{}",
         w.star_shaped,
         stop_name(w.stop_up),
         stop_name(w.stop_down)
-    );
-    s.push_str("torsion,ray,azimuth,tilt,x,y,bound_by,theta1,theta2,theta3,star_shaped\n");
+    )?;
+    out!(
+        out,
+        "torsion,ray,azimuth,tilt,x,y,bound_by,theta1,theta2,theta3,star_shaped"
+    )?;
     for sl in &w.slices {
         for (k, (p, t)) in sl.boundary.iter().zip(&sl.joints).enumerate() {
             let t = u.output3(*t);
-            let _ = writeln!(
-                s,
+            out!(
+                out,
                 "{},{k},{},{},{},{},{},{},{},{},{}",
                 u.output(sl.torsion),
                 u.output(p.azimuth),
@@ -232,18 +282,17 @@ fn csv(w: &Workspace, u: Units) -> String {
                 t[1],
                 t[2],
                 !sl.non_star_rays.contains(&k)
-            );
+            )?;
         }
     }
-    s.pop();
-    s
+    Ok(())
 }
 
-/// Computes the workspace and prints it.
-pub fn run(args: &WorkspaceArgs, ctx: &Context) -> Result<String, CliError> {
-    let w = args.resolution.compute(ctx)?;
+/// Computes the workspace and streams it.
+pub fn run(args: &WorkspaceArgs, ctx: &Context, out: &mut dyn Write) -> Result<(), CliError> {
+    let w = args.resolution.compute(ctx, Job::Workspace)?;
     match args.format {
-        Format::Json => json(&w, ctx.units, ctx.pretty),
-        Format::Csv => Ok(csv(&w, ctx.units)),
+        Format::Json => json(&w, ctx.units, ctx.pretty, out),
+        Format::Csv => csv(&w, ctx.units, out),
     }
 }

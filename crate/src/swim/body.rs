@@ -2,7 +2,8 @@
 //! (the paper's Figs. 1 and 6; DESIGN.md, "The eel").
 
 use super::gait::Bend;
-use crate::error::{positive, within, VertebraError};
+use crate::budget::Range;
+use crate::error::{in_table, VertebraError};
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
@@ -41,7 +42,26 @@ impl Default for Body {
     }
 }
 
+const fn length_range(field: &'static str) -> Range {
+    Range {
+        field,
+        lo: 1e-6,
+        hi: 1e3,
+        lo_open: false,
+        angle: false,
+        zero_ok: false,
+        text: "in [1e-6, 1000]",
+    }
+}
+
 impl Body {
+    /// The ranges [`Body::validate`] enforces (lengths in metres).
+    pub const RANGES: &'static [Range] = &[
+        length_range("spacing"),
+        length_range("headLength"),
+        length_range("tailLength"),
+    ];
+
     /// Rejects unusable sizes, naming the field.
     ///
     /// ```
@@ -61,7 +81,7 @@ impl Body {
             ("headLength", self.head_length),
             ("tailLength", self.tail_length),
         ] {
-            within(field, positive(field, value)?, 1e-6, 1e3)?;
+            in_table(Body::RANGES, field, value)?;
         }
         Ok(self)
     }

@@ -1,7 +1,8 @@
 //! The anguilliform gait: a wave of body bending travelling along the eel (the paper's
 //! "Biomimetic robotics" section, Figs. 1–2; refs [5], [11]).
 
-use crate::error::{finite, non_negative, positive, within, VertebraError};
+use crate::budget::Range;
+use crate::error::{in_table, VertebraError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
@@ -87,6 +88,55 @@ pub struct Bend {
 }
 
 impl Gait {
+    /// The ranges [`Gait::validate`] enforces (angles in radians).
+    pub const RANGES: &'static [Range] = &[
+        Range {
+            field: "frequency",
+            lo: 0.0,
+            hi: 1e3,
+            lo_open: false,
+            angle: false,
+            zero_ok: false,
+            text: "in [0, 1000]",
+        },
+        Range {
+            field: "wavelength",
+            lo: 1e-3,
+            hi: 1e3,
+            lo_open: false,
+            angle: false,
+            zero_ok: false,
+            text: "in [0.001, 1000]",
+        },
+        Range {
+            field: "tailAmplitude",
+            lo: -PI,
+            hi: PI,
+            lo_open: false,
+            angle: true,
+            zero_ok: false,
+            text: "in [-π, π]",
+        },
+        Range {
+            field: "envelopeGrowth",
+            lo: 0.0,
+            hi: 100.0,
+            lo_open: false,
+            angle: false,
+            zero_ok: false,
+            text: "in [0, 100]",
+        },
+        Range {
+            field: "divePitch",
+            lo: -PI,
+            hi: PI,
+            lo_open: false,
+            angle: true,
+            zero_ok: false,
+            text: "in [-π, π]",
+        },
+    ];
+
     /// Rejects unusable parameters, naming the field.
     ///
     /// ```
@@ -98,23 +148,15 @@ impl Gait {
     pub fn validate(self) -> Result<Self, VertebraError> {
         // The bounds keep every phase and amplitude finite and meaningful (a frequency of
         // 1e308 or a wavelength of 5e-324 would turn the bends into NaN).
-        within(
-            "frequency",
-            non_negative("frequency", self.frequency)?,
-            0.0,
-            1e3,
-        )?;
-        within(
-            "wavelength",
-            positive("wavelength", self.wavelength)?,
-            1e-3,
-            1e3,
-        )?;
-        let amplitude = finite("tailAmplitude", self.tail_amplitude)?;
-        within("tailAmplitude", amplitude, -PI, PI)?;
-        let growth = non_negative("envelopeGrowth", self.envelope_growth)?;
-        within("envelopeGrowth", growth, 0.0, 100.0)?;
-        within("divePitch", finite("divePitch", self.dive_pitch)?, -PI, PI)?;
+        for (field, value) in [
+            ("frequency", self.frequency),
+            ("wavelength", self.wavelength),
+            ("tailAmplitude", self.tail_amplitude),
+            ("envelopeGrowth", self.envelope_growth),
+            ("divePitch", self.dive_pitch),
+        ] {
+            in_table(Gait::RANGES, field, value)?;
+        }
         Ok(self)
     }
 

@@ -12,7 +12,8 @@ pub use report::{feasibility, EnvelopeReport, FeasibilityReport, VertebraReport}
 
 use crate::constraints::{PoseChecker, Violations};
 use crate::design::Design;
-use crate::error::{positive, VertebraError};
+use crate::budget::{check_max_work, culprit, Range, WorkEstimate, DEFAULT_MAX_WORK};
+use crate::error::{in_table, VertebraError};
 use crate::jacobian::joint_velocities;
 use crate::limits::Limits;
 use crate::orientation::{Rotation, TiltTorsion};
@@ -31,6 +32,9 @@ pub struct SwimOptions {
     pub duration: f64,
     /// Samples per second.
     pub rate: f64,
+    /// The work budget ([`crate::budget`]): the job is refused when its estimate
+    /// ([`SwimOptions::estimate`]) is over it; in [1, 1e12].
+    pub max_work: f64,
 }
 
 impl Default for SwimOptions {
@@ -38,29 +42,124 @@ impl Default for SwimOptions {
         SwimOptions {
             duration: 1.0,
             rate: 50.0,
+            max_work: DEFAULT_MAX_WORK,
         }
     }
 }
 
 impl SwimOptions {
-    /// Rejects unusable options (and more than a million samples), naming the field.
+    /// The ranges [`SwimOptions::validate`] enforces field by field (then at most 10⁶ samples
+    /// in all).
+    pub const RANGES: &'static [Range] = &[
+        Range {
+            field: "duration",
+            lo: 0.0,
+            hi: f64::INFINITY,
+            lo_open: true,
+            angle: false,
+            zero_ok: false,
+            text: "positive",
+        },
+        Range {
+            field: "rate",
+            lo: 0.0,
+            hi: f64::INFINITY,
+            lo_open: true,
+            angle: false,
+            zero_ok: false,
+            text: "positive",
+        },
+    ];
+
+    /// Rejects unusable options (and more than a million samples), naming the field; the
+    /// sample count names `duration` or `rate`, whichever is further above its default.
     ///
     /// ```
-    /// let o = vertebra::swim::SwimOptions { rate: -1.0, ..Default::default() };
+    /// use vertebra::swim::SwimOptions;
+    /// let o = SwimOptions { rate: -1.0, ..Default::default() };
     /// assert_eq!(o.validate().unwrap_err().field(), "rate");
+    /// let o = SwimOptions { duration: 1e6, ..Default::default() };
+    /// assert_eq!(o.validate().unwrap_err().field(), "duration");
     /// ```
     pub fn validate(self) -> Result<Self, VertebraError> {
-        positive("duration", self.duration)?;
-        positive("rate", self.rate)?;
+        in_table(Self::RANGES, "duration", self.duration)?;
+        in_table(Self::RANGES, "rate", self.rate)?;
+        check_max_work("maxWork", self.max_work)?;
         // Counted in f64: on wasm32 a usize cast of a huge product would saturate.
-        if (self.duration * self.rate).floor() + 1.0 > 1e6 {
+        let count = |o: &SwimOptions| (o.duration * o.rate).floor() + 1.0;
+        let n = count(&self);
+        if n > 1e6 {
+            let d = SwimOptions::default();
+            let field = culprit(
+                n,
+                &[
+                    ("duration", count(&SwimOptions { duration: d.duration, ..self })),
+                    ("rate", count(&SwimOptions { rate: d.rate, ..self })),
+                ],
+            );
+            let field = if field == "maxWork" { "rate" } else { field };
             return Err(VertebraError::OutOfRange {
-                field: "rate".into(),
-                expected: "at most 1e6 samples in all (duration × rate)",
-                got: self.rate,
+                field: field.into(),
+                expected: "at most 1e6 samples in all (⌊duration × rate⌋ + 1); got samples",
+                got: n,
             });
         }
         Ok(self)
+    }
+
+    /// What [`swim`] costs with `gait` and `body` (an upper bound): per vertebra and sample
+    /// one pose check, the Jacobians and the boundary distance's march (≤ 180 1° steps) and
+    /// bisection (10), 14 output numbers; the report's amplitude search (15 bisection steps of
+    /// ≤ 10⁴ instants per cycle) and the paper's envelope (455 poses).
+    ///
+    /// ```
+    /// use vertebra::{budget::DEFAULT_MAX_WORK, swim::{Body, Gait, SwimOptions}};
+    /// let e = SwimOptions::default().estimate(&Gait::default(), &Body::default());
+    /// assert!(e.work() < DEFAULT_MAX_WORK / 100.0);
+    /// ```
+    pub fn estimate(&self, gait: &Gait, body: &Body) -> WorkEstimate {
+        let samples = ((self.duration * self.rate).floor() + 1.0).max(1.0);
+        let vertebrae = body.vertebrae as f64;
+        let per_sample = WorkEstimate {
+            pose_checks: 2.0 + 190.0,
+            output_values: 14.0,
+            memory_bytes: std::mem::size_of::<VertebraSample>() as f64 + 8.0 / vertebrae,
+        };
+        let period = if gait.frequency > 0.0 {
+            1.0 / gait.frequency
+        } else {
+            0.0
+        };
+        let cycle = (period * self.rate).ceil().clamp(1.0, 1e4);
+        let report = WorkEstimate {
+            pose_checks: 15.0 * cycle * vertebrae + 455.0,
+            output_values: 30.0 * vertebrae,
+            memory_bytes: 0.0,
+        };
+        per_sample.times(samples * vertebrae).plus(report)
+    }
+
+    /// Refuses a swim whose [`SwimOptions::estimate`] is over `max_work` or the memory
+    /// ceiling, naming `duration` or `rate` (whichever raises the cost most) or `maxWork`.
+    ///
+    /// ```
+    /// use vertebra::swim::{Body, Gait, SwimOptions};
+    /// let o = SwimOptions { duration: 99999.9, rate: 10.0, ..Default::default() };
+    /// let e = o.check_budget(&Gait::default(), &Body::default()).unwrap_err();
+    /// assert_eq!(e.field(), "duration");
+    /// ```
+    pub fn check_budget(&self, gait: &Gait, body: &Body) -> Result<(), VertebraError> {
+        let e = self.estimate(gait, body);
+        let d = SwimOptions::default();
+        let work = |o: SwimOptions| o.estimate(gait, body).work();
+        let field = culprit(
+            e.work(),
+            &[
+                ("duration", work(SwimOptions { duration: d.duration, ..*self })),
+                ("rate", work(SwimOptions { rate: d.rate, ..*self })),
+            ],
+        );
+        e.check(self.max_work, field)
     }
 
     /// The number of samples, t = 0, 1/rate, … ≤ duration (at most 1e6 once validated).
@@ -217,6 +316,9 @@ pub fn swim(
     let gait = gait.validate().map_err(|e| e.within("gait"))?;
     let body = body.validate().map_err(|e| e.within("body"))?;
     let options = options.validate().map_err(|e| e.within("options"))?;
+    options
+        .check_budget(&gait, &body)
+        .map_err(|e| e.within("options"))?;
     let checker = PoseChecker::new(design, &limits);
     let times: Vec<f64> = options.times().collect();
     let samples: Vec<Vec<VertebraSample>> = times

@@ -37,6 +37,10 @@ pub struct WorkspaceOptions {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub max_torsion: Option<f64>,
+    /// Work budget (pose checks plus output numbers), in [1, 1e12]; default 1e8.
+    #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
+    pub max_work: Option<f64>,
 }
 
 /// The grid of a torsion map over the polar plane; missing fields take their defaults
@@ -56,6 +60,10 @@ pub struct MapOptions {
     #[tsify(optional, type = "[number, number]")]
     #[serde(default, deserialize_with = "optional_pair")]
     pub center: Option<[f64; 2]>,
+    /// Work budget (pose checks plus output numbers), in [1, 1e12]; default 1e8.
+    #[tsify(optional)]
+    #[serde(default, deserialize_with = "super::types::present")]
+    pub max_work: Option<f64>,
 }
 
 fn optional_pair<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[f64; 2]>, D::Error> {
@@ -84,6 +92,7 @@ impl WorkspaceOptions {
             star_scan_step: self.star_scan_step.unwrap_or(d.star_scan_step),
             star_scan_extent: self.star_scan_extent.unwrap_or(d.star_scan_extent),
             max_torsion: self.max_torsion.unwrap_or(d.max_torsion),
+            max_work: self.max_work.unwrap_or(d.max_work),
         };
         o.validate().map_err(|e| super::core_error(e, "options"))
     }
@@ -98,6 +107,7 @@ impl From<ws::WorkspaceOptions> for WorkspaceOptions {
             star_scan_step: Some(o.star_scan_step),
             star_scan_extent: Some(o.star_scan_extent),
             max_torsion: Some(o.max_torsion),
+            max_work: Some(o.max_work),
         }
     }
 }
@@ -112,6 +122,7 @@ impl MapOptions {
                 .map_or(Ok(d.resolution), |r| count(r, "options.resolution"))?,
             extent: self.extent.unwrap_or(d.extent),
             center: self.center.unwrap_or(d.center),
+            max_work: self.max_work.unwrap_or(d.max_work),
         };
         o.validate().map_err(|e| super::core_error(e, "options"))
     }
@@ -400,8 +411,9 @@ impl super::types::Fields for WorkspaceOptions {
         "starScanStep",
         "starScanExtent",
         "maxTorsion",
+        "maxWork",
     ];
 }
 impl super::types::Fields for MapOptions {
-    const FIELDS: &'static [&'static str] = &["resolution", "extent", "center"];
+    const FIELDS: &'static [&'static str] = &["resolution", "extent", "center", "maxWork"];
 }

@@ -61,7 +61,8 @@ pub struct WorkspaceBuilder {
 
 impl WorkspaceBuilder {
     /// Validates `limits` (errors name `limits.<field>`) and `options` (errors name the
-    /// option's field) and prepares the sweep; nothing is computed yet.
+    /// option's field), checks the work budget ([`WorkspaceOptions::check_budget`]) and
+    /// prepares the sweep; nothing is computed yet.
     ///
     /// ```
     /// use vertebra::{workspace::{WorkspaceBuilder, WorkspaceOptions}, Design, Limits};
@@ -70,6 +71,17 @@ impl WorkspaceBuilder {
     /// assert_eq!(e.field(), "rays");
     /// ```
     pub fn new(
+        design: &Design,
+        limits: &Limits,
+        options: &WorkspaceOptions,
+    ) -> Result<Self, VertebraError> {
+        let b = Self::prepare(design, limits, options)?;
+        b.options.check_budget()?;
+        Ok(b)
+    }
+
+    /// [`WorkspaceBuilder::new`] without the budget check (a caller checks its own).
+    fn prepare(
         design: &Design,
         limits: &Limits,
         options: &WorkspaceOptions,
@@ -279,6 +291,7 @@ pub fn compute_slice(
             got: center[0].hypot(center[1]),
         });
     }
-    let b = WorkspaceBuilder::new(design, limits, options)?;
+    let b = WorkspaceBuilder::prepare(design, limits, options)?;
+    b.options.check_slice_budget()?;
     Ok(b.trace(torsion, center, None).map(|(s, _)| s))
 }

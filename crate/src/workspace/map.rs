@@ -4,7 +4,8 @@
 
 use crate::constraints::{Constraint, PoseChecker};
 use crate::design::Design;
-use crate::error::{finite, VertebraError};
+use crate::budget::{check_max_work, Range};
+use crate::error::{finite, in_table, VertebraError};
 use crate::jacobian::jacobians;
 use crate::limits::Limits;
 use crate::orientation::TiltTorsion;
@@ -27,6 +28,9 @@ pub struct MapOptions {
     pub extent: f64,
     /// Centre of the square.
     pub center: [f64; 2],
+    /// The work budget ([`crate::budget`]): the map is refused when its estimate
+    /// ([`MapOptions::estimate`]) is over it; in [1, 1e12].
+    pub max_work: f64,
 }
 
 impl Default for MapOptions {
@@ -35,11 +39,35 @@ impl Default for MapOptions {
             resolution: 101,
             extent: 60f64.to_radians(),
             center: [0.0, 0.0],
+            max_work: crate::budget::DEFAULT_MAX_WORK,
         }
     }
 }
 
 impl MapOptions {
+    /// The ranges [`MapOptions::validate`] enforces (`resolution` a whole number; `center`
+    /// any finite point).
+    pub const RANGES: &'static [Range] = &[
+        Range {
+            field: "resolution",
+            lo: 1.0,
+            hi: 2000.0,
+            lo_open: false,
+            angle: false,
+            zero_ok: false,
+            text: "from 1 to 2000",
+        },
+        Range {
+            field: "extent",
+            lo: 0.0,
+            hi: std::f64::consts::PI,
+            lo_open: true,
+            angle: true,
+            zero_ok: false,
+            text: "in (0, π]",
+        },
+    ];
+
     /// Rejects a grid that cannot be used, naming `resolution`, `extent` or `center[i]`.
     ///
     /// ```
@@ -54,23 +82,17 @@ impl MapOptions {
                 got: self.resolution as f64,
             });
         }
-        let e = finite("extent", self.extent)?;
-        if !(e > 0.0 && e <= std::f64::consts::PI) {
-            return Err(VertebraError::OutOfRange {
-                field: "extent".into(),
-                expected: "in (0, π]",
-                got: e,
-            });
-        }
+        in_table(Self::RANGES, "extent", self.extent)?;
         finite("center[0]", self.center[0])?;
         finite("center[1]", self.center[1])?;
+        check_max_work("maxWork", self.max_work)?;
         Ok(self)
     }
 
     /// The polar-plane point (x, y) at the centre of cell (`col`, `row`).
     ///
     /// ```
-    /// let o = vertebra::workspace::MapOptions { resolution: 2, extent: 1.0, center: [0.0, 0.0] };
+    /// let o = vertebra::workspace::MapOptions { resolution: 2, extent: 1.0, center: [0.0, 0.0], ..Default::default() };
     /// assert_eq!(o.cell_center(0, 1), [-0.5, 0.5]);
     /// ```
     pub fn cell_center(&self, col: usize, row: usize) -> [f64; 2] {
@@ -118,7 +140,7 @@ impl TorsionMap {
 ///
 /// ```
 /// use vertebra::{workspace::{torsion_map, MapOptions}, Design, Limits};
-/// let o = MapOptions { resolution: 3, extent: 0.3, center: [0.0, 0.0] };
+/// let o = MapOptions { resolution: 3, extent: 0.3, center: [0.0, 0.0], ..Default::default() };
 /// let m = torsion_map(&Design::default(), &Limits::default(), 0.0, &o).unwrap();
 /// assert!(m.valid[4]); // the centre cell is home
 /// assert!((m.det_a[4] - 1.0).abs() < 1e-12 && (m.inverse_condition[4] - 0.5f64.sqrt()).abs() < 1e-12);
@@ -132,6 +154,7 @@ pub fn torsion_map(
     finite("torsion", torsion)?;
     let limits = limits.validate().map_err(|e| e.within("limits"))?;
     let options = options.validate()?;
+    options.check_budget()?;
     let checker = PoseChecker::new(design, &limits);
     let home = design.home_rotation();
     let n = options.resolution * options.resolution;

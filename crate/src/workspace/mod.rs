@@ -22,6 +22,7 @@
 //! assert_eq!(w.slices[0].boundary.len(), 90);
 //! ```
 
+mod budget;
 mod builder;
 mod eval;
 mod export;
@@ -37,7 +38,8 @@ pub use map::{torsion_map, MapOptions, TorsionMap};
 pub use mesh::{joint_surface, workspace_surface, Mesh};
 
 use crate::constraints::Constraint;
-use crate::error::{finite, VertebraError};
+use crate::budget::{check_max_work, find, Range, TAU};
+use crate::error::{in_table, VertebraError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -73,6 +75,9 @@ pub struct WorkspaceOptions {
     pub star_scan_extent: f64,
     /// The largest |torsion| computed, in (0, π] (the paper goes to 180°).
     pub max_torsion: f64,
+    /// The work budget ([`crate::budget`]): the job is refused when its estimate
+    /// ([`WorkspaceOptions::estimate`]) is over it; in [1, 1e12].
+    pub max_work: f64,
 }
 
 impl Default for WorkspaceOptions {
@@ -84,6 +89,7 @@ impl Default for WorkspaceOptions {
             star_scan_step: 2f64.to_radians(),
             star_scan_extent: 10f64.to_radians(),
             max_torsion: PI,
+            max_work: crate::budget::DEFAULT_MAX_WORK,
         }
     }
 }
@@ -97,8 +103,74 @@ fn out_of_range(field: &str, expected: &'static str, got: f64) -> VertebraError 
 }
 
 impl WorkspaceOptions {
+    /// The ranges [`WorkspaceOptions::validate`] enforces, field by field (radians); `rays` is a
+    /// whole number in its range, and a star scan that is on is at least `tolerance`.
+    pub const RANGES: &'static [Range] = &[
+        Range {
+            field: "torsionStep",
+            lo: 1e-4,
+            hi: PI,
+            lo_open: false,
+            angle: true,
+            zero_ok: false,
+            text: "in [1e-4, π]",
+        },
+        Range {
+            field: "rays",
+            lo: 3.0,
+            hi: 100_000.0,
+            lo_open: false,
+            angle: false,
+            zero_ok: false,
+            text: "from 3 to 100000",
+        },
+        Range {
+            field: "tolerance",
+            lo: 1e-9,
+            hi: 0.1,
+            lo_open: false,
+            angle: true,
+            zero_ok: false,
+            text: "in [1e-9, 0.1]",
+        },
+        Range {
+            field: "starScanStep",
+            lo: 1e-9,
+            hi: 1.0,
+            lo_open: false,
+            angle: true,
+            zero_ok: true,
+            text: "0 (off) or in [1e-9, 1], and at least tolerance",
+        },
+        Range {
+            field: "starScanExtent",
+            lo: 0.0,
+            hi: TAU,
+            lo_open: false,
+            angle: true,
+            zero_ok: false,
+            text: "in [0, 2π]",
+        },
+        Range {
+            field: "maxTorsion",
+            lo: 0.0,
+            hi: PI,
+            lo_open: true,
+            angle: true,
+            zero_ok: false,
+            text: "in (0, π]",
+        },
+    ];
+
+    /// The range of `field` in [`WorkspaceOptions::RANGES`].
+    pub fn range(field: &str) -> Option<&'static Range> {
+        find(Self::RANGES, field)
+    }
+
     /// Rejects options that cannot be used, naming the field (`torsionStep`, `rays`,
-    /// `tolerance`, `starScanStep`, `maxTorsion`).
+    /// `tolerance`, `starScanStep`, `starScanExtent`, `maxTorsion`, `maxWork`). A star scan
+    /// step below the tolerance names `tolerance` when only the tolerance differs from its
+    /// default, `starScanStep` otherwise; the message names both.
     ///
     /// ```
     /// use vertebra::workspace::WorkspaceOptions;
@@ -106,36 +178,35 @@ impl WorkspaceOptions {
     /// assert_eq!(o.validate().unwrap_err().field(), "tolerance");
     /// let o = WorkspaceOptions { torsion_step: f64::NAN, ..Default::default() };
     /// assert_eq!(o.validate().unwrap_err().field(), "torsionStep");
+    /// let o = WorkspaceOptions { tolerance: 0.1, ..Default::default() };
+    /// assert_eq!(o.validate().unwrap_err().field(), "tolerance");
     /// ```
     pub fn validate(self) -> Result<Self, VertebraError> {
-        let step = finite("torsionStep", self.torsion_step)?;
+        let check = |field: &str, x: f64| in_table(Self::RANGES, field, x);
         // Bounded below so a sweep ends (≤ 63 000 slices) and a bracket can shrink to the
         // tolerance in floating point.
-        if !(1e-4..=PI).contains(&step) {
-            return Err(out_of_range("torsionStep", "in [1e-4, π]", step));
-        }
+        check("torsionStep", self.torsion_step)?;
         if !(3..=100_000).contains(&self.rays) {
             return Err(out_of_range("rays", "from 3 to 100000", self.rays as f64));
         }
-        let tol = finite("tolerance", self.tolerance)?;
-        if !(1e-9..=0.1).contains(&tol) {
-            return Err(out_of_range("tolerance", "in [1e-9, 0.1]", tol));
-        }
-        let scan = finite("starScanStep", self.star_scan_step)?;
-        if !(scan == 0.0 || (tol..=1.0).contains(&scan)) {
-            return Err(out_of_range(
-                "starScanStep",
-                "0 (off) or in [tolerance, 1]",
-                scan,
-            ));
-        }
-        let extent = finite("starScanExtent", self.star_scan_extent)?;
-        if !(0.0..=2.0 * PI).contains(&extent) {
-            return Err(out_of_range("starScanExtent", "in [0, 2π]", extent));
-        }
-        let max = finite("maxTorsion", self.max_torsion)?;
-        if !(max > 0.0 && max <= PI) {
-            return Err(out_of_range("maxTorsion", "in (0, π]", max));
+        let tol = check("tolerance", self.tolerance)?;
+        let scan = check("starScanStep", self.star_scan_step)?;
+        check("starScanExtent", self.star_scan_extent)?;
+        check("maxTorsion", self.max_torsion)?;
+        check_max_work("maxWork", self.max_work)?;
+        if scan != 0.0 && scan < tol {
+            let d = WorkspaceOptions::default();
+            let field = if self.star_scan_step == d.star_scan_step && tol != d.tolerance {
+                "tolerance"
+            } else {
+                "starScanStep"
+            };
+            return Err(VertebraError::Inconsistent {
+                field: field.into(),
+                reason: format!(
+                    "starScanStep ({scan}) must be 0 (off) or at least tolerance ({tol})"
+                ),
+            });
         }
         Ok(self)
     }

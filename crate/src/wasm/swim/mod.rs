@@ -70,6 +70,7 @@ fn options(value: &JsValue, g: &core::Gait, b: &core::Body) -> Result<core::Swim
     let o = core::SwimOptions {
         duration: o.duration.unwrap_or(d.duration),
         rate: o.rate.unwrap_or(d.rate),
+        max_work: o.max_work.unwrap_or(d.max_work),
     }
     .validate()
     .map_err(|e| core_error(e, "options"))?;

@@ -88,6 +88,10 @@ pub struct SwimOptions {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub rate: Option<f64>,
+    /// Work budget (pose checks plus output numbers), in [1, 1e12]; default 1e8.
+    #[tsify(optional)]
+    #[serde(default, deserialize_with = "types::present")]
+    pub max_work: Option<f64>,
 }
 
 impl Fields for Gait {
@@ -105,7 +109,7 @@ impl Fields for Body {
     const FIELDS: &'static [&'static str] = &["vertebrae", "spacing", "headLength", "tailLength"];
 }
 impl Fields for SwimOptions {
-    const FIELDS: &'static [&'static str] = &["duration", "rate"];
+    const FIELDS: &'static [&'static str] = &["duration", "rate", "maxWork"];
 }
 
 impl From<core::Gait> for Gait {
