@@ -51,8 +51,12 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>, String> {
         };
         let _ = tx.send(result);
     });
-    rx.recv_timeout(READ_TIMEOUT)
-        .unwrap_or_else(|_| Err(format!("nothing to read within {} s", READ_TIMEOUT.as_secs())))
+    rx.recv_timeout(READ_TIMEOUT).unwrap_or_else(|_| {
+        Err(format!(
+            "nothing to read within {} s",
+            READ_TIMEOUT.as_secs()
+        ))
+    })
 }
 
 /// Reads, parses and validates a design file. Errors name the field inside the file

@@ -79,12 +79,6 @@ impl CliError {
         }
     }
 
-    /// The field this error names.
-    #[cfg(test)]
-    pub fn field(&self) -> &str {
-        &self.field
-    }
-
     /// A core error about a job over its budget, under `flag` (the flag of the core's field),
     /// or None for any other error.
     pub fn from_budget(flag: &str, err: &VertebraError) -> Option<Self> {
@@ -216,7 +210,9 @@ pub fn escape(s: &str) -> String {
             '\n' => out.push_str("\\n"),
             '\r' => out.push_str("\\r"),
             '\t' => out.push_str("\\t"),
-            c if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}') => {
+            c if c.is_control()
+                || matches!(c, '\u{2028}' | '\u{2029}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}') =>
+            {
                 out.push_str(&format!("\\u{{{:x}}}", c as u32));
             }
             c => out.push(c),
@@ -239,17 +235,24 @@ pub fn truncate(s: &str, max: usize) -> String {
 /// A message as one line: runs of plain whitespace collapsed, control characters escaped, each
 /// `quoted` part (a key from a file) cut to [`MAX_FIELD_CHARS`].
 fn tidy(s: &str) -> String {
-    let collapsed = s.split([' ', '\n']).filter(|w| !w.is_empty()).collect::<Vec<_>>().join(" ");
-    let parts: Vec<&str> = collapsed.split('`').collect();
+    let parts: Vec<&str> = s.split('`').collect();
     let cut: Vec<String> = parts
         .iter()
         .enumerate()
         .map(|(i, p)| {
-            let p = escape(p);
             if i % 2 == 1 {
-                truncate(&p, MAX_FIELD_CHARS)
+                // A quoted key or value: every character kept, escaped.
+                truncate(&escape(p), MAX_FIELD_CHARS)
             } else {
-                p
+                let words: Vec<&str> = p.split([' ', '\n']).filter(|w| !w.is_empty()).collect();
+                let mut t = escape(&words.join(" "));
+                if p.starts_with([' ', '\n']) && i > 0 {
+                    t.insert(0, ' ');
+                }
+                if p.ends_with([' ', '\n']) && i + 1 < parts.len() {
+                    t.push(' ');
+                }
+                t
             }
         })
         .collect();
@@ -296,7 +299,10 @@ mod tests {
             "design file a\\nb: unknown field `\\u{1b}]0;PWNED\\u{7}\\u{1b}[2J`, expected `legs`"
         );
         let long = "k".repeat(1_000_000);
-        let e = CliError::new(format!("design file {long}"), format!("unknown field `{long}`"));
+        let e = CliError::new(
+            format!("design file {long}"),
+            format!("unknown field `{long}`"),
+        );
         let line = e.to_string();
         assert!(line.chars().count() < 300, "{}", line.len());
         assert!(!line.chars().any(char::is_control));

@@ -32,8 +32,14 @@ fn json_value() -> impl Strategy<Value = serde_json::Value> {
         Just(serde_json::Value::Null),
         any::<bool>().prop_map(serde_json::Value::Bool),
         any::<f64>().prop_map(|x| serde_json::json!(x)),
-        prop_oneof![Just(-1.0), Just(0.0), Just(1.0), Just(0.7071067811865476), Just(1e308)]
-            .prop_map(|x: f64| serde_json::json!(x)),
+        prop_oneof![
+            Just(-1.0),
+            Just(0.0),
+            Just(1.0),
+            Just(0.7071067811865476),
+            Just(1e308)
+        ]
+        .prop_map(|x: f64| serde_json::json!(x)),
         "\\PC{0,12}".prop_map(serde_json::Value::String),
         "[\\x00-\\x1f\\x7f\\u{1b}a-z]{0,200}".prop_map(serde_json::Value::String),
     ];
@@ -110,7 +116,10 @@ proptest! {
         match parse_design(text.as_bytes(), "fuzz.json") {
             Err(e) => clean(&e)?,
             // Trailing data and unknown keys are never accepted.
-            Ok(_) => prop_assert!(!text.ends_with('x') && !text.ends_with("{}") && !text.contains("\"extra\"")),
+            Ok(_) => {
+                let strict = !text.ends_with('x') && !text.ends_with(" {}");
+                prop_assert!(strict && !text.contains("\"extra\""), "accepted: {}", text);
+            }
         }
     }
 
@@ -133,19 +142,69 @@ proptest! {
 
 /// One argument: a command, a flag, a value (numbers, hostile text), or garbage.
 fn argument() -> impl Strategy<Value = String> {
-    let words = [
-        "ik", "dk", "jacobian", "swim", "workspace", "surface", "map", "--yaw", "--pitch",
-        "--roll", "--azimuth", "--tilt", "--torsion", "--theta", "--deg", "--pretty", "--rays",
-        "--torsion-step-deg", "--tolerance-deg", "--star-scan-step-deg",
-        "--star-scan-extent-deg", "--max-torsion-deg", "--resolution", "--extent-deg",
-        "--center", "--format", "--of", "--offset", "--duration", "--rate", "--frequency",
-        "--wavelength", "--tail-amplitude", "--dive-pitch", "--design", "--limits",
-        "--cone-limit-deg", "--base-clearance", "--rod-clearance", "--singularity-margin",
-        "--max-work", "--backward", "json", "csv", "stl", "obj", "joints", "-1", "0", "1e6",
-        "nan", "inf", "-inf", "0.1", "3", "1,2,3", "0,0", "parallel-axes", "--help",
+    const WORDS: &[&str] = &[
+        "ik",
+        "dk",
+        "jacobian",
+        "swim",
+        "workspace",
+        "surface",
+        "map",
+        "--yaw",
+        "--pitch",
+        "--roll",
+        "--azimuth",
+        "--tilt",
+        "--torsion",
+        "--theta",
+        "--deg",
+        "--pretty",
+        "--rays",
+        "--torsion-step-deg",
+        "--tolerance-deg",
+        "--star-scan-step-deg",
+        "--star-scan-extent-deg",
+        "--max-torsion-deg",
+        "--resolution",
+        "--extent-deg",
+        "--center",
+        "--format",
+        "--of",
+        "--offset",
+        "--duration",
+        "--rate",
+        "--frequency",
+        "--wavelength",
+        "--tail-amplitude",
+        "--dive-pitch",
+        "--design",
+        "--limits",
+        "--cone-limit-deg",
+        "--base-clearance",
+        "--rod-clearance",
+        "--singularity-margin",
+        "--max-work",
+        "--backward",
+        "json",
+        "csv",
+        "stl",
+        "obj",
+        "joints",
+        "-1",
+        "0",
+        "1e6",
+        "nan",
+        "inf",
+        "-inf",
+        "0.1",
+        "3",
+        "1,2,3",
+        "0,0",
+        "parallel-axes",
+        "--help",
     ];
     prop_oneof![
-        4 => prop::sample::select(&words[..]).prop_map(String::from),
+        4 => prop::sample::select(WORDS).prop_map(String::from),
         1 => any::<f64>().prop_map(|x| x.to_string()),
         1 => "\\PC{0,20}",
         1 => "[\\x01-\\x1f\\u{1b}-]{0,20}",

@@ -7,11 +7,11 @@
 mod commands;
 mod design_file;
 mod error;
+#[cfg(test)]
+mod fuzz;
 mod interrupt;
 mod options;
 mod output;
-#[cfg(test)]
-mod fuzz;
 
 use clap::error::ErrorKind;
 use clap::Parser;

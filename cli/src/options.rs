@@ -128,8 +128,7 @@ impl CommonArgs {
 
     /// `--max-work` as given (checked by the job's options), or the default budget.
     fn max_work(&self) -> f64 {
-        self.max_work
-            .unwrap_or(vertebra::budget::DEFAULT_MAX_WORK)
+        self.max_work.unwrap_or(vertebra::budget::DEFAULT_MAX_WORK)
     }
 
     fn limits(&self) -> Result<Limits, CliError> {
@@ -259,13 +258,21 @@ pub fn parse_count(s: &str) -> Result<usize, String> {
 
 /// A flag in degrees checked against the range of a core field (bounds shown and enforced
 /// in degrees, see [`vertebra::budget::Range::degrees`]); the value in radians.
-pub fn check_degrees(flag: &str, deg: f64, range: &vertebra::budget::Range) -> Result<f64, CliError> {
+pub fn check_degrees(
+    flag: &str,
+    deg: f64,
+    range: &vertebra::budget::Range,
+) -> Result<f64, CliError> {
     if range.contains_degrees(deg) {
         Ok(range.radians_of(deg))
     } else {
         Err(CliError::new(
             flag,
-            format!("must be {}, got {deg}", range.degrees_text()),
+            format!(
+                "must be {}, got {}",
+                range.degrees_text(),
+                vertebra::budget::number(deg)
+            ),
         ))
     }
 }

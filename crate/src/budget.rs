@@ -196,8 +196,10 @@ impl Range {
     /// The range in degrees in words, as the CLI prints it: `in [0.00573, 180]`.
     pub fn degrees_text(&self) -> String {
         let (lo, hi) = self.degrees();
+        let infinite = hi.is_infinite();
+        let (lo, hi) = (number(lo), number(hi));
         let open = if self.lo_open { "(" } else { "[" };
-        let body = if hi.is_infinite() {
+        let body = if infinite {
             format!("≥ {lo}")
         } else {
             format!("in {open}{lo}, {hi}]")
@@ -231,6 +233,24 @@ impl Range {
         } else {
             r.clamp(self.lo, self.hi)
         }
+    }
+}
+
+/// A number as messages print it: shortest round-trip form, with an exponent when tiny or
+/// huge (`5.73e-8`, not `0.0000000573`).
+///
+/// ```
+/// use vertebra::budget::number;
+/// assert_eq!(number(5.73e-8), "5.73e-8");
+/// assert_eq!(number(0.00573), "0.00573");
+/// assert_eq!(number(-180.0), "-180");
+/// ```
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
     }
 }
 

@@ -152,7 +152,11 @@ impl fmt::Display for VertebraError {
                 field,
                 expected,
                 got,
-            } => write!(f, "{field}: must be {expected}, got {got}"),
+            } => write!(
+                f,
+                "{field}: must be {expected}, got {}",
+                crate::budget::number(*got)
+            ),
             Self::NotUnit { field, norm } => {
                 write!(f, "{field}: must be a unit vector, its norm is {norm}")
             }

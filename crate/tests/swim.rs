@@ -88,6 +88,7 @@ fn joint_speeds_match_finite_differences_of_the_joint_series() {
     let options = SwimOptions {
         duration: 1.0,
         rate: 2000.0,
+        ..Default::default()
     };
     let run = swim(
         &d,
@@ -174,6 +175,7 @@ fn the_reports_infeasible_vertebrae_really_are_invalid() {
             &SwimOptions {
                 duration: 1.0,
                 rate: 50.0,
+                ..Default::default()
             },
         )
         .unwrap()
@@ -220,8 +222,10 @@ fn bad_gait_body_and_options_name_the_field() {
         &SwimOptions {
             duration: 1e9,
             rate: 1e9,
+            ..Default::default()
         },
     )
     .unwrap_err();
-    assert_eq!(err.field(), "options.rate");
+    // The sample count names the option further above its default (1e9 s against 1 s).
+    assert_eq!(err.field(), "options.duration");
 }

@@ -14,6 +14,7 @@ fn map_cells_agree_with_the_slice() {
         resolution: 41,
         extent: 0.8,
         center: [0.0, 0.0],
+        ..Default::default()
     };
     let m = torsion_map(&d, &l, torsion, &grid).unwrap();
     let n = grid.resolution * grid.resolution;
@@ -82,6 +83,7 @@ fn map_cells_agree_with_the_slice() {
             resolution: 1,
             extent: 0.1,
             center: [2.5, 0.0],
+            ..Default::default()
         },
     )
     .unwrap();

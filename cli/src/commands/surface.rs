@@ -75,7 +75,13 @@ fn write_stl(mesh: &Mesh, name: &str, out: &mut dyn Write) -> Result<(), CliErro
     for [a, b, c] in mesh.triangles() {
         let (p, q, r) = (mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
         let n = unit_normal(p, q, r);
-        out!(out, "  facet normal {} {} {}\n    outer loop", n[0], n[1], n[2])?;
+        out!(
+            out,
+            "  facet normal {} {} {}\n    outer loop",
+            n[0],
+            n[1],
+            n[2]
+        )?;
         for v in [p, q, r] {
             out!(out, "      vertex {} {} {}", v[0], v[1], v[2])?;
         }

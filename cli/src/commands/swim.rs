@@ -266,10 +266,15 @@ impl<'a> SwimOutput<'a> {
                 data_angle_unit: if u.deg { "deg" } else { "rad" },
             },
             samples: Seq(Box::new(move || {
-                Box::new(run.times.iter().zip(&run.samples).map(move |(t, row)| StepOut {
-                    t: *t,
-                    vertebrae: row.iter().map(|s| SampleOut::new(s, u)).collect(),
-                }))
+                Box::new(
+                    run.times
+                        .iter()
+                        .zip(&run.samples)
+                        .map(move |(t, row)| StepOut {
+                            t: *t,
+                            vertebrae: row.iter().map(|s| SampleOut::new(s, u)).collect(),
+                        }),
+                )
             })),
             report: ReportOut::new(&run.report, u),
         }

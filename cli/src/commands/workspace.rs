@@ -106,7 +106,8 @@ impl ResolutionArgs {
             Job::Surface => o.check_surface_budget(),
         }
         .map_err(|e| self.error(&e))?;
-        let mut b = WorkspaceBuilder::new(&ctx.design, &ctx.limits, &o).map_err(|e| self.error(&e))?;
+        let mut b =
+            WorkspaceBuilder::new(&ctx.design, &ctx.limits, &o).map_err(|e| self.error(&e))?;
         crate::interrupt::install();
         while b.next_slice().is_some() {
             crate::interrupt::check()?;
@@ -190,23 +191,23 @@ fn ranges(r: Option<[[f64; 2]; 3]>, u: Units) -> Option<[[f64; 2]; 3]> {
 /// A slice in JSON form, angles in `u`.
 fn slice_out(s: &vertebra::Slice, u: Units) -> SliceOut {
     SliceOut {
-            torsion: u.output(s.torsion),
-            center: s.center.map(|a| u.output(a)),
-            star_shaped: s.star_shaped,
-            non_star_rays: s.non_star_rays.clone(),
-            area: u.output(u.output(s.area)),
-            boundary: s
-                .boundary
-                .iter()
-                .map(|p| PointOut {
-                    azimuth: u.output(p.azimuth),
-                    tilt: u.output(p.tilt),
-                    x: u.output(p.x),
-                    y: u.output(p.y),
-                    bound_by: p.bound_by.map(|c| c.name()),
-                })
-                .collect(),
-            joints: s.joints.iter().map(|t| u.output3(*t)).collect(),
+        torsion: u.output(s.torsion),
+        center: s.center.map(|a| u.output(a)),
+        star_shaped: s.star_shaped,
+        non_star_rays: s.non_star_rays.clone(),
+        area: u.output(u.output(s.area)),
+        boundary: s
+            .boundary
+            .iter()
+            .map(|p| PointOut {
+                azimuth: u.output(p.azimuth),
+                tilt: u.output(p.tilt),
+                x: u.output(p.x),
+                y: u.output(p.y),
+                bound_by: p.bound_by.map(|c| c.name()),
+            })
+            .collect(),
+        joints: s.joints.iter().map(|t| u.output3(*t)).collect(),
     }
 }
 

@@ -10,9 +10,9 @@ pub use body::{angular_velocity_of, body_poses, orientation_of, Body, SegmentPos
 pub use gait::{Bend, Gait, SwimDirection};
 pub use report::{feasibility, EnvelopeReport, FeasibilityReport, VertebraReport};
 
+use crate::budget::{check_max_work, culprit, Range, WorkEstimate, DEFAULT_MAX_WORK};
 use crate::constraints::{PoseChecker, Violations};
 use crate::design::Design;
-use crate::budget::{check_max_work, culprit, Range, WorkEstimate, DEFAULT_MAX_WORK};
 use crate::error::{in_table, VertebraError};
 use crate::jacobian::joint_velocities;
 use crate::limits::Limits;
@@ -93,15 +93,29 @@ impl SwimOptions {
             let field = culprit(
                 n,
                 &[
-                    ("duration", count(&SwimOptions { duration: d.duration, ..self })),
-                    ("rate", count(&SwimOptions { rate: d.rate, ..self })),
+                    (
+                        "duration",
+                        count(&SwimOptions {
+                            duration: d.duration,
+                            ..self
+                        }),
+                    ),
+                    (
+                        "rate",
+                        count(&SwimOptions {
+                            rate: d.rate,
+                            ..self
+                        }),
+                    ),
                 ],
             );
             let field = if field == "maxWork" { "rate" } else { field };
-            return Err(VertebraError::OutOfRange {
+            return Err(VertebraError::Inconsistent {
                 field: field.into(),
-                expected: "at most 1e6 samples in all (⌊duration × rate⌋ + 1); got samples",
-                got: n,
+                reason: format!(
+                    "duration {} × rate {} gives {n} samples, at most 1e6 are allowed",
+                    self.duration, self.rate
+                ),
             });
         }
         Ok(self)
@@ -155,8 +169,20 @@ impl SwimOptions {
         let field = culprit(
             e.work(),
             &[
-                ("duration", work(SwimOptions { duration: d.duration, ..*self })),
-                ("rate", work(SwimOptions { rate: d.rate, ..*self })),
+                (
+                    "duration",
+                    work(SwimOptions {
+                        duration: d.duration,
+                        ..*self
+                    }),
+                ),
+                (
+                    "rate",
+                    work(SwimOptions {
+                        rate: d.rate,
+                        ..*self
+                    }),
+                ),
             ],
         );
         e.check(self.max_work, field)

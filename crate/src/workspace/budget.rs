@@ -121,7 +121,13 @@ impl WorkspaceOptions {
                     ..*self
                 }),
             ),
-            ("rays", reset(WorkspaceOptions { rays: d.rays, ..*self })),
+            (
+                "rays",
+                reset(WorkspaceOptions {
+                    rays: d.rays,
+                    ..*self
+                }),
+            ),
             (
                 "tolerance",
                 reset(WorkspaceOptions {

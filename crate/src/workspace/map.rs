@@ -2,9 +2,9 @@
 //! singularities"): per cell of a grid over the polar plane, validity, the first broken
 //! constraint, det A and the dexterity 1/κ(J⁻¹), for colour overlays.
 
+use crate::budget::{check_max_work, Range};
 use crate::constraints::{Constraint, PoseChecker};
 use crate::design::Design;
-use crate::budget::{check_max_work, Range};
 use crate::error::{finite, in_table, VertebraError};
 use crate::jacobian::jacobians;
 use crate::limits::Limits;

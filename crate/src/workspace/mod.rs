@@ -37,8 +37,8 @@ pub use joints::joint_ranges;
 pub use map::{torsion_map, MapOptions, TorsionMap};
 pub use mesh::{joint_surface, workspace_surface, Mesh};
 
-use crate::constraints::Constraint;
 use crate::budget::{check_max_work, find, Range, TAU};
+use crate::constraints::Constraint;
 use crate::error::{in_table, VertebraError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
