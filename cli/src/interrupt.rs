@@ -1,5 +1,6 @@
 //! Ctrl-C for long jobs: once [`install`]ed, SIGINT sets a flag that the job checks between
-//! slices ([`check`]) and stops with exit status 130 and one line on stderr.
+//! slices, map rows or swim samples ([`check`], [`requested`]) and stops with exit status 130
+//! and one line on stderr.
 
 use crate::error::CliError;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -19,6 +20,11 @@ pub fn install() {
     unsafe {
         libc::signal(libc::SIGINT, handler as libc::sighandler_t);
     }
+}
+
+/// True once SIGINT has arrived.
+pub fn requested() -> bool {
+    INTERRUPTED.load(Ordering::SeqCst)
 }
 
 /// The interrupt error once SIGINT has arrived.

@@ -15,7 +15,7 @@
 //! use vertebra::workspace::WorkspaceOptions;
 //! let o = WorkspaceOptions::default();
 //! assert!(o.estimate().work() < DEFAULT_MAX_WORK / 4.0);
-//! let huge = WorkspaceOptions { rays: 100_000, torsion_step: 0.1f64.to_radians(), ..o };
+//! let huge = WorkspaceOptions { rays: 20_000, ..o };
 //! let e = huge.check_budget().unwrap_err();
 //! assert_eq!(e.field(), "rays");
 //! assert!(e.to_string().contains("over the budget"));

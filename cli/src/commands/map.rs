@@ -8,7 +8,7 @@ use crate::output::{write_json, Seq};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::io::Write;
-use vertebra::torsion_map;
+use vertebra::workspace::torsion_map_until;
 use vertebra::workspace::MapOptions;
 
 /// Output format of `map`.
@@ -95,8 +95,17 @@ pub fn run(args: &MapArgs, ctx: &Context, out: &mut dyn Write) -> Result<(), Cli
         "torsion" => "--torsion".to_string(),
         other => other.to_string(),
     };
-    let m = torsion_map(&ctx.design, &ctx.limits, u.input(args.torsion), &grid)
-        .map_err(|e| CliError::from_core(&flag(e.field()), &e))?;
+    crate::interrupt::install();
+    let mut stop = crate::interrupt::requested;
+    let m = torsion_map_until(
+        &ctx.design,
+        &ctx.limits,
+        u.input(args.torsion),
+        &grid,
+        &mut stop,
+    )
+    .map_err(|e| CliError::from_core(&flag(e.field()), &e))?
+    .ok_or_else(CliError::interrupted)?;
     let cell = |i: usize| {
         let (row, col) = (i / grid.resolution, i % grid.resolution);
         let [x, y] = grid.cell_center(col, row);

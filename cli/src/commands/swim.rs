@@ -10,7 +10,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::io::Write;
 use vertebra::swim::{
-    swim, Body, FeasibilityReport, Gait, SwimDirection, SwimOptions, SwimRun, VertebraSample,
+    swim_until, Body, FeasibilityReport, Gait, SwimDirection, SwimOptions, SwimRun, VertebraSample,
 };
 
 /// Output format of `swim`.
@@ -120,8 +120,11 @@ pub fn run(args: &SwimArgs, ctx: &Context, out: &mut dyn Write) -> Result<(), Cl
         rate: args.rate,
         max_work: ctx.max_work,
     };
-    let run = swim(&ctx.design, &ctx.limits, &gait, &body, &options)
-        .map_err(|e| CliError::from_core(&flag_of(e.field()), &e))?;
+    crate::interrupt::install();
+    let mut stop = crate::interrupt::requested;
+    let run = swim_until(&ctx.design, &ctx.limits, &gait, &body, &options, &mut stop)
+        .map_err(|e| CliError::from_core(&flag_of(e.field()), &e))?
+        .ok_or_else(CliError::interrupted)?;
     match args.format {
         Format::Json => write_json(
             out,

@@ -338,6 +338,26 @@ pub fn swim(
     body: &Body,
     options: &SwimOptions,
 ) -> Result<SwimRun, VertebraError> {
+    let run = swim_until(design, limits, gait, body, options, &mut || false)?;
+    Ok(run.expect("never stopped"))
+}
+
+/// [`swim`], asking `stop` before each sample time: `Ok(None)` when it says so (a CLI's
+/// Ctrl-C).
+///
+/// ```
+/// use vertebra::{swim::{swim_until, Body, Gait, SwimOptions}, Design, Limits};
+/// let (d, l, g, b, o) = (Design::default(), Limits::default(), Gait::default(), Body::default(), SwimOptions::default());
+/// assert!(swim_until(&d, &l, &g, &b, &o, &mut || true).unwrap().is_none());
+/// ```
+pub fn swim_until(
+    design: &Design,
+    limits: &Limits,
+    gait: &Gait,
+    body: &Body,
+    options: &SwimOptions,
+    stop: &mut dyn FnMut() -> bool,
+) -> Result<Option<SwimRun>, VertebraError> {
     let limits = limits.validate().map_err(|e| e.within("limits"))?;
     let gait = gait.validate().map_err(|e| e.within("gait"))?;
     let body = body.validate().map_err(|e| e.within("body"))?;
@@ -347,18 +367,21 @@ pub fn swim(
         .map_err(|e| e.within("options"))?;
     let checker = PoseChecker::new(design, &limits);
     let times: Vec<f64> = options.times().collect();
-    let samples: Vec<Vec<VertebraSample>> = times
-        .iter()
-        .map(|&t| {
+    let mut samples: Vec<Vec<VertebraSample>> = Vec::with_capacity(times.len());
+    for &t in &times {
+        if stop() {
+            return Ok(None);
+        }
+        samples.push(
             (0..body.vertebrae)
                 .map(|k| sample(&checker, gait.bend(body.joint_position(k), t)))
-                .collect()
-        })
-        .collect();
+                .collect(),
+        );
+    }
     let report = feasibility(&checker, &gait, &body, &options, &times, &samples);
-    Ok(SwimRun {
+    Ok(Some(SwimRun {
         times,
         samples,
         report,
-    })
+    }))
 }

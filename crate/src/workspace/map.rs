@@ -151,6 +151,26 @@ pub fn torsion_map(
     torsion: f64,
     options: &MapOptions,
 ) -> Result<TorsionMap, VertebraError> {
+    let map = torsion_map_until(design, limits, torsion, options, &mut || false)?;
+    Ok(map.expect("never stopped"))
+}
+
+/// [`torsion_map`], asking `stop` before each row: `Ok(None)` when it says so (a CLI's
+/// Ctrl-C, a page's cancel).
+///
+/// ```
+/// use vertebra::{workspace::{torsion_map_until, MapOptions}, Design, Limits};
+/// let o = MapOptions::default();
+/// let m = torsion_map_until(&Design::default(), &Limits::default(), 0.0, &o, &mut || true).unwrap();
+/// assert!(m.is_none());
+/// ```
+pub fn torsion_map_until(
+    design: &Design,
+    limits: &Limits,
+    torsion: f64,
+    options: &MapOptions,
+    stop: &mut dyn FnMut() -> bool,
+) -> Result<Option<TorsionMap>, VertebraError> {
     finite("torsion", torsion)?;
     let limits = limits.validate().map_err(|e| e.within("limits"))?;
     let options = options.validate()?;
@@ -167,6 +187,9 @@ pub fn torsion_map(
         inverse_condition: Vec::with_capacity(n),
     };
     for row in 0..options.resolution {
+        if stop() {
+            return Ok(None);
+        }
         for col in 0..options.resolution {
             let [x, y] = options.cell_center(col, row);
             let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&home);
@@ -187,5 +210,5 @@ pub fn torsion_map(
             }
         }
     }
-    Ok(map)
+    Ok(Some(map))
 }

@@ -34,7 +34,7 @@ mod slice;
 
 pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};
 pub use joints::joint_ranges;
-pub use map::{torsion_map, MapOptions, TorsionMap};
+pub use map::{torsion_map, torsion_map_until, MapOptions, TorsionMap};
 pub use mesh::{joint_surface, workspace_surface, Mesh};
 
 use crate::budget::{check_max_work, find, Range, TAU};
