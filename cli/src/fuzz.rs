@@ -36,7 +36,7 @@ fn json_value() -> impl Strategy<Value = serde_json::Value> {
             Just(-1.0),
             Just(0.0),
             Just(1.0),
-            Just(0.7071067811865476),
+            Just(std::f64::consts::FRAC_1_SQRT_2),
             Just(1e308)
         ]
         .prop_map(|x: f64| serde_json::json!(x)),

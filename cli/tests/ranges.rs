@@ -85,13 +85,13 @@ fn map_and_gait_ranges_in_help_and_readme_are_the_tables() {
         ("--dive-pitch", "divePitch"),
     ] {
         let r = Gait::RANGES.iter().find(|r| r.field == field).unwrap();
-        let text = r.text.replace("-π", "-π");
+        let text = r.text;
         assert!(
-            help_swim.contains(&text),
+            help_swim.contains(text),
             "swim --help lacks {text} for {flag}"
         );
         assert!(
-            readme_row(flag).contains(&text),
+            readme_row(flag).contains(text),
             "README row of {flag} lacks {text}"
         );
         if r.angle {

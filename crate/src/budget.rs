@@ -8,7 +8,7 @@
 //! [`MEMORY_CEILING`], which no option raises. The estimates are upper bounds (worst-case
 //! marches and scans), cheap (a few arithmetic operations) and stay within a small factor of
 //! the real cost on the paper's designs; the defaults of every job stay well inside
-//! (about 1/8 of the budget for the paper-resolution workspace).
+//! (about 1/7 of the budget for the paper-resolution workspace).
 //!
 //! ```
 //! use vertebra::budget::DEFAULT_MAX_WORK;
