@@ -183,11 +183,16 @@ fn design_files_are_strict_json_and_errors_one_escaped_line() {
     assert!(line.contains("larger than 1048576 bytes"), "{line}");
     let text = base.replacen('{', &format!("{{\"{}\":1,", "k".repeat(100_000)), 1);
     let path = temp_file("longkey.json", &text);
-    let line = rejects(
-        &["--design-file", &path, "dk", "--theta", "0,0,0.7"],
-        "design file",
+    let run = vertebra(&["--design-file", &path, "dk", "--theta", "0,0,0.7"]);
+    assert_eq!((run.code, run.stdout.as_str()), (2, ""));
+    assert_eq!(run.stderr.lines().count(), 1);
+    assert!(
+        run.stderr.starts_with("error: design file kkk"),
+        "{}",
+        run.stderr
     );
-    assert!(line.len() < 600, "{} bytes", line.len());
+    // The key is cut to 80 characters, in the field and in the message.
+    assert!(run.stderr.len() < 600, "{} bytes", run.stderr.len());
 }
 
 #[test]
