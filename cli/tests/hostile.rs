@@ -371,3 +371,51 @@ fn ctrl_c_stops_a_long_workspace_between_slices() {
         "error: interrupted: stopped by Ctrl-C (SIGINT)\n"
     );
 }
+
+#[test]
+fn ctrl_c_stops_a_long_map_or_swim_too() {
+    for args in [
+        &[
+            "map",
+            "--resolution",
+            "2000",
+            "--max-work",
+            "1e12",
+            "--format",
+            "csv",
+        ][..],
+        &[
+            "swim",
+            "--duration",
+            "2000",
+            "--max-work",
+            "1e12",
+            "--format",
+            "csv",
+        ][..],
+    ] {
+        let mut child = Command::new(BIN)
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(1000));
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "{args:?} finished early"
+        );
+        let killed = Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        let out = child.wait_with_output().unwrap();
+        assert_eq!(out.status.code(), Some(130), "{args:?}");
+        assert_eq!(out.stdout, b"", "{args:?}");
+        assert_eq!(
+            String::from_utf8(out.stderr).unwrap(),
+            "error: interrupted: stopped by Ctrl-C (SIGINT)\n"
+        );
+    }
+}
