@@ -289,34 +289,38 @@ fn a_full_stderr_or_a_closed_stdout_never_panics() {
     assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
 }
 
-/// Peak resident memory (KiB) and stdout size of a run, by GNU time.
+/// Peak resident memory (KiB, the child's `ru_maxrss` from `wait4`) and stdout size of a run.
 fn peak_kib_and_output(args: &[&str]) -> (u64, u64) {
-    let report = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("time.txt");
-    let out = Command::new("/usr/bin/time")
-        .arg("-f")
-        .arg("%M")
-        .arg("-o")
-        .arg(&report)
-        .arg(BIN)
+    let mut child = Command::new(BIN)
         .args(args)
-        .output()
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
         .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut bytes = 0u64;
+    let mut buf = vec![0u8; 1 << 16];
+    loop {
+        match std::io::Read::read(&mut stdout, &mut buf).unwrap() {
+            0 => break,
+            n => bytes += n as u64,
+        }
+    }
+    let mut status = 0;
+    // SAFETY: a plain libc call on our own child's pid, with valid out-pointers.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let pid = unsafe { libc::wait4(child.id() as libc::pid_t, &mut status, 0, &mut usage) };
+    assert_eq!(pid, child.id() as libc::pid_t);
     assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0,
+        "{args:?}"
     );
-    let peak = std::fs::read_to_string(&report).unwrap();
-    (peak.trim().parse().unwrap(), out.stdout.len() as u64)
+    (usage.ru_maxrss as u64, bytes)
 }
 
 #[test]
 fn output_is_streamed_so_memory_stays_below_the_output_size() {
-    if !std::path::Path::new("/usr/bin/time").exists() {
-        eprintln!("no /usr/bin/time: skipped");
-        return;
-    }
-    // About 100 MB of JSON from a 2.6e7-unit job (within the budget).
+    // About 200 MB of JSON from a 2.6e7-unit job (within the budget).
     let (peak, bytes) = peak_kib_and_output(&["map", "--resolution", "1000", "--pretty"]);
     eprintln!("map --resolution 1000 --pretty: peak {peak} KiB, output {bytes} bytes");
     assert!(bytes > 100_000_000, "{bytes}");
@@ -326,6 +330,12 @@ fn output_is_streamed_so_memory_stays_below_the_output_size() {
     );
     let (peak, bytes) = peak_kib_and_output(&["swim", "--duration", "100", "--format", "csv"]);
     eprintln!("swim --duration 100 --format csv: peak {peak} KiB, output {bytes} bytes");
+    assert!(
+        peak * 1024 < 2 * bytes,
+        "peak {peak} KiB for {bytes} bytes of output"
+    );
+    let (peak, bytes) = peak_kib_and_output(&["surface", "--rays", "720"]);
+    eprintln!("surface --rays 720: peak {peak} KiB, output {bytes} bytes");
     assert!(
         peak * 1024 < 2 * bytes,
         "peak {peak} KiB for {bytes} bytes of output"
