@@ -289,7 +289,9 @@ fn a_full_stderr_or_a_closed_stdout_never_panics() {
     assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
 }
 
-/// Peak resident memory (KiB, the child's `ru_maxrss` from `wait4`) and stdout size of a run.
+/// Peak resident memory (KiB, the child's `ru_maxrss` from `wait4`, which reaps it) and stdout
+/// size of a run.
+#[allow(clippy::zombie_processes)]
 fn peak_kib_and_output(args: &[&str]) -> (u64, u64) {
     let mut child = Command::new(BIN)
         .args(args)
