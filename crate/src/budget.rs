@@ -26,7 +26,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// The work a job may do unless its `max_work` option says otherwise: 10⁸ units (pose checks
-/// plus output numbers), about ten seconds of one core.
+/// plus output numbers), seconds to tens of seconds of one core.
 pub const DEFAULT_MAX_WORK: f64 = 1e8;
 /// The largest `max_work` accepted: 10¹².
 pub const MAX_WORK_CEILING: f64 = 1e12;
