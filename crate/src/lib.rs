@@ -35,6 +35,7 @@ pub mod geometry;
 pub mod jacobian;
 pub mod kinematics;
 pub mod limits;
+pub mod mjcf;
 pub mod orientation;
 pub mod preset;
 pub mod segment;

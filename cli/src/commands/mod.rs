@@ -7,6 +7,7 @@ use crate::options::Context;
 use clap::Subcommand;
 
 pub mod dk;
+pub mod export;
 pub mod ik;
 pub mod jacobian;
 pub mod map;
@@ -31,6 +32,8 @@ pub enum Command {
     Surface(surface::SurfaceArgs),
     /// One torsion plane on a grid: validity, first broken constraint, det A, 1/κ(J⁻¹)
     Map(map::MapArgs),
+    /// The vertebra or the whole eel as a MuJoCo model (MJCF), closed loops and actuators
+    Export(export::ExportArgs),
 }
 
 impl Command {
@@ -44,6 +47,7 @@ impl Command {
             Command::Workspace(args) => workspace::run(args, ctx),
             Command::Surface(args) => surface::run(args, ctx),
             Command::Map(args) => map::run(args, ctx),
+            Command::Export(args) => export::run(args, ctx),
         }
     }
 }

@@ -19,6 +19,9 @@ pub enum Format {
     Json,
     /// One row per vertebra and sample time, parameters and report summary as `#` lines.
     Csv,
+    /// The eel model's actuator targets (`vertebra export --format mjcf --eel`): one row per
+    /// sample time, one column per actuator v{k}_theta{i}, radians; parameters as `#` lines.
+    MjcfCtrl,
 }
 
 /// Arguments of `swim` (gait defaults: an eel cruising at 1 Hz).
@@ -108,6 +111,7 @@ pub fn run(args: &SwimArgs, ctx: &Context) -> Result<String, CliError> {
             ctx.pretty,
         ),
         Format::Csv => csv(&run, ctx, &gait, &body, &options),
+        Format::MjcfCtrl => mjcf_ctrl(&run, ctx, &gait, &body, &options),
     }
 }
 
@@ -296,4 +300,35 @@ fn csv(
         }
     }
     Ok(out)
+}
+
+/// The MJCF actuator targets: `#` lines with the parameters (JSON, radians whatever `--deg`),
+/// then `time,v1_theta1,...` rows ([`vertebra::mjcf::CtrlSeries::to_csv`]).
+fn mjcf_ctrl(
+    run: &SwimRun,
+    ctx: &Context,
+    gait: &Gait,
+    body: &Body,
+    o: &SwimOptions,
+) -> Result<String, CliError> {
+    let parameters = render(
+        &Parameters {
+            design: ctx.design.spec(),
+            limits: ctx.limits,
+            gait,
+            body,
+            duration: o.duration,
+            rate: o.rate,
+            data_angle_unit: "rad",
+        },
+        false,
+    )?;
+    let series = vertebra::mjcf::ctrl_series(&ctx.design, run);
+    let comment = [
+        "vertebra swim actuator targets (ctrl) for the eel MJCF model (vertebra export --format \
+         mjcf --eel, same design and limits): joints in the home working mode, radians; seconds"
+            .to_string(),
+        format!("parameters: {parameters}"),
+    ];
+    Ok(series.to_csv(&comment).trim_end().to_string())
 }
