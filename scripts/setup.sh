@@ -57,4 +57,13 @@ if [ "$npm_stale" = true ]; then
   log "installing npm packages (binaryen's wasm-opt, biome, three, vite, playwright-core, ...)"
   (cd web && npm ci --no-audit --no-fund --loglevel=error)
 fi
+# Python and MuJoCo for tests/mujoco (scripts/test-mujoco.sh), in a virtual environment under
+# the ignored .venv, pinned (mujoco 4.0.1 ships the engine in its wheel; numpy is its one
+# numerical dependency).
+MUJOCO_VERSION=4.0.1
+if ! .venv/bin/python -c "import mujoco, sys; sys.exit(mujoco.__version__ != '$MUJOCO_VERSION')" 2>/dev/null; then
+  log "installing mujoco $MUJOCO_VERSION in .venv (~10 s)"
+  python3 -m venv .venv
+  .venv/bin/pip install --quiet --disable-pip-version-check "mujoco==$MUJOCO_VERSION" "numpy==2.4.6"
+fi
 log "toolchain ready"

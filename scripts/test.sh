@@ -2,7 +2,8 @@
 # THE command that runs every test of vertebra, from a clean clone:
 #   toolchain (scripts/setup.sh, skips what is present) → rustfmt → Biome (web/, tests/) →
 #   clippy (native, then the core on wasm32) → rustdoc → cargo test (unit, integration, doc) →
-#   the wasm tests (scripts/test-wasm.sh) → the browser tests (scripts/test-e2e.sh).
+#   the MuJoCo checks of the MJCF export (scripts/test-mujoco.sh) → the wasm tests
+#   (scripts/test-wasm.sh) → the browser tests (scripts/test-e2e.sh).
 # Fails fast: the first failing step stops the run with its status.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,7 +50,7 @@ section "cargo test --workspace (unit, integration and doc tests)"
 cargo test --workspace
 done_step
 
-for hook in test-wasm test-e2e; do
+for hook in test-mujoco test-wasm test-e2e; do
   if [ -f "scripts/$hook.sh" ]; then
     section "$hook: scripts/$hook.sh"
     bash "scripts/$hook.sh"

@@ -179,6 +179,11 @@ export class Kinematics {
     return limitsToUi(wasm.defaultLimits());
   }
 
+  /** This vertebra as a MuJoCo model (MJCF text, issue 15); `note` goes in its leading comment. */
+  mjcf(note) {
+    return wasm.vertebraMjcf(this.design, this.limits, undefined, note);
+  }
+
   homeYpr() {
     return yprDeg(this.handle.homeOrientation());
   }
@@ -448,6 +453,20 @@ export class Swimmer {
 
   defaultGaitUi() {
     return gaitToUi(wasm.defaultGait());
+  }
+
+  /** The eel as a MuJoCo model (MJCF text in metres, issue 15), the gait in its comment. */
+  mjcf(gaitUi, note) {
+    const { design, limits } = this.kin;
+    return wasm.eelMjcf(design, limits, gaitFromUi(gaitUi), this.body, undefined, note);
+  }
+
+  /** The eel model's actuator targets (CSV, radians) over three gait cycles at 100 Hz. */
+  ctrlCsv(gaitUi, note) {
+    const duration = gaitUi.frequency > 0 ? Math.min(3 / gaitUi.frequency, 10) : 3;
+    const { design, limits } = this.kin;
+    const options = { duration, rate: 100 };
+    return wasm.eelCtrlCsv(design, limits, gaitFromUi(gaitUi), this.body, options, note);
   }
 
   /** Constraint names of a violations bitset (bit c is constraintNames()[c]). */

@@ -138,9 +138,8 @@ pub(crate) fn vertebra_bodies(
     let home = design.home();
     let home_r = design.home_rotation();
     let theta = design.home_theta();
-    for i in 0..2 {
-        let leg = &design.legs()[i];
-        let knee = design.knee(i, theta[i]);
+    for (i, (leg, &home_theta)) in design.legs().iter().zip(&theta).enumerate() {
+        let knee = design.knee(i, home_theta);
         let tip = design.platform_point(i, &home_r);
         let n = i + 1;
         x.open(
@@ -163,10 +162,10 @@ pub(crate) fn vertebra_bodies(
             ("name", names.name(&format!("crank{n}"))),
             ("type", "hinge".to_string()),
             ("axis", vec(leg.axis)),
-            ("ref", number(theta[i])),
+            ("ref", number(home_theta)),
             ("armature", number(drive.armature)),
         ];
-        if let Some(range) = crank_range(limits.base_clearance, leg.crank_length, theta[i]) {
+        if let Some(range) = crank_range(limits.base_clearance, leg.crank_length, home_theta) {
             joint.push(("range", numbers(&range)));
         }
         x.empty("joint", &joint);

@@ -12,6 +12,7 @@
 mod api;
 mod convert;
 mod handle;
+mod mjcf;
 mod swim;
 pub mod types;
 mod workspace;
@@ -19,6 +20,7 @@ pub mod workspace_types;
 
 pub use api::*;
 pub use handle::DesignHandle;
+pub use mjcf::*;
 pub use swim::*;
 pub use workspace::*;
 

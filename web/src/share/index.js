@@ -5,6 +5,7 @@
 import { selectTab } from "../tabs.js";
 import { addFullPageLink, applyEmbedClasses, releaseWheel } from "./embed.js";
 import "./share.css";
+import { addMjcfExports } from "./mjcf-export.js";
 import {
   LIMIT_KEYS,
   listsFromSpec,
@@ -153,6 +154,7 @@ class Share {
     }
     this.swimInitial = { ...swim.gait };
     addSwimExport(this.app);
+    addMjcfExports(this.app);
     for (const [name, key] of Object.entries(SWIM_KEYS)) {
       const x = v[name];
       if (x === null) continue;

@@ -46,13 +46,13 @@ fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
 
 // The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
 // physical bounds keep every bend finite, so that the boundary search of `swim` always ends.
-fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
+pub(crate) fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
     core::Gait::from(or_default::<Gait>(value, "gait")?)
         .validate()
         .map_err(|e| core_error(e, "gait"))
 }
 
-fn body(value: &JsValue) -> Result<core::Body, JsError> {
+pub(crate) fn body(value: &JsValue) -> Result<core::Body, JsError> {
     or_default::<Body>(value, "body")?.to_core()
 }
 
@@ -64,7 +64,11 @@ pub const MAX_SWIM_SAMPLES: usize = 200_000;
 /// Most pose checks per cycle the report's amplitude search may make (vertebrae × rate / f).
 pub const MAX_CYCLE_CHECKS: f64 = 1e6;
 
-fn options(value: &JsValue, g: &core::Gait, b: &core::Body) -> Result<core::SwimOptions, JsError> {
+pub(crate) fn options(
+    value: &JsValue,
+    g: &core::Gait,
+    b: &core::Body,
+) -> Result<core::SwimOptions, JsError> {
     let o = or_default::<SwimOptions>(value, "options")?;
     let d = core::SwimOptions::default();
     let o = core::SwimOptions {
