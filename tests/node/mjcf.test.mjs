@@ -23,10 +23,24 @@ function cli(args) {
   });
 }
 
-test("vertebraMjcf is the CLI's export byte for byte", () => {
+const NUMBER = /-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/g;
+
+/** Equal texts up to the last bits of their numbers (wasm's libm and the native one differ by an ulp). */
+function sameText(got, want) {
+  assert.equal(got.replace(NUMBER, "#"), want.replace(NUMBER, "#"));
+  const a = got.match(NUMBER) ?? [];
+  const b = want.match(NUMBER) ?? [];
+  assert.equal(a.length, b.length);
+  a.forEach((x, i) => {
+    const [p, q] = [Number(x), Number(b[i])];
+    assert.ok(Math.abs(p - q) <= 1e-13 * Math.max(1, Math.abs(q)), `number ${i}: ${x} vs ${b[i]}`);
+  });
+}
+
+test("vertebraMjcf is the CLI's export, number for number", () => {
   const want = cli(["export", "--format", "mjcf", "--design", "parallel-axes", "--scale", "0.05"]);
   const got = v.vertebraMjcf(design, limits, 0.05, "design parallel-axes (vertebra export)");
-  assert.equal(got, want);
+  sameText(got, want);
   assert.match(got, /<position name="theta3" joint="yaw"/);
 });
 
@@ -43,7 +57,7 @@ test("eelMjcf records the gait and equals the CLI's eel otherwise", () => {
   );
   assert.match(got, /gait: frequency 1 Hz, wavelength 0.6 body lengths, .*direction backward/);
   const drop = (s) => s.replace(/\n {2}gait: [^\n]*/, "");
-  assert.equal(drop(got), drop(want));
+  sameText(drop(got), drop(want));
   assert.equal((got.match(/<position /g) ?? []).length, 30);
 });
 
@@ -58,7 +72,7 @@ test("eelCtrlCsv has the CLI's header and rows", () => {
       .trimEnd()
       .split("\n")
       .filter((l) => !l.startsWith("#"));
-  assert.deepEqual(data(got), data(want));
+  sameText(data(got).join("\n"), data(want).join("\n"));
   assert.equal(data(got)[0].split(",").length, 31);
 });
 

@@ -224,7 +224,7 @@ pub fn eel_mjcf(
     lines.push(format!(
         "fluid: water, density {} kg/m3, viscosity {} Pa s; skin ellipsoids (150 x 100 mm \
          section) neutrally buoyant, so gravity is off. Actuators v{{k}}_theta{{i}}, k = 1 at the \
-         head; targets over time: vertebra swim --format mjcf-ctrl.",
+         head; targets over time: the mjcf-ctrl format of vertebra swim.",
         number(WATER_DENSITY),
         number(WATER_VISCOSITY)
     ));

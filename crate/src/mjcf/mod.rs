@@ -28,14 +28,14 @@
 //! - no contacts between the parts (every geom has `contype="2" conaffinity="0"`; a floor with
 //!   `conaffinity="2"` would still touch them).
 //!
-//! The eel ([`eel_mjcf`]) chains [`Body::vertebrae`] such vertebrae platform to base as the
-//! Swim tab and [`crate::swim::body_poses`] do: the frame after wrist k is the platform's frame
-//! times R_home⁻¹, and the next wrist centre is [`Body::spacing`] further along its z. A free
-//! `head` body carries the first base, each `v{k}_base` (k = 2…n) the segment before it, a
-//! `tail` body follows the last platform; names are prefixed `v{k}_` (k = 1 at the head), the
-//! actuators are `v{k}_theta{i}`. The skin is one ellipsoid per segment (the 150 × 100 mm
-//! section), neutrally buoyant, with MuJoCo's ellipsoid fluid model (`fluidshape="ellipsoid"`)
-//! in water ([`WATER_DENSITY`], [`WATER_VISCOSITY`]).
+//! The eel ([`eel_mjcf`]) chains [`crate::swim::Body::vertebrae`] such vertebrae platform to base
+//! as the Swim tab and [`crate::swim::body_poses`] do: the frame after wrist k is the platform's
+//! frame times R_home⁻¹, and the next wrist centre is [`crate::swim::Body::spacing`] further along
+//! its z. A free `head` body carries the first base, each `v{k}_base` (k = 2…n) the segment before
+//! it, a `tail` body follows the last platform; names are prefixed `v{k}_` (k = 1 at the head), the
+//! actuators are `v{k}_theta{i}`. The skin is one ellipsoid per segment (the 150 × 100 mm section),
+//! neutrally buoyant, with MuJoCo's ellipsoid fluid model (`fluidshape="ellipsoid"`) in water
+//! ([`WATER_DENSITY`], [`WATER_VISCOSITY`]).
 //!
 //! ```
 //! use vertebra::{mjcf::{vertebra_mjcf, MjcfOptions}, Design, Limits};
