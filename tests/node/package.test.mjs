@@ -5,7 +5,7 @@ import { test } from "node:test";
 import { declarations, vertebra as v } from "./helpers.mjs";
 
 // Exports this suite exercises (kinematics.test, workspace.test, errors.test, fuzz.test), plus
-// those other suites own (swim.test).
+// those other suites own (swim.test; mjcf.test: vertebraMjcf and the eel MJCF exports).
 const covered = new Set([
   "presetNames",
   "presetDesign",
@@ -29,6 +29,7 @@ const covered = new Set([
   "computeWorkspace",
   "Workspace",
   "torsionMap",
+  "vertebraMjcf",
   "start",
 ]);
 
