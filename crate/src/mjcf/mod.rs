@@ -48,6 +48,7 @@ mod ctrl;
 mod eel;
 pub mod mass;
 mod parts;
+mod ranges;
 mod xml;
 
 pub use ctrl::{actuator_names, ctrl_series, CtrlSeries};
