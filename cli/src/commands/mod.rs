@@ -9,6 +9,7 @@ use clap::Subcommand;
 use std::io::Write;
 
 pub mod dk;
+pub mod export;
 pub mod ik;
 pub mod jacobian;
 pub mod map;
@@ -33,6 +34,8 @@ pub enum Command {
     Surface(surface::SurfaceArgs),
     /// One torsion plane on a grid: validity, first broken constraint, det A, 1/κ(J⁻¹)
     Map(map::MapArgs),
+    /// The vertebra or the whole eel as a MuJoCo model (MJCF), closed loops and actuators
+    Export(export::ExportArgs),
 }
 
 impl Command {
@@ -42,6 +45,7 @@ impl Command {
             Command::Ik(args) => ik::run(args, ctx)?,
             Command::Dk(args) => dk::run(args, ctx)?,
             Command::Jacobian(args) => jacobian::run(args, ctx)?,
+            Command::Export(args) => export::run(args, ctx)?,
             Command::Swim(args) => return swim::run(args, ctx, out),
             Command::Workspace(args) => return workspace::run(args, ctx, out),
             Command::Surface(args) => return surface::run(args, ctx, out),
