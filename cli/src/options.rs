@@ -22,7 +22,8 @@ pub struct CommonArgs {
     pub design_file: Option<PathBuf>,
 
     /// Starting limits, before the flags below: `default`, or `paper-prototype` (chosen so the
-    /// joint ranges come close to the paper's prototype: 35° cones, θ_i ≥ −17°)
+    /// joint ranges match the paper's prototype: 37.3° cones, knee cones turned 14.3° towards
+    /// x = 0, θ_i ≥ −17°; docs/prototype.md)
     #[arg(long, global = true, value_name = "NAME", default_value = "default",
           value_parser = parse_limits_preset)]
     pub limits: Limits,
@@ -46,6 +47,12 @@ pub struct CommonArgs {
     #[arg(long, global = true, value_name = "MARGIN", value_parser = parse_finite,
           allow_hyphen_values = true)]
     pub singularity_margin: Option<f64>,
+
+    /// Rotation of the knee cones' axes about A_iB_i, degrees; positive turns both towards the
+    /// mid-plane x = 0, in [−180, 180] [default: 0; paper-prototype: its fitted value]
+    #[arg(long, global = true, value_name = "DEG", value_parser = parse_finite,
+          allow_hyphen_values = true)]
+    pub knee_cone_rotation_deg: Option<f64>,
 
     /// Every angle in and out is in degrees (theta included), not radians
     #[arg(long, global = true)]
@@ -127,6 +134,9 @@ impl CommonArgs {
             singularity_margin: self
                 .singularity_margin
                 .unwrap_or(defaults.singularity_margin),
+            knee_cone_rotation: self
+                .knee_cone_rotation_deg
+                .map_or(defaults.knee_cone_rotation, f64::to_radians),
         };
         limits.validate().map_err(|e| match e.field() {
             // The core speaks radians; the flag is in degrees.
@@ -140,6 +150,13 @@ impl CommonArgs {
             "baseClearance" => CliError::from_core("--base-clearance", &e),
             "rodClearance" => CliError::from_core("--rod-clearance", &e),
             "singularityMargin" => CliError::from_core("--singularity-margin", &e),
+            "kneeConeRotation" => CliError::new(
+                "--knee-cone-rotation-deg",
+                format!(
+                    "must be in [-180, 180], got {}",
+                    self.knee_cone_rotation_deg.unwrap_or(f64::NAN)
+                ),
+            ),
             other => CliError::from_core(&format!("limits.{other}"), &e),
         })
     }

@@ -18,6 +18,8 @@ pub struct PoseChecker {
     legs: [LegScales; 2],
     rod_clearance_sq: f64,
     margin: f64,
+    /// The knee cones' axes in each crank frame, turned by the limits' knee-cone rotation.
+    knee_cone: [Vec3; 2],
 }
 
 /// The per-leg factors that normalise each constraint's slack (precomputed reciprocals).
@@ -120,12 +122,27 @@ impl PoseChecker {
             }),
             rod_clearance_sq: limits.rod_clearance * limits.rod_clearance,
             margin: limits.singularity_margin,
+            knee_cone: [0, 1].map(|i| design.knee_cone_coefficients(i, limits.knee_cone_rotation)),
         }
     }
 
     /// The design checked against.
     pub fn design(&self) -> &Design {
         &self.design
+    }
+
+    /// The knee cone axis of leg `i` (0 or 1) for crank vector `l`, with the limits'
+    /// knee-cone rotation applied ([`Design::knee_cone_axis_with`], Fig. 16).
+    ///
+    /// ```
+    /// use vertebra::{Design, Limits, PoseChecker};
+    /// let d = Design::default();
+    /// let c = PoseChecker::new(&d, &Limits { knee_cone_rotation: 0.2, ..Default::default() });
+    /// let l = d.knee(1, 0.0) - d.legs()[1].pivot;
+    /// assert!(c.knee_cone_axis(1, l).x > 0.0); // leg 2 (x < 0) turns towards x = 0
+    /// ```
+    pub fn knee_cone_axis(&self, i: usize, l: Vec3) -> Vec3 {
+        self.design.knee_cone_axis_with(i, l, self.knee_cone[i])
     }
 
     /// Every constraint that orientation `r` with joints `theta` breaks. Legs whose rod length
@@ -181,7 +198,7 @@ impl PoseChecker {
             // singular leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its
             // working mode, whatever the rounding of its sign.
             let mode = leg.axis.cross(&s.l).dot(&s.r) * k.inv_l_rho;
-            let cone_b = d.knee_cone_axis(i, s.l).dot(&s.r) * k.inv_rho - self.cos_cone;
+            let cone_b = d.knee_cone_axis_with(i, s.l, self.knee_cone[i]).dot(&s.r) * k.inv_rho - self.cos_cone;
             let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
             let base = joints.sin[i] + k.base_over_l;
             let [c_mode, c_cone_b, c_cone_c, c_base] = PER_LEG[i];

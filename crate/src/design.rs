@@ -144,6 +144,7 @@ pub struct Design {
     home_theta: [f64; 3],
     home_det_a_sign: f64,
     knee_cone: [Vec3; 2],
+    knee_cone_turn: [f64; 2],
 }
 
 impl Design {
@@ -191,6 +192,7 @@ impl Design {
             home_theta: [0.0, 0.0, home.yaw],
             home_det_a_sign: 1.0,
             knee_cone: [Vec3::new(0.0, 1.0, 0.0); 2],
+            knee_cone_turn: [1.0; 2],
         };
         for i in 0..2 {
             let roots = design
@@ -214,6 +216,13 @@ impl Design {
                 rod.dot(&leg.axis.cross(&l_hat)),
                 rod.dot(&leg.axis),
             );
+            // Turning the axis by +γ about l̂ moves it, at γ = 0, along
+            // d = −c_z (i × l̂) + c_y i. Leg i turns by s_i γ with s_i chosen so that this
+            // moves the axis towards the mid-plane x = 0, i.e. against the side of C_i.
+            let c = design.knee_cone[i];
+            let d = -c.z * leg.axis.cross(&l_hat) + c.y * leg.axis;
+            let side = design.platform_point(i, &home_rotation).x;
+            design.knee_cone_turn[i] = if d.x * side > 0.0 { -1.0 } else { 1.0 };
         }
         let det = crate::jacobian::normalized_det_a(&design, &home_rotation, design.home_theta);
         if !(det.abs() > 1e-9) {
@@ -314,6 +323,53 @@ impl Design {
     pub fn knee_cone_axis(&self, i: usize, l: Vec3) -> Vec3 {
         let leg = &self.legs[i];
         let c = self.knee_cone[i];
+        let l_hat = l * (1.0 / leg.crank_length);
+        c.x * l_hat + c.y * leg.axis.cross(&l_hat) + c.z * leg.axis
+    }
+
+    /// s_i = ±1, the sense in which leg `i`'s knee cone turns for a positive
+    /// [`crate::Limits::knee_cone_rotation`]: the sense (about l̂_i) that moves the axis towards
+    /// the mid-plane x = 0 at home, away from the side of C_i. Opposite for the two legs of the
+    /// presets, whose legs mirror each other through x = 0; +1 when the home axis does not
+    /// move in x at all (a custom design with no such side).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// assert_eq!((d.knee_cone_turn_sign(0), d.knee_cone_turn_sign(1)), (-1.0, 1.0));
+    /// ```
+    pub fn knee_cone_turn_sign(&self, i: usize) -> f64 {
+        self.knee_cone_turn[i]
+    }
+
+    /// The knee cone axis's coefficients in the crank frame (l̂_i, i_i × l̂_i, i_i) after the
+    /// rotation `rotation` (γ, [`crate::Limits::knee_cone_rotation`]) about A_iB_i: leg i turns
+    /// by s_i γ ([`Design::knee_cone_turn_sign`]), (x, y, z) ↦ (x, y cos − z sin,
+    /// y sin + z cos) (the paper's Fig. 16 cone, axis kept ⊥ A_iB_i when it was).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// let c = d.knee_cone_coefficients(0, 0.5);
+    /// assert!((c - nalgebra::Vector3::new(0.0, 0.5f64.cos(), -(0.5f64.sin()))).norm() < 1e-15);
+    /// ```
+    pub fn knee_cone_coefficients(&self, i: usize, rotation: f64) -> Vec3 {
+        let c = self.knee_cone[i];
+        let (s, co) = (self.knee_cone_turn[i] * rotation).sin_cos();
+        Vec3::new(c.x, c.y * co - c.z * s, c.y * s + c.z * co)
+    }
+
+    /// The knee cone axis of leg `i` for crank vector `l`, from crank-frame coefficients `c`
+    /// ([`Design::knee_cone_coefficients`]): c_x l̂ + c_y (i × l̂) + c_z i (Fig. 16).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// let l = d.knee(0, 0.0) - d.legs()[0].pivot;
+    /// let axis = d.knee_cone_axis_with(0, l, d.knee_cone_coefficients(0, 0.3));
+    /// // Leg 1 (x > 0) turns towards x = 0.
+    /// assert!((axis - nalgebra::Vector3::new(-(0.3f64.sin()), 0.0, 0.3f64.cos())).norm() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn knee_cone_axis_with(&self, i: usize, l: Vec3, c: Vec3) -> Vec3 {
+        let leg = &self.legs[i];
         let l_hat = l * (1.0 / leg.crank_length);
         c.x * l_hat + c.y * leg.axis.cross(&l_hat) + c.z * leg.axis
     }

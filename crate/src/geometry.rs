@@ -53,3 +53,26 @@ pub fn pose_geometry(design: &Design, r: &Rotation, theta: [f64; 3]) -> PoseGeom
         fixed_from_mobile: [0, 1, 2].map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]),
     }
 }
+
+/// [`pose_geometry`] with the knee cone axes turned by `limits.knee_cone_rotation` (the cones
+/// the check uses, [`crate::PoseChecker::knee_cone_axis`], Fig. 16).
+///
+/// ```
+/// use vertebra::{pose_geometry_with_limits, Design, Limits};
+/// let d = Design::default();
+/// let l = Limits { knee_cone_rotation: 0.25, ..Default::default() };
+/// let g = pose_geometry_with_limits(&d, &l, &d.home_rotation(), d.home_theta());
+/// // Both cones lean towards the mid-plane x = 0, mirror images of each other.
+/// assert!(g.knee_cone_axes[0].x < 0.0 && (g.knee_cone_axes[0].x + g.knee_cone_axes[1].x).abs() < 1e-12);
+/// ```
+pub fn pose_geometry_with_limits(
+    design: &Design,
+    limits: &crate::Limits,
+    r: &Rotation,
+    theta: [f64; 3],
+) -> PoseGeometry {
+    let mut g = pose_geometry(design, r, theta);
+    let checker = crate::PoseChecker::new(design, limits);
+    g.knee_cone_axes = [0, 1].map(|i| checker.knee_cone_axis(i, g.knees[i] - g.pivots[i]));
+    g
+}

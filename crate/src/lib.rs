@@ -47,7 +47,7 @@ pub mod workspace;
 pub use constraints::{check_pose, Constraint, PoseChecker, Violations};
 pub use design::{Design, DesignSpec, Preset, RusLeg};
 pub use error::VertebraError;
-pub use geometry::{pose_geometry, PoseGeometry};
+pub use geometry::{pose_geometry, pose_geometry_with_limits, PoseGeometry};
 pub use jacobian::{jacobians, Jacobians, Singularity};
 pub use kinematics::{direct_kinematics, inverse_kinematics, DirectSolution, InverseSolution};
 pub use limits::Limits;

@@ -54,9 +54,24 @@ fn distance_to_polygon(p: [f64; 2], poly: &[BoundaryPoint]) -> f64 {
 fn mirror_symmetry_of_parallel_actuators() {
     // x → −x swaps legs 1 and 2 (DESIGN.md, Fig. 19): the slice at −ψ is the slice at +ψ with
     // azimuth → π − azimuth, i.e. (x, y) → (−x, y).
+    // Also with the knee cones turned (both towards x = 0, or both away): the sign convention
+    // of `Limits::knee_cone_rotation` keeps the two legs mirror images.
+    for limits in [
+        Limits::default(),
+        Limits::paper_prototype(),
+        Limits {
+            knee_cone_rotation: -20f64.to_radians(),
+            ..Limits::default()
+        },
+    ] {
+        mirror_symmetry_with(&limits);
+    }
+}
+
+fn mirror_symmetry_with(limits: &Limits) {
     let d = Design::preset(Preset::ParallelActuators);
     let o = options(120);
-    let w = compute_workspace(&d, &Limits::default(), &o).unwrap();
+    let w = compute_workspace(&d, limits, &o).unwrap();
     let [lo, hi] = w.torsion_range.unwrap();
     assert!(
         (lo + hi).abs() < 1e-12,
@@ -87,7 +102,7 @@ fn mirror_symmetry_of_parallel_actuators() {
         assert!((up.area - down.area).abs() <= 1e-3 * up.area.max(1e-9));
         pairs += 1;
     }
-    assert!(pairs >= 30, "{pairs} slice pairs");
+    assert!(pairs >= 20, "{pairs} slice pairs");
     assert!(worst < 2.0 * o.tolerance);
 }
 

@@ -3,7 +3,7 @@
 //! (±30° yaw, ±15° pitch, ±4° roll) fits in the workspace.
 
 use super::{orientation_of, Bend, Body, Gait, SwimOptions, VertebraSample};
-use crate::constraints::{PoseChecker, Violations};
+use crate::constraints::{Constraint, PoseChecker, Violations};
 use serde::Serialize;
 
 /// One vertebra over the whole swim.
@@ -41,6 +41,19 @@ pub struct EnvelopeReport {
     pub valid_fraction: f64,
     /// The first invalid grid pose (eel yaw, pitch, roll) and what it breaks.
     pub first_invalid: Option<([f64; 3], Violations)>,
+    /// The largest fraction s ∈ [0, 1] of the envelope that fits (to 1e-4): every pose of the
+    /// same grid over the box scaled by s is valid. 1 when it fits, 0 when home is invalid.
+    pub scale: f64,
+    /// The binding constraint: the first invalid grid pose of the box scaled just past
+    /// `scale` (by 1e-4) and what it breaks; `None` when the whole envelope fits.
+    pub binding: Option<([f64; 3], Violations)>,
+    /// The eel yaw allowed on each side with pitch = roll = 0, [negative side, positive side]
+    /// (radians, to 0.01°, searched to ±π/2 in 0.1° steps from 0): where the knee clearance
+    /// caps one side, the two differ.
+    pub yaw_range: [f64; 2],
+    /// What stops the eel yaw on each side (the first broken constraint just beyond), `None`
+    /// when the side reaches ±π/2.
+    pub yaw_bound_by: [Option<Constraint>; 2],
 }
 
 /// The feasibility of a gait on a design.
@@ -150,13 +163,12 @@ fn max_tail_amplitude(checker: &PoseChecker, gait: &Gait, body: &Body, rate: f64
     Some(lo)
 }
 
-/// The paper's envelope, ±30° eel yaw, ±15° pitch, ±4° roll, on a 13 × 7 × 5 grid.
-fn paper_envelope(checker: &PoseChecker) -> EnvelopeReport {
-    let half_widths = [30f64, 15.0, 4.0].map(f64::to_radians);
+/// The first invalid pose of the 13 × 7 × 5 grid over the box of `half_widths`, and the
+/// count of valid poses.
+fn scan_box(checker: &PoseChecker, half_widths: [f64; 3], stop: bool) -> (usize, Option<([f64; 3], Violations)>) {
     let counts = [13usize, 7, 5];
     let axis =
         |j: usize, i: usize| half_widths[j] * (2.0 * i as f64 / (counts[j] - 1) as f64 - 1.0);
-    let mut total = 0;
     let mut good = 0;
     let mut first_invalid = None;
     for a in 0..counts[0] {
@@ -170,22 +182,101 @@ fn paper_envelope(checker: &PoseChecker) -> EnvelopeReport {
                     pitch_rate: 0.0,
                     roll_rate: 0.0,
                 };
-                total += 1;
                 let r = orientation_of(&bend, &checker.design().home_rotation());
                 let (_, v) = checker.inverse_home(&r);
                 if v.is_empty() {
                     good += 1;
                 } else if first_invalid.is_none() {
                     first_invalid = Some(([bend.yaw, bend.pitch, bend.roll], v));
+                    if stop {
+                        return (good, first_invalid);
+                    }
                 }
             }
         }
     }
+    (good, first_invalid)
+}
+
+fn bend_of(yaw: f64) -> Bend {
+    Bend {
+        yaw,
+        pitch: 0.0,
+        roll: 0.0,
+        yaw_rate: 0.0,
+        pitch_rate: 0.0,
+        roll_rate: 0.0,
+    }
+}
+
+/// How far the eel yaw goes on the side `sign` (±1) with pitch = roll = 0: 0.1° steps from 0
+/// to π/2, then bisection to 0.01°; and the constraint that stops it.
+fn yaw_extent(checker: &PoseChecker, sign: f64) -> (f64, Option<Constraint>) {
+    let home = checker.design().home_rotation();
+    let check = |yaw: f64| {
+        let (_, v) = checker.inverse_home(&orientation_of(&bend_of(sign * yaw), &home));
+        v
+    };
+    if !check(0.0).is_empty() {
+        return (0.0, check(0.0).first());
+    }
+    let step = 0.1f64.to_radians();
+    let limit = std::f64::consts::FRAC_PI_2;
+    let mut lo = 0.0;
+    while lo < limit {
+        let hi = (lo + step).min(limit);
+        if check(hi).is_empty() {
+            lo = hi;
+            continue;
+        }
+        let mut hi = hi;
+        while hi - lo > 0.01f64.to_radians() {
+            let mid = 0.5 * (lo + hi);
+            if check(mid).is_empty() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return (sign * lo, check(hi).first());
+    }
+    (sign * limit, None)
+}
+
+/// The paper's envelope, ±30° eel yaw, ±15° pitch, ±4° roll, on a 13 × 7 × 5 grid: whether it
+/// fits, the largest fraction of it that does (bisection on the scale), what binds, and the
+/// eel yaw allowed on each side.
+fn paper_envelope(checker: &PoseChecker) -> EnvelopeReport {
+    let half_widths = [30f64, 15.0, 4.0].map(f64::to_radians);
+    let (good, first_invalid) = scan_box(checker, half_widths, false);
+    let total = 13 * 7 * 5;
+    let scaled = |s: f64| scan_box(checker, half_widths.map(|h| h * s), true).1;
+    let (scale, binding) = if first_invalid.is_none() {
+        (1.0, None)
+    } else if scaled(0.0).is_some() {
+        (0.0, scaled(0.0))
+    } else {
+        let (mut lo, mut hi) = (0.0, 1.0);
+        while hi - lo > 1e-4 {
+            let mid = 0.5 * (lo + hi);
+            if scaled(mid).is_none() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        (lo, scaled(hi))
+    };
+    let (neg, pos) = (yaw_extent(checker, -1.0), yaw_extent(checker, 1.0));
     EnvelopeReport {
         half_widths,
         fits: good == total,
         valid_fraction: good as f64 / total as f64,
         first_invalid,
+        scale,
+        binding,
+        yaw_range: [neg.0, pos.0],
+        yaw_bound_by: [neg.1, pos.1],
     }
 }
 

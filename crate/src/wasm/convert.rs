@@ -95,6 +95,7 @@ impl From<crate::Limits> for Limits {
             base_clearance: Some(l.base_clearance),
             rod_clearance: Some(l.rod_clearance),
             singularity_margin: Some(l.singularity_margin),
+            knee_cone_rotation: Some(l.knee_cone_rotation),
         }
     }
 }
@@ -107,6 +108,7 @@ impl From<Limits> for crate::Limits {
             base_clearance: l.base_clearance.unwrap_or(d.base_clearance),
             rod_clearance: l.rod_clearance.unwrap_or(d.rod_clearance),
             singularity_margin: l.singularity_margin.unwrap_or(d.singularity_margin),
+            knee_cone_rotation: l.knee_cone_rotation.unwrap_or(d.knee_cone_rotation),
         }
     }
 }

@@ -154,6 +154,11 @@ pub struct Limits {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "present")]
     pub singularity_margin: Option<f64>,
+    /// Rotation of the knee cones' axes about A_iB_i, radians, in [−π, π]; positive turns
+    /// both towards the mid-plane x = 0.
+    #[tsify(optional)]
+    #[serde(default, deserialize_with = "present")]
+    pub knee_cone_rotation: Option<f64>,
 }
 
 /// Tilt-and-torsion angles relative to the design's home, radians:
@@ -355,6 +360,7 @@ impl Fields for Limits {
         "baseClearance",
         "rodClearance",
         "singularityMargin",
+        "kneeConeRotation",
     ];
 }
 impl Fields for TiltTorsion {

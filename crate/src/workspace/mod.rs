@@ -8,7 +8,8 @@
 //!
 //! Around it: the joint space ([`Workspace::joint_ranges`], Fig. 21), closed triangle meshes of
 //! both surfaces ([`workspace_surface`], [`joint_surface`], [`Mesh`]) with STL and OBJ writers,
-//! and per-cell maps of one torsion plane ([`torsion_map`]).
+//! per-cell maps of one torsion plane ([`torsion_map`]) and its singularity loci, det A = 0 and
+//! det B = 0, as polylines ([`singular_loci`]).
 //!
 //! Computation is incremental ([`WorkspaceBuilder::next_slice`]) so a page can show progress
 //! and cancel; [`compute_workspace`] runs it to the end and [`compute_slice`] traces one slice.
@@ -26,6 +27,7 @@ mod builder;
 mod eval;
 mod export;
 mod joints;
+mod loci;
 mod map;
 mod mesh;
 mod ray;
@@ -33,6 +35,7 @@ mod slice;
 
 pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};
 pub use joints::joint_ranges;
+pub use loci::{singular_loci, Polyline, SingularLoci};
 pub use map::{torsion_map, MapOptions, TorsionMap};
 pub use mesh::{joint_surface, workspace_surface, Mesh};
 
