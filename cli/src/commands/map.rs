@@ -1,5 +1,7 @@
 //! `vertebra map`: one torsion plane on a grid (DESIGN.md: "1/κ as a dexterity map over each
-//! torsion plane"): per cell validity, the first broken constraint, det A and 1/κ(J⁻¹).
+//! torsion plane"): per cell validity, the first broken constraint, det A and 1/κ(J⁻¹); in
+//! JSON also the plane's singularity loci (det A = 0, B_11 = 0, B_22 = 0 as polylines, cos pitch
+//! = 0 as points; `vertebra::workspace::singular_loci`).
 
 use crate::error::CliError;
 use crate::options::{parse_finite, Context};
@@ -8,7 +10,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::fmt::Write;
 use vertebra::torsion_map;
-use vertebra::workspace::MapOptions;
+use vertebra::workspace::{singular_loci, MapOptions, SingularLoci};
 
 /// Output format of `map`.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,6 +64,35 @@ struct Cell {
     inverse_condition: f64,
 }
 
+/// The singularity loci of the plane, in the output unit: polylines of [x, y] points.
+#[derive(Serialize)]
+struct LociOut {
+    /// det A = 0 (parallel singularity, Fig. 7), home working mode.
+    det_a: Vec<Vec<[f64; 2]>>,
+    /// B_11 = 0 (leg 1's serial singularity, Fig. 8): the edge of its reach.
+    det_b_leg1: Vec<Vec<[f64; 2]>>,
+    /// B_22 = 0, leg 2.
+    det_b_leg2: Vec<Vec<[f64; 2]>>,
+    /// cos pitch = 0 (leg 3's serial singularity): isolated points.
+    cos_pitch: Vec<[f64; 2]>,
+}
+
+impl LociOut {
+    fn new(l: &SingularLoci, out: impl Fn(f64) -> f64 + Copy) -> Self {
+        let lines = |v: &[Vec<[f64; 2]>]| -> Vec<Vec<[f64; 2]>> {
+            v.iter()
+                .map(|line| line.iter().map(|p| p.map(out)).collect())
+                .collect()
+        };
+        LociOut {
+            det_a: lines(&l.det_a),
+            det_b_leg1: lines(&l.det_b[0]),
+            det_b_leg2: lines(&l.det_b[1]),
+            cos_pitch: l.cos_pitch.iter().map(|p| p.map(out)).collect(),
+        }
+    }
+}
+
 #[derive(Serialize)]
 struct MapOut {
     angle_unit: &'static str,
@@ -71,6 +102,8 @@ struct MapOut {
     center: [f64; 2],
     /// Row-major: row (y) by row, x growing within a row.
     cells: Vec<Cell>,
+    /// Where the plane meets det A = 0 and det B = 0 (empty lists: no locus crosses the grid).
+    loci: LociOut,
 }
 
 /// Computes the map and prints it.
@@ -81,10 +114,7 @@ pub fn run(args: &MapArgs, ctx: &Context) -> Result<String, CliError> {
         extent: args.extent_deg.to_radians(),
         center: args.center.map(|c| u.input(c)),
     };
-    let m =
-        torsion_map(&ctx.design, &ctx.limits, u.input(args.torsion), &grid).map_err(|e| match e
-            .field()
-        {
+    let to_cli = |e: vertebra::VertebraError| match e.field() {
             "resolution" => CliError::from_core("--resolution", &e),
             "extent" => CliError::new(
                 "--extent-deg",
@@ -92,7 +122,9 @@ pub fn run(args: &MapArgs, ctx: &Context) -> Result<String, CliError> {
             ),
             f if f.starts_with("center") => CliError::from_core("--center", &e),
             other => CliError::from_core(other, &e),
-        })?;
+        };
+    let torsion = u.input(args.torsion);
+    let m = torsion_map(&ctx.design, &ctx.limits, torsion, &grid).map_err(to_cli)?;
     let mut cells = Vec::with_capacity(m.valid.len());
     for row in 0..grid.resolution {
         for col in 0..grid.resolution {
@@ -117,6 +149,10 @@ pub fn run(args: &MapArgs, ctx: &Context) -> Result<String, CliError> {
                 extent: u.output(grid.extent),
                 center: grid.center.map(|c| u.output(c)),
                 cells,
+                loci: LociOut::new(
+                    &singular_loci(&ctx.design, &ctx.limits, torsion, &grid).map_err(to_cli)?,
+                    |a| u.output(a),
+                ),
             },
             ctx.pretty,
         ),

@@ -174,6 +174,13 @@ struct EnvelopeOut {
     fits: bool,
     valid_fraction: f64,
     first_invalid: Option<([f64; 3], Vec<&'static str>)>,
+    /// The largest fraction of the envelope that fits.
+    scale: f64,
+    /// The first invalid pose just past that fraction, and what it breaks.
+    binding: Option<([f64; 3], Vec<&'static str>)>,
+    /// The eel yaw allowed on each side (pitch = roll = 0), and what stops each side.
+    yaw_range: [f64; 2],
+    yaw_bound_by: [Option<&'static str>; 2],
 }
 
 #[derive(Serialize)]
@@ -211,6 +218,13 @@ impl ReportOut {
                     .paper_envelope
                     .first_invalid
                     .map(|(b, v)| (u.output3(b), v.names())),
+                scale: r.paper_envelope.scale,
+                binding: r
+                    .paper_envelope
+                    .binding
+                    .map(|(b, v)| (u.output3(b), v.names())),
+                yaw_range: r.paper_envelope.yaw_range.map(|a| u.output(a)),
+                yaw_bound_by: r.paper_envelope.yaw_bound_by.map(|c| c.map(|c| c.name())),
             },
         }
     }

@@ -224,6 +224,16 @@ pub struct EnvelopeReport {
     pub valid_fraction: f64,
     /// The first invalid grid pose.
     pub first_invalid: Option<EnvelopeFailure>,
+    /// The largest fraction of the envelope that fits, in [0, 1].
+    pub scale: f64,
+    /// The first invalid grid pose just past `scale`: the binding constraint.
+    pub binding: Option<EnvelopeFailure>,
+    /// The eel yaw allowed on each side (pitch = roll = 0), radians: [negative, positive].
+    #[tsify(type = "[number, number]")]
+    pub yaw_range: [f64; 2],
+    /// What stops the eel yaw on each side, null when it reaches ±π/2.
+    #[tsify(type = "[ConstraintName | null, ConstraintName | null]")]
+    pub yaw_bound_by: [Option<types::ConstraintName>; 2],
 }
 
 /// The feasibility of a gait on a design.
@@ -269,6 +279,13 @@ impl From<&core::FeasibilityReport> for FeasibilityReport {
                     bend,
                     violations: convert::violations(v),
                 }),
+                scale: e.scale,
+                binding: e.binding.map(|(bend, v)| EnvelopeFailure {
+                    bend,
+                    violations: convert::violations(v),
+                }),
+                yaw_range: e.yaw_range,
+                yaw_bound_by: e.yaw_bound_by.map(|c| c.map(types::ConstraintName::from)),
             },
         }
     }
