@@ -92,6 +92,8 @@ test("bad limits, orientations, joints and quaternions name the field", () => {
     [{ baseClearance: Infinity }, "limits.baseClearance:"],
     [{ singularityMargin: 1 }, "limits.singularityMargin:"],
     [{ singularityMargin: null }, "limits.singularityMargin:"],
+    [{ kneeConeRotation: 4 }, "limits.kneeConeRotation:"],
+    [{ kneeConeRotation: Number.NaN }, "limits.kneeConeRotation:"],
   ]) {
     throwsField(() => v.inverseKinematics(design, l, ypr), prefix);
     throwsField(() => v.directKinematics(design, l, theta), prefix);

@@ -91,9 +91,11 @@ test("presets, limits and constraint names", () => {
     baseClearance: 0.2,
     rodClearance: 0.1,
     singularityMargin: 0.05,
+    kneeConeRotation: 0,
   });
   const paper = v.paperPrototypeLimits();
-  assert.equal(paper.coneLimit, (35 * Math.PI) / 180);
+  assert.equal(paper.coneLimit, (37.3 * Math.PI) / 180);
+  assert.equal(paper.kneeConeRotation, (14.3 * Math.PI) / 180);
   assert.deepEqual(v.validateDesign(design), design);
   // The paper's prototype limits reproduce its θ1, θ2 ∈ [−17°, 38°] (DESIGN.md, Workspace).
   const deg = (x) => (x * 180) / Math.PI;
@@ -102,6 +104,9 @@ test("presets, limits and constraint names", () => {
     assertClose(deg(ranges[i][0]), -17, 0.05 / 17);
     assertClose(deg(ranges[i][1]), 38, 0.5 / 38);
   }
+  // …and θ3 − home ∈ [−35°, 35°] (docs/prototype.md).
+  assertClose(deg(ranges[2][0]), -35, 0.5 / 35);
+  assertClose(deg(ranges[2][1]), 35, 0.5 / 35);
   const names = v.constraintNames();
   assert.equal(names.length, 13);
   assert.equal(names[0], "unreachable_leg1");

@@ -78,6 +78,7 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
   addLimit("baseClearance", "knee below actuator (lim d)", -0.5, 1, 0.01);
   addLimit("rodClearance", "rod–rod clearance", 0, 0.5, 0.01);
   addLimit("singularityMargin", "singularity margin", 0, 0.5, 0.005);
+  addLimit("kneeConeRotationDeg", "knee-cone rotation (°, + towards x = 0)", -90, 90, 0.1);
   const resetLimits = (values) => {
     Object.assign(limits, values);
     lim.controllersRecursive().forEach((c) => {
@@ -86,6 +87,9 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
     applyLimits(true)();
   };
   lim.add({ reset: () => resetLimits(kin.defaultLimitsUi()) }, "reset").name("default limits");
+  lim
+    .add({ paper: () => resetLimits(kin.paperPrototypeLimitsUi()) }, "paper")
+    .name("paper prototype limits");
 
   const legsFolder = gui.addFolder("Custom design (unit mechanism)").close();
   const applyDesign = (finish) => () => {

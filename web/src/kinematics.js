@@ -40,6 +40,7 @@ export function limitsToUi(l) {
     baseClearance: l.baseClearance,
     rodClearance: l.rodClearance,
     singularityMargin: l.singularityMargin,
+    kneeConeRotationDeg: toDeg(l.kneeConeRotation ?? 0),
   };
 }
 
@@ -49,6 +50,7 @@ export function limitsFromUi(u) {
     baseClearance: u.baseClearance,
     rodClearance: u.rodClearance,
     singularityMargin: u.singularityMargin,
+    kneeConeRotation: toRad(u.kneeConeRotationDeg ?? 0),
   };
 }
 
@@ -179,6 +181,11 @@ export class Kinematics {
     return limitsToUi(wasm.defaultLimits());
   }
 
+  /** The limits refitted to the paper's prototype ranges (docs/prototype.md). */
+  paperPrototypeLimitsUi() {
+    return limitsToUi(wasm.paperPrototypeLimits());
+  }
+
   homeYpr() {
     return yprDeg(this.handle.homeOrientation());
   }
@@ -235,6 +242,10 @@ export class Kinematics {
   /** Everything needed to draw a pose, as three.js objects in the Z-up frame. */
   geometry(ypr, theta) {
     const g = this.handle.poseGeometry(yprRad(ypr), arrRad(theta));
+    // The cones the check uses: turned by the limits' knee-cone rotation when there is one.
+    if (this.limits.kneeConeRotation) {
+      g.kneeConeAxes = wasm.kneeConeAxes(this.design, this.limits, yprRad(ypr), arrRad(theta));
+    }
     return {
       pivots: g.pivots.map(toVector3),
       axes: g.axes.map(toVector3),
@@ -286,6 +297,25 @@ export class Kinematics {
       detA: m.detA,
       inverseCondition,
       valid: m.valid,
+      loci: this.singularLoci(torsionDeg, extentDeg, resolution),
+    };
+  }
+
+  /**
+   * The singularity loci of one torsion plane on the map's grid, degrees: det A = 0 and
+   * det B = 0 (B₁₁ = 0, B₂₂ = 0 as polylines of [x, y], cos pitch = 0 as points).
+   */
+  singularLoci(torsionDeg, extentDeg, resolution = 48) {
+    const l = wasm.singularLoci(this.design, this.limits, toRad(torsionDeg), {
+      resolution,
+      extent: toRad(extentDeg),
+      center: [0, 0],
+    });
+    const lines = (ls) => ls.map((line) => line.map((p) => [toDeg(p[0]), toDeg(p[1])]));
+    return {
+      detA: lines(l.detA),
+      detB: [lines(l.detB[0]), lines(l.detB[1])],
+      cosPitch: l.cosPitch.map((p) => [toDeg(p[0]), toDeg(p[1])]),
     };
   }
 

@@ -2,7 +2,8 @@
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
 import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
-import { diverging, viridis, zeroContour } from "./ramps.js";
+import { drawLoci, lociLegendItems, lociLegendKey } from "./loci.js";
+import { diverging, viridis } from "./ramps.js";
 
 const NS = "http://www.w3.org/2000/svg";
 const SIZE = 600;
@@ -34,7 +35,7 @@ export class PolarPlot {
     const defs = el("defs", {}, this.svg);
     const clip = el("clipPath", { id: "polar-clip" }, defs);
     this.clipCircle = el("circle", { cx: HALF, cy: HALF, r: HALF - PAD }, clip);
-    for (const name of ["background", "overlay", "grid", "loci", "boundary", "mirror", "marks"]) {
+    for (const name of ["background", "overlay", "grid", "loci", "boundary", "mirror", "marks", "lociNotes"]) {
       this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
     }
     this.layers.overlay.setAttribute("clip-path", "url(#polar-clip)");
@@ -159,6 +160,7 @@ export class PolarPlot {
     g.replaceChildren();
     const loci = this.layers.loci;
     loci.replaceChildren();
+    this.layers.lociNotes.replaceChildren();
     if (!map) return;
     if (kind !== "none") {
       // One raster image of nx × ny cells (cheaper to repaint than thousands of rects; the
@@ -196,27 +198,8 @@ export class PolarPlot {
         g,
       );
     }
-    for (const [field, color, label] of [
-      ["detA", "#1d1d1f", "parallel singularity det A = 0 (Fig. 7)"],
-      ["detB", "#7a4b00", "serial singularity det B = 0 (Fig. 8)"],
-    ]) {
-      if (!map[field]) continue;
-      const segs = zeroContour(map, field);
-      if (segs.length === 0) continue;
-      const d = segs
-        .map(([a, b]) => {
-          const [ax, ay] = this.toPx(a[0], a[1]);
-          const [bx, by] = this.toPx(b[0], b[1]);
-          return `M${f2(ax)} ${f2(ay)}L${f2(bx)} ${f2(by)}`;
-        })
-        .join("");
-      const path = el(
-        "path",
-        { d, stroke: color, "stroke-width": 1.4, fill: "none", "data-locus": field },
-        loci,
-      );
-      el("title", {}, path).textContent = label;
-    }
+    // det A = 0 and det B = 0 as the core traces them (web/src/loci.js).
+    drawLoci(loci, this.layers.lociNotes, map.loci, (x, y) => this.toPx(x, y), this.radius);
   }
 
   /**
@@ -283,7 +266,8 @@ export class PolarPlot {
   drawLegend(slice) {
     const present = new Set((slice?.points ?? []).map((p) => p.bound ?? "none"));
     // Rebuilt only when what it lists changes.
-    const key = `${[...present].sort().join()}|${this.overlayState?.overlay}`;
+    const loci = this.overlayState?.map?.loci;
+    const key = `${[...present].sort().join()}|${this.overlayState?.overlay}|${lociLegendKey(loci, this.radius)}`;
     if (key === this.legendKey) return;
     this.legendKey = key;
     const items = [...present].sort().map((name) => {
@@ -317,6 +301,7 @@ export class PolarPlot {
       );
       items.push(span);
     }
+    items.push(...lociLegendItems(loci, this.radius));
     this.legend.replaceChildren(...items);
   }
 

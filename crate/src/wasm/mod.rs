@@ -12,6 +12,7 @@
 mod api;
 mod convert;
 mod handle;
+mod loci;
 mod swim;
 pub mod types;
 mod workspace;

@@ -106,6 +106,14 @@ export const PARAMS = [
     doc: "margin kept from singularities",
   },
   {
+    name: "knee-cone-rotation-deg",
+    type: "number",
+    min: -90,
+    max: 90,
+    default: 0,
+    doc: "knee cones turned about A_iB_i (°), positive towards the mid-plane x = 0",
+  },
+  {
     name: "drive",
     type: "enum",
     values: DRIVES,
@@ -195,6 +203,7 @@ export const LIMIT_KEYS = {
   "base-clearance": "baseClearance",
   "rod-clearance": "rodClearance",
   "singularity-margin": "singularityMargin",
+  "knee-cone-rotation-deg": "kneeConeRotationDeg",
 };
 
 /** Longest accepted value and number of parameters: a link is not a place for megabytes. */

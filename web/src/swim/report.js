@@ -55,17 +55,26 @@ export function describeReport(report, gait, period) {
   }
   const e = report.paperEnvelope;
   const [y, p, r] = e.halfWidths.map((x) => Math.round(x));
+  const side = (bound) => (bound ? ` (${constraintLabel(bound)})` : "");
+  const yaw =
+    `With pitch and roll at 0 the eel yaw may go from ${deg(e.yawRange[0])}${side(e.yawBoundBy[0])} ` +
+    `to ${deg(e.yawRange[1])}${side(e.yawBoundBy[1])}.`;
   if (e.fits) {
     out.push(
-      `The paper's per-vertebra envelope (±${y}° yaw, ±${p}° pitch, ±${r}° roll) fits inside the workspace of this design and limits.`,
+      `The paper's per-vertebra envelope (±${y}° yaw, ±${p}° pitch, ±${r}° roll) fits inside the workspace of this design and limits. ${yaw}`,
     );
   } else {
     const f = e.firstInvalid;
     const where = f
       ? ` e.g. at yaw ${deg(f.bend[0])}, pitch ${deg(f.bend[1])}, roll ${deg(f.bend[2])} (${list(f.violations.map(constraintLabel))})`
       : "";
+    const b = e.binding;
+    const binding = b
+      ? `; the binding constraint is ${list(b.violations.map(constraintLabel))}, first broken at yaw ${deg(b.bend[0])}, pitch ${deg(b.bend[1])}, roll ${deg(b.bend[2])}`
+      : "";
     out.push(
-      `The paper's envelope (±${y}° yaw, ±${p}° pitch, ±${r}° roll) does not fit: ${Math.round(e.validFraction * 100)}% of its ${13 * 7 * 5} grid poses are valid;${where}.`,
+      `The paper's envelope (±${y}° yaw, ±${p}° pitch, ±${r}° roll) does not fit: ${Math.round(e.validFraction * 100)}% of its ${13 * 7 * 5} grid poses are valid;${where}. ` +
+        `The largest fraction of it that fits is ${(e.scale * 100).toFixed(1)}% (±${(y * e.scale).toFixed(1)}°, ±${(p * e.scale).toFixed(1)}°, ±${(r * e.scale).toFixed(1)}°)${binding}. ${yaw}`,
     );
   }
   return out;
