@@ -30,6 +30,9 @@ const covered = new Set([
   "Workspace",
   "torsionMap",
   "start",
+  // loci.test
+  "singularLoci",
+  "kneeConeAxes",
 ]);
 
 test("every export of the package is covered by a test", () => {
