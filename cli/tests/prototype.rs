@@ -30,14 +30,28 @@ fn paper_prototype_reproduces_the_papers_joint_ranges() {
     }
     // Torsion is the stated discrepancy: ±35°, not the paper's ±18°.
     let t = &v["torsion_range"];
-    assert_eq!((t[0].as_f64().unwrap(), t[1].as_f64().unwrap()), (-35.0, 35.0));
+    assert_eq!(
+        (t[0].as_f64().unwrap(), t[1].as_f64().unwrap()),
+        (-35.0, 35.0)
+    );
 }
 
 #[test]
 fn the_knee_cone_rotation_flag_overrides_the_preset() {
     let base = ["workspace", "--deg", "--rays", "36"];
     let turned = json(&[&base[..], &["--limits", "paper-prototype"]].concat());
-    let flat = json(&[&base[..], &["--limits", "paper-prototype", "--knee-cone-rotation-deg", "0"]].concat());
+    let flat = json(
+        &[
+            &base[..],
+            &[
+                "--limits",
+                "paper-prototype",
+                "--knee-cone-rotation-deg",
+                "0",
+            ],
+        ]
+        .concat(),
+    );
     // Without the rotation the prototype's θ1 reaches further and θ3 less far.
     assert!(ranges(&flat)[0][1] > ranges(&turned)[0][1] + 1.0);
     assert!(ranges(&flat)[2][1] < ranges(&turned)[2][1] - 1.0);
@@ -45,7 +59,11 @@ fn the_knee_cone_rotation_flag_overrides_the_preset() {
         let run = vertebra(&["dk", "--theta", "0,0,0", "--knee-cone-rotation-deg", value]);
         assert_eq!(run.code, 2, "{value}: {}", run.stderr);
         assert_eq!(run.stderr.lines().count(), 1);
-        assert!(run.stderr.starts_with("error: --knee-cone-rotation-deg"), "{}", run.stderr);
+        assert!(
+            run.stderr.starts_with("error: --knee-cone-rotation-deg"),
+            "{}",
+            run.stderr
+        );
     }
 }
 
@@ -56,12 +74,18 @@ fn map_prints_the_singularity_loci() {
     for key in ["det_a", "det_b_leg1", "det_b_leg2"] {
         let lines = loci[key].as_array().unwrap();
         assert!(!lines.is_empty(), "{key}");
-        assert!(lines.iter().all(|l| l.as_array().unwrap().len() >= 2), "{key}");
+        assert!(
+            lines.iter().all(|l| l.as_array().unwrap().len() >= 2),
+            "{key}"
+        );
     }
     // x_m is vertical at tilt 90°: two points of leg 3's serial singularity.
     let points = loci["cos_pitch"].as_array().unwrap();
     assert_eq!(points.len(), 2);
-    let (x, y) = (points[0][0].as_f64().unwrap(), points[0][1].as_f64().unwrap());
+    let (x, y) = (
+        points[0][0].as_f64().unwrap(),
+        points[0][1].as_f64().unwrap(),
+    );
     assert!((x.hypot(y) - 90.0).abs() < 1e-9);
     // Near home no locus crosses the grid: empty lists.
     let near = json(&["map", "--resolution", "5", "--extent-deg", "10"]);

@@ -63,7 +63,10 @@ fn report(cone: f64, rotation: f64, f: &Fit) {
 fn main() {
     // `fit_prototype CONE_DEG ROTATION_DEG [TORSION_STEP_DEG]` evaluates one pair (by default
     // at the paper's resolution, 1° torsion steps).
-    let args: Vec<f64> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
+    let args: Vec<f64> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
     if let [cone, rotation, ref rest @ ..] = args[..] {
         let options = WorkspaceOptions {
             torsion_step: rest.first().copied().unwrap_or(1.0).to_radians(),
@@ -134,7 +137,10 @@ fn main() {
     let (_, cone, rotation) = best;
     for (name, options) in [
         ("fit, 0.1° torsion steps", fine),
-        ("the same at the CLI's default resolution", WorkspaceOptions::default()),
+        (
+            "the same at the CLI's default resolution",
+            WorkspaceOptions::default(),
+        ),
     ] {
         let f = evaluate(cone, rotation, &options).expect("the best fit has a workspace");
         print!("{name}: ");

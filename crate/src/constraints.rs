@@ -198,7 +198,8 @@ impl PoseChecker {
             // singular leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its
             // working mode, whatever the rounding of its sign.
             let mode = leg.axis.cross(&s.l).dot(&s.r) * k.inv_l_rho;
-            let cone_b = d.knee_cone_axis_with(i, s.l, self.knee_cone[i]).dot(&s.r) * k.inv_rho - self.cos_cone;
+            let cone_b = d.knee_cone_axis_with(i, s.l, self.knee_cone[i]).dot(&s.r) * k.inv_rho
+                - self.cos_cone;
             let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
             let base = joints.sin[i] + k.base_over_l;
             let [c_mode, c_cone_b, c_cone_c, c_base] = PER_LEG[i];

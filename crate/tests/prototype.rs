@@ -53,7 +53,11 @@ fn the_bound_is_reached_where_tan_of_the_relative_angle_is_root_cos_tilt() {
             let torsion = beta + azimuth - d.home().yaw;
             let t = TiltTorsion::new(azimuth, tilt, torsion);
             let gap = wrap(theta3_from_home(&d, &t) - torsion);
-            assert!((gap - bound(tilt)).abs() < 1e-12, "{tilt_deg}°: {gap} vs {}", bound(tilt));
+            assert!(
+                (gap - bound(tilt)).abs() < 1e-12,
+                "{tilt_deg}°: {gap} vs {}",
+                bound(tilt)
+            );
         }
     }
     // The figures quoted in docs/prototype.md.
@@ -127,7 +131,10 @@ fn the_papers_four_ranges_cannot_hold_together() {
         min_reentry.to_degrees(),
     );
     assert!(m > 20.0 && m < 24.0, "max |θ3| {m}°");
-    assert!(exit <= 39.0 && back >= 80.0, "exit {exit}°, re-entry {back}°");
+    assert!(
+        exit <= 39.0 && back >= 80.0,
+        "exit {exit}°, re-entry {back}°"
+    );
     // The bound alone, with the largest tilt, gives 18° + g(39°) ≈ 25.2°: the largest tilt
     // and the largest gap are not reached together. And θ3 = 35° would need
     // |ψ| ≥ 35° − g(39°) > 27°.

@@ -51,7 +51,14 @@ test("kneeConeAxes turns both cones towards x = 0, mirror images", () => {
   const home = v.homeOrientation(design);
   const theta = [0, 0, Math.PI / 4];
   const flat = v.kneeConeAxes(design, limits, home, theta);
-  assertClose(flat, [[0, 0, 1], [0, 0, 1]], 1e-12);
+  assertClose(
+    flat,
+    [
+      [0, 0, 1],
+      [0, 0, 1],
+    ],
+    1e-12,
+  );
   const g = 14.3 * DEG;
   const turned = v.kneeConeAxes(design, { ...limits, kneeConeRotation: g }, home, theta);
   assertClose(
@@ -70,7 +77,10 @@ test("bad input names the field", () => {
     thrown(() => v.singularLoci(design, { kneeConeRotation: 4 }, 0)).message,
     /^limits\.kneeConeRotation: /,
   );
-  assert.match(thrown(() => v.singularLoci(design, limits, 0, { resolution: 0 })).message, /resolution/);
+  assert.match(
+    thrown(() => v.singularLoci(design, limits, 0, { resolution: 0 })).message,
+    /resolution/,
+  );
   assert.match(
     thrown(() => v.kneeConeAxes(design, limits, { yaw: 0, pitch: 0 }, [0, 0, 0])).message,
     /^ypr/,

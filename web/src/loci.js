@@ -19,6 +19,17 @@ function el(name, attrs, parent) {
 
 const f2 = (x) => x.toFixed(2);
 
+/** The plot's unclipped group for the "no locus" notes, created on first use (drawn last). */
+export function lociNotes(svg) {
+  let g = svg.querySelector(":scope > g.layer-loci-notes");
+  if (!g) {
+    g = document.createElementNS(NS, "g");
+    g.setAttribute("class", "layer-loci-notes");
+    svg.append(g);
+  }
+  return g;
+}
+
 /** Which loci cross the disc of `radius` degrees: {detA, detB} booleans. */
 export function lociPresent(loci, radius) {
   const inside = (p) => Math.hypot(p[0], p[1]) <= radius;

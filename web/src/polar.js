@@ -1,8 +1,8 @@
 // The tilt-and-torsion cross-section as SVG (the paper's Figs. 4, 19, 20): the polar plane
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
+import { drawLoci, lociLegendItems, lociLegendKey, lociNotes } from "./loci.js";
 import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
-import { drawLoci, lociLegendItems, lociLegendKey } from "./loci.js";
 import { diverging, viridis } from "./ramps.js";
 
 const NS = "http://www.w3.org/2000/svg";
@@ -35,7 +35,7 @@ export class PolarPlot {
     const defs = el("defs", {}, this.svg);
     const clip = el("clipPath", { id: "polar-clip" }, defs);
     this.clipCircle = el("circle", { cx: HALF, cy: HALF, r: HALF - PAD }, clip);
-    for (const name of ["background", "overlay", "grid", "loci", "boundary", "mirror", "marks", "lociNotes"]) {
+    for (const name of ["background", "overlay", "grid", "loci", "boundary", "mirror", "marks"]) {
       this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
     }
     this.layers.overlay.setAttribute("clip-path", "url(#polar-clip)");
@@ -160,7 +160,7 @@ export class PolarPlot {
     g.replaceChildren();
     const loci = this.layers.loci;
     loci.replaceChildren();
-    this.layers.lociNotes.replaceChildren();
+    lociNotes(this.svg).replaceChildren();
     if (!map) return;
     if (kind !== "none") {
       // One raster image of nx × ny cells (cheaper to repaint than thousands of rects; the
@@ -199,7 +199,7 @@ export class PolarPlot {
       );
     }
     // det A = 0 and det B = 0 as the core traces them (web/src/loci.js).
-    drawLoci(loci, this.layers.lociNotes, map.loci, (x, y) => this.toPx(x, y), this.radius);
+    drawLoci(loci, lociNotes(this.svg), map.loci, (x, y) => this.toPx(x, y), this.radius);
   }
 
   /**

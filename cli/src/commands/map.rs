@@ -115,14 +115,14 @@ pub fn run(args: &MapArgs, ctx: &Context) -> Result<String, CliError> {
         center: args.center.map(|c| u.input(c)),
     };
     let to_cli = |e: vertebra::VertebraError| match e.field() {
-            "resolution" => CliError::from_core("--resolution", &e),
-            "extent" => CliError::new(
-                "--extent-deg",
-                format!("must be in (0, 180], got {}", args.extent_deg),
-            ),
-            f if f.starts_with("center") => CliError::from_core("--center", &e),
-            other => CliError::from_core(other, &e),
-        };
+        "resolution" => CliError::from_core("--resolution", &e),
+        "extent" => CliError::new(
+            "--extent-deg",
+            format!("must be in (0, 180], got {}", args.extent_deg),
+        ),
+        f if f.starts_with("center") => CliError::from_core("--center", &e),
+        other => CliError::from_core(other, &e),
+    };
     let torsion = u.input(args.torsion);
     let m = torsion_map(&ctx.design, &ctx.limits, torsion, &grid).map_err(to_cli)?;
     let mut cells = Vec::with_capacity(m.valid.len());

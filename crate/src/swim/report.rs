@@ -165,7 +165,11 @@ fn max_tail_amplitude(checker: &PoseChecker, gait: &Gait, body: &Body, rate: f64
 
 /// The first invalid pose of the 13 × 7 × 5 grid over the box of `half_widths`, and the
 /// count of valid poses.
-fn scan_box(checker: &PoseChecker, half_widths: [f64; 3], stop: bool) -> (usize, Option<([f64; 3], Violations)>) {
+fn scan_box(
+    checker: &PoseChecker,
+    half_widths: [f64; 3],
+    stop: bool,
+) -> (usize, Option<([f64; 3], Violations)>) {
     let counts = [13usize, 7, 5];
     let axis =
         |j: usize, i: usize| half_widths[j] * (2.0 * i as f64 / (counts[j] - 1) as f64 - 1.0);

@@ -41,7 +41,11 @@ pub fn singular_loci(
     let o = if options.is_undefined() || options.is_null() {
         ws::MapOptions::default()
     } else {
-        super::known_fields(&options, <MapOptions as super::types::Fields>::FIELDS, "options")?;
+        super::known_fields(
+            &options,
+            <MapOptions as super::types::Fields>::FIELDS,
+            "options",
+        )?;
         super::parse::<MapOptions>(&options, "options")?.to_core()?
     };
     let loci = ws::singular_loci(&d, &l, torsion, &o).map_err(|e| core_error(e, "options"))?;

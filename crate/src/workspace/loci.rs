@@ -81,11 +81,7 @@ fn det_a(design: &Design, checker: &PoseChecker, r: &Rotation) -> f64 {
 }
 
 /// Crossing points on grid edges, chained into polylines.
-fn contour(
-    options: &MapOptions,
-    values: &[f64],
-    f: &dyn Fn([f64; 2]) -> f64,
-) -> Vec<Polyline> {
+fn contour(options: &MapOptions, values: &[f64], f: &dyn Fn([f64; 2]) -> f64) -> Vec<Polyline> {
     let n = options.resolution;
     let node = |c: usize, r: usize| options.cell_center(c, r);
     let value = |c: usize, r: usize| values[r * n + c];
