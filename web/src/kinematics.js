@@ -465,6 +465,13 @@ function swimReportToUi(r) {
         bend: e.firstInvalid.bend.map(toDeg),
         violations: Array.from(e.firstInvalid.violations),
       },
+      scale: e.scale,
+      binding: e.binding && {
+        bend: e.binding.bend.map(toDeg),
+        violations: Array.from(e.binding.violations),
+      },
+      yawRange: e.yawRange.map(toDeg),
+      yawBoundBy: e.yawBoundBy,
     },
   };
 }
