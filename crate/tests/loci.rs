@@ -1,4 +1,6 @@
 //! Singularity loci (`singular_loci`): every locus point really is singular.
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use vertebra::workspace::{singular_loci, MapOptions};
 use vertebra::{Design, Limits, PoseChecker, Preset, TiltTorsion, YawPitchRoll};

@@ -1,6 +1,8 @@
 //! The paper's swimming envelope (±30° eel yaw, ±15° pitch, ±4° roll per vertebra) answered per
 //! design and limit preset (docs/prototype.md): it never fits; the largest fraction that does,
 //! the binding constraint, and the eel yaw allowed on each side.
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use vertebra::swim::{swim, Body, Gait, SwimOptions};
 use vertebra::{Constraint, Design, Limits, Preset};
