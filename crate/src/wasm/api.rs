@@ -24,14 +24,15 @@ pub fn preset_design(
 }
 
 /// The default mechanical limits (45° cones, 0.2 base clearance, 0.1 rod clearance, 0.05
-/// singularity margin).
+/// singularity margin, knee cones not turned).
 #[wasm_bindgen(js_name = defaultLimits, unchecked_return_type = "Limits")]
 pub fn default_limits() -> Result<JsValue, JsError> {
     to_js(&types::Limits::from(crate::Limits::default()))
 }
 
-/// The limits that reproduce the paper's prototype ranges (θ1, θ2 ∈ [−17°, 38°]; see
-/// `Limits::paper_prototype` in the core).
+/// The limits that reproduce the paper's prototype ranges (θ1, θ2 ∈ [−17°, 38°],
+/// θ3 − home ∈ [−35°, 35°]: 37.3° cones, knee cones turned 14.3° towards x = 0; see
+/// `Limits::paper_prototype` in the core and docs/prototype.md).
 #[wasm_bindgen(js_name = paperPrototypeLimits, unchecked_return_type = "Limits")]
 pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
     to_js(&types::Limits::from(crate::Limits::paper_prototype()))
