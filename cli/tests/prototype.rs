@@ -93,3 +93,23 @@ fn map_prints_the_singularity_loci() {
         assert!(near["loci"][key].as_array().unwrap().is_empty(), "{key}");
     }
 }
+
+#[test]
+fn swim_reports_how_much_of_the_papers_envelope_fits() {
+    let v = json(&[
+        "swim",
+        "--limits",
+        "paper-prototype",
+        "--deg",
+        "--duration",
+        "0.02",
+    ]);
+    let e = &v["report"]["paper_envelope"];
+    assert!(!e["fits"].as_bool().unwrap());
+    assert!((e["scale"].as_f64().unwrap() - 0.3741).abs() < 2e-4);
+    assert_eq!(e["binding"][1][0], "base_b2");
+    let yaw = &e["yaw_range"];
+    assert!((yaw[0].as_f64().unwrap() + 17.0).abs() < 0.015);
+    assert!((yaw[1].as_f64().unwrap() - 34.82).abs() < 0.02);
+    assert_eq!(e["yaw_bound_by"], serde_json::json!(["base_b1", "cone_b1"]));
+}
