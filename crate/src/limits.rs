@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 /// Defaults, chosen because the paper gives no numbers (DESIGN.md): a 45° cone (a common range
 /// for a ball joint), 0.2 of crank drop below the actuator axis (θ_i ≥ −16.4° on the
 /// parallel-actuators design, near the paper's −17°), rods kept 0.1 apart (10 mm on a 100 mm
-/// vertebra), and a singularity margin of 0.05.
+/// vertebra), a singularity margin of 0.05, and knee cones not turned (γ = 0).
 ///
 /// ```
 /// use vertebra::Limits;
