@@ -31,6 +31,9 @@ const covered = new Set([
   "torsionMap",
   "vertebraMjcf",
   "start",
+  // loci.test
+  "singularLoci",
+  "kneeConeAxes",
 ]);
 
 test("every export of the package is covered by a test", () => {

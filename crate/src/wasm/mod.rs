@@ -12,6 +12,7 @@
 mod api;
 mod convert;
 mod handle;
+mod loci;
 mod mjcf;
 mod swim;
 pub mod types;
