@@ -32,6 +32,7 @@ fn locus_points_are_singular() {
         resolution: 61,
         extent: 100f64.to_radians(),
         center: [0.0, 0.0],
+        ..Default::default()
     };
     let mut counts = [0usize; 3];
     for preset in Preset::ALL {
@@ -85,6 +86,7 @@ fn polylines_are_chained_and_a_small_grid_around_home_has_none() {
         resolution: 81,
         extent: 100f64.to_radians(),
         center: [0.0, 0.0],
+        ..Default::default()
     };
     let loci = singular_loci(&d, &l, 0.0, &far).unwrap();
     // Chained: some polyline has more than two points, and consecutive points are about one
@@ -106,6 +108,7 @@ fn polylines_are_chained_and_a_small_grid_around_home_has_none() {
         resolution: 21,
         extent: 10f64.to_radians(),
         center: [0.0, 0.0],
+        ..Default::default()
     };
     let none = singular_loci(&d, &l, 0.0, &near).unwrap();
     assert!(none.det_a.is_empty() && none.det_b_is_empty());

@@ -72,6 +72,7 @@ fn envelope_figures_per_design() {
     let options = SwimOptions {
         duration: 0.02,
         rate: 50.0,
+        ..Default::default()
     };
     for c in cases {
         let limits = if c.prototype {
@@ -124,6 +125,7 @@ fn the_prototype_knee_clearance_caps_the_eel_yaw_at_minus_17_degrees() {
     let o = SwimOptions {
         duration: 0.02,
         rate: 50.0,
+        ..Default::default()
     };
     let run = swim(
         &d,
