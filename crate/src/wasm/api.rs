@@ -2,8 +2,8 @@
 //! which costs about as much as one inverse kinematics), sharing their bodies with the methods of
 //! the `Design` handle ([`super::handle`]) that validates once.
 
-use super::types::{self, Fields, PresetName, Quaternion};
-use super::{core_error, known_fields, parse, to_js};
+use super::types::{self, PresetName, Quaternion};
+use super::{core_error, parse, to_js};
 use crate::orientation::from_quaternion;
 use crate::{Constraint, Design, Preset, TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
@@ -99,7 +99,6 @@ pub fn tilt_torsion_to_ypr(
 }
 
 pub(super) fn tt_to_ypr_of(d: &Design, tt: &JsValue) -> Result<JsValue, JsError> {
-    known_fields(tt, types::TiltTorsion::FIELDS, "tt")?;
     let t: types::TiltTorsion = parse(tt, "tt")?;
     let t = TiltTorsion::from(t)
         .validate()
@@ -121,7 +120,6 @@ pub fn ypr_to_quaternion(
 pub fn quaternion_to_ypr(
     #[wasm_bindgen(unchecked_param_type = "Quaternion")] q: JsValue,
 ) -> Result<JsValue, JsError> {
-    known_fields(&q, Quaternion::FIELDS, "q")?;
     let q: Quaternion = parse(&q, "q")?;
     let r = from_quaternion([q.w, q.x, q.y, q.z]).map_err(|e| {
         // The core names `quaternion[k]`; the JS object has w, x, y, z.

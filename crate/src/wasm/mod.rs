@@ -10,8 +10,11 @@
 //! input; a panic hook still reports to the console should one ever happen.
 
 mod api;
+mod budget;
 mod convert;
 mod handle;
+mod plain;
+mod read;
 mod swim;
 pub mod types;
 mod workspace;
@@ -24,10 +27,11 @@ pub use workspace::*;
 
 use crate::VertebraError;
 use serde::de::DeserializeOwned;
+use plain::Plain;
 use serde::Serialize;
-use types::Fields;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
+
+pub use read::{MAX_ARRAY, MAX_KEYS};
 
 /// Installs the panic hook (diagnostics only: no export is meant to panic).
 #[wasm_bindgen(start)]
@@ -49,134 +53,36 @@ pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
     JsError::new(&e.within(arg).to_string())
 }
 
-/// Deserialises argument `arg` into `T`, naming the offending field on failure. The value's
-/// shape is checked first ([`check_shape`]) so that serde never formats a huge value into a
-/// message.
+/// Deserialises argument `arg` into `T`, naming the offending field on failure. The argument is
+/// first copied into plain data ([`read`]: bounded, and nothing a getter or Proxy trap throws
+/// reaches Rust), then deserialised from that copy without calling JS again.
 pub(crate) fn parse<T: DeserializeOwned>(value: &JsValue, arg: &str) -> Result<T, JsError> {
-    check_shape(value, arg)?;
-    let de = serde_wasm_bindgen::Deserializer::from(value.clone());
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let plain = read::read(value, arg).map_err(|m| JsError::new(&m))?;
+    from_plain(&plain, arg)
+}
+
+/// Deserialises plain data read from argument `arg`.
+pub(crate) fn from_plain<T: DeserializeOwned>(plain: &Plain, arg: &str) -> Result<T, JsError> {
+    serde_path_to_error::deserialize(plain).map_err(|e| {
         let path = join(arg, &e.path().to_string());
-        JsError::new(&format!("{path}: {}", tidy(&e.into_inner().to_string())))
+        JsError::new(&format!("{path}: {}", e.into_inner()))
     })
 }
 
-/// The most entries an input array may have (inputs are small: vectors, pairs, legs).
-pub const MAX_ARRAY: u32 = 1024;
-/// The most keys an input object may have.
-pub const MAX_KEYS: u32 = 64;
-const MAX_DEPTH: u32 = 8;
-
-// The shape check walks the argument in JS: one call instead of several per value.
-#[wasm_bindgen(inline_js = r#"
-export function vertebraShapeError(value, path, maxArray, maxKeys, maxDepth) {
-  const walk = (v, p, depth) => {
-    if (v === null || typeof v !== 'object') return null;
-    if (depth > maxDepth) return `${p}: nested too deeply`;
-    if (Array.isArray(v)) {
-      if (v.length > maxArray) return `${p}: an array of ${v.length} entries is too long (at most ${maxArray})`;
-      for (let i = 0; i < v.length; i++) {
-        const e = walk(v[i], `${p}[${i}]`, depth + 1);
-        if (e !== null) return e;
-      }
-      return null;
-    }
-    if (ArrayBuffer.isView(v)) {
-      const n = v.length ?? v.byteLength;
-      return n > maxArray ? `${p}: a typed array of ${n} entries is too long (at most ${maxArray})` : null;
-    }
-    const keys = Object.keys(v);
-    if (keys.length > maxKeys) return `${p}: an object with ${keys.length} keys is too big (at most ${maxKeys})`;
-    for (const k of keys) {
-      const e = walk(v[k], `${p}.${k}`, depth + 1);
-      if (e !== null) return e;
-    }
-    return null;
-  };
-  try {
-    return walk(value, path, 0);
-  } catch (e) {
-    return `${path}: cannot be read (${e})`;
-  }
-}
-"#)]
-extern "C" {
-    #[wasm_bindgen(js_name = vertebraShapeError)]
-    fn shape_error(
-        value: &JsValue,
-        path: &str,
-        max_array: u32,
-        max_keys: u32,
-        depth: u32,
-    ) -> Option<String>;
-}
-
-/// Rejects, naming the path, what no input of this API can be and what would make serde slow:
-/// arrays (plain or typed) longer than [`MAX_ARRAY`] (a sparse `new Array(2 ** 32 - 1)` would
-/// otherwise be formatted into an error message, entry by entry), objects with more than
-/// [`MAX_KEYS`] keys, nesting deeper than 8 (cycles), objects whose getters throw.
-fn check_shape(value: &JsValue, path: &str) -> Result<(), JsError> {
-    if !value.is_object() {
-        return Ok(());
-    }
-    match shape_error(value, path, MAX_ARRAY, MAX_KEYS, MAX_DEPTH) {
-        Some(message) => Err(JsError::new(&message)),
-        None => Ok(()),
-    }
-}
-
-/// serde-wasm-bindgen's messages, readable: no `Error: ` prefix, no `JsValue(...)` dumps, no
-/// serde jargon for `null`.
-fn tidy(message: &str) -> String {
-    let m = message.strip_prefix("Error: ").unwrap_or(message);
-    if m.contains("Reflect.get called on non-object") || m.contains("is not iterable") {
-        return "invalid type, expected an array".into();
-    }
-    if let Some(rest) = m.strip_prefix("invalid type: JsValue(") {
-        let expected = rest.split_once("), expected ").map_or("", |(_, e)| e);
-        return format!("invalid type: object, expected {expected}");
-    }
-    let m = m
-        .replace("unit value", "null or undefined")
-        .replace("floating point", "number");
-    // A long string argument must not make a long message.
-    match m.char_indices().nth(200) {
-        Some((cut, _)) => format!("{}…", &m[..cut]),
-        None => m,
-    }
-}
-
-/// Rejects keys of a plain object that are not among `fields` (serde-wasm-bindgen reads only
-/// the fields it knows, so a typo such as `{ray: 90}` would otherwise pass silently).
+/// Rejects keys of a plain object that are not among `fields` (every input type also denies
+/// unknown fields itself; this is for callers that check an object before parsing it).
+#[allow(dead_code)]
 pub(crate) fn known_fields(value: &JsValue, fields: &[&str], path: &str) -> Result<(), JsError> {
-    if !value.is_object()
-        || js_sys::Array::is_array(value)
-        || js_sys::ArrayBuffer::is_view(value)
-        || value.is_function()
-    {
-        return Ok(());
-    }
-    let keys = js_sys::Object::keys(value.unchecked_ref::<js_sys::Object>());
-    for key in keys.iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !fields.contains(&key.as_str()) {
+    if let Plain::Object(entries) = read::read(value, path).map_err(|m| JsError::new(&m))? {
+        if let Some((key, _)) = entries.iter().find(|(k, _)| !fields.contains(&k.as_str())) {
             return Err(JsError::new(&format!(
                 "{}: unknown field, expected one of {}",
-                join(path, &key),
+                join(path, key),
                 fields.join(", ")
             )));
         }
     }
     Ok(())
-}
-
-/// The property `key` of `value` when it is a plain object, else `undefined`.
-fn property(value: &JsValue, key: &str) -> JsValue {
-    if value.is_object() {
-        js_sys::Reflect::get(value, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
-    } else {
-        JsValue::UNDEFINED
-    }
 }
 
 /// A finite number argument.
@@ -209,27 +115,12 @@ pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
 
 /// The `design` argument, validated.
 pub(crate) fn design(value: &JsValue) -> Result<crate::Design, JsError> {
-    known_fields(value, types::DesignSpec::FIELDS, "design")?;
-    known_fields(
-        &property(value, "home"),
-        types::YawPitchRoll::FIELDS,
-        "design.home",
-    )?;
-    let legs = property(value, "legs");
-    if js_sys::Array::is_array(&legs) {
-        let legs: &js_sys::Array = legs.unchecked_ref();
-        for i in 0..legs.length().min(2) {
-            let path = format!("design.legs[{i}]");
-            known_fields(&legs.get(i), types::RusLeg::FIELDS, &path)?;
-        }
-    }
     let spec: types::DesignSpec = parse(value, "design")?;
     crate::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
 }
 
 /// The `limits` argument, validated (missing fields take the defaults).
 pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
-    known_fields(value, types::Limits::FIELDS, "limits")?;
     let l: types::Limits = parse(value, "limits")?;
     crate::Limits::from(l)
         .validate()
@@ -238,7 +129,6 @@ pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
 
 /// The `ypr` argument, finite.
 pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<crate::YawPitchRoll, JsError> {
-    known_fields(value, types::YawPitchRoll::FIELDS, arg)?;
     let o: types::YawPitchRoll = parse(value, arg)?;
     crate::YawPitchRoll::from(o)
         .validate()

@@ -2,23 +2,23 @@
 //! `Workspace` a page or worker steps through (progress, cancel by dropping it), the joint
 //! space, closed meshes with STL/OBJ text, and torsion-plane maps. Bulk data is typed arrays.
 
-use super::types::Fields;
 use super::workspace_types::{
     MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
 };
-use super::{core_error, known_fields, number, parse, to_js};
+use super::plain::Plain;
+use super::{budget, core_error, number, parse, to_js};
+use std::cell::{RefCell, RefMut};
 use crate::workspace::{self as ws, WorkspaceBuilder};
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 /// `options`, where `undefined` or `null` means every default.
-fn options_or_default<T: serde::de::DeserializeOwned + Default + Fields>(
+fn options_or_default<T: serde::de::DeserializeOwned + Default>(
     value: &JsValue,
 ) -> Result<T, JsError> {
     if value.is_undefined() || value.is_null() {
         Ok(T::default())
     } else {
-        known_fields(value, T::FIELDS, "options")?;
         parse(value, "options")
     }
 }
@@ -45,7 +45,9 @@ pub fn workspace_slice(
     let l = super::limits(&limits)?;
     let torsion = number(&torsion, "torsion")?;
     let center = pair(&center, "center")?;
-    let o = options_or_default::<WorkspaceOptions>(&options)?.to_core()?;
+    let given = options_or_default::<WorkspaceOptions>(&options)?;
+    let o = given.to_core()?;
+    budget::check(&o, &given, false)?;
     let slice = ws::compute_slice(&d, &l, torsion, center, &o).map_err(|e| {
         let field = e.field().to_string();
         JsError::new(&e.within_arg(&field))
@@ -113,7 +115,9 @@ pub fn compute_workspace(
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
 ) -> Result<JsValue, JsError> {
-    WorkspaceHandle::new(design, limits, options)?.result()
+    let w = WorkspaceHandle::new(design, limits, options)?;
+    budget::check_sweep(&w.options, &w.given, w.max_slices as f64)?;
+    w.result()
 }
 
 /// The paper's workspace algorithm one slice at a time: `step()` computes the next slice
@@ -122,16 +126,27 @@ pub fn compute_workspace(
 /// the meshes and the exports finish the sweep first. Cancel by calling `free()`.
 #[wasm_bindgen(js_name = Workspace)]
 pub struct WorkspaceHandle {
+    /// Borrowed only while a method runs, after its arguments are read: a call made from
+    /// inside another (from a getter of an argument) gets an error, not a wasm-bindgen panic.
+    state: RefCell<State>,
+    max_slices: usize,
+    options: ws::WorkspaceOptions,
+    /// The options as given (to name the field the caller set in errors).
+    given: WorkspaceOptions,
+}
+
+struct State {
     /// The sweep, until it is finished.
     builder: Option<Box<WorkspaceBuilder>>,
     /// The finished workspace.
     done: Option<Box<ws::Workspace>>,
-    max_slices: usize,
 }
 
 #[wasm_bindgen(js_class = Workspace)]
 impl WorkspaceHandle {
-    /// Validates everything (throws an `Error` naming the field); computes nothing yet.
+    /// Validates everything (throws an `Error` naming the field); computes nothing yet. Options
+    /// whose one slice could take more than 5·10⁷ pose checks, or whose sweep could store more
+    /// than 2·10⁶ boundary points (slices × rays), are refused.
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
@@ -140,23 +155,32 @@ impl WorkspaceHandle {
     ) -> Result<WorkspaceHandle, JsError> {
         let d = super::design(&design)?;
         let l = super::limits(&limits)?;
-        let o = options_or_default::<WorkspaceOptions>(&options)?.to_core()?;
+        let given = options_or_default::<WorkspaceOptions>(&options)?;
+        let o = given.to_core()?;
+        budget::check(&o, &given, true)?;
         let b = WorkspaceBuilder::new(&d, &l, &o).map_err(|e| core_error(e, "options"))?;
         Ok(WorkspaceHandle {
             max_slices: b.progress().max_slices,
-            builder: Some(Box::new(b)),
-            done: None,
+            state: RefCell::new(State {
+                builder: Some(Box::new(b)),
+                done: None,
+            }),
+            options: o,
+            given,
         })
     }
 
-    /// Computes the next slice and returns it; `null` once the sweep is over.
+    /// Computes the next slice and returns it; `null` once the sweep is over. One step traces
+    /// one slice: at most 5·10⁷ pose checks (the constructor refuses options that could take
+    /// more).
     #[wasm_bindgen(unchecked_return_type = "SliceData | null")]
-    pub fn step(&mut self) -> Result<JsValue, JsError> {
-        if let Some(b) = self.builder.as_mut() {
+    pub fn step(&self) -> Result<JsValue, JsError> {
+        let mut state = self.state()?;
+        if let Some(b) = state.builder.as_mut() {
             if let Some(s) = b.next_slice() {
                 return to_js(&SliceData::from(s));
             }
-            self.finish()?;
+            self.finish(&mut state)?;
         }
         Ok(JsValue::NULL)
     }
@@ -164,7 +188,8 @@ impl WorkspaceHandle {
     /// How far the sweep has got.
     #[wasm_bindgen(unchecked_return_type = "Progress")]
     pub fn progress(&self) -> Result<JsValue, JsError> {
-        let p = match (&self.builder, &self.done) {
+        let state = self.state()?;
+        let p = match (&state.builder, &state.done) {
             (Some(b), _) => b.progress().into(),
             (None, w) => Progress {
                 slices: w.as_ref().map_or(0, |w| w.slices.len()),
@@ -183,25 +208,27 @@ impl WorkspaceHandle {
     }
 
     /// True once every slice is computed.
-    pub fn done(&self) -> bool {
-        match &self.builder {
+    pub fn done(&self) -> Result<bool, JsError> {
+        Ok(match &self.state()?.builder {
             Some(b) => b.progress().done,
             None => true,
-        }
+        })
     }
 
     /// The whole workspace (finishing the sweep first): slices by increasing torsion, torsion
     /// and joint ranges.
     #[wasm_bindgen(unchecked_return_type = "WorkspaceData")]
-    pub fn result(&mut self) -> Result<JsValue, JsError> {
-        to_js(&WorkspaceData::from(self.finish()?))
+    pub fn result(&self) -> Result<JsValue, JsError> {
+        let mut state = self.state()?;
+        to_js(&WorkspaceData::from(self.finish(&mut state)?))
     }
 
     /// The joint space: every boundary point's θ1, θ2, θ3 (flat, 3 per point, slices by
     /// increasing torsion) with its slice's torsion, and the ranges (Fig. 21).
     #[wasm_bindgen(js_name = jointSpace, unchecked_return_type = "JointSpace")]
-    pub fn joint_space(&mut self) -> Result<JsValue, JsError> {
-        let w = self.finish()?;
+    pub fn joint_space(&self) -> Result<JsValue, JsError> {
+        let mut state = self.state()?;
+        let w = self.finish(&mut state)?;
         let joints: Vec<f64> = w
             .slices
             .iter()
@@ -225,7 +252,7 @@ impl WorkspaceHandle {
     /// (Fig. 18), or `"joints"`, the joint-space surface θ − home (Fig. 21).
     #[wasm_bindgen(unchecked_return_type = "MeshData")]
     pub fn mesh(
-        &mut self,
+        &self,
         #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
     ) -> Result<JsValue, JsError> {
         to_js(&MeshData::from(&self.surface(&surface)?))
@@ -233,19 +260,23 @@ impl WorkspaceHandle {
 
     /// The mesh of `surface` as ASCII STL, solid named `name` (for CAD).
     pub fn stl(
-        &mut self,
+        &self,
         #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "string")] name: JsValue,
     ) -> Result<String, JsError> {
-        let name = match name.as_string() {
-            Some(n) if n.chars().all(|c| c.is_ascii_graphic()) && n.len() <= 80 => n,
-            Some(_) => {
-                return Err(JsError::new(
-                    "name: must be at most 80 printable ASCII characters without spaces",
-                ))
+        let name = if name.is_undefined() || name.is_null() {
+            "vertebra".to_string()
+        } else if name.is_string() {
+            match super::read::read(&name, "name").map_err(|m| JsError::new(&m))? {
+                Plain::String(n) if n.chars().all(|c| c.is_ascii_graphic()) && n.len() <= 80 => n,
+                _ => {
+                    return Err(JsError::new(
+                        "name: must be at most 80 printable ASCII characters without spaces",
+                    ))
+                }
             }
-            None if name.is_undefined() || name.is_null() => "vertebra".to_string(),
-            None => return Err(JsError::new("name: must be a string")),
+        } else {
+            return Err(JsError::new("name: must be a string"));
         };
         Ok(self.surface(&surface)?.to_stl(&name))
     }
@@ -253,7 +284,7 @@ impl WorkspaceHandle {
     /// The mesh of `surface` as binary STL.
     #[wasm_bindgen(js_name = stlBinary)]
     pub fn stl_binary(
-        &mut self,
+        &self,
         #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
     ) -> Result<Vec<u8>, JsError> {
         Ok(self.surface(&surface)?.to_stl_binary())
@@ -261,7 +292,7 @@ impl WorkspaceHandle {
 
     /// The mesh of `surface` as Wavefront OBJ.
     pub fn obj(
-        &mut self,
+        &self,
         #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
     ) -> Result<String, JsError> {
         Ok(self.surface(&surface)?.to_obj())
@@ -269,19 +300,36 @@ impl WorkspaceHandle {
 }
 
 impl WorkspaceHandle {
-    /// Runs the sweep to its end once; afterwards the finished workspace.
-    fn finish(&mut self) -> Result<&ws::Workspace, JsError> {
-        if let Some(b) = self.builder.take() {
-            self.done = Some(Box::new(b.finish()));
+    fn state(&self) -> Result<RefMut<'_, State>, JsError> {
+        self.state.try_borrow_mut().map_err(|_| {
+            JsError::new("this: the Workspace is busy (called again from inside one of its calls)")
+        })
+    }
+
+    /// Runs the sweep to its end once (refused when the rest could exceed the sweep budget);
+    /// afterwards the finished workspace.
+    fn finish<'a>(&self, state: &'a mut State) -> Result<&'a ws::Workspace, JsError> {
+        if let Some(b) = state.builder.as_ref() {
+            let p = b.progress();
+            if !p.done {
+                let left = self.max_slices.saturating_sub(p.slices);
+                budget::check_sweep(&self.options, &self.given, left as f64)?;
+            }
         }
-        self.done
+        if let Some(b) = state.builder.take() {
+            state.done = Some(Box::new(b.finish()));
+        }
+        state
+            .done
             .as_deref()
             .ok_or_else(|| JsError::new("workspace: no result"))
     }
 
-    fn surface(&mut self, surface: &JsValue) -> Result<ws::Mesh, JsError> {
+    fn surface(&self, surface: &JsValue) -> Result<ws::Mesh, JsError> {
+        // The argument is read before the state is borrowed.
         let s: super::workspace_types::Surface = parse(surface, "surface")?;
-        let w = self.finish()?;
+        let mut state = self.state()?;
+        let w = self.finish(&mut state)?;
         Ok(match s {
             super::workspace_types::Surface::Workspace => ws::workspace_surface(w),
             super::workspace_types::Surface::Joints => ws::joint_surface(w),

@@ -8,27 +8,20 @@ mod types;
 
 pub use types::*;
 
-use super::types::Fields;
-use super::{core_error, design, known_fields, limits, number, parse, to_js};
+use super::{core_error, design, limits, number, parse, to_js};
 use crate::swim::{self as core, VertebraSample};
 use crate::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 /// Argument `arg` as `T`, where `undefined` or `null` means every default.
-fn or_default<T: serde::de::DeserializeOwned + Default + Fields>(
+fn or_default<T: serde::de::DeserializeOwned + Default>(
     value: &JsValue,
     arg: &str,
 ) -> Result<T, JsError> {
     if value.is_undefined() || value.is_null() {
         Ok(T::default())
-    } else if js_sys::Array::is_array(value) {
-        // serde would read an array as the fields in order.
-        Err(JsError::new(&format!(
-            "{arg}: invalid type: array, expected an object"
-        )))
     } else {
-        known_fields(value, T::FIELDS, arg)?;
         parse(value, arg)
     }
 }

@@ -1,0 +1,114 @@
+//! The wasm side's own bounds on workspace work, so that no accepted option makes a call trap
+//! (out of memory) or run without end: every `Workspace.step()` and `workspaceSlice` traces one
+//! slice, whose pose checks are bounded above from the options ([`slice_checks`], from the
+//! searches of `workspace/ray.rs`); a whole sweep stores `slices × rays` boundary points.
+//!
+//! The core's work budget (issue 12) estimates and refuses jobs for CLI and wasm alike; these
+//! bounds stay as the per-step cap of the stepped `Workspace` (a step never runs unbounded, as
+//! the issue asks) and as a memory guard.
+
+use super::workspace_types::WorkspaceOptions as JsOptions;
+use crate::workspace as ws;
+use std::f64::consts::PI;
+use wasm_bindgen::JsError;
+
+/// Most pose checks one slice (one `step()`, one `workspaceSlice`) may make, upper bound.
+pub const MAX_STEP_CHECKS: f64 = 5e7;
+/// Most pose checks one call may make when it runs a whole sweep (`computeWorkspace`,
+/// `Workspace.result()` before the sweep is over), upper bound.
+pub const MAX_SWEEP_CHECKS: f64 = 2e9;
+/// Most boundary points (slices × rays) a sweep may store (≈ 90 bytes each, plus a mesh).
+pub const MAX_POINTS: f64 = 2e6;
+
+/// An upper bound on the pose checks of one slice with options `o`: per ray a cold march
+/// (≤ 361), a bracket search (≤ log2(8π/tol) + 2) and up to two refinements (≤ 3·log2(2π/tol) + 3
+/// each); then the star-shape scans, which sample every `starScanStep` along the ray inside
+/// (thinned with the ray spacing: ≤ 4π³/step² + 2π/step over all rays) and up to
+/// `starScanExtent` outside.
+pub fn slice_checks(o: &ws::WorkspaceOptions) -> f64 {
+    let n = o.rays as f64;
+    let tol = o.tolerance;
+    let per_ray = 361.0 + (8.0 * PI / tol).log2() + 2.0 + 2.0 * (3.0 * (2.0 * PI / tol).log2() + 3.0);
+    1.0 + n * per_ray + scan_checks(o)
+}
+
+fn scan_checks(o: &ws::WorkspaceOptions) -> f64 {
+    let step = o.star_scan_step;
+    if step <= 0.0 {
+        return 0.0;
+    }
+    let n = o.rays as f64;
+    let reach = 2.0 * PI; // the longest ray (centre to the tilt-π circle)
+    let inside = (n * reach / step).min(4.0 * PI.powi(3) / (step * step) + reach / step);
+    let extent = o.star_scan_extent.min(reach);
+    let outside = n.min(4.0 * PI * PI / step + 1.0) * (extent / step + 1.0);
+    inside + outside
+}
+
+/// The most slices a sweep can have.
+pub fn max_slices(o: &ws::WorkspaceOptions) -> f64 {
+    2.0 * (o.max_torsion / o.torsion_step + 1e-9).floor() + 1.0
+}
+
+/// The field to blame: the first of `candidates` the caller gave, else the first.
+fn blame(given: &JsOptions, candidates: &[&'static str]) -> &'static str {
+    let is_given = |f: &str| match f {
+        "rays" => given.rays.is_some(),
+        "tolerance" => given.tolerance.is_some(),
+        "starScanStep" => given.star_scan_step.is_some(),
+        "starScanExtent" => given.star_scan_extent.is_some(),
+        "torsionStep" => given.torsion_step.is_some(),
+        "maxTorsion" => given.max_torsion.is_some(),
+        _ => false,
+    };
+    candidates
+        .iter()
+        .copied()
+        .find(|f| is_given(f))
+        .unwrap_or(candidates[0])
+}
+
+/// Refuses options whose one slice could exceed [`MAX_STEP_CHECKS`] (naming the given field
+/// that drives the cost), and, when `sweep`, whose whole sweep could store more than
+/// [`MAX_POINTS`] points.
+pub fn check(o: &ws::WorkspaceOptions, given: &JsOptions, sweep: bool) -> Result<(), JsError> {
+    let per_slice = slice_checks(o);
+    if per_slice > MAX_STEP_CHECKS {
+        let scan = scan_checks(o);
+        let field = if scan > per_slice / 2.0 {
+            blame(given, &["starScanStep", "starScanExtent", "rays"])
+        } else {
+            blame(given, &["rays", "tolerance"])
+        };
+        return Err(JsError::new(&format!(
+            "options.{field}: one slice would take up to {per_slice:.3e} pose checks, at most \
+             {MAX_STEP_CHECKS:.0e} (fewer rays, a coarser tolerance or starScanStep)"
+        )));
+    }
+    let points = max_slices(o) * o.rays as f64;
+    if sweep && points > MAX_POINTS {
+        let field = blame(given, &["rays", "torsionStep", "maxTorsion"]);
+        return Err(JsError::new(&format!(
+            "options.{field}: the sweep would store up to {points:.3e} boundary points (slices × \
+             rays), at most {MAX_POINTS:.0e} (fewer rays or a larger torsionStep)"
+        )));
+    }
+    Ok(())
+}
+
+/// Refuses to run the rest of a sweep in one call when it could exceed [`MAX_SWEEP_CHECKS`].
+pub fn check_sweep(
+    o: &ws::WorkspaceOptions,
+    given: &JsOptions,
+    slices_left: f64,
+) -> Result<(), JsError> {
+    let checks = slices_left * slice_checks(o);
+    if checks > MAX_SWEEP_CHECKS {
+        let field = blame(given, &["rays", "torsionStep", "tolerance", "starScanStep"]);
+        return Err(JsError::new(&format!(
+            "options.{field}: the sweep would take up to {checks:.3e} pose checks in one call, \
+             at most {MAX_SWEEP_CHECKS:.0e}: use new Workspace(...) and step() it, or coarser options"
+        )));
+    }
+    Ok(())
+}
