@@ -2,6 +2,8 @@
 # Builds the wasm package twice: crate/pkg-web (--target web, for the page) and crate/pkg-node
 # (--target nodejs, for node tests and benchmarks), optimised by binaryen's wasm-opt from npm
 # (web/node_modules/.bin; never Debian's wasm-opt 108, whose output traps at load, TOOLCHAIN.md).
+# Each package's vertebra.js is then the brand-checked entry (scripts/wasm-entry.mjs over the
+# generated glue, moved to vertebra_glue.js; vertebra.d.ts is unchanged).
 # Fails if the optimised wasm exceeds 200 KB gzipped; prints its size.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +30,7 @@ for target in web nodejs; do
     log "wasm-pack produced no crate/$out/vertebra_bg.wasm"
     exit 1
   fi
+  node scripts/wasm-entry.mjs "crate/$out" "$target"
 done
 
 limit=$((200 * 1024))

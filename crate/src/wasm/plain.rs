@@ -55,6 +55,11 @@ impl de::Error for PlainError {
         PlainError(msg.to_string())
     }
 
+    fn unknown_field(field: &str, expected: &'static [&'static str]) -> Self {
+        let _ = field; // the path ends with it
+        PlainError(format!("unknown field, expected one of {}", expected.join(", ")))
+    }
+
     // JS words for JS values: "number 1.5", "null or undefined", "array", "object".
     fn invalid_type(unexp: Unexpected<'_>, exp: &dyn Expected) -> Self {
         let got = match unexp {

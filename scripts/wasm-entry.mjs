@@ -1,0 +1,72 @@
+#!/usr/bin/env node
+// Writes the JS entry of a wasm package built by wasm-pack (run by scripts/build-wasm.sh after
+// each build): the generated glue moves to vertebra_glue.js and vertebra.js becomes the entry of
+// crate/src/wasm/entry/brand.js, which re-exports the glue's functions and wraps its classes with
+// brand checks (a method called on a foreign `this` or after free() throws an Error naming the
+// class). vertebra.d.ts stays as generated: the entry has exactly the glue's exports.
+//
+//   node scripts/wasm-entry.mjs crate/pkg-web web
+//   node scripts/wasm-entry.mjs crate/pkg-node nodejs
+import { existsSync, readFileSync, renameSync, writeFileSync } from "node:fs";
+import { join } from "node:path";
+
+const [dir, target] = process.argv.slice(2);
+if (!dir || !["web", "nodejs"].includes(target)) {
+  console.error("usage: wasm-entry.mjs <package dir> <web|nodejs>");
+  process.exit(2);
+}
+const root = new URL("../", import.meta.url).pathname;
+const brand = readFileSync(join(root, "crate/src/wasm/entry/brand.js"), "utf8");
+const entry = join(dir, "vertebra.js");
+const glue = join(dir, "vertebra_glue.js");
+const generated = readFileSync(entry, "utf8");
+if (generated.includes("function wrapModule(glue)")) {
+  console.error(`${entry} is already the entry (run wasm-pack first)`);
+  process.exit(1);
+}
+renameSync(entry, glue);
+
+let text;
+if (target === "web") {
+  // The glue's named exports: classes, functions and `export { initSync, __wbg_init as default }`.
+  const names = new Set();
+  for (const m of generated.matchAll(/^export (?:class|function|const|let) (\w+)/gm)) names.add(m[1]);
+  for (const m of generated.matchAll(/^export \{([^}]*)\}/gm)) {
+    for (const part of m[1].split(",")) {
+      const name = part.trim().split(/\s+as\s+/).at(-1);
+      if (name) names.add(name);
+    }
+  }
+  names.delete("default");
+  text = [
+    "// The package's entry: the glue (vertebra_glue.js) with brand-checked classes.",
+    'import * as glue from "./vertebra_glue.js";',
+    "",
+    brand,
+    "const wrapped = wrapModule(glue);",
+    "export default glue.default;",
+    `export const { ${[...names].sort().join(", ")} } = wrapped;`,
+    "",
+  ].join("\n");
+} else {
+  text = [
+    "// The package's entry: the glue (vertebra_glue.js) with brand-checked classes.",
+    '"use strict";',
+    "",
+    brand,
+    'module.exports = wrapModule(require("./vertebra_glue.js"));',
+    "",
+  ].join("\n");
+}
+writeFileSync(entry, text);
+
+const pkgPath = join(dir, "package.json");
+if (existsSync(pkgPath)) {
+  const pkg = JSON.parse(readFileSync(pkgPath, "utf8"));
+  pkg.files = [...new Set([...(pkg.files ?? []), "vertebra.js", "vertebra_glue.js", "vertebra.d.ts"])];
+  pkg.main = "vertebra.js";
+  if (target === "web") pkg.module = "vertebra.js";
+  pkg.types = "vertebra.d.ts";
+  writeFileSync(pkgPath, `${JSON.stringify(pkg, null, 2)}\n`);
+}
+console.error(`[wasm-entry] ${entry}: brand-checked entry over vertebra_glue.js`);
