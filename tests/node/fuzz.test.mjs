@@ -4,6 +4,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { vertebra as v } from "./helpers.mjs";
+import { exportCalls, leafPaths, makeHandles, throwingKinds, withLeaf } from "./throwers.mjs";
 
 const CALLS = 100_000;
 
@@ -246,4 +247,56 @@ test(`${CALLS} garbage calls never trap`, () => {
   // The loop must exercise both outcomes, and the module must still work afterwards.
   assert.ok(threw > CALLS / 10 && threw < CALLS, `threw ${threw} of ${CALLS}`);
   assert.equal(v.inverseKinematics(design, limits, v.homeOrientation(design))[0].valid, true);
+});
+
+// Arguments that throw while they are read (issue 12): Proxies with throwing traps, a revoked
+// Proxy, throwing getters, getters throwing a Symbol or an object whose toString throws, each as
+// a whole argument or nested at a leaf of a valid one, over every export with arguments. Each
+// call must throw an Error naming the argument or field, and afterwards the module must answer
+// exactly as before, its handles still usable, its memory bounded. A bounded slice runs here;
+// VERTEBRA_FUZZ_THROWING=1000000 runs the full issue-12 count.
+const THROWING = Number(process.env.VERTEBRA_FUZZ_THROWING ?? 10_000);
+const MEMORY_CEILING = 64 * 1024 * 1024;
+
+test(`${THROWING} calls with throwing arguments never escape nor corrupt the module`, () => {
+  const ypr = { yaw: 0.8, pitch: 0.1, roll: -0.05 };
+  const before = v.inverseKinematics(design, limits, ypr);
+  const handles = makeHandles();
+  const calls = exportCalls(handles);
+  const kinds = Object.entries(throwingKinds);
+  const seen = new Set();
+  let memoryAfterWarmUp = 0;
+  for (let i = 0; i < THROWING; i++) {
+    if (i === Math.min(1000, THROWING >> 1)) memoryAfterWarmUp = v.memoryBytes();
+    const [name, argNames, args, call] = calls[i % calls.length];
+    const [kind, make] = kinds[Math.floor(rand() * kinds.length)];
+    const k = Math.floor(rand() * args.length);
+    const paths = leafPaths(args[k]);
+    const path = paths[Math.floor(rand() * paths.length)];
+    const bad = [...args];
+    bad[k] = withLeaf(args[k], path, make());
+    let error = null;
+    try {
+      call(bad);
+    } catch (e) {
+      error = e;
+    }
+    const where = `call ${i}: ${name}, ${argNames[k]} at [${path}] is a ${kind}`;
+    assert.ok(error instanceof Error, `${where}: ${error === null ? "returned" : `threw ${typeof error}`}`);
+    assert.ok(!(error instanceof WebAssembly.RuntimeError), `${where}: trap ${error.message}`);
+    assert.match(error.message, new RegExp(`^${argNames[k]}[.\\[:]`), where);
+    assert.doesNotMatch(error.message, /[\n\r\u001b]/, where);
+    seen.add(`${name}/${kind}`);
+  }
+  assert.ok(seen.size >= Math.min(THROWING, calls.length * kinds.length) * 0.9, `${seen.size} pairs`);
+  // Exactly as before, handles still usable (none left borrowed), memory bounded.
+  assert.deepEqual(v.inverseKinematics(design, limits, ypr), before);
+  assert.deepEqual(handles.d.inverseKinematics(limits, ypr), before);
+  assert.notEqual(handles.w.step(), null);
+  assert.equal(handles.e.frame(0.2).vertebrae, 10);
+  for (const h of Object.values(handles)) h.free();
+  const memory = v.memoryBytes();
+  console.log(`# ${THROWING} throwing calls: wasm memory ${memoryAfterWarmUp} B after warm-up, ${memory} B after`);
+  assert.ok(memory <= MEMORY_CEILING, `wasm memory ${memory} B over ${MEMORY_CEILING}`);
+  assert.ok(memory - memoryAfterWarmUp <= 4 * 1024 * 1024, `grew ${memory - memoryAfterWarmUp} B`);
 });

@@ -254,3 +254,10 @@ pub(super) fn geometry_of(d: &Design, ypr: &JsValue, theta: &JsValue) -> Result<
     let t = super::theta(theta)?;
     to_js(&types::PoseGeometry::from(crate::pose_geometry(d, &r, t)))
 }
+
+/// The size of the module's linear memory, bytes (diagnostics: wasm memory only grows, so this
+/// is its peak; the node fuzz checks it stays bounded).
+#[wasm_bindgen(js_name = memoryBytes)]
+pub fn memory_bytes() -> f64 {
+    (core::arch::wasm32::memory_size(0) * 65536) as f64
+}

@@ -142,11 +142,11 @@ pub struct Limits {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "present")]
     pub cone_limit: Option<f64>,
-    /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance.
+    /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance; any finite number.
     #[tsify(optional)]
     #[serde(default, deserialize_with = "present")]
     pub base_clearance: Option<f64>,
-    /// Least distance between the rods, ≥ 0.
+    /// Least distance between the rods, in [0, ∞).
     #[tsify(optional)]
     #[serde(default, deserialize_with = "present")]
     pub rod_clearance: Option<f64>,

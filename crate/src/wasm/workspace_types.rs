@@ -9,23 +9,26 @@ use tsify::Tsify;
 use wasm_bindgen::JsError;
 
 /// How finely the workspace is computed, radians; a missing field takes its default
-/// (`defaultWorkspaceOptions()`).
+/// (`defaultWorkspaceOptions()`). Besides each field's range, one slice may take at most 5·10⁷
+/// pose checks (about rays × 480, plus the star-shape scan) and a `Workspace` sweep may store at
+/// most 2·10⁶ boundary points (slices × rays); larger options are refused naming a field.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct WorkspaceOptions {
-    /// Distance between torsion slices, in (0, π].
+    /// Distance between torsion slices, in [1e-4, π].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub torsion_step: Option<f64>,
-    /// Rays per slice, an integer from 3 to 100 000.
+    /// Rays per slice, a whole number from 3 to 100000.
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub rays: Option<f64>,
-    /// Width of each ray's final bracket, in (0, 0.1].
+    /// Width of each ray's final bracket, in [1e-9, 0.1].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub tolerance: Option<f64>,
-    /// Step of the star-shape scan, 0 (off) or in [tolerance, 1].
+    /// Step of the star-shape scan, 0 (off) or in [tolerance, 1]; when absent, the larger of 2°
+    /// and `tolerance`.
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub star_scan_step: Option<f64>,
@@ -44,7 +47,7 @@ pub struct WorkspaceOptions {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct MapOptions {
-    /// Cells per side, an integer from 1 to 2000.
+    /// Cells per side, a whole number from 1 to 2000.
     #[tsify(optional)]
     #[serde(default, deserialize_with = "super::types::present")]
     pub resolution: Option<f64>,
@@ -81,7 +84,13 @@ impl WorkspaceOptions {
             torsion_step: self.torsion_step.unwrap_or(d.torsion_step),
             rays: self.rays.map_or(Ok(d.rays), |r| count(r, "options.rays"))?,
             tolerance: self.tolerance.unwrap_or(d.tolerance),
-            star_scan_step: self.star_scan_step.unwrap_or(d.star_scan_step),
+            // Absent, the scan step follows a coarse tolerance (it may not be finer), so that
+            // `{tolerance: 0.1}` alone is accepted and an error names only fields given.
+            star_scan_step: self.star_scan_step.unwrap_or_else(|| {
+                d.star_scan_step
+                    .max(self.tolerance.unwrap_or(d.tolerance))
+                    .min(1.0)
+            }),
             star_scan_extent: self.star_scan_extent.unwrap_or(d.star_scan_extent),
             max_torsion: self.max_torsion.unwrap_or(d.max_torsion),
         };

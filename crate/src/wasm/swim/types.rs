@@ -23,19 +23,19 @@ pub enum SwimDirection {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct Gait {
-    /// Tail-beat frequency f, Hz, ≥ 0 (eels cruise at about 1 Hz).
+    /// Tail-beat frequency f, Hz, in [0, 1000] (eels cruise at about 1 Hz).
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub frequency: Option<f64>,
-    /// Wavelength λ of the bending wave, body lengths, > 0.
+    /// Wavelength λ of the bending wave, body lengths, in [0.001, 1000].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub wavelength: Option<f64>,
-    /// Eel-yaw amplitude of the last vertebra's bend, radians.
+    /// Eel-yaw amplitude of the last vertebra's bend, radians, in [-π, π].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub tail_amplitude: Option<f64>,
-    /// Exponential growth of the amplitude toward the tail, ≥ 0 (0: uniform).
+    /// Exponential growth of the amplitude toward the tail, in [0, 100] (0: uniform).
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub envelope_growth: Option<f64>,
@@ -43,7 +43,7 @@ pub struct Gait {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub direction: Option<SwimDirection>,
-    /// Constant pitch bend of every vertebra (diving), radians.
+    /// Constant pitch bend of every vertebra (diving), radians, in [-π, π].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub dive_pitch: Option<f64>,
@@ -62,15 +62,15 @@ pub struct Body {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub vertebrae: Option<f64>,
-    /// Distance between successive wrist centres.
+    /// Distance between successive wrist centres, in [1e-6, 1000].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub spacing: Option<f64>,
-    /// From the snout to the first wrist centre.
+    /// From the snout to the first wrist centre, in [1e-6, 1000].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub head_length: Option<f64>,
-    /// From the last wrist centre to the tail tip.
+    /// From the last wrist centre to the tail tip, in [1e-6, 1000].
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub tail_length: Option<f64>,
@@ -80,11 +80,12 @@ pub struct Body {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct SwimOptions {
-    /// Seconds simulated, from t = 0.
+    /// Seconds simulated, from t = 0, in (0, ∞); at most 10⁶ samples (duration × rate) and
+    /// 200 000 vertebra samples (× vertebrae) in all.
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub duration: Option<f64>,
-    /// Samples per second.
+    /// Samples per second, in (0, ∞) (see `duration` for the bound on their number).
     #[tsify(optional)]
     #[serde(default, deserialize_with = "types::present")]
     pub rate: Option<f64>,
