@@ -298,5 +298,5 @@ test(`${THROWING} calls with throwing arguments never escape nor corrupt the mod
   const memory = v.memoryBytes();
   console.log(`# ${THROWING} throwing calls: wasm memory ${memoryAfterWarmUp} B after warm-up, ${memory} B after`);
   assert.ok(memory <= MEMORY_CEILING, `wasm memory ${memory} B over ${MEMORY_CEILING}`);
-  assert.ok(memory - memoryAfterWarmUp <= 4 * 1024 * 1024, `grew ${memory - memoryAfterWarmUp} B`);
+  assert.ok(memory - memoryAfterWarmUp <= 1024 * 1024, `grew ${memory - memoryAfterWarmUp} B`);
 });

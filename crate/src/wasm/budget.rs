@@ -102,9 +102,14 @@ pub fn check_sweep(
     given: &JsOptions,
     slices_left: f64,
 ) -> Result<(), JsError> {
-    let checks = slices_left * slice_checks(o);
+    let per_slice = slice_checks(o);
+    let checks = slices_left * per_slice;
     if checks > MAX_SWEEP_CHECKS {
-        let field = blame(given, &["rays", "torsionStep", "tolerance", "starScanStep"]);
+        let field = if scan_checks(o) > per_slice / 2.0 {
+            blame(given, &["starScanStep", "torsionStep", "rays", "tolerance"])
+        } else {
+            blame(given, &["rays", "torsionStep", "tolerance", "maxTorsion"])
+        };
         return Err(JsError::new(&format!(
             "options.{field}: the sweep would take up to {checks:.3e} pose checks in one call, \
              at most {MAX_SWEEP_CHECKS:.0e}: use new Workspace(...) and step() it, or coarser options"

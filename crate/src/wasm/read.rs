@@ -3,11 +3,11 @@
 //! A JS exception that unwinds through wasm frames skips their epilogues and destructors: the
 //! shadow-stack pointer is never restored, `RefCell` borrow flags stay set, allocations leak, and
 //! after a few hundred such escapes the module corrupts (issue 12). So nothing here calls a JS
-//! function that may throw unless it is imported with `catch` (the exception then arrives as an
-//! `Err`): `typeof` tests and string copies are wasm-bindgen intrinsics that cannot throw;
-//! `Array.isArray` (throws on a revoked Proxy), `ArrayBuffer.isView`, `Object.keys` (runs the
-//! `ownKeys` and `getOwnPropertyDescriptor` traps) and `Reflect.get` (runs getters and `get`
-//! traps) are imported here with `catch`. `getPrototypeOf` and `toString` are never called. What a
+//! function that may throw unless it catches: `typeof` tests and string copies are wasm-bindgen
+//! intrinsics that cannot throw; `Array.isArray` (throws on a revoked Proxy),
+//! `ArrayBuffer.isView`, `Object.keys` (runs the `ownKeys` and `getOwnPropertyDescriptor` traps)
+//! and `Reflect.get` (runs getters and `get` traps) run inside a JS `try` (below), the thrown
+//! value handed back as data. `getPrototypeOf` and `toString` are never called. What a
 //! getter or trap throws becomes `<field>: could not be read: <its message>`, described without
 //! calling into it beyond a caught `Reflect.get(e, "message")`.
 
@@ -30,18 +30,87 @@ const MAX_KEY_SHOWN: u32 = 64;
 /// Longest thrown message quoted in an error.
 const MAX_MESSAGE: usize = 200;
 
-#[wasm_bindgen]
+// The reads that may run user code, each inside a JS `try`: a throw is stashed and a sentinel
+// Symbol returned, so no exception crosses into wasm (wasm-bindgen's own `catch` would do, but it
+// leaks one externref-table slot per caught exception for imports returning a value: ~8 bytes of
+// wasm memory per throw, without bound). `catch` stays declared for what a `try` cannot catch
+// in its own frame (a stack overflow at the call itself).
+#[wasm_bindgen(inline_js = r#"
+const FAILED = Symbol("vertebra: read failed");
+let failure = null;
+const fail = (e) => {
+  failure = { e };
+  return FAILED;
+};
+export function vertebraGet(o, k) {
+  try {
+    return Reflect.get(o, k);
+  } catch (e) {
+    return fail(e);
+  }
+}
+export function vertebraKeys(o) {
+  try {
+    return Object.keys(o);
+  } catch (e) {
+    return fail(e);
+  }
+}
+export function vertebraKind(v) {
+  try {
+    return Array.isArray(v) ? 1 : ArrayBuffer.isView(v) ? 2 : 0;
+  } catch (e) {
+    fail(e);
+    return -1;
+  }
+}
+export function vertebraFailed() {
+  return failure !== null;
+}
+export function vertebraTakeFailure() {
+  const f = failure;
+  failure = null;
+  return f === null ? undefined : f.e;
+}
+"#)]
 extern "C" {
-    #[wasm_bindgen(catch, js_namespace = Reflect, js_name = get)]
-    fn reflect_get(target: &JsValue, key: &JsValue) -> Result<JsValue, JsValue>;
-    #[wasm_bindgen(catch, js_namespace = Reflect, js_name = get)]
-    fn reflect_get_index(target: &JsValue, index: u32) -> Result<JsValue, JsValue>;
-    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
-    fn object_keys(target: &JsValue) -> Result<js_sys::Array, JsValue>;
-    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
-    fn is_array(value: &JsValue) -> Result<bool, JsValue>;
-    #[wasm_bindgen(catch, js_namespace = ArrayBuffer, js_name = isView)]
-    fn is_view(value: &JsValue) -> Result<bool, JsValue>;
+    #[wasm_bindgen(catch, js_name = vertebraGet)]
+    fn js_get(target: &JsValue, key: &JsValue) -> Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = vertebraGet)]
+    fn js_get_index(target: &JsValue, index: u32) -> Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = vertebraKeys)]
+    fn js_keys(target: &JsValue) -> Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = vertebraKind)]
+    fn js_kind(value: &JsValue) -> Result<i32, JsValue>;
+    #[wasm_bindgen(js_name = vertebraFailed)]
+    fn js_failed() -> bool;
+    #[wasm_bindgen(js_name = vertebraTakeFailure)]
+    fn js_take_failure() -> JsValue;
+}
+
+/// `r` with a stashed failure (the sentinel Symbol) as `Err(what was thrown)`.
+fn checked(r: Result<JsValue, JsValue>) -> Result<JsValue, JsValue> {
+    let v = r?;
+    if v.is_symbol() && js_failed() {
+        return Err(js_take_failure());
+    }
+    Ok(v)
+}
+
+fn reflect_get(target: &JsValue, key: &JsValue) -> Result<JsValue, JsValue> {
+    checked(js_get(target, key))
+}
+
+fn reflect_get_index(target: &JsValue, index: u32) -> Result<JsValue, JsValue> {
+    checked(js_get_index(target, index))
+}
+
+/// 1 for an array, 2 for a typed array or DataView, 0 for another object.
+fn kind(value: &JsValue) -> Result<i32, JsValue> {
+    match js_kind(value)? {
+        -1 => Err(js_take_failure()),
+        k => Ok(k),
+    }
 }
 
 /// `value`, argument `arg`, as plain data; the error names the path of what could not be read
@@ -113,13 +182,11 @@ impl Reader {
         if depth >= MAX_DEPTH {
             return Err(self.fail("nested too deeply"));
         }
-        if is_array(v).map_err(|e| self.unreadable(&e))? {
-            return self.array(v, depth, "an array");
+        match kind(v).map_err(|e| self.unreadable(&e))? {
+            1 => self.array(v, depth, "an array"),
+            2 => self.array(v, depth, "a typed array"),
+            _ => self.object(v, depth),
         }
-        if is_view(v).map_err(|e| self.unreadable(&e))? {
-            return self.array(v, depth, "a typed array");
-        }
-        self.object(v, depth)
     }
 
     /// An array or a typed array, entry by entry (a `DataView` has no length: an error).
@@ -149,7 +216,8 @@ impl Reader {
 
     /// An object's own enumerable string keys (`Object.keys`) and their values.
     fn object(&mut self, v: &JsValue, depth: usize) -> Result<Plain, String> {
-        let keys = object_keys(v).map_err(|e| self.unreadable(&e))?;
+        let keys = checked(js_keys(v)).map_err(|e| self.unreadable(&e))?;
+        let keys: js_sys::Array = keys.unchecked_into();
         let n = keys.length();
         if n > MAX_KEYS {
             return Err(self.fail(format_args!(

@@ -32,10 +32,11 @@ function wrapModule(glue) {
   const isClass = (f) =>
     typeof f === "function" && f.prototype && typeof f.prototype.free === "function";
 
+  const a = (name) => (/^[AEIOU]/i.test(name) ? `an ${name}` : `a ${name}`);
   const kind = (x) => {
-    if (x === null) return "null";
-    if (typeof x !== "object" && typeof x !== "function") return `a ${typeof x}`;
-    for (const c of classes.values()) if (c.inner.has(x) || c.freed.has(x)) return `a ${c.name}`;
+    if (x === null || x === undefined) return String(x);
+    if (typeof x !== "object" && typeof x !== "function") return a(typeof x);
+    for (const c of classes.values()) if (c.inner.has(x) || c.freed.has(x)) return a(c.name);
     return typeof x === "function" ? "a function" : "an object that is not a vertebra handle";
   };
 
@@ -69,7 +70,7 @@ function wrapModule(glue) {
         throw new Error(`this: ${name} was freed (${name}.${method}() called after free())`);
       }
       throw new TypeError(
-        `this: ${name}.prototype.${method} called on ${kind(self)}, not on a ${name}`,
+        `this: ${name}.prototype.${method} called on ${kind(self)}, not on ${a(name)}`,
       );
     };
     const wrapper = {
