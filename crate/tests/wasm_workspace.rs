@@ -123,7 +123,7 @@ fn a_slice_crosses_as_the_cores_numbers() {
 fn stepping_equals_the_one_shot_workspace() {
     let (options, core) = small();
     let want = ws::compute_workspace(&Design::default(), &Limits::default(), &core).unwrap();
-    let mut w = wasm::WorkspaceHandle::new(design(), ok(wasm::default_limits()), js(&options))
+    let w = wasm::WorkspaceHandle::new(design(), ok(wasm::default_limits()), js(&options))
         .map_err(JsValue::from)
         .unwrap();
     let mut stepped = Vec::new();

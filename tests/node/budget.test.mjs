@@ -19,15 +19,24 @@ test("computeWorkspace with huge rays throws an Error naming the field, not a tr
     const e = thrown(() => v.computeWorkspace(design, limits, o));
     assert.ok(e instanceof Error && !(e instanceof WebAssembly.RuntimeError), String(e));
     assert.match(e.message, /^options\.(rays|torsionStep): /);
-    assert.match(thrown(() => new v.Workspace(design, limits, o)).message, /^options\.(rays|torsionStep): /);
+    assert.match(
+      thrown(() => new v.Workspace(design, limits, o)).message,
+      /^options\.(rays|torsionStep): /,
+    );
   }
 });
 
 test("options whose one step would run for minutes are refused naming the field", () => {
   for (const tiny of [1e-7, 1e-9]) {
     const o = { rays: 3, tolerance: tiny, starScanStep: tiny, starScanExtent: 2 * Math.PI };
-    assert.match(thrown(() => new v.Workspace(design, limits, o)).message, /^options\.starScanStep: /);
-    assert.match(thrown(() => v.workspaceSlice(design, limits, 0, [0, 0], o)).message, /^options\.starScanStep: /);
+    assert.match(
+      thrown(() => new v.Workspace(design, limits, o)).message,
+      /^options\.starScanStep: /,
+    );
+    assert.match(
+      thrown(() => v.workspaceSlice(design, limits, 0, [0, 0], o)).message,
+      /^options\.starScanStep: /,
+    );
   }
 });
 
@@ -37,10 +46,16 @@ test("a long sweep steps one slice at a time but is not run whole in one call", 
   const first = w.step();
   assert.equal(first.torsion, 0);
   assert.equal(w.progress().slices, 1);
-  assert.match(thrown(() => w.result()).message, /^options\.(starScanStep|torsionStep): .*step\(\)/);
+  assert.match(
+    thrown(() => w.result()).message,
+    /^options\.(starScanStep|torsionStep): .*step\(\)/,
+  );
   assert.notEqual(w.step(), null);
   w.free();
-  assert.match(thrown(() => v.computeWorkspace(design, limits, o)).message, /^options\.(starScanStep|torsionStep): /);
+  assert.match(
+    thrown(() => v.computeWorkspace(design, limits, o)).message,
+    /^options\.(starScanStep|torsionStep): /,
+  );
 });
 
 test("the defaults and the paper's resolution stay within the bounds", () => {

@@ -282,13 +282,22 @@ test(`${THROWING} calls with throwing arguments never escape nor corrupt the mod
       error = e;
     }
     const where = `call ${i}: ${name}, ${argNames[k]} at [${path}] is a ${kind}`;
-    assert.ok(error instanceof Error, `${where}: ${error === null ? "returned" : `threw ${typeof error}`}`);
+    assert.ok(
+      error instanceof Error,
+      `${where}: ${error === null ? "returned" : `threw ${typeof error}`}`,
+    );
     assert.ok(!(error instanceof WebAssembly.RuntimeError), `${where}: trap ${error.message}`);
     assert.match(error.message, new RegExp(`^${argNames[k]}[.\\[:]`), where);
-    assert.doesNotMatch(error.message, /[\n\r\u001b]/, where);
+    assert.ok(
+      ![...error.message].some((c) => c.charCodeAt(0) < 32),
+      `${where}: a control character`,
+    );
     seen.add(`${name}/${kind}`);
   }
-  assert.ok(seen.size >= Math.min(THROWING, calls.length * kinds.length) * 0.9, `${seen.size} pairs`);
+  assert.ok(
+    seen.size >= Math.min(THROWING, calls.length * kinds.length) * 0.9,
+    `${seen.size} pairs`,
+  );
   // Exactly as before, handles still usable (none left borrowed), memory bounded.
   assert.deepEqual(v.inverseKinematics(design, limits, ypr), before);
   assert.deepEqual(handles.d.inverseKinematics(limits, ypr), before);
@@ -296,7 +305,9 @@ test(`${THROWING} calls with throwing arguments never escape nor corrupt the mod
   assert.equal(handles.e.frame(0.2).vertebrae, 10);
   for (const h of Object.values(handles)) h.free();
   const memory = v.memoryBytes();
-  console.log(`# ${THROWING} throwing calls: wasm memory ${memoryAfterWarmUp} B after warm-up, ${memory} B after`);
+  console.log(
+    `# ${THROWING} throwing calls: wasm memory ${memoryAfterWarmUp} B after warm-up, ${memory} B after`,
+  );
   assert.ok(memory <= MEMORY_CEILING, `wasm memory ${memory} B over ${MEMORY_CEILING}`);
   assert.ok(memory - memoryAfterWarmUp <= 1024 * 1024, `grew ${memory - memoryAfterWarmUp} B`);
 });

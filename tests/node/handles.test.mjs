@@ -21,15 +21,30 @@ test("methods called on a foreign `this` throw a TypeError naming the class", ()
   const d = new v.Design(design);
   const w = new v.Workspace(design, limits, small);
   const e = new v.Eel(design, limits);
-  throwsType(() => v.Design.prototype.free.call(w), /^this: Design\.prototype\.free called on a Workspace, not on a Design$/);
-  throwsType(() => v.Design.prototype.spec.call(w), /^this: Design\.prototype\.spec called on a Workspace/);
-  throwsType(() => v.Design.prototype.inverseKinematics.call(e, limits, ypr), /on an Eel, not on a Design/);
-  throwsType(() => v.Workspace.prototype.step.call({ __wbg_ptr: 2 ** 31 }), /^this: Workspace\.prototype\.step called on an object that is not a vertebra handle/);
+  throwsType(
+    () => v.Design.prototype.free.call(w),
+    /^this: Design\.prototype\.free called on a Workspace, not on a Design$/,
+  );
+  throwsType(
+    () => v.Design.prototype.spec.call(w),
+    /^this: Design\.prototype\.spec called on a Workspace/,
+  );
+  throwsType(
+    () => v.Design.prototype.inverseKinematics.call(e, limits, ypr),
+    /on an Eel, not on a Design/,
+  );
+  throwsType(
+    () => v.Workspace.prototype.step.call({ __wbg_ptr: 2 ** 31 }),
+    /^this: Workspace\.prototype\.step called on an object that is not a vertebra handle/,
+  );
   throwsType(() => v.Workspace.prototype.step.call(d), /called on a Design/);
   throwsType(() => v.Workspace.prototype.free.call(e), /called on an Eel/);
   throwsType(() => v.Eel.prototype.frame.call(undefined, 0), /called on undefined, not on an Eel/);
   throwsType(() => v.Design.prototype.spec.call(new Proxy({}, {})), /not a vertebra handle/);
-  throwsType(() => v.Design.prototype.spec.call(Object.create(v.Design.prototype)), /not a vertebra handle/);
+  throwsType(
+    () => v.Design.prototype.spec.call(Object.create(v.Design.prototype)),
+    /not a vertebra handle/,
+  );
   // Nothing was freed or corrupted: each handle still answers.
   assert.equal(d.spec().legs.length, 2);
   assert.notEqual(w.step(), null);
@@ -73,7 +88,10 @@ test("after calls whose arguments throw, handles are not left borrowed", () => {
   assert.notEqual(w.step(), null);
   assert.equal(w.progress().slices, 1);
   assert.equal(e.frame(0.1).vertebrae, 10);
-  assert.equal(d.inverseKinematics(limits, ypr).length, v.inverseKinematics(design, limits, ypr).length);
+  assert.equal(
+    d.inverseKinematics(limits, ypr).length,
+    v.inverseKinematics(design, limits, ypr).length,
+  );
   for (const h of [d, w, e]) h.free();
   const h = new v.Design(design);
   h.free();
@@ -90,7 +108,10 @@ test("a call made from inside an argument's getter is refused, and nothing break
     },
   };
   const e = thrown(() => v.inverseKinematics(design, limits, reentrant));
-  assert.match(e.message, /^ypr\.roll: could not be read: inverseKinematics: called from inside inverseKinematics/);
+  assert.match(
+    e.message,
+    /^ypr\.roll: could not be read: inverseKinematics: called from inside inverseKinematics/,
+  );
   // A getter that frees the handle whose method is reading it.
   const surface = new Proxy(
     {},
@@ -101,7 +122,10 @@ test("a call made from inside an argument's getter is refused, and nothing break
       },
     },
   );
-  assert.match(thrown(() => w.mesh(surface)).message, /^surface: could not be read: Workspace\.free: called from inside Workspace\.mesh/);
+  assert.match(
+    thrown(() => w.mesh(surface)).message,
+    /^surface: could not be read: Workspace\.free: called from inside Workspace\.mesh/,
+  );
   assert.notEqual(w.step(), null);
   w.free();
   assert.equal(v.inverseKinematics(design, limits, ypr).length > 0, true);

@@ -4,7 +4,8 @@ import assert from "node:assert/strict";
 import { test } from "node:test";
 import { declarations, vertebra as v } from "./helpers.mjs";
 
-// Exports this suite exercises (kinematics.test, workspace.test, errors.test, fuzz.test), plus
+// Exports this suite exercises (kinematics.test, workspace.test, errors.test, fuzz.test,
+// handles.test, budget.test, ranges.test), plus
 // those other suites own (swim.test).
 const covered = new Set([
   "presetNames",
@@ -29,6 +30,7 @@ const covered = new Set([
   "computeWorkspace",
   "Workspace",
   "torsionMap",
+  "memoryBytes",
   "start",
 ]);
 
@@ -82,4 +84,29 @@ test("the .d.ts types every export, generated from the Rust types", () => {
   assert.match(dts, /boundBy: Uint8Array;/);
   assert.match(dts, /indices: Uint32Array;/);
   assert.match(dts, /step\(\): SliceData \| null;/);
+});
+
+test("the package's entry is the brand-checked wrapper over the glue, for node and the web", async () => {
+  const { readFileSync } = await import("node:fs");
+  const root = new URL("../../", import.meta.url);
+  for (const dir of ["crate/pkg-node", "crate/pkg-web"]) {
+    const pkg = JSON.parse(readFileSync(new URL(`${dir}/package.json`, root), "utf8"));
+    assert.equal(pkg.main, "vertebra.js");
+    assert.equal(pkg.types, "vertebra.d.ts");
+    assert.ok(pkg.files.includes("vertebra_glue.js"));
+    const entry = readFileSync(new URL(`${dir}/${pkg.main}`, root), "utf8");
+    assert.match(entry, /function wrapModule\(glue\)/);
+  }
+  const web = await import(new URL("crate/pkg-web/vertebra.js", root).href);
+  web.initSync({ module: readFileSync(new URL("crate/pkg-web/vertebra_bg.wasm", root)) });
+  assert.deepEqual(
+    Object.keys(web)
+      .filter((k) => !["default", "initSync"].includes(k))
+      .sort(),
+    Object.keys(v).sort(),
+  );
+  const d = new web.Design(web.presetDesign("parallel-axes"));
+  assert.throws(() => web.Design.prototype.spec.call({}), TypeError);
+  d.free();
+  assert.throws(() => d.spec(), /Design was freed/);
 });

@@ -12,17 +12,30 @@ const defaults = v.defaultWorkspaceOptions();
 
 // How each type is passed to the API: the argument's name and a call that validates it.
 const probes = {
-  WorkspaceOptions: ["options", (o) => new v.Workspace(design, limits, { rays: 3, torsionStep: Math.PI, ...o }).free()],
+  WorkspaceOptions: [
+    "options",
+    (o) => new v.Workspace(design, limits, { rays: 3, torsionStep: Math.PI, ...o }).free(),
+  ],
   MapOptions: ["options", (o) => v.torsionMap(design, limits, 0, { resolution: 1, ...o })],
   Limits: ["limits", (o) => v.checkPose(design, o, v.homeOrientation(design), [0, 0, Math.PI / 4])],
   Gait: ["gait", (o) => new v.Eel(design, limits, o).free()],
   Body: ["body", (o) => new v.Eel(design, limits, {}, o).free()],
-  SwimOptions: ["options", (o) => v.swim(design, limits, {}, { vertebrae: 1 }, { duration: 0.01, rate: 1, ...o })],
+  SwimOptions: [
+    "options",
+    (o) => v.swim(design, limits, {}, { vertebrae: 1 }, { duration: 0.01, rate: 1, ...o }),
+  ],
 };
 
 // Fields that must be found with a range (so the test cannot pass on an empty parse).
 const expected = {
-  WorkspaceOptions: ["torsionStep", "rays", "tolerance", "starScanStep", "starScanExtent", "maxTorsion"],
+  WorkspaceOptions: [
+    "torsionStep",
+    "rays",
+    "tolerance",
+    "starScanStep",
+    "starScanExtent",
+    "maxTorsion",
+  ],
   MapOptions: ["resolution", "extent"],
   Limits: ["coneLimit", "rodClearance", "singularityMargin"],
   Gait: ["frequency", "wavelength", "tailAmplitude", "envelopeGrowth", "divePitch"],
@@ -81,7 +94,11 @@ function documentedRanges() {
 test("the .d.ts ranges are the ranges the API enforces", () => {
   const ranges = documentedRanges();
   for (const [type, fields] of Object.entries(expected)) {
-    assert.deepEqual(Object.keys(ranges[type] ?? {}).sort(), [...fields].sort(), `${type}'s documented ranges`);
+    assert.deepEqual(
+      Object.keys(ranges[type] ?? {}).sort(),
+      [...fields].sort(),
+      `${type}'s documented ranges`,
+    );
   }
   let probed = 0;
   for (const [type, fields] of Object.entries(ranges)) {
@@ -132,6 +149,8 @@ test("{tolerance: 0.1} alone is accepted (the star-scan step's default follows i
   const w = v.computeWorkspace(design, limits, { tolerance: 0.1, rays: 8, torsionStep: 0.5 });
   assert.ok(w.slices.length > 0);
   assert.equal(w.options.starScanStep, 0.1);
-  const e = thrown(() => v.computeWorkspace(design, limits, { tolerance: 0.1, starScanStep: 0.05 }));
+  const e = thrown(() =>
+    v.computeWorkspace(design, limits, { tolerance: 0.1, starScanStep: 0.05 }),
+  );
   assert.match(e.message, /^options\.starScanStep:/);
 });

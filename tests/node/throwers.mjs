@@ -8,12 +8,48 @@ const boom = () => new Error("boom");
 /** Each kind makes a fresh value whose reading throws (or, for `getPrototypeOf`, runs a trap the
  * module must never call; its target has an unknown key, so the call still fails). */
 export const throwingKinds = {
-  ownKeys: () => new Proxy({ a: 1 }, { ownKeys: () => { throw boom(); } }),
-  get: () => new Proxy({ a: 1 }, { get: () => { throw boom(); } }),
+  ownKeys: () =>
+    new Proxy(
+      { a: 1 },
+      {
+        ownKeys: () => {
+          throw boom();
+        },
+      },
+    ),
+  get: () =>
+    new Proxy(
+      { a: 1 },
+      {
+        get: () => {
+          throw boom();
+        },
+      },
+    ),
   getOwnPropertyDescriptor: () =>
-    new Proxy({ a: 1 }, { getOwnPropertyDescriptor: () => { throw boom(); } }),
-  getPrototypeOf: () => new Proxy({ bogus: 1 }, { getPrototypeOf: () => { throw boom(); } }),
-  arrayGet: () => new Proxy([0, 0, 0], { get: () => { throw boom(); } }),
+    new Proxy(
+      { a: 1 },
+      {
+        getOwnPropertyDescriptor: () => {
+          throw boom();
+        },
+      },
+    ),
+  getPrototypeOf: () =>
+    new Proxy(
+      { bogus: 1 },
+      {
+        getPrototypeOf: () => {
+          throw boom();
+        },
+      },
+    ),
+  arrayGet: () =>
+    new Proxy([0, 0, 0], {
+      get: () => {
+        throw boom();
+      },
+    }),
   revoked: () => {
     const r = Proxy.revocable({}, {});
     r.revoke();
@@ -69,26 +105,101 @@ export function exportCalls(handles) {
     ["tiltTorsionToYpr", ["design", "tt"], [design, tt], (a) => v.tiltTorsionToYpr(...a)],
     ["yprToQuaternion", ["ypr"], [ypr], (a) => v.yprToQuaternion(...a)],
     ["quaternionToYpr", ["q"], [{ w: 1, x: 0, y: 0, z: 0 }], (a) => v.quaternionToYpr(...a)],
-    ["inverseKinematics", ["design", "limits", "ypr"], [design, limits, ypr], (a) => v.inverseKinematics(...a)],
-    ["directKinematics", ["design", "limits", "theta"], [design, limits, theta], (a) => v.directKinematics(...a)],
-    ["jacobians", ["design", "limits", "ypr", "theta"], [design, limits, ypr, theta], (a) => v.jacobians(...a)],
-    ["checkPose", ["design", "limits", "ypr", "theta"], [design, limits, ypr, theta], (a) => v.checkPose(...a)],
+    [
+      "inverseKinematics",
+      ["design", "limits", "ypr"],
+      [design, limits, ypr],
+      (a) => v.inverseKinematics(...a),
+    ],
+    [
+      "directKinematics",
+      ["design", "limits", "theta"],
+      [design, limits, theta],
+      (a) => v.directKinematics(...a),
+    ],
+    [
+      "jacobians",
+      ["design", "limits", "ypr", "theta"],
+      [design, limits, ypr, theta],
+      (a) => v.jacobians(...a),
+    ],
+    [
+      "checkPose",
+      ["design", "limits", "ypr", "theta"],
+      [design, limits, ypr, theta],
+      (a) => v.checkPose(...a),
+    ],
     ["poseGeometry", ["design", "ypr", "theta"], [design, ypr, theta], (a) => v.poseGeometry(...a)],
-    ["workspaceSlice", ["design", "limits", "torsion", "center", "options"], [design, limits, 0, [0, 0], small], (a) => v.workspaceSlice(...a)],
-    ["computeWorkspace", ["design", "limits", "options"], [design, limits, small], (a) => v.computeWorkspace(...a)],
-    ["torsionMap", ["design", "limits", "torsion", "options"], [design, limits, 0, { resolution: 2 }], (a) => v.torsionMap(...a)],
-    ["swim", ["design", "limits", "gait", "body", "options"], [design, limits, {}, { vertebrae: 2 }, { duration: 0.02 }], (a) => v.swim(...a)],
-    ["swimFrame", ["design", "limits", "gait", "body", "t"], [design, limits, {}, {}, 0.1], (a) => v.swimFrame(...a)],
+    [
+      "workspaceSlice",
+      ["design", "limits", "torsion", "center", "options"],
+      [design, limits, 0, [0, 0], small],
+      (a) => v.workspaceSlice(...a),
+    ],
+    [
+      "computeWorkspace",
+      ["design", "limits", "options"],
+      [design, limits, small],
+      (a) => v.computeWorkspace(...a),
+    ],
+    [
+      "torsionMap",
+      ["design", "limits", "torsion", "options"],
+      [design, limits, 0, { resolution: 2 }],
+      (a) => v.torsionMap(...a),
+    ],
+    [
+      "swim",
+      ["design", "limits", "gait", "body", "options"],
+      [design, limits, {}, { vertebrae: 2 }, { duration: 0.02 }],
+      (a) => v.swim(...a),
+    ],
+    [
+      "swimFrame",
+      ["design", "limits", "gait", "body", "t"],
+      [design, limits, {}, {}, 0.1],
+      (a) => v.swimFrame(...a),
+    ],
     ["new Design", ["design"], [design], (a) => new v.Design(...a).free()],
     ["Design.preset", ["name"], ["parallel-axes"], (a) => v.Design.preset(...a).free()],
-    ["new Workspace", ["design", "limits", "options"], [design, limits, small], (a) => new v.Workspace(...a).free()],
-    ["new Eel", ["design", "limits", "gait", "body"], [design, limits, {}, {}], (a) => new v.Eel(...a).free()],
+    [
+      "new Workspace",
+      ["design", "limits", "options"],
+      [design, limits, small],
+      (a) => new v.Workspace(...a).free(),
+    ],
+    [
+      "new Eel",
+      ["design", "limits", "gait", "body"],
+      [design, limits, {}, {}],
+      (a) => new v.Eel(...a).free(),
+    ],
     ["Design.yprToTiltTorsion", ["ypr"], [ypr], (a) => d.yprToTiltTorsion(...a)],
     ["Design.tiltTorsionToYpr", ["tt"], [tt], (a) => d.tiltTorsionToYpr(...a)],
-    ["Design.inverseKinematics", ["limits", "ypr"], [limits, ypr], (a) => d.inverseKinematics(...a)],
-    ["Design.directKinematics", ["limits", "theta"], [limits, theta], (a) => d.directKinematics(...a)],
-    ["Design.jacobians", ["limits", "ypr", "theta"], [limits, ypr, theta], (a) => d.jacobians(...a)],
-    ["Design.checkPose", ["limits", "ypr", "theta"], [limits, ypr, theta], (a) => d.checkPose(...a)],
+    [
+      "Design.inverseKinematics",
+      ["limits", "ypr"],
+      [limits, ypr],
+      (a) => d.inverseKinematics(...a),
+    ],
+    [
+      "Design.directKinematics",
+      ["limits", "theta"],
+      [limits, theta],
+      (a) => d.directKinematics(...a),
+    ],
+    [
+      "Design.jacobians",
+      ["limits", "ypr", "theta"],
+      [limits, ypr, theta],
+      (a) => d.jacobians(...a),
+    ],
+    [
+      "Design.checkPose",
+      ["limits", "ypr", "theta"],
+      [limits, ypr, theta],
+      (a) => d.checkPose(...a),
+    ],
     ["Design.poseGeometry", ["ypr", "theta"], [ypr, theta], (a) => d.poseGeometry(...a)],
     ["Workspace.mesh", ["surface"], ["workspace"], (a) => w.mesh(...a)],
     ["Workspace.stl", ["surface", "name"], ["workspace", "x"], (a) => w.stl(...a)],
@@ -120,5 +231,8 @@ export function leafPaths(value, prefix = []) {
   if (value === null || typeof value !== "object") return [prefix];
   const keys = Object.keys(value);
   if (keys.length === 0) return [prefix];
-  return [prefix, ...keys.flatMap((k) => leafPaths(value[k], [...prefix, Array.isArray(value) ? Number(k) : k]))];
+  return [
+    prefix,
+    ...keys.flatMap((k) => leafPaths(value[k], [...prefix, Array.isArray(value) ? Number(k) : k])),
+  ];
 }

@@ -28,7 +28,8 @@ pub const MAX_POINTS: f64 = 2e6;
 pub fn slice_checks(o: &ws::WorkspaceOptions) -> f64 {
     let n = o.rays as f64;
     let tol = o.tolerance;
-    let per_ray = 361.0 + (8.0 * PI / tol).log2() + 2.0 + 2.0 * (3.0 * (2.0 * PI / tol).log2() + 3.0);
+    let per_ray =
+        361.0 + (8.0 * PI / tol).log2() + 2.0 + 2.0 * (3.0 * (2.0 * PI / tol).log2() + 3.0);
     1.0 + n * per_ray + scan_checks(o)
 }
 

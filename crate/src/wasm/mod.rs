@@ -26,8 +26,8 @@ pub use swim::*;
 pub use workspace::*;
 
 use crate::VertebraError;
-use serde::de::DeserializeOwned;
 use plain::Plain;
+use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 

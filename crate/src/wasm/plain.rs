@@ -57,7 +57,10 @@ impl de::Error for PlainError {
 
     fn unknown_field(field: &str, expected: &'static [&'static str]) -> Self {
         let _ = field; // the path ends with it
-        PlainError(format!("unknown field, expected one of {}", expected.join(", ")))
+        PlainError(format!(
+            "unknown field, expected one of {}",
+            expected.join(", ")
+        ))
     }
 
     // JS words for JS values: "number 1.5", "null or undefined", "array", "object".
@@ -111,7 +114,10 @@ impl<'de> MapAccess<'de> for Map<'de> {
             None => Ok(None),
         }
     }
-    fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, PlainError> {
+    fn next_value_seed<V: DeserializeSeed<'de>>(
+        &mut self,
+        seed: V,
+    ) -> Result<V::Value, PlainError> {
         match self.value.take() {
             Some(v) => seed.deserialize(v),
             None => Err(de::Error::custom("a value without its key")),

@@ -191,7 +191,8 @@ impl Reader {
 
     /// An array or a typed array, entry by entry (a `DataView` has no length: an error).
     fn array(&mut self, v: &JsValue, depth: usize, kind: &str) -> Result<Plain, String> {
-        let length = reflect_get(v, &JsValue::from_str("length")).map_err(|e| self.unreadable(&e))?;
+        let length =
+            reflect_get(v, &JsValue::from_str("length")).map_err(|e| self.unreadable(&e))?;
         let n = match length.as_f64() {
             Some(n) if n >= 0.0 && n.fract() == 0.0 => n,
             _ => return Ok(Plain::Other("DataView")),

@@ -142,7 +142,7 @@ pub struct Limits {
     #[tsify(optional)]
     #[serde(default, deserialize_with = "present")]
     pub cone_limit: Option<f64>,
-    /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance; any finite number.
+    /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance; every finite number.
     #[tsify(optional)]
     #[serde(default, deserialize_with = "present")]
     pub base_clearance: Option<f64>,

@@ -2,14 +2,14 @@
 //! `Workspace` a page or worker steps through (progress, cancel by dropping it), the joint
 //! space, closed meshes with STL/OBJ text, and torsion-plane maps. Bulk data is typed arrays.
 
+use super::plain::Plain;
 use super::workspace_types::{
     MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
 };
-use super::plain::Plain;
 use super::{budget, core_error, number, parse, to_js};
-use std::cell::{RefCell, RefMut};
 use crate::workspace::{self as ws, WorkspaceBuilder};
 use js_sys::Float64Array;
+use std::cell::{RefCell, RefMut};
 use wasm_bindgen::prelude::*;
 
 /// `options`, where `undefined` or `null` means every default.
@@ -208,11 +208,15 @@ impl WorkspaceHandle {
     }
 
     /// True once every slice is computed.
-    pub fn done(&self) -> Result<bool, JsError> {
-        Ok(match &self.state()?.builder {
-            Some(b) => b.progress().done,
-            None => true,
-        })
+    pub fn done(&self) -> bool {
+        // Busy (only from inside one of its own calls) means not done.
+        match self.state.try_borrow() {
+            Ok(s) => match &s.builder {
+                Some(b) => b.progress().done,
+                None => true,
+            },
+            Err(_) => false,
+        }
     }
 
     /// The whole workspace (finishing the sweep first): slices by increasing torsion, torsion
