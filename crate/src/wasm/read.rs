@@ -56,9 +56,26 @@ export function vertebraKeys(o) {
     return fail(e);
   }
 }
-export function vertebraKind(v) {
+export function vertebraType(v) {
+  switch (typeof v) {
+    case "undefined":
+      return 0;
+    case "boolean":
+      return 2;
+    case "number":
+      return 3;
+    case "string":
+      return 4;
+    case "symbol":
+      return 5;
+    case "bigint":
+      return 6;
+    case "function":
+      return 7;
+  }
+  if (v === null) return 1;
   try {
-    return Array.isArray(v) ? 1 : ArrayBuffer.isView(v) ? 2 : 0;
+    return Array.isArray(v) ? 8 : ArrayBuffer.isView(v) ? 9 : 10;
   } catch (e) {
     fail(e);
     return -1;
@@ -80,8 +97,8 @@ extern "C" {
     fn js_get_index(target: &JsValue, index: u32) -> Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = vertebraKeys)]
     fn js_keys(target: &JsValue) -> Result<JsValue, JsValue>;
-    #[wasm_bindgen(catch, js_name = vertebraKind)]
-    fn js_kind(value: &JsValue) -> Result<i32, JsValue>;
+    #[wasm_bindgen(catch, js_name = vertebraType)]
+    fn js_type(value: &JsValue) -> Result<i32, JsValue>;
     #[wasm_bindgen(js_name = vertebraFailed)]
     fn js_failed() -> bool;
     #[wasm_bindgen(js_name = vertebraTakeFailure)]
@@ -105,9 +122,10 @@ fn reflect_get_index(target: &JsValue, index: u32) -> Result<JsValue, JsValue> {
     checked(js_get_index(target, index))
 }
 
-/// 1 for an array, 2 for a typed array or DataView, 0 for another object.
-fn kind(value: &JsValue) -> Result<i32, JsValue> {
-    match js_kind(value)? {
+/// The type of a value, in one call: 0 undefined, 1 null, 2 boolean, 3 number, 4 string,
+/// 5 symbol, 6 bigint, 7 function, 8 array, 9 typed array or DataView, 10 another object.
+fn type_of(value: &JsValue) -> Result<i32, JsValue> {
+    match js_type(value)? {
         -1 => Err(js_take_failure()),
         k => Ok(k),
     }
@@ -145,48 +163,32 @@ impl Reader {
                 "the argument is too big (more than {MAX_VALUES} values)"
             )));
         }
-        if v.is_undefined() {
-            return Ok(Plain::Undefined);
-        }
-        if v.is_null() {
-            return Ok(Plain::Null);
-        }
-        if let Some(b) = v.as_bool() {
-            return Ok(Plain::Bool(b));
-        }
-        if let Some(x) = v.as_f64() {
-            return Ok(Plain::Number(x));
-        }
-        if v.is_string() {
-            let s: &js_sys::JsString = v.unchecked_ref();
-            let n = s.length();
-            if n > MAX_STRING {
-                return Err(self.fail(format_args!(
-                    "a string of {n} characters is too long (at most {MAX_STRING})"
-                )));
-            }
-            return Ok(Plain::String(v.as_string().unwrap_or_default()));
-        }
-        if v.is_symbol() {
-            return Ok(Plain::Other("symbol"));
-        }
-        if v.is_bigint() {
-            return Ok(Plain::Other("bigint"));
-        }
-        if v.is_function() {
-            return Ok(Plain::Other("function"));
-        }
-        if !v.is_object() {
-            return Ok(Plain::Other("value of unknown type"));
-        }
-        if depth >= MAX_DEPTH {
+        let t = type_of(v).map_err(|e| self.unreadable(&e))?;
+        if t >= 8 && depth >= MAX_DEPTH {
             return Err(self.fail("nested too deeply"));
         }
-        match kind(v).map_err(|e| self.unreadable(&e))? {
-            1 => self.array(v, depth, "an array"),
-            2 => self.array(v, depth, "a typed array"),
-            _ => self.object(v, depth),
-        }
+        Ok(match t {
+            0 => Plain::Undefined,
+            1 => Plain::Null,
+            2 => Plain::Bool(v.as_bool().unwrap_or_default()),
+            3 => Plain::Number(v.as_f64().unwrap_or(f64::NAN)),
+            4 => {
+                let s: &js_sys::JsString = v.unchecked_ref();
+                let n = s.length();
+                if n > MAX_STRING {
+                    return Err(self.fail(format_args!(
+                        "a string of {n} characters is too long (at most {MAX_STRING})"
+                    )));
+                }
+                Plain::String(v.as_string().unwrap_or_default())
+            }
+            5 => Plain::Other("symbol"),
+            6 => Plain::Other("bigint"),
+            7 => Plain::Other("function"),
+            8 => return self.array(v, depth, "an array"),
+            9 => return self.array(v, depth, "a typed array"),
+            _ => return self.object(v, depth),
+        })
     }
 
     /// An array or a typed array, entry by entry (a `DataView` has no length: an error).
