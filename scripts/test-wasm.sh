@@ -2,7 +2,8 @@
 # The wasm test suite: build both packages (scripts/build-wasm.sh, with the size check), run the
 # Rust tests inside wasm under node (`wasm-pack test --node crate`: the shared vectors, the core
 # tests aliased to wasm_bindgen_test, and the binding's own tests), then the node suite that
-# imports crate/pkg-node as a user would (`node --test tests/node`).
+# imports crate/pkg-node as a user would (`node --test tests/node`). The throwing-argument fuzz
+# runs a bounded slice (10⁴ calls); VERTEBRA_FUZZ_THROWING=1000000 runs the full issue-12 count.
 # Tools missing? run scripts/setup.sh first (it installs only what is absent).
 set -euo pipefail
 cd "$(dirname "$0")/.."
