@@ -213,7 +213,7 @@ fn cos_pitch_points(design: &Design, torsion: f64, options: &MapOptions) -> Vec<
 /// ```
 /// use vertebra::{workspace::{singular_loci, MapOptions}, Design, Limits, TiltTorsion};
 /// let d = Design::default();
-/// let o = MapOptions { resolution: 41, extent: 1.6, center: [0.0, 0.0] };
+/// let o = MapOptions { resolution: 41, extent: 1.6, ..Default::default() };
 /// let loci = singular_loci(&d, &Limits::default(), 0.0, &o).unwrap();
 /// // x_m is vertical at tilt 90° (the presets' home has x_m horizontal).
 /// assert_eq!(loci.cos_pitch.len(), 2);
@@ -233,13 +233,15 @@ pub fn singular_loci(
     let home = design.home_rotation();
     let rotation = |p: [f64; 2]| TiltTorsion::from_polar(p[0], p[1], torsion).to_rotation(&home);
     let n = options.resolution;
-    let nodes: Vec<Rotation> = (0..n * n)
-        .map(|k| rotation(options.cell_center(k % n, k / n)))
-        .collect();
+    // One value per grid node, computed on the fly: storing the node rotations would hold
+    // 72 bytes a node (72 MB at resolution 1000) where the values need 8.
+    let node = |k: usize| rotation(options.cell_center(k % n, k / n));
     let det_f = |p: [f64; 2]| det_a(design, &checker, &rotation(p));
-    let det_values: Vec<f64> = nodes.iter().map(|r| det_a(design, &checker, r)).collect();
+    let det_values: Vec<f64> = (0..n * n)
+        .map(|k| det_a(design, &checker, &node(k)))
+        .collect();
     let det_b = [0, 1].map(|i| {
-        let values: Vec<f64> = nodes.iter().map(|r| reach(design, i, r)).collect();
+        let values: Vec<f64> = (0..n * n).map(|k| reach(design, i, &node(k))).collect();
         contour(&options, &values, &|p| reach(design, i, &rotation(p)))
     });
     Ok(SingularLoci {
