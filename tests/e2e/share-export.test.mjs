@@ -162,18 +162,39 @@ test("CSV, JSON, STL and OBJ record their parameters and equal the core's from t
     const name = `vertebra_${surface}`;
     assert.ok(first.startsWith(`solid ${name} {`), first.slice(0, 60));
     const recorded = JSON.parse(first.slice(`solid ${name} `.length));
-    assert.deepEqual(noLink(recorded), noLink(p));
+    const { units, ...params } = recorded;
+    assert.match(units, /^units: degrees/);
+    assert.deepEqual(noLink(params), noLink(p));
     // The link is the state at export time: it opens the tab of the surface exported.
     assert.equal(new URL(recorded.link).searchParams.get("tab"), surface);
-    // The facets are the core's, byte for byte; a standard reader (three.js) parses the file.
-    assert.equal(rest.join("\n"), handle.stl(surface, name).split("\n").slice(1).join("\n"));
-    const geometry = new STLLoader().parse(new TextEncoder().encode(stl).buffer);
+    // The facets are the core's mesh in degrees (issue 10: one unit across the downloads); a
+    // standard reader (three.js) parses the file.
     const mesh = handle.mesh(surface);
+    const facetVertices = rest.filter((l) => l.trim().startsWith("vertex "));
+    assert.equal(facetVertices.length, mesh.indices.length);
+    facetVertices.forEach((line, k) => {
+      const xyz = line.trim().split(/\s+/).slice(1).map(Number);
+      const i = mesh.indices[k];
+      for (let c = 0; c < 3; c++)
+        assert.ok(Math.abs(xyz[c] - (mesh.positions[3 * i + c] * 180) / Math.PI) < 1e-9);
+    });
+    const geometry = new STLLoader().parse(new TextEncoder().encode(stl).buffer);
     assert.equal(geometry.attributes.position.count, mesh.indices.length);
     const obj = (await grab(page, "#export-obj")).bytes.toString("utf8");
     const [comment, ...body] = obj.split("\n");
     assert.deepEqual(JSON.parse(comment.slice(comment.indexOf("parameters: ") + 12)), recorded);
-    assert.equal(body.join("\n"), handle.obj(surface));
+    const core = handle.obj(surface).split("\n");
+    assert.equal(body.length, core.length);
+    body.forEach((line, k) => {
+      if (!line.startsWith("v ")) {
+        assert.equal(line, core[k]);
+        return;
+      }
+      const ours = line.slice(2).split(" ").map(Number);
+      const theirs = core[k].slice(2).split(" ").map(Number);
+      for (let c = 0; c < 3; c++)
+        assert.ok(Math.abs(ours[c] - (theirs[c] * 180) / Math.PI) < 1e-9, `${line} vs ${core[k]}`);
+    });
   }
   handle.free();
   assert.deepEqual(problems, []);

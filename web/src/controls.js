@@ -1,6 +1,11 @@
 // Labelled slider + number pairs (keyboard operable; the number box accepts typed values).
 
-const fmt = (x, digits = 1) => (Number.isFinite(x) ? x.toFixed(digits) : "—");
+/** x with `digits` decimals; never "-0.00" (a value that rounds to zero is written 0.00). */
+const fmt = (x, digits = 1) => {
+  if (!Number.isFinite(x)) return "—";
+  const s = x.toFixed(digits);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+};
 
 export class SliderRow {
   constructor(parent, { id, label, min, max, step, unit = "°", title = "" }) {
@@ -52,7 +57,7 @@ export class SliderRow {
   set(value, digits = 2) {
     if (!Number.isFinite(value)) return;
     this.range.value = String(value);
-    this.number.value = value.toFixed(digits);
+    this.number.value = fmt(value, digits);
   }
 
   get value() {

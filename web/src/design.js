@@ -4,6 +4,7 @@
 
 import GUI from "lil-gui";
 import "lil-gui.css";
+import { LIMITS_PRESETS } from "./kinematics.js";
 
 const AXES = ["x", "y", "z"];
 
@@ -58,9 +59,19 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
     });
 
   const lim = gui.addFolder("Limits");
+  // The named limit sets (the CLI's --limits): the paper's prototype is one choice away.
+  const preset = { limits: kin.limitsPresetName() };
+  const presetLimits = lim
+    .add(preset, "limits", [...LIMITS_PRESETS, "custom"])
+    .name("limits preset")
+    .onChange((name) => {
+      if (name !== "custom") resetLimits(kin.limitsPresetUi(name));
+    });
   const applyLimits = (finish) => () => {
     try {
       kin.useLimits(limits);
+      preset.limits = kin.limitsPresetName();
+      presetLimits.updateDisplay();
       report(null);
       onLive("limits");
       if (finish) onFinish("limits");
@@ -86,6 +97,14 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
     applyLimits(true)();
   };
   lim.add({ reset: () => resetLimits(kin.defaultLimitsUi()) }, "reset").name("default limits");
+  /** Sets a limits preset from elsewhere (the figures menu), as if chosen here. */
+  app.setLimitsPreset = (name) => {
+    if (kin.limitsPresetName() === name) return false;
+    preset.limits = name;
+    presetLimits.updateDisplay();
+    resetLimits(kin.limitsPresetUi(name));
+    return true;
+  };
 
   const legsFolder = gui.addFolder("Custom design (unit mechanism)").close();
   const applyDesign = (finish) => () => {

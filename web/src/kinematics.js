@@ -11,6 +11,9 @@ const DEG = Math.PI / 180;
 export const toRad = (deg) => deg * DEG;
 export const toDeg = (rad) => rad / DEG;
 
+/** The named limit sets (the core's `Limits::default` and `Limits::paper_prototype`). */
+export const LIMITS_PRESETS = ["default", "paper-prototype"];
+
 /** Loads and instantiates the wasm module once; resolves to a {@link Kinematics}. */
 let ready = null;
 export function loadKinematics() {
@@ -177,6 +180,25 @@ export class Kinematics {
 
   defaultLimitsUi() {
     return limitsToUi(wasm.defaultLimits());
+  }
+
+  /** The limits of a named preset ("default" or "paper-prototype", the CLI's `--limits`). */
+  limitsPresetUi(name) {
+    if (!LIMITS_PRESETS.includes(name)) throw new Error(`limits: unknown preset ${name}`);
+    return limitsToUi(
+      name === "paper-prototype" ? wasm.paperPrototypeLimits() : wasm.defaultLimits(),
+    );
+  }
+
+  /** The preset the current limits are exactly, or "custom". */
+  limitsPresetName() {
+    const now = this.limitsUi();
+    return (
+      LIMITS_PRESETS.find((name) => {
+        const p = this.limitsPresetUi(name);
+        return Object.keys(p).every((k) => Math.abs(p[k] - now[k]) < 1e-12);
+      }) ?? "custom"
+    );
   }
 
   homeYpr() {
@@ -370,7 +392,16 @@ export class WorkspaceJob {
     };
   }
 
-  /** The surface as ASCII STL or OBJ text (the core's units: radians). */
+  /** A surface with its positions in degrees at full precision (for the CAD downloads). */
+  meshDeg(surface) {
+    const m = this.handle.mesh(surface);
+    return {
+      positions: Float64Array.from(m.positions, toDeg),
+      indices: Uint32Array.from(m.indices),
+    };
+  }
+
+  /** The surface as ASCII STL or OBJ text in the core's units (radians; see meshText). */
   text(surface, format) {
     return format === "stl"
       ? this.handle.stl(surface, `vertebra_${surface}`)

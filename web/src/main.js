@@ -1,6 +1,7 @@
 // Bootstraps the page: loads the wasm core, builds the views, wires the controls.
 
 import { setupDesignPanel } from "./design.js";
+import { setupFigures } from "./figures.js";
 import { loadKinematics } from "./kinematics.js";
 import { Player } from "./player.js";
 import { setupPlots } from "./plots.js";
@@ -9,6 +10,7 @@ import { VertebraView } from "./scene.js";
 import { startShare } from "./share/index.js";
 import { setupSwim } from "./swim/index.js";
 import { WorkspacePanel } from "./workspace.js";
+import "./layout.css";
 
 const $ = (id) => document.getElementById(id);
 
@@ -63,6 +65,10 @@ async function start() {
   });
   workspace.compute();
   app.swim = setupSwim(app);
+  // One animation at a time: Play pauses the eel, the eel's Play (or its tab) pauses Play.
+  player.onStart.push(() => app.swim?.pause());
+  app.swim.onStart = () => player.stop();
+  setupFigures(app, $("figures"));
   // The rest of the URL state: pose, solution, tab, plot options; "Copy link".
   share.attach(app);
 

@@ -22,6 +22,9 @@ export class Player {
     this.pose = pose;
     this.button = button;
     this.playing = false;
+    /** Called after start() and stop() (only one animation runs at a time; plots resync). */
+    this.onStart = [];
+    this.onStop = [];
     button.addEventListener("click", () => (this.playing ? this.stop() : this.start()));
   }
 
@@ -63,6 +66,7 @@ export class Player {
       this.raf = requestAnimationFrame(tick);
     };
     this.raf = requestAnimationFrame(tick);
+    for (const fn of this.onStart) fn();
   }
 
   stop() {
@@ -72,6 +76,7 @@ export class Player {
     this.button.textContent = "Play";
     this.button.setAttribute("aria-pressed", "false");
     setLiveReadouts(true);
+    for (const fn of this.onStop) fn();
   }
 
   /** Frames per second over the last recorded frames. */

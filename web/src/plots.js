@@ -2,7 +2,7 @@
 // the 1/κ or det A overlay, clicks that move the platform, SVG/PNG export.
 
 import { download, SliderRow } from "./controls.js";
-import { PolarPlot } from "./polar.js";
+import { formatDeg, PolarPlot } from "./polar.js";
 import { pngBlobWithParams } from "./share/export.js";
 import { setupTabs } from "./tabs.js";
 
@@ -11,6 +11,8 @@ const $ = (id) => document.getElementById(id);
 export function setupPlots(app) {
   const { kin, pose, player } = app;
   const plot = new PolarPlot($("polar-box"), $("polar-legend"));
+  // Fig. 19: the −ψ slice beside the +ψ one (the "side by side" checkbox, `compare=1`).
+  const minus = new PolarPlot($("compare-minus"), null, { id: "polar-minus" });
   const controls = document.querySelector("#pane-polar .plot-controls");
   const torsionRow = new SliderRow(controls, {
     id: "plot-torsion",
@@ -29,6 +31,20 @@ export function setupPlots(app) {
     state.map = kin.torsionMap(state.torsion, plot.radius);
     state.mapRadius = plot.radius;
     plot.draw({ ...frame(), map: state.map, overlay });
+    drawMinus(true);
+  };
+
+  /** The −ψ plot of the side-by-side view (its own slice, the same overlay kind). */
+  const drawMinus = (withMap = false) => {
+    const on = $("compare").checked;
+    $("compare-box").hidden = !on;
+    document.documentElement.classList.toggle("comparing", on);
+    if (!on || state.torsion === null) return;
+    const torsion = -state.torsion;
+    const slice = kin.slice(torsion, centerFor(app.workspaceResult, torsion));
+    const overlay = $("overlay").value;
+    const map = withMap || !minus.overlayState ? kin.torsionMap(torsion, plot.radius) : undefined;
+    minus.draw({ slice, mirror: null, torsion, pose: null, map, overlay });
   };
 
   const frame = () => ({
@@ -43,14 +59,16 @@ export function setupPlots(app) {
   });
 
   /** Recomputes the slices for a torsion (≈ 1 ms each) and redraws; the map follows when idle. */
+  // The slice, its title and the torsion box always show the same number: the torsion
+  // rounded to the box's two decimals. The slice is traced at exactly that torsion.
   const update = (force = false) => {
-    const torsion = Math.round(pose.tt.torsion * 100) / 100;
+    const torsion = Number(formatDeg(pose.tt.torsion));
     const t0 = performance.now();
     // While Play runs the torsion changes every frame: retrace the slices ten times a second
-    // and move only the pose marker in between (the 3D view keeps the display rate).
+    // and move only the pose marker in between (the 3D view keeps the display rate); the box
+    // keeps the drawn slice's torsion until then.
     if (!force && torsion !== state.torsion && player.playing && t0 - state.tracedAt < 100) {
       plot.drawMarks(state.slice, frame().pose);
-      torsionRow.set(pose.tt.torsion);
       return;
     }
     if (force || torsion !== state.torsion) {
@@ -64,8 +82,9 @@ export function setupPlots(app) {
       clearTimeout(mapTimer);
       // The overlay map costs more than a slice: recompute it once the torsion holds still.
       mapTimer = setTimeout(recomputeMap, player.playing ? 400 : 60);
+      if ($("compare").checked) drawMinus();
     }
-    torsionRow.set(pose.tt.torsion);
+    torsionRow.set(state.torsion);
     plot.draw(frame());
     if (plot.radius !== state.mapRadius && state.mapRadius !== undefined) {
       clearTimeout(mapTimer);
@@ -74,6 +93,8 @@ export function setupPlots(app) {
   };
 
   pose.subscribe(() => update());
+  // After Pause, the last pose's slice (the throttle above may have skipped it).
+  player.onStop.push(() => update());
   torsionRow.onInput = (torsion) => {
     player.stop();
     pose.setTiltTorsion({ ...pose.tt, torsion }, true);
@@ -84,6 +105,7 @@ export function setupPlots(app) {
   };
   $("overlay").addEventListener("change", recomputeMap);
   $("mirror").addEventListener("change", () => plot.draw(frame()));
+  $("compare").addEventListener("change", () => drawMinus(true));
 
   const meta = () => ({
     figure: "tilt-and-torsion cross-section (Chablat 2008, Figs. 19-20)",
@@ -97,18 +119,22 @@ export function setupPlots(app) {
     link: app.shareLink?.(),
   });
   const name = () => `vertebra-section-psi${state.torsion.toFixed(1)}`;
+  const heading = () =>
+    `Workspace cross-section at torsion ψ = ${formatDeg(state.torsion)}° — ${kin.presetName} design, ${kin.limitsPresetName()} limits`;
   $("export-svg").addEventListener("click", () =>
-    download(`${name()}.svg`, plot.toSvgText(meta()), "image/svg+xml"),
+    download(`${name()}.svg`, plot.toSvgText(meta(), heading()), "image/svg+xml"),
   );
   $("export-png").addEventListener("click", async () => {
     const m = meta();
-    download(`${name()}.png`, await pngBlobWithParams(await plot.toPngBlob(m), m));
+    download(`${name()}.png`, await pngBlobWithParams(await plot.toPngBlob(m, heading()), m));
   });
 
   app.liveSlice = () => state.slice;
   app.onWorkspace = (result) => {
     app.workspaceResult = result;
     update(true);
+    drawMinus();
+    app.swim?.refresh?.(); // the Swim plot's joint-range lines
   };
   setupTabs();
   update(true);

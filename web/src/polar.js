@@ -1,6 +1,13 @@
 // The tilt-and-torsion cross-section as SVG (the paper's Figs. 4, 19, 20): the polar plane
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
+import {
+  legendItems,
+  legendSvg,
+  MIRROR_STYLE,
+  renderLegendHtml,
+  UNREACHABLE_FILL,
+} from "./legend.js";
 import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
 import { diverging, viridis, zeroContour } from "./ramps.js";
 
@@ -8,6 +15,11 @@ const NS = "http://www.w3.org/2000/svg";
 const SIZE = 600;
 const HALF = SIZE / 2;
 const PAD = 34;
+/** The smallest text on screen, in CSS px (labels), and the title's. */
+const LABEL_PX = 12;
+const TITLE_PX = 14;
+/** The overlay is upsampled this many times with bilinear smoothing (no blocky cells). */
+const UPSAMPLE = 8;
 
 function el(name, attrs = {}, parent = null) {
   const e = document.createElementNS(NS, name);
@@ -18,35 +30,66 @@ function el(name, attrs = {}, parent = null) {
 
 const f2 = (x) => x.toFixed(2);
 
+/** Two decimals, as the torsion box shows them; never "-0.00". */
+export function formatDeg(x) {
+  const s = x.toFixed(2);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+}
+
 export class PolarPlot {
-  constructor(container, legend) {
+  constructor(container, legend, { id = "polar" } = {}) {
     this.legend = legend;
+    this.id = id;
     this.svg = el("svg", {
       xmlns: NS,
       viewBox: `0 0 ${SIZE} ${SIZE}`,
       role: "img",
       "aria-label": "Tilt-and-torsion cross-section of the workspace",
-      id: "polar-svg",
+      id: `${id}-svg`,
     });
     container.append(this.svg);
     this.radius = 60;
+    this.fontScale = 1;
     this.layers = {};
     const defs = el("defs", {}, this.svg);
-    const clip = el("clipPath", { id: "polar-clip" }, defs);
+    const clip = el("clipPath", { id: `${id}-clip` }, defs);
     this.clipCircle = el("circle", { cx: HALF, cy: HALF, r: HALF - PAD }, clip);
-    for (const name of ["background", "overlay", "grid", "loci", "boundary", "mirror", "marks"]) {
-      this.layers[name] = el("g", { class: `layer-${name}` }, this.svg);
+    this.insideClip = el("clipPath", { id: `${id}-inside` }, defs);
+    this.insidePolygon = el("polygon", { points: "" }, this.insideClip);
+    // The mirror under the boundary, so the boundary's colours always show.
+    // The title in a band above the plot (it never runs into the 90° label), the plot below.
+    this.plot = el("g", { class: "plot" }, this.svg);
+    for (const name of ["background", "overlay", "grid", "loci", "mirror", "boundary", "marks"]) {
+      this.layers[name] = el("g", { class: `layer-${name}` }, this.plot);
     }
-    this.layers.overlay.setAttribute("clip-path", "url(#polar-clip)");
-    this.layers.overlay.setAttribute("opacity", "0.55");
-    this.layers.loci.setAttribute("clip-path", "url(#polar-clip)");
+    this.title = el("text", { x: 8, id: `${id}-title`, fill: "#1d1d1f" }, this.svg);
+    this.layers.overlay.setAttribute("clip-path", `url(#${id}-clip)`);
+    this.layers.loci.setAttribute("clip-path", `url(#${id}-clip)`);
     this.svg.addEventListener("click", (e) => this.click(e));
     this.onPick = () => {};
     this.drawGrid();
+    // Text keeps its size on screen: the labels are ≥ 12 CSS px however small the plot is.
+    new ResizeObserver(() => this.rescale()).observe(this.svg);
+  }
+
+  rescale() {
+    const w = this.svg.getBoundingClientRect();
+    const shown = Math.min(w.width, w.height);
+    if (!(shown > 0)) return;
+    const fs = Math.min(Math.max(SIZE / shown, 1), 3);
+    if (Math.abs(fs - this.fontScale) < 0.02) return;
+    this.fontScale = fs;
+    this.clipCircle.setAttribute("r", HALF - this.pad());
+    this.drawGrid();
+    if (this.lastDraw) this.draw(this.lastDraw, true);
+  }
+
+  pad() {
+    return PAD + 20 * (this.fontScale - 1);
   }
 
   scale() {
-    return (HALF - PAD) / this.radius;
+    return (HALF - this.pad()) / this.radius;
   }
 
   /** Polar-plane degrees to SVG pixels (y up). */
@@ -58,24 +101,38 @@ export class PolarPlot {
   drawGrid() {
     const g = this.layers.grid;
     g.replaceChildren();
-    el("rect", { x: 0, y: 0, width: SIZE, height: SIZE, fill: "#ffffff" }, this.layers.background);
+    this.layers.background.replaceChildren();
+    el(
+      "rect",
+      { x: 0, y: -100, width: SIZE, height: SIZE + 100, fill: "#ffffff" },
+      this.layers.background,
+    );
     const s = this.scale();
-    const step = this.radius > 60 ? 20 : 10;
+    const font = LABEL_PX * this.fontScale;
+    // Rings at least ~3 label heights apart, so their labels never run into each other.
+    const step = [10, 20, 30, 45, 60].find((k) => k * s >= 3 * font) ?? 90;
     for (let r = step; r <= this.radius + 1e-9; r += step) {
       el("circle", { cx: HALF, cy: HALF, r: f2(r * s), fill: "none", stroke: "#d9d5cc" }, g);
       if (r > this.radius - step / 2) continue; // the outer ring meets the spoke labels
-      // Ring labels along the 15° direction, clear of the spoke labels.
-      const t = el(
-        "text",
+      // Ring labels along the 15° direction (between the 0° and 30° spokes), on a light
+      // backing so a spoke or a boundary never crosses their text.
+      const x = HALF + r * s * Math.cos(0.26) + 2;
+      const y = HALF - r * s * Math.sin(0.26) - 2;
+      const label = `${r}°`;
+      el(
+        "rect",
         {
-          x: f2(HALF + r * s * Math.cos(0.26) + 2),
-          y: f2(HALF - r * s * Math.sin(0.26) - 2),
-          "font-size": 11,
-          fill: "#6b6b70",
+          x: f2(x - 1),
+          y: f2(y - font * 0.85),
+          width: f2(label.length * font * 0.6 + 2),
+          height: f2(font),
+          fill: "#ffffff",
+          opacity: 0.75,
         },
         g,
       );
-      t.textContent = `${r}°`;
+      const t = el("text", { x: f2(x), y: f2(y), "font-size": f2(font), fill: "#5b5b60" }, g);
+      t.textContent = label;
     }
     for (let a = 0; a < 360; a += 30) {
       const c = Math.cos((a * Math.PI) / 180);
@@ -92,22 +149,26 @@ export class PolarPlot {
         },
         g,
       );
+      const off = 6 + 1.1 * font;
       const t = el(
         "text",
         {
-          x: f2(HALF + (R + 16) * c),
-          y: f2(HALF - (R + 16) * sn + 4),
-          "font-size": 11,
+          x: f2(HALF + (R + off) * c),
+          y: f2(HALF - (R + off) * sn + font * 0.35),
+          "font-size": f2(font),
           "text-anchor": "middle",
-          fill: "#6b6b70",
+          fill: "#5b5b60",
         },
         g,
       );
       t.textContent = `${a}°`;
     }
-    const title = el("text", { x: 10, y: 20, "font-size": 14, fill: "#1d1d1f" }, g);
-    title.setAttribute("id", "polar-title");
-    this.title = title;
+    const band = Math.ceil(TITLE_PX * this.fontScale + 10);
+    this.title.setAttribute("font-size", f2(TITLE_PX * this.fontScale));
+    this.title.setAttribute("y", f2(band - 7));
+    this.plot.setAttribute("transform", `translate(0, ${band})`);
+    this.svg.setAttribute("viewBox", `0 0 ${SIZE} ${SIZE + band}`);
+    this.band = band;
   }
 
   /** Sets the plot radius (degrees of tilt) so the slices fit. */
@@ -115,13 +176,13 @@ export class PolarPlot {
     const r = Math.max(30, Math.ceil((maxTilt * 1.1) / 10) * 10);
     if (r === this.radius) return false;
     this.radius = r;
-    this.clipCircle.setAttribute("r", HALF - PAD);
+    this.clipCircle.setAttribute("r", HALF - this.pad());
     this.drawGrid();
     return true;
   }
 
   /** A slice's boundary: consecutive rays with the same stopping constraint share a polyline. */
-  drawBoundary(slice, layer, { dashed = false, mono = null } = {}) {
+  drawBoundary(slice, layer, { mirror = false } = {}) {
     layer.replaceChildren();
     if (!slice || slice.points.length < 2) return;
     const pts = slice.points;
@@ -139,15 +200,17 @@ export class PolarPlot {
         {
           points: run.map((p) => this.toPx(p.x, p.y).map(f2).join(",")).join(" "),
           fill: "none",
-          stroke: mono ?? style.color,
-          "stroke-width": dashed ? 1.3 : 3.6,
+          stroke: mirror ? MIRROR_STYLE.color : style.color,
+          "stroke-width": mirror ? MIRROR_STYLE.width : 3.6,
+          "stroke-opacity": mirror ? MIRROR_STYLE.opacity : 1,
           "stroke-linejoin": "round",
-          "stroke-dasharray": dashed ? "6 4" : (style.dash ?? "none"),
+          "stroke-linecap": "round",
+          "stroke-dasharray": mirror ? "none" : (style.dash ?? "none"),
           "data-constraint": bound ?? "none",
         },
         layer,
       );
-      el("title", {}, line).textContent = dashed
+      el("title", {}, line).textContent = mirror
         ? `mirror of the −ψ slice (azimuth → 180° − azimuth)`
         : `boundary set by ${constraintLabel(bound)}`;
       k = m;
@@ -159,42 +222,68 @@ export class PolarPlot {
     g.replaceChildren();
     const loci = this.layers.loci;
     loci.replaceChildren();
+    this.lociCount = {};
+    this.unreachable = false;
     if (!map) return;
     if (kind !== "none") {
-      // One raster image of nx × ny cells (cheaper to repaint than thousands of rects; the
-      // exported SVG embeds it as a PNG data URL).
+      // One raster image of nx × ny cells, upsampled with bilinear smoothing (no blocky cell
+      // edges); cells no leg reaches are drawn as the "unreachable" fill. Shown twice: faint
+      // over the whole disc, brighter inside the slice's boundary (clip path).
       const values = map[kind];
       let maxAbs = 0;
       if (kind === "detA") {
         for (const v of values) if (Number.isFinite(v)) maxAbs = Math.max(maxAbs, Math.abs(v));
       }
-      const canvas = document.createElement("canvas");
-      canvas.width = map.nx;
-      canvas.height = map.ny;
-      const ctx = canvas.getContext("2d");
+      const cells = document.createElement("canvas");
+      cells.width = map.nx;
+      cells.height = map.ny;
+      const ctx = cells.getContext("2d");
+      const rMax = this.radius;
       for (let j = 0; j < map.ny; j++) {
         for (let i = 0; i < map.nx; i++) {
           const v = values[j * map.nx + i];
-          if (!Number.isFinite(v)) continue;
-          ctx.fillStyle = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
+          if (Number.isFinite(v)) {
+            ctx.fillStyle = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
+          } else {
+            ctx.fillStyle = UNREACHABLE_FILL;
+            const x = map.x0 + i * map.dx;
+            const y = map.y0 + j * map.dy;
+            if (Math.hypot(x, y) < rMax) this.unreachable = true;
+          }
           ctx.fillRect(i, map.ny - 1 - j, 1, 1); // row j grows with y, image rows grow down
         }
       }
+      const smooth = document.createElement("canvas");
+      smooth.width = map.nx * UPSAMPLE;
+      smooth.height = map.ny * UPSAMPLE;
+      const sctx = smooth.getContext("2d");
+      sctx.imageSmoothingEnabled = true;
+      sctx.imageSmoothingQuality = "high";
+      sctx.drawImage(cells, 0, 0, smooth.width, smooth.height);
       const [left, top] = this.toPx(map.x0 - map.dx / 2, map.y0 + (map.ny - 0.5) * map.dy);
       const [right, bottom] = this.toPx(map.x0 + (map.nx - 0.5) * map.dx, map.y0 - map.dy / 2);
-      el(
-        "image",
-        {
-          href: canvas.toDataURL("image/png"),
-          x: f2(left),
-          y: f2(top),
-          width: f2(right - left),
-          height: f2(bottom - top),
-          preserveAspectRatio: "none",
-          "data-overlay": kind,
-        },
-        g,
-      );
+      const href = smooth.toDataURL("image/png");
+      for (const [opacity, clip] of [
+        [0.3, null],
+        [0.7, `url(#${this.id}-inside)`],
+      ]) {
+        const img = el(
+          "image",
+          {
+            href,
+            x: f2(left),
+            y: f2(top),
+            width: f2(right - left),
+            height: f2(bottom - top),
+            preserveAspectRatio: "none",
+            opacity,
+            "data-overlay": kind,
+          },
+          g,
+        );
+        img.setAttribute("image-rendering", "optimizeQuality");
+        if (clip) img.setAttribute("clip-path", clip);
+      }
     }
     for (const [field, color, label] of [
       ["detA", "#1d1d1f", "parallel singularity det A = 0 (Fig. 7)"],
@@ -202,6 +291,7 @@ export class PolarPlot {
     ]) {
       if (!map[field]) continue;
       const segs = zeroContour(map, field);
+      this.lociCount[field] = segs.length;
       if (segs.length === 0) continue;
       const d = segs
         .map(([a, b]) => {
@@ -212,7 +302,7 @@ export class PolarPlot {
         .join("");
       const path = el(
         "path",
-        { d, stroke: color, "stroke-width": 1.4, fill: "none", "data-locus": field },
+        { d, stroke: color, "stroke-width": 1.6, fill: "none", "data-locus": field },
         loci,
       );
       el("title", {}, path).textContent = label;
@@ -223,27 +313,35 @@ export class PolarPlot {
    * Redraws. `slice` and `mirror` are {torsion, center, points: [{x, y, bound}]} in degrees;
    * `pose` is the current {x, y} (degrees) or null.
    */
-  draw({ slice, mirror, map, overlay, pose, torsion }) {
+  draw(state, rescaled = false) {
+    const { slice, mirror, map, pose, torsion } = state;
+    this.lastDraw = { ...state, map: undefined };
     const all = [...(slice?.points ?? []), ...(mirror?.points ?? [])];
     const refit = this.fit(
       Math.max(0, ...all.map((p) => Math.hypot(p.x, p.y)), pose ? Math.hypot(pose.x, pose.y) : 0),
     );
-    if (map !== undefined) this.overlayState = { map, overlay };
+    if (map !== undefined) this.overlayState = { map, overlay: state.overlay };
     // A new radius moves every cell: redraw the last map at the new scale.
-    if (map !== undefined || refit) {
+    if (map !== undefined || refit || rescaled) {
       this.drawOverlay(this.overlayState?.map, this.overlayState?.overlay);
     }
+    this.insidePolygon.setAttribute(
+      "points",
+      (slice?.points ?? []).map((p) => this.toPx(p.x, p.y).map(f2).join(",")).join(" "),
+    );
+    this.drawBoundary(mirror, this.layers.mirror, { mirror: true });
     this.drawBoundary(slice, this.layers.boundary);
-    this.drawBoundary(mirror, this.layers.mirror, { dashed: true, mono: "#1d1d1f" });
+    // The title gives the torsion exactly as the torsion box shows it (two decimals).
+    const psi = formatDeg(torsion);
     this.title.textContent = slice
-      ? `torsion ψ = ${torsion.toFixed(1)}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
-      : `torsion ψ = ${torsion.toFixed(1)}°: no valid orientation at this torsion`;
+      ? `torsion ψ = ${psi}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
+      : `torsion ψ = ${psi}°: no valid orientation at this torsion`;
     this.drawMarks(slice, pose);
     this.svg.dataset.torsion = torsion.toFixed(3);
     this.svg.dataset.radius = String(this.radius);
     this.svg.dataset.center = slice ? slice.center.join(",") : "";
     this.svg.dataset.revision = String((Number(this.svg.dataset.revision) || 0) + 1);
-    this.drawLegend(slice);
+    this.drawLegend(slice, Boolean(mirror), Boolean(pose));
   }
 
   drawMarks(slice, pose) {
@@ -272,7 +370,7 @@ export class PolarPlot {
           fill: "#d55e00",
           stroke: "#ffffff",
           "stroke-width": 2,
-          id: "polar-pose",
+          id: `${this.id}-pose`,
         },
         g,
       );
@@ -280,52 +378,40 @@ export class PolarPlot {
     }
   }
 
-  drawLegend(slice) {
-    const present = new Set((slice?.points ?? []).map((p) => p.bound ?? "none"));
+  /** What the legend lists for what is drawn now (legend.js). */
+  legendContext(
+    slice = this.lastDraw?.slice,
+    mirror = Boolean(this.lastDraw?.mirror),
+    pose = true,
+  ) {
+    return {
+      bounds: new Set((slice?.points ?? []).map((p) => p.bound ?? "none")),
+      mirror,
+      slice,
+      pose,
+      overlay: this.overlayState?.overlay,
+      unreachable: this.unreachable && this.overlayState?.overlay !== "none",
+      loci: this.lociCount ?? {},
+    };
+  }
+
+  drawLegend(slice, mirror, pose) {
+    if (!this.legend) return;
+    const items = legendItems(this.legendContext(slice, mirror, pose));
     // Rebuilt only when what it lists changes.
-    const key = `${[...present].sort().join()}|${this.overlayState?.overlay}`;
+    const key = items.map((i) => `${i.id}:${i.label}:${i.absent ?? ""}`).join("|");
     if (key === this.legendKey) return;
     this.legendKey = key;
-    const items = [...present].sort().map((name) => {
-      const style = CONSTRAINT_STYLE[name === "none" ? null : name] ?? CONSTRAINT_STYLE.none;
-      const span = document.createElement("span");
-      span.title = constraintLabel(name === "none" ? null : name);
-      const sw = document.createElement("span");
-      sw.className = "swatch";
-      // The swatch repeats the line's own dash pattern ("on off" in px).
-      const [on, off] = (style.dash ?? "").split(" ").map(Number);
-      sw.style.background = style.dash
-        ? `repeating-linear-gradient(90deg, ${style.color} 0 ${on}px, transparent ${on}px ${on + off}px)`
-        : style.color;
-      span.append(sw, constraintLabel(name === "none" ? null : name));
-      return span;
-    });
-    const overlay = this.overlayState?.overlay;
-    if (overlay && overlay !== "none") {
-      const span = document.createElement("span");
-      const sw = document.createElement("span");
-      sw.className = "swatch";
-      sw.style.background =
-        overlay === "detA"
-          ? `linear-gradient(90deg, ${diverging(-1)}, ${diverging(0)}, ${diverging(1)})`
-          : `linear-gradient(90deg, ${[0, 0.25, 0.5, 0.75, 1].map(viridis).join(", ")})`;
-      span.append(
-        sw,
-        overlay === "detA"
-          ? "det A: negative … 0 … positive"
-          : "1/κ(J⁻¹): 0 singular … 1 isotropic",
-      );
-      items.push(span);
-    }
-    this.legend.replaceChildren(...items);
+    renderLegendHtml(this.legend, items);
   }
 
   pointFromEvent(e) {
-    const rect = this.svg.getBoundingClientRect();
-    const sx = ((e.clientX - rect.left) / rect.width) * SIZE;
-    const sy = ((e.clientY - rect.top) / rect.height) * SIZE;
+    // Through the SVG's own transform: right however the plot is letterboxed in its box.
+    const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(
+      this.plot.getScreenCTM().inverse(),
+    );
     const s = this.scale();
-    return { x: (sx - HALF) / s, y: (HALF - sy) / s };
+    return { x: (p.x - HALF) / s, y: (HALF - p.y) / s };
   }
 
   click(e) {
@@ -333,27 +419,49 @@ export class PolarPlot {
     this.onPick({ azimuth: (Math.atan2(y, x) * 180) / Math.PI, tilt: Math.hypot(x, y) });
   }
 
-  /** The plot as a standalone SVG document. */
-  toSvgText(meta) {
+  /**
+   * The plot as a standalone SVG document: a title line, the plot, its legend (the same items
+   * as on the page) below.
+   */
+  toSvgText(meta, heading = "") {
     const clone = this.svg.cloneNode(true);
-    clone.setAttribute("width", SIZE);
-    clone.setAttribute("height", SIZE);
-    const desc = document.createElementNS(NS, "desc");
+    const title = 34;
+    const { group, height } = legendSvg(legendItems(this.legendContext()), SIZE - 20, {
+      columns: 1,
+    });
+    const total = title + SIZE + this.band + height + 16;
+    this.exportHeight = total;
+    const doc = el("svg", {
+      xmlns: NS,
+      viewBox: `0 0 ${SIZE} ${total}`,
+      width: SIZE,
+      height: total,
+    });
+    el("rect", { x: 0, y: 0, width: SIZE, height: total, fill: "#ffffff" }, doc);
+    const desc = el("desc", {}, doc);
     desc.textContent = JSON.stringify(meta);
-    clone.prepend(desc);
-    return `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString(clone)}`;
+    const h = el("text", { x: 10, y: 22, "font-size": 15, "font-weight": 600 }, doc);
+    h.setAttribute("fill", "#1d1d1f");
+    h.setAttribute("class", "figure-title");
+    h.textContent = heading || this.title.textContent;
+    const plot = el("g", { transform: `translate(0, ${title})` }, doc);
+    for (const child of [...clone.childNodes]) plot.append(child);
+    group.setAttribute("transform", `translate(10, ${title + SIZE + this.band + 6})`);
+    doc.append(group);
+    return `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString(doc)}`;
   }
 
   /** The plot rasterised to a PNG blob (2× resolution). */
-  async toPngBlob(meta) {
-    const url = URL.createObjectURL(new Blob([this.toSvgText(meta)], { type: "image/svg+xml" }));
+  async toPngBlob(meta, heading = "") {
+    const svg = this.toSvgText(meta, heading);
+    const url = URL.createObjectURL(new Blob([svg], { type: "image/svg+xml" }));
     try {
       const img = new Image();
       img.src = url;
       await img.decode();
       const canvas = document.createElement("canvas");
       canvas.width = SIZE * 2;
-      canvas.height = SIZE * 2;
+      canvas.height = (this.exportHeight ?? SIZE) * 2;
       canvas.getContext("2d").drawImage(img, 0, 0, canvas.width, canvas.height);
       return await new Promise((ok) => canvas.toBlob(ok, "image/png"));
     } finally {

@@ -2,6 +2,7 @@
 // direct kinematics), which solution is followed, and the readouts.
 
 import { fillList, fmt, SliderRow } from "./controls.js";
+import { brokenText } from "./palette.js";
 
 const DRIVE_TEXT = {
   ypr: "Leg 3's angles: R = Rz(yaw) Ry′(pitch) Rx″(roll), yaw being the actuated θ₃. The inverse kinematics of legs 1 and 2 has two roots each (a cos θ + b sin θ = k), so four working-mode combinations (Fig. 14); the sign of (lᵢ × rᵢ)·iᵢ names each.",
@@ -186,7 +187,7 @@ export class PoseController {
       (direct
         ? `#${k + 1} yaw ${fmt(s.orientation.yaw)}°, pitch ${fmt(s.orientation.pitch)}°, roll ${fmt(s.orientation.roll)}° · assembly ${s.assemblyMode > 0 ? "+" : "−"}${s.degenerate ? " · degenerate (Q = 1)" : ""}`
         : `#${k + 1} modes ${modeLabel(s.workingMode)} · θ₁ ${fmt(s.theta[0])}°, θ₂ ${fmt(s.theta[1])}°`) +
-      (s.valid ? "" : " · ✗ breaks limits");
+      (s.valid ? " · ✓ within the limits" : ` · ✗ breaks: ${brokenText(s.violations)}`);
     // Same kind and count as drawn: update in place (keeps keyboard focus on a radio, and is
     // cheap while Play runs).
     const shape = `${direct ? "direct" : "inverse"}:${items.length}`;
@@ -250,9 +251,7 @@ export class PoseController {
       this.el.readouts.dataset[key] = String(value);
     }
     this.el.violations.textContent =
-      broken.length === 0
-        ? "All constraints hold."
-        : `Broken: ${broken.map((n) => n.replaceAll("_", " ")).join(", ")}`;
+      broken.length === 0 ? "All constraints hold." : `Broken: ${brokenText(broken)}.`;
     this.el.violations.classList.toggle("bad", broken.length > 0);
     this.el.violations.dataset.names = broken.join(",");
     const banner = this.el.singularBanner;

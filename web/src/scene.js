@@ -10,6 +10,7 @@ import {
   PerspectiveCamera,
   Raycaster,
   Scene,
+  TOUCH,
   Vector2,
   Vector3,
   WebGLRenderer,
@@ -85,6 +86,10 @@ export function createViewport(
   const view = new PerspectiveCamera(fov, 1, near, far);
   view.up.set(0, 0, 1); // the paper's z is up
   const controls = new OrbitControls(view, canvas);
+  // Touch: one finger scrolls the page (OrbitControls set touch-action: none; pan-y gives the
+  // vertical swipe back to the browser), two fingers rotate and pinch to zoom.
+  canvas.style.touchAction = "pan-y";
+  controls.touches = { ONE: null, TWO: TOUCH.DOLLY_ROTATE };
   scene.add(new HemisphereLight(0xffffff, lights.ground, lights.hemisphere));
   if (lights.ambient) scene.add(new AmbientLight(0xffffff, lights.ambient));
   const sun = new DirectionalLight(0xffffff, lights.sun);
@@ -119,7 +124,11 @@ export class VertebraView {
       }),
     );
     this.controls.target.set(0, 0, -0.4);
-    this.controls.addEventListener("change", () => this.requestRender());
+    this.controls.maxDistance = 30; // a link holds the camera within ±50 units
+    this.controls.addEventListener("change", () => {
+      this.canvas.dataset.camera = this.cameraState().join(",");
+      this.requestRender();
+    });
     this.resetView();
 
     this.materials = {};
@@ -127,8 +136,23 @@ export class VertebraView {
     this.raycaster = new Raycaster();
     this.pointer = new Vector2();
     canvas.addEventListener("pointermove", (e) => this.hover(e));
-    canvas.addEventListener("pointerleave", () => {
-      this.hoverLabel.hidden = true;
+    canvas.addEventListener("pointerleave", (e) => {
+      if (e.pointerType === "mouse") this.hoverLabel.hidden = true;
+    });
+    // A tap (touch, no hover) names the part under the finger for a few seconds.
+    canvas.addEventListener("pointerdown", (e) => {
+      this.down = { x: e.clientX, y: e.clientY, t: performance.now() };
+    });
+    canvas.addEventListener("pointerup", (e) => {
+      const d = this.down;
+      if (!d || e.pointerType === "mouse") return;
+      if (Math.hypot(e.clientX - d.x, e.clientY - d.y) > 10 || performance.now() - d.t > 600)
+        return;
+      this.hover(e);
+      clearTimeout(this.tapTimer);
+      this.tapTimer = setTimeout(() => {
+        this.hoverLabel.hidden = true;
+      }, 4000);
     });
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
     this.resize();
@@ -263,14 +287,36 @@ export class VertebraView {
   }
 
   resetView() {
-    this.camera.position.copy(CAMERA_HOME);
-    this.controls.target.set(0, 0, -0.4);
+    this.setCamera([...CAMERA_HOME.toArray(), 0, 0, -0.4]);
+  }
+
+  /** The camera as [position x, y, z, target x, y, z] (design units, the paper's frame). */
+  cameraState() {
+    return [...this.camera.position.toArray(), ...this.controls.target.toArray()];
+  }
+
+  /** True when the camera is at its home (no need to write it in a link). */
+  cameraAtHome() {
+    const c = this.cameraState();
+    const home = [...CAMERA_HOME.toArray(), 0, 0, -0.4];
+    return c.every((x, k) => Math.abs(x - home[k]) < 1e-9);
+  }
+
+  setCamera(c) {
+    this.camera.position.set(c[0], c[1], c[2]);
+    this.controls.target.set(c[3], c[4], c[5]);
     this.controls.update();
     this.requestRender();
   }
 
   resize() {
     fitToBox(this);
+    // A tall narrow box (a phone, a column): widen the vertical field of view so the plates'
+    // width still fits (40° for boxes at least 1.2 times as wide as tall).
+    const a = this.camera.aspect;
+    const half = Math.atan(Math.tan((20 * Math.PI) / 180) * Math.max(1, 1.2 / a));
+    this.camera.fov = (2 * half * 180) / Math.PI;
+    this.camera.updateProjectionMatrix();
     this.requestRender();
   }
 
@@ -296,10 +342,14 @@ export class VertebraView {
       .find((h) => h.object.userData.name);
     if (!hit) {
       this.hoverLabel.hidden = true;
+      this.hoverLabel.dataset.part = "";
       return;
     }
     this.hoverLabel.textContent = hit.object.userData.name;
-    this.hoverLabel.style.left = `${event.clientX - rect.left + 14}px`;
+    this.hoverLabel.dataset.part = hit.object.userData.name;
+    // Kept inside the box (a label near the right edge would overflow a phone's screen).
+    const x = Math.min(event.clientX - rect.left + 14, Math.max(rect.width - 240, 4));
+    this.hoverLabel.style.left = `${x}px`;
     this.hoverLabel.style.top = `${event.clientY - rect.top + 10}px`;
     this.hoverLabel.hidden = false;
   }

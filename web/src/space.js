@@ -2,19 +2,42 @@
 // (Fig. 21: θ1, θ2, θ3) as surfaces, degrees on every axis, with the current pose as a ball.
 
 import {
-  AxesHelper,
   BufferAttribute,
   BufferGeometry,
   DoubleSide,
   GridHelper,
   LineBasicMaterial,
   LineLoop,
+  LineSegments,
   Mesh,
   MeshStandardMaterial,
   SphereGeometry,
   Vector3,
 } from "three";
+import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import { createViewport, fitToBox } from "./scene.js";
+
+/** The axes of each surface (degrees), x red, y green, z blue as on the page's other views. */
+export const AXIS_NAMES = {
+  workspace: ["tilt·cos φ (°)", "tilt·sin φ (°)", "torsion ψ (°)"],
+  joints: ["θ₁ − home (°)", "θ₂ − home (°)", "θ₃ − home (°)"],
+};
+const AXIS_COLORS = [0xd55e00, 0x009e73, 0x0072b2];
+
+/** The standard views: directions from the target to the camera (z up). */
+export const STANDARD_VIEWS = {
+  top: [0, -0.001, 1],
+  front: [0, -1, 0],
+  side: [1, 0, 0],
+  iso: [1.6, -2.2, 1.2],
+};
+
+/** A tick step of about `span`/6 from 1, 2, 5 × 10ⁿ. */
+function tickStep(span) {
+  const raw = span / 6;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  return [1, 2, 5, 10].map((m) => m * p).find((m) => m >= raw) ?? 10 * p;
+}
 
 export class SpaceView {
   constructor(canvas) {
@@ -53,12 +76,22 @@ export class SpaceView {
     this.ring.renderOrder = 9;
     this.scene.add(this.ring);
     this.helpers = [];
+    // Axis names and tick numbers as DOM text over the canvas (readable, selectable, tested).
+    this.labels = new CSS2DRenderer();
+    this.labels.domElement.className = "axis-labels";
+    this.labels.domElement.setAttribute("aria-hidden", "true");
+    canvas.parentElement.append(this.labels.domElement);
+    this.kind = "workspace";
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
     this.visible = false;
   }
 
-  /** Shows a mesh {positions: Float64Array (degrees), indices: Uint32Array}; frames it on first show. */
-  setMesh(mesh, reframe) {
+  /**
+   * Shows a mesh {positions: Float64Array (degrees), indices: Uint32Array} of `kind`
+   * ("workspace" or "joints"); frames it on first show.
+   */
+  setMesh(mesh, reframe, kind = this.kind) {
+    this.kind = kind;
     const g = new BufferGeometry();
     g.setAttribute("position", new BufferAttribute(Float32Array.from(mesh.positions), 3));
     g.setIndex(new BufferAttribute(Uint32Array.from(mesh.indices), 1));
@@ -68,24 +101,115 @@ export class SpaceView {
     this.surface.geometry = g;
     const { center, radius } = g.boundingSphere;
     this.marker.scale.setScalar(Math.max(radius * 0.045, 0.5));
-    for (const h of this.helpers) this.scene.remove(h);
-    const size = Math.ceil((radius * 2.2) / 10) * 10;
-    const grid = new GridHelper(size, size / 10, 0xb9b2a5, 0xdedad2);
-    grid.rotation.x = Math.PI / 2; // into the xy plane (z up)
-    grid.position.set(center.x, center.y, center.z - radius);
-    const axes = new AxesHelper(radius * 1.2);
-    axes.position.copy(center).setZ(center.z - radius);
-    this.helpers = [grid, axes];
-    this.scene.add(grid, axes);
+    g.computeBoundingBox();
+    this.drawAxes(g.boundingBox);
+    this.bounds = { center: center.clone(), radius };
     if (reframe || !this.framed) {
-      this.controls.target.copy(center);
-      this.camera.position.copy(center).add(new Vector3(1.6, -2.2, 1.2).multiplyScalar(radius));
       this.camera.near = radius / 100;
       this.camera.far = radius * 100;
-      this.camera.updateProjectionMatrix();
-      this.controls.update();
+      this.standardView("iso");
       this.framed = true;
     }
+    this.requestRender();
+  }
+
+  /**
+   * Axes through the origin (ψ = 0, θ − home = 0) spanning the surface's box, with ticks and
+   * numbers in degrees and the axis names at their ends; a grid under the surface.
+   */
+  drawAxes(box) {
+    for (const h of this.helpers) {
+      this.scene.remove(h);
+      h.traverse?.((o) => o.element?.remove());
+    }
+    this.helpers = [];
+    const lo = [box.min.x, box.min.y, box.min.z].map((v) => Math.min(v, 0));
+    const hi = [box.max.x, box.max.y, box.max.z].map((v) => Math.max(v, 0));
+    const span = Math.max(...hi.map((h, i) => h - lo[i]));
+    const step = tickStep(span);
+    const tick = span * 0.02;
+    const names = AXIS_NAMES[this.kind];
+    const data = [];
+    for (let a = 0; a < 3; a++) {
+      const from = Math.floor(lo[a] / step) * step;
+      const to = Math.ceil(hi[a] / step) * step;
+      const pts = [];
+      const at = (v, off = [0, 0, 0]) => {
+        const p = [off[0], off[1], off[2]];
+        p[a] += v;
+        return p;
+      };
+      pts.push(...at(from), ...at(to + step * 0.6));
+      // Ticks across the axis (along the next axis, or x for z).
+      const across = [0, 0, 0];
+      across[a === 2 ? 0 : (a + 1) % 2] = tick;
+      const ticks = [];
+      for (let v = from; v <= to + 1e-9; v += step) {
+        const t = Math.round(v / step) * step;
+        ticks.push(t);
+        pts.push(
+          ...at(
+            t,
+            across.map((c) => -c),
+          ),
+          ...at(t, across),
+        );
+      }
+      const g = new BufferGeometry();
+      g.setAttribute("position", new BufferAttribute(Float32Array.from(pts), 3));
+      const line = new LineSegments(
+        g,
+        new LineBasicMaterial({ color: AXIS_COLORS[a], depthTest: false, transparent: true }),
+      );
+      line.renderOrder = 8;
+      for (const t of ticks) {
+        if (t === 0 && a > 0) continue; // one "0" at the origin
+        line.add(
+          this.label(
+            `${t}`,
+            at(
+              t,
+              across.map((c) => 3 * c),
+            ),
+            "tick",
+          ),
+        );
+      }
+      line.add(this.label(names[a], at(to + step * 0.9), "name"));
+      this.scene.add(line);
+      this.helpers.push(line);
+      data.push({ name: names[a], from, to, step, ticks });
+    }
+    const size = Math.ceil((span * 1.2) / step) * step;
+    const grid = new GridHelper(size, Math.round(size / step), 0xb9b2a5, 0xdedad2);
+    grid.rotation.x = Math.PI / 2; // into the xy plane (z up)
+    grid.position.set((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2]);
+    this.scene.add(grid);
+    this.helpers.push(grid);
+    // What the axes say, for tests and screen readers.
+    this.canvas.dataset.axes = JSON.stringify(data);
+  }
+
+  label(text, position, kind) {
+    const div = document.createElement("div");
+    div.className = `axis-label ${kind}`;
+    div.textContent = text;
+    const o = new CSS2DObject(div);
+    o.position.set(...position);
+    return o;
+  }
+
+  /** Looks at the surface from a standard direction: "top", "front", "side" or "iso". */
+  standardView(name) {
+    const dir = STANDARD_VIEWS[name];
+    if (!dir || !this.bounds) return;
+    const { center, radius } = this.bounds;
+    const d = new Vector3(...dir).normalize().multiplyScalar(radius * 3.8);
+    this.controls.target.copy(center);
+    this.camera.position.copy(center).add(d);
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.canvas.dataset.view = name;
     this.requestRender();
   }
 
@@ -110,6 +234,8 @@ export class SpaceView {
 
   resize() {
     fitToBox(this);
+    const box = this.canvas.parentElement;
+    this.labels.setSize(Math.max(box.clientWidth, 1), Math.max(box.clientHeight, 1));
     this.requestRender();
   }
 
@@ -119,6 +245,7 @@ export class SpaceView {
     requestAnimationFrame(() => {
       this.pending = false;
       this.renderer.render(this.scene, this.camera);
+      this.labels.render(this.scene, this.camera);
     });
   }
 }

@@ -3,6 +3,7 @@
 // {type: "export", id, surface, format}; out: progress, done (with meshes), export, error.
 
 import { loadKinematics, sliceBuffers } from "./kinematics.js";
+import { objText, stlText } from "./meshtext.js";
 
 let job = null;
 let current = 0;
@@ -34,7 +35,11 @@ self.onmessage = async ({ data }) => {
   try {
     if (data.type === "compute") await compute(data);
     else if (data.type === "export") {
-      postMessage({ type: "export", id: data.id, text: job.text(data.surface, data.format) });
+      // In degrees, like the page, the CSV and the JSON.
+      const mesh = job.meshDeg(data.surface);
+      const text =
+        data.format === "stl" ? stlText(mesh, `vertebra_${data.surface}`) : objText(mesh);
+      postMessage({ type: "export", id: data.id, text });
     }
   } catch (error) {
     postMessage({ type: "error", id: data.id, message: String(error?.message ?? error) });

@@ -10,7 +10,7 @@ const $ = (id) => document.getElementById(id);
 
 const EXPLAIN = {
   workspace:
-    "The workspace without collisions (Fig. 18): every torsion slice's boundary stacked at its torsion ψ, axes (tilt·cos φ, tilt·sin φ, ψ) in degrees (x red, y green, z blue). The dark ring is the current torsion's slice, the orange ball the current pose. Computed as in the paper's algorithm: from ψ = 0 up and down by 1°, each slice's rays cast from the previous slice's centroid.",
+    "The workspace without collisions (Fig. 18): every torsion slice's boundary stacked at its torsion ψ, axes (tilt·cos φ, tilt·sin φ, ψ) in degrees through the origin (x red, y green, z blue). The dark ring is the current torsion's slice, the orange ball the current pose. Computed as in the paper's algorithm: from ψ = 0 up and down by 1°, each slice's rays cast from the previous slice's centroid.",
   joints:
     "The joint space (Fig. 21): the workspace boundary mapped through the inverse kinematics (home working mode), axes θ₁, θ₂, θ₃ − home in degrees. The orange ball is the current joints. The paper reports θ₁, θ₂ ∈ [−17°, 38°], θ₃ ∈ [−35°, 35°] for its prototype's (unpublished) limits; the ranges below are for the limits set here.",
 };
@@ -35,6 +35,8 @@ export class WorkspacePanel {
       $(`export-${format}`).addEventListener("click", () => this.exportMesh(format));
     }
     $("export-csv").addEventListener("click", () => this.exportCsv());
+    for (const b of document.querySelectorAll("[data-space-view]"))
+      b.addEventListener("click", () => this.view.standardView(b.dataset.spaceView));
     $("export-json").addEventListener("click", () => this.exportJson());
   }
 
@@ -99,7 +101,7 @@ export class WorkspacePanel {
     this.surface = surface;
     $("space-explain").textContent = EXPLAIN[surface];
     if (!this.surfaces) return;
-    this.view.setMesh(this.surfaces[surface], reframe || changed);
+    this.view.setMesh(this.surfaces[surface], reframe || changed, surface);
     this.updatePoint();
   }
 
@@ -144,11 +146,13 @@ export class WorkspacePanel {
       this.pendingExports.set(id, resolve);
       this.worker.postMessage({ type: "export", id, surface: this.surface, format });
     });
+    // Every download says its unit: degrees, like the page, the CSV and the JSON.
+    const params = { units: UNITS[this.surface], ...this.params };
     const header =
       format === "obj"
-        ? `# vertebra ${this.surface} surface (units: radians), parameters: ${JSON.stringify(this.params)}\n`
+        ? `# vertebra ${this.surface} surface (units: degrees), parameters: ${JSON.stringify(params)}\n`
         : "";
-    const body = format === "stl" ? stlWithParams(text, this.params) : text;
+    const body = format === "stl" ? stlWithParams(text, params) : text;
     download(`vertebra-${this.surface}.${format}`, header + body, `model/${format}`);
   }
 
@@ -190,5 +194,11 @@ export class WorkspacePanel {
     download("vertebra-workspace.json", JSON.stringify(json), "application/json");
   }
 }
+
+/** The axes of each surface, written in the downloads (degrees everywhere). */
+const UNITS = {
+  workspace: "units: degrees; x = tilt·cos(azimuth), y = tilt·sin(azimuth), z = torsion",
+  joints: "units: degrees; x = θ1 − home, y = θ2 − home, z = θ3 − home",
+};
 
 const wrapDeg = (d) => ((((d + 180) % 360) + 360) % 360) - 180;

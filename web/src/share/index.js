@@ -3,7 +3,7 @@
 // and copied by "Copy link". Rejected parameters are listed in a notice, as text only.
 
 import { selectTab } from "../tabs.js";
-import { addFullPageLink, applyEmbedClasses, releaseWheel } from "./embed.js";
+import { addFitControls, addFullPageLink, applyEmbedClasses, releaseWheel } from "./embed.js";
 import "./share.css";
 import {
   LIMIT_KEYS,
@@ -49,7 +49,15 @@ export function startShare(kin, search = location.search) {
       reject("design", values.design, String(error.message ?? error));
     }
   }
-  // Limits one at a time, so a value the core refuses names its own parameter.
+  // The limits preset first, then the limits one at a time, so a value the core refuses names
+  // its own parameter.
+  if (given.has("limits")) {
+    try {
+      kin.useLimits(kin.limitsPresetUi(values.limits));
+    } catch (error) {
+      reject("limits", values.limits, `rejected by the core: ${error.message ?? error}`);
+    }
+  }
   const ui = kin.limitsUi();
   for (const [name, key] of Object.entries(LIMIT_KEYS)) {
     if (!given.has(name)) continue;
@@ -117,9 +125,12 @@ class Share {
     } else this.reject("tab", tab, "this page has no such tab");
     this.setControl("overlay", "value", v.overlay);
     this.setControl("mirror", "checked", v.mirror);
+    this.setControl("compare", "checked", v.compare);
+    if (v.camera) app.view.setCamera(v.camera);
     this.applySwim(v);
 
     this.addControls();
+    if (document.documentElement.classList.contains("fit")) addFitControls();
     if (v.embed) {
       for (const box of [$("vertebra-box"), $("space-box"), $("swim-box")])
         if (box) releaseWheel(box);
@@ -127,13 +138,22 @@ class Share {
     }
     this.showRejected();
 
-    // Keep the address bar in step (debounced; not while the animation runs).
+    // Keep the address bar in step: 300 ms after the last change; while Play runs (a change
+    // every frame), at most once a second, with the pose on screen and without play=1, so an
+    // address copied from the bar reopens that pose.
     const schedule = () => {
+      if (app.player.playing) {
+        if (!this.timer) this.timer = setTimeout(() => this.syncAddress(), 1000);
+        return;
+      }
       clearTimeout(this.timer);
       this.timer = setTimeout(() => this.syncAddress(), 300);
     };
     pose.subscribe(schedule);
-    for (const id of ["overlay", "mirror"]) $(id)?.addEventListener("change", schedule);
+    app.player.onStop.push(schedule);
+    app.view.controls.addEventListener("end", schedule);
+    for (const id of ["overlay", "mirror", "compare"]) $(id)?.addEventListener("change", schedule);
+    $("design-gui")?.addEventListener("change", schedule);
     for (const type of ["change", "input"]) $("swim-root")?.addEventListener(type, schedule);
     for (const t of document.querySelectorAll('.tabs [role="tab"]'))
       t.addEventListener("click", schedule);
@@ -199,6 +219,14 @@ class Share {
     }
     const limits = kin.limitsUi();
     for (const [name, key] of Object.entries(LIMIT_KEYS)) v[name] = tidy(limits[key]);
+    // The limits relative to the nearest preset: the paper's when they are exactly it.
+    if (kin.limitsPresetName() === "paper-prototype") {
+      v.limits = "paper-prototype";
+      const base = kin.limitsPresetUi("paper-prototype");
+      v.limitsBase = Object.fromEntries(
+        Object.entries(LIMIT_KEYS).map(([name, key]) => [name, tidy(base[key])]),
+      );
+    }
     v.drive = pose.drive;
     v.pose = this.poseGroup();
     const source = { ypr: pose.ypr, tt: pose.tt, joints: null }[v.pose];
@@ -210,6 +238,9 @@ class Share {
     if (v.pose === "joints" && pose.chosen >= 0) v.solution = pose.chosen + 1;
     v.overlay = $("overlay")?.value ?? v.overlay;
     v.mirror = $("mirror")?.checked ?? v.mirror;
+    v.compare = $("compare")?.checked ?? v.compare;
+    const camera = this.app.view.cameraState().map((x) => Number(x.toPrecision(12)));
+    v.camera = this.app.view.cameraAtHome() || camera.some((x) => Math.abs(x) > 50) ? null : camera;
     v.play = player.playing ? true : null;
     const gait = this.app.swim?.gait;
     for (const [name, key] of Object.entries(SWIM_KEYS)) {
@@ -241,8 +272,9 @@ class Share {
   }
 
   syncAddress() {
-    if (this.app.player.playing) return;
-    const href = this.href();
+    this.timer = 0;
+    // The pose on screen, paused: reopening the address shows what was seen.
+    const href = this.href({ play: null });
     if (href !== location.href) history.replaceState(null, "", href);
   }
 
@@ -267,6 +299,8 @@ class Share {
     const said = Object.assign(document.createElement("span"), { className: "visually-hidden" });
     said.setAttribute("role", "status");
     button.addEventListener("click", async () => {
+      // The link holds the pose on screen: the animation pauses (the link then has no play=1).
+      this.app.player.stop();
       const href = this.href();
       field.value = href;
       field.hidden = false;

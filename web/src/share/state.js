@@ -74,6 +74,13 @@ export const PARAMS = [
     doc: "custom design's home yaw, pitch, roll (°)",
   },
   {
+    name: "limits",
+    type: "enum",
+    values: ["default", "paper-prototype"],
+    default: "default",
+    doc: "the limits to start from (the CLI's `--limits`); the four below override them",
+  },
+  {
     name: "cone-limit-deg",
     type: "number",
     min: 5,
@@ -151,6 +158,21 @@ export const PARAMS = [
     doc: "cross-section overlay",
   },
   { name: "mirror", type: "bool", default: true, doc: "draw the mirrored −ψ slice" },
+  {
+    name: "compare",
+    type: "bool",
+    default: false,
+    doc: "the −ψ cross-section beside the +ψ one (Fig. 19)",
+  },
+  {
+    name: "camera",
+    type: "list",
+    length: 6,
+    min: -50,
+    max: 50,
+    default: null,
+    doc: "3D view's camera: position x, y, z then target x, y, z (design units)",
+  },
   ...[
     ["frequency", 0, 3, 1, "tail-beat frequency (Hz)"],
     ["wavelength", 0.2, 2, 0.6, "wavelength of the bending wave (body lengths)"],
@@ -329,6 +351,14 @@ export function parseState(search) {
     }
   }
   if (!given.has("drive") && values.pose) values.drive = values.pose;
+  if (given.has("camera")) {
+    const c = values.camera;
+    if (Math.hypot(c[0] - c[3], c[1] - c[4], c[2] - c[5]) < 1e-3) {
+      reject("camera", c.join(","), "the camera sits on its target");
+      values.camera = null;
+      given.delete("camera");
+    }
+  }
   if (given.has("solution") && values.pose !== "joints") {
     reject("solution", String(values.solution), "only used with theta1/theta2/theta3");
     values.solution = null;
@@ -354,6 +384,9 @@ export function serializeState(values) {
   const keep = new Set(["drive", ...(group ? POSE_GROUPS[group] : [])]);
   if (group === "ypr" || group === "tt") keep.add("mode1").add("mode2");
   if (group === "joints") keep.add("solution");
+  // With a limits preset other than the default, the four limits are written where they
+  // differ from that preset (`values.limitsBase`: its values by parameter name).
+  const base = values.limits && values.limits !== "default" ? values.limitsBase : null;
   const poseNames = new Set([...Object.values(POSE_GROUPS).flat(), "mode1", "mode2", "solution"]);
   const out = new URLSearchParams();
   for (const p of PARAMS) {
@@ -361,6 +394,10 @@ export function serializeState(values) {
     if (v === null || v === undefined) continue;
     if (poseNames.has(p.name) && !keep.has(p.name)) continue;
     if ((p.name === "legs" || p.name === "home") && values.design !== "custom") continue;
+    if (base && p.name in base) {
+      if (!Object.is(v, base[p.name])) out.set(p.name, formatValue(p, v));
+      continue;
+    }
     // `always`: the page leaves these null when untouched, so a value given is written.
     if (!keep.has(p.name) && !p.always && isDefault(p, v)) continue;
     out.set(p.name, formatValue(p, v));

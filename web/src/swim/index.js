@@ -269,11 +269,24 @@ export function setupSwim(app) {
     state.raf = requestAnimationFrame(loop);
   }
 
-  play.addEventListener("click", () => {
-    state.running = !state.running;
-    play.textContent = state.running ? "Pause" : "Play";
-    play.setAttribute("aria-pressed", String(state.running));
+  const api = { swimmer, gait, state, refresh: () => drawJoints(), onStart: null };
+  const setRunning = (on) => {
+    state.running = on;
+    play.textContent = on ? "Pause" : "Play";
+    play.setAttribute("aria-pressed", String(on));
+    // Only one animation at a time: the eel swimming pauses the page's Play.
+    if (on && state.visible) api.onStart?.();
     wake();
+  };
+  /** Pauses the eel for the page's Play; the tab resumes it when it is shown again. */
+  api.pause = () => {
+    if (!state.running) return;
+    state.pausedForPlay = true;
+    setRunning(false);
+  };
+  play.addEventListener("click", () => {
+    state.pausedForPlay = false;
+    setRunning(!state.running);
   });
   play.textContent = state.running ? "Pause" : "Play";
   play.setAttribute("aria-pressed", String(state.running));
@@ -287,6 +300,10 @@ export function setupSwim(app) {
   onTab((id) => {
     state.visible = id === "tab-swim";
     if (!state.visible) return;
+    if (state.pausedForPlay) {
+      state.pausedForPlay = false;
+      setRunning(true);
+    } else if (state.running) api.onStart?.();
     if (stale()) rebuild();
     else drawJoints(); // the workspace's joint ranges may have arrived meanwhile
     view.resize();
@@ -294,5 +311,5 @@ export function setupSwim(app) {
     wake();
   });
   document.addEventListener("visibilitychange", wake);
-  return { swimmer, gait, state };
+  return api;
 }

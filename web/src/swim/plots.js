@@ -41,6 +41,12 @@ export class JointPlot {
    * workspace's joint ranges), or null; `home` the home joints in degrees.
    */
   draw(cycle, k, ranges, home) {
+    // The plot is drawn at its size on screen (1 unit = 1 CSS px), so its text is 12 px.
+    const shown = this.svg.parentElement?.clientWidth || 0;
+    if (shown > 0) {
+      this.w = Math.round(Math.min(Math.max(shown, 300), 1000));
+      this.svg.setAttribute("viewBox", `0 0 ${this.w} ${this.h}`);
+    }
     const g = this.content;
     g.replaceChildren();
     const { n, times, theta, valid, period } = cycle;
@@ -75,7 +81,7 @@ export class JointPlot {
         {
           x: this.pad.l - 4,
           y: f1(this.y(v) + 4),
-          "font-size": 11,
+          "font-size": 12,
           "text-anchor": "end",
           fill: "#6b6b70",
         },
@@ -88,12 +94,15 @@ export class JointPlot {
         {
           x: f1(this.x(q * period)),
           y: this.h - 10,
-          "font-size": 11,
+          "font-size": 12,
           "text-anchor": "middle",
           fill: "#6b6b70",
         },
         g,
       ).textContent = `${(q * period).toFixed(2)} s`;
+      // The last label ends at the plot's edge instead of being cut by it.
+      if (q === 1) g.lastChild.setAttribute("text-anchor", "end");
+      if (q === 0) g.lastChild.setAttribute("text-anchor", "start");
     }
     el("text", { x: this.pad.l, y: 15, "font-size": 12, fill: "#1d1d1f" }, g).textContent =
       `vertebra ${k + 1}: θ − θ_home over one cycle`;
@@ -159,22 +168,34 @@ export class JointPlot {
           d,
           fill: "none",
           stroke: JOINT_COLORS[j],
-          // θ1 and θ2 coincide for pure eel yaw on a symmetric design: θ1 drawn wider shows both.
-          "stroke-width": j === 0 ? 4.5 : 2,
+          // θ1 and θ2 coincide for pure eel yaw on a symmetric design: θ1 wide and light, θ2
+          // dashed on top, so both show where they overlap.
+          "stroke-width": j === 0 ? 5 : 2.2,
+          "stroke-opacity": j === 0 ? 0.55 : 1,
+          "stroke-dasharray": j === 1 ? "7 4" : "none",
           "data-joint": j + 1,
         },
         g,
       );
       el("title", {}, path).textContent = `θ${j + 1} − θ${j + 1},home`;
     });
-    const legend = el("g", { transform: `translate(${this.w - this.pad.r - 150}, 10)` }, g);
+    const legend = el("g", { transform: `translate(${this.w - this.pad.r - 180}, 10)` }, g);
     ["θ₁", "θ₂", "θ₃ (yaw)"].forEach((name, j) => {
       el(
         "line",
-        { x1: j * 50, x2: j * 50 + 14, y1: 0, y2: 0, stroke: JOINT_COLORS[j], "stroke-width": 3 },
+        {
+          x1: j * 56,
+          x2: j * 56 + 14,
+          y1: 0,
+          y2: 0,
+          stroke: JOINT_COLORS[j],
+          "stroke-width": j === 0 ? 5 : 2.2,
+          "stroke-opacity": j === 0 ? 0.55 : 1,
+          "stroke-dasharray": j === 1 ? "4 2" : "none",
+        },
         legend,
       );
-      el("text", { x: j * 50 + 17, y: 4, "font-size": 11, fill: "#1d1d1f" }, legend).textContent =
+      el("text", { x: j * 56 + 17, y: 4, "font-size": 12, fill: "#1d1d1f" }, legend).textContent =
         name;
     });
     this.period = period;
@@ -216,6 +237,11 @@ export class SectionPlot {
     );
     this.title = el("text", { x: 6, y: 16, "font-size": 12, fill: "#1d1d1f" }, this.svg);
     this.drawGrid();
+    new ResizeObserver(() => {
+      const shown = this.svg.getBoundingClientRect().width;
+      const font = 12 * Math.min(Math.max(shown > 0 ? this.size / shown : 1, 1), 3);
+      if (Math.abs(font - this.font) > 0.3) this.drawGrid();
+    }).observe(this.svg);
   }
 
   px(x, y) {
@@ -229,12 +255,17 @@ export class SectionPlot {
     const c = this.size / 2;
     const s = (this.size / 2 - 18) / this.radius;
     const step = this.radius > 60 ? 20 : 10;
+    // Labels of 12 CSS px however small the plot is shown.
+    const shown = this.svg.getBoundingClientRect().width;
+    this.font = 12 * Math.min(Math.max(shown > 0 ? this.size / shown : 1, 1), 3);
+    this.title?.setAttribute("font-size", this.font.toFixed(1));
+    this.title?.setAttribute("y", (this.font + 4).toFixed(1));
     for (let r = step; r <= this.radius + 1e-9; r += step) {
       el("circle", { cx: c, cy: c, r: f1(r * s), fill: "none", stroke: "#ddd9d0" }, g);
       if (r > this.radius - step / 2) continue; // no label on the outer ring (clipped)
       el(
         "text",
-        { x: f1(c + r * s + 2), y: c - 3, "font-size": 10, fill: "#6b6b70" },
+        { x: f1(c + r * s + 2), y: c - 3, "font-size": f1(this.font), fill: "#6b6b70" },
         g,
       ).textContent = `${r}°`;
     }
