@@ -78,7 +78,8 @@ async function start() {
   // Time from navigation start to interactive, for the e2e measurement.
   document.body.dataset.readyMs = performance.now().toFixed(0);
   // Move on open unless the visitor prefers reduced motion or the link gives a pose.
-  if (share.autoplay()) player.start();
+  // (Not under the Swim tab: the eel swims there, one animation at a time.)
+  if (share.autoplay() && !app.swim?.state.visible) player.start();
   return app;
 }
 
