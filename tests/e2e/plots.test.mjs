@@ -8,7 +8,6 @@ import { reference } from "./reference.mjs";
 
 const DEG = 180 / Math.PI;
 const HALF = 300;
-const PAD = 34;
 let env;
 before(async () => {
   env = await setup();
@@ -55,7 +54,8 @@ test("the torsion slider redraws the slice the core computes", async () => {
     rays: 180,
     tolerance: 0.02 / DEG,
   });
-  const s = (HALF - PAD) / Number(after.radius);
+  // The plot's margin grows with its text when it is drawn small (issue 10): read it.
+  const s = (HALF - Number(after.pad)) / Number(after.radius);
   const expected = Array.from(slice.x, (x, k) => [HALF + x * DEG * s, HALF - slice.y[k] * DEG * s]);
   for (const [ex, ey] of expected) {
     const d = Math.min(...pts.map(([x, y]) => Math.hypot(x - ex, y - ey)));
@@ -87,12 +87,13 @@ test("a click on the plot moves the platform there", async () => {
   const state = await plotState(page);
   await page.locator("#polar-svg").scrollIntoViewIfNeeded();
   const box = await page.locator("#polar-svg").boundingBox();
-  const s = (HALF - PAD) / Number(state.radius);
+  const s = (HALF - Number(state.pad)) / Number(state.radius);
+  const band = Number(state.band); // the title's band above the plot
   const target = { x: -8, y: 6 }; // degrees in the polar plane
   const poseBefore = await page.getAttribute("#vertebra-canvas", "data-pose");
   await page.mouse.click(
     box.x + ((HALF + target.x * s) / 600) * box.width,
-    box.y + ((HALF - target.y * s) / 600) * box.height,
+    box.y + ((band + HALF - target.y * s) / (600 + band)) * box.height,
   );
   const tt = (await page.getAttribute("#readouts", "data-tt")).split(",").map(Number);
   const tol = (600 / box.width / s) * 1.5; // a pixel and a half, in degrees
@@ -174,7 +175,8 @@ test("SVG and PNG exports produce files that parse", async () => {
   const png = readFileSync(await pngDownload.path());
   assert.deepEqual([...png.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10]);
   assert.equal(png.readUInt32BE(16), 1200); // IHDR width
-  assert.equal(png.readUInt32BE(20), 1200); // IHDR height
+  // IHDR height: the plot, its title and its legend (issue 10).
+  assert.ok(png.readUInt32BE(20) > 1200);
   const decoded = await page.evaluate(async (b64) => {
     const img = new Image();
     img.src = `data:image/png;base64,${b64}`;

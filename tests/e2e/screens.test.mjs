@@ -152,8 +152,15 @@ for (const name of Object.keys(VIEWPORTS)) {
         assert.equal(await page.getAttribute("#space-canvas", "data-view"), v);
       }
     }
-    // The screenshot a student would see (committed in docs/).
+    // The screenshots a student would see (committed in docs/): the page as it opens and, on
+    // the phone, the cross-section further down.
     await page.click("#tab-polar");
+    if (name === "phone") {
+      await page.locator("#polar-svg").scrollIntoViewIfNeeded();
+      await page.waitForTimeout(400);
+      await page.screenshot({ path: join(repo, "docs", "screen-phone-section.png"), scale: "css" });
+    }
+    await page.evaluate(() => window.scrollTo(0, 0));
     await page.waitForTimeout(400);
     await page.screenshot({ path: join(repo, "docs", `screen-${name}.png`), scale: "css" });
     assert.deepEqual(problems, []);
@@ -297,5 +304,23 @@ test("a 640 × 520 iframe: embed=1 fits with no inner scroll; single views keep 
     assert.equal((await f.getAttribute("#readouts", "data-ypr")).split(",")[0], "50");
   }
   assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("phone with 4× CPU throttling: time to interactive (reported, not asserted)", async (t) => {
+  const context = await env.browser.newContext(VIEWPORTS.phone);
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  await cdp.send("Emulation.setCPUThrottlingRate", { rate: 4 });
+  const runs = [];
+  for (let k = 0; k < 3; k++) {
+    await page.goto(`${env.url}?play=0`, { waitUntil: "commit" });
+    await page.waitForSelector("body[data-ready='true']", { timeout: 60000 });
+    runs.push(Number(await page.getAttribute("body", "data-ready-ms")));
+  }
+  await cdp.send("Emulation.setCPUThrottlingRate", { rate: 1 });
+  t.diagnostic(`time to interactive, phone, 4× CPU: ${runs.join(", ")} ms`);
+  console.log(`[tti] phone 390×844, 4× CPU throttling: ${runs.join(", ")} ms`);
+  assert.ok(runs.every((ms) => ms > 0));
   await context.close();
 });

@@ -101,7 +101,9 @@ test("SVG and PNG record the plot's parameters; they regenerate the slice and re
     await img.decode();
     return [img.naturalWidth, img.naturalHeight];
   }, png.bytes.toString("base64"));
-  assert.deepEqual(size, [1200, 1200]);
+  // 2× the figure: the plot with its title and legend below (issue 10).
+  assert.equal(size[0], 1200);
+  assert.ok(size[1] > 1200, `${size}`);
   const pngMeta = JSON.parse(pngTexts(new Uint8Array(png.bytes)).vertebra);
   assert.deepEqual(pngMeta, meta);
   // The recorded link reopens the same state.

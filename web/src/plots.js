@@ -97,11 +97,12 @@ export function setupPlots(app) {
   player.onStop.push(() => update());
   torsionRow.onInput = (torsion) => {
     player.stop();
-    pose.setTiltTorsion({ ...pose.tt, torsion }, true);
+    // Not from the drive's own sliders: every slider follows (false).
+    pose.setTiltTorsion({ ...pose.tt, torsion }, false);
   };
   plot.onPick = ({ azimuth, tilt }) => {
     player.stop();
-    pose.setTiltTorsion({ azimuth, tilt, torsion: pose.tt.torsion }, true);
+    pose.setTiltTorsion({ azimuth, tilt, torsion: pose.tt.torsion }, false);
   };
   $("overlay").addEventListener("change", recomputeMap);
   $("mirror").addEventListener("change", () => plot.draw(frame()));

@@ -339,6 +339,9 @@ export class PolarPlot {
     this.drawMarks(slice, pose);
     this.svg.dataset.torsion = torsion.toFixed(3);
     this.svg.dataset.radius = String(this.radius);
+    // The drawing's geometry (viewBox units), for tests: the plot's margin and the title band.
+    this.svg.dataset.pad = String(this.pad());
+    this.svg.dataset.band = String(this.band);
     this.svg.dataset.center = slice ? slice.center.join(",") : "";
     this.svg.dataset.revision = String((Number(this.svg.dataset.revision) || 0) + 1);
     this.drawLegend(slice, Boolean(mirror), Boolean(pose));

@@ -130,6 +130,7 @@ export class SpaceView {
     const tick = span * 0.02;
     const names = AXIS_NAMES[this.kind];
     const data = [];
+    this.axisLines = [];
     for (let a = 0; a < 3; a++) {
       const from = Math.floor(lo[a] / step) * step;
       const to = Math.ceil(hi[a] / step) * step;
@@ -175,9 +176,10 @@ export class SpaceView {
           ),
         );
       }
-      line.add(this.label(names[a], at(to + step * 0.9), "name"));
+      line.add(this.label(names[a], at(to + step * 0.75), "name"));
       this.scene.add(line);
       this.helpers.push(line);
+      this.axisLines[a] = line;
       data.push({ name: names[a], from, to, step, ticks });
     }
     const size = Math.ceil((span * 1.2) / step) * step;
@@ -210,6 +212,11 @@ export class SpaceView {
     this.camera.updateProjectionMatrix();
     this.controls.update();
     this.canvas.dataset.view = name;
+    // The axis pointing at the viewer would print its labels over the origin: hidden.
+    const along = { top: 2, front: 1, side: 0 }[name];
+    (this.axisLines ?? []).forEach((line, a) => {
+      line.visible = a !== along;
+    });
     this.requestRender();
   }
 
