@@ -83,7 +83,9 @@ test("SVG and PNG record the plot's parameters; they regenerate the slice and re
     },
   );
   const drawn = parsed.points.flatMap((p) => p.split(" ").map((xy) => xy.split(",").map(Number)));
-  const s = (300 - 34) / radius;
+  // The plot's margin (it grows with the text when the plot is shown small, issue 10).
+  const pad = Number(await page.getAttribute("#polar-svg", "data-pad"));
+  const s = (300 - pad) / radius;
   for (let k = 0; k < slice.x.length; k++) {
     const [ex, ey] = [300 + deg(slice.x[k]) * s, 300 - deg(slice.y[k]) * s];
     const d = Math.min(...drawn.map(([x, y]) => Math.hypot(x - ex, y - ey)));

@@ -240,3 +240,24 @@ test("smaller items: tab=swim draws the ranges, θ2 is visible, one animation at
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test("view=workspace and view=joints keep the ranges and the axes visible", async () => {
+  for (const view of ["workspace", "joints"]) {
+    const { page, context, problems } = await openPage(env, {
+      query: `?view=${view}&play=0`,
+      viewport: { width: 640, height: 520 },
+    });
+    await done(page);
+    assert.equal(await page.isVisible("#joint-ranges"), true);
+    assert.match(await page.textContent("#joint-ranges"), /θ₁.*\[/s);
+    await page.waitForSelector("#space-box .axis-label.name");
+    assert.equal(await page.locator("#space-box .axis-label.name").count(), 3);
+    const d = await page.evaluate(() => [
+      document.documentElement.scrollHeight,
+      document.documentElement.clientHeight,
+    ]);
+    assert.ok(d[0] <= d[1], `view=${view} scrolls: ${d}`);
+    assert.deepEqual(problems, []);
+    await context.close();
+  }
+});

@@ -131,6 +131,7 @@ export function setupPlots(app) {
   });
 
   app.liveSlice = () => state.slice;
+  app.polar = plot; // for modules that draw on the cross-section (its loci layer, legend.js)
   app.onWorkspace = (result) => {
     app.workspaceResult = result;
     update(true);
