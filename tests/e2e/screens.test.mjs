@@ -4,7 +4,7 @@
 import assert from "node:assert/strict";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { repo, setup } from "./harness.mjs";
+import { screenshots, setup } from "./harness.mjs";
 import { serve } from "./server.mjs";
 import { FIXTURES } from "./share-helpers.mjs";
 
@@ -152,17 +152,17 @@ for (const name of Object.keys(VIEWPORTS)) {
         assert.equal(await page.getAttribute("#space-canvas", "data-view"), v);
       }
     }
-    // The screenshots a student would see (committed in docs/): the page as it opens and, on
+    // The screenshots a student would see (copied to docs/, quantised): the page as it opens and, on
     // the phone, the cross-section further down.
     await page.click("#tab-polar");
     if (name === "phone") {
       await page.locator("#polar-svg").scrollIntoViewIfNeeded();
       await page.waitForTimeout(400);
-      await page.screenshot({ path: join(repo, "docs", "screen-phone-section.png"), scale: "css" });
+      await page.screenshot({ path: join(screenshots, "screen-phone-section.png"), scale: "css" });
     }
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.waitForTimeout(400);
-    await page.screenshot({ path: join(repo, "docs", `screen-${name}.png`), scale: "css" });
+    await page.screenshot({ path: join(screenshots, `screen-${name}.png`), scale: "css" });
     assert.deepEqual(problems, []);
     await context.close();
   });
@@ -289,7 +289,7 @@ test("a 640 × 520 iframe: embed=1 fits with no inner scroll; single views keep 
   m = await fits(whole);
   assert.ok(m.sh <= m.ch, `the pose strip made the frame scroll: ${JSON.stringify(m)}`);
   assert.equal(await whole.isVisible("#full-screen"), false); // the frame does not allow it
-  await page.locator("#whole").screenshot({ path: join(repo, "docs", "screen-embed-640x520.png") });
+  await page.locator("#whole").screenshot({ path: join(screenshots, "screen-embed-640x520.png") });
   // Single views: no inner scroll, and Play, Reset and the pose strip.
   for (const id of ["polar", "vertebra"]) {
     const f = await frame(id);

@@ -132,7 +132,7 @@ test("the exported SVG has a title and the legend of every mark drawn", async ()
       i.src = img.getAttribute("href");
     });
   }, svg);
-  assert.ok(doc.w >= 48 * 4, `overlay image ${doc.w} px wide`);
+  assert.ok(doc.w >= 4 * 48, `overlay image ${doc.w} px wide`);
   assert.deepEqual(problems, []);
   await context.close();
 });

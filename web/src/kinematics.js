@@ -288,7 +288,7 @@ export class Kinematics {
    * The per-cell map of one torsion plane, degrees: det A and 1/κ(J⁻¹) (NaN where a leg cannot
    * reach), cells centred at (x0 + i·dx, y0 + j·dy), row-major with y growing with the row.
    */
-  torsionMap(torsionDeg, extentDeg, resolution = 48) {
+  torsionMap(torsionDeg, extentDeg, resolution = 72) {
     const m = wasm.torsionMap(this.design, this.limits, toRad(torsionDeg), {
       resolution,
       extent: toRad(extentDeg),

@@ -84,8 +84,9 @@ export class PolarPlot {
     if (this.lastDraw) this.draw(this.lastDraw, true);
   }
 
+  /** The margin around the disc: room for the spoke labels ("180°") at their size. */
   pad() {
-    return PAD + 20 * (this.fontScale - 1);
+    return Math.max(PAD, 6 + 28.5 * this.fontScale);
   }
 
   scale() {
