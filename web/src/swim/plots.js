@@ -44,7 +44,7 @@ export class JointPlot {
     // The plot is drawn at its size on screen (1 unit = 1 CSS px), so its text is 12 px.
     const shown = this.svg.parentElement?.clientWidth || 0;
     if (shown > 0) {
-      this.w = Math.round(Math.min(Math.max(shown, 300), 1000));
+      this.w = Math.round(Math.min(Math.max(shown, 240), 1000));
       this.svg.setAttribute("viewBox", `0 0 ${this.w} ${this.h}`);
     }
     const g = this.content;
