@@ -20,6 +20,7 @@ export const VIEWPORTS = {
   projector: { viewport: { width: 1920, height: 1080 } },
 };
 const TABS = ["polar", "workspace", "joints", "design", "swim"];
+const numbers = (s) => s.split(",").map(Number);
 
 let env;
 let course;
@@ -189,7 +190,7 @@ test("laptop 1366 × 768: the mechanism and the cross-section are both above the
   await context.close();
 });
 
-test("phone: one finger scrolls the page over the 3D view, a tap names a part", async () => {
+test("phone: one finger scrolls the page over the 3D view, two fingers pinch-zoom, a tap names a part", async () => {
   const { page, context, problems } = await openAt("phone");
   const cdp = await context.newCDPSession(page);
   const box = await page.locator("#vertebra-canvas").boundingBox();
@@ -211,6 +212,31 @@ test("phone: one finger scrolls the page over the 3D view, a tap names a part", 
   // The swipe scrolled, it did not orbit.
   assert.equal(await page.getAttribute("#vertebra-canvas", "data-camera"), camera);
   await page.evaluate(() => window.scrollTo(0, 0));
+  // Two fingers pinching apart zoom the view (the camera comes closer to its target).
+  const p = await page.locator("#vertebra-canvas").boundingBox();
+  const [cx, cy] = [Math.round(p.x + p.width / 2), Math.round(p.y + p.height / 2)];
+  const fingers = (d) => [
+    { x: cx - d, y: cy, id: 0 },
+    { x: cx + d, y: cy, id: 1 },
+  ];
+  const distance = async () => {
+    const c = numbers(await page.getAttribute("#vertebra-canvas", "data-camera"));
+    return Math.hypot(c[0] - c[3], c[1] - c[4], c[2] - c[5]);
+  };
+  await page.click("#reset-view");
+  const far = await distance();
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: fingers(30) });
+  for (let k = 1; k <= 10; k++) {
+    await cdp.send("Input.dispatchTouchEvent", {
+      type: "touchMove",
+      touchPoints: fingers(30 + 8 * k),
+    });
+    await page.waitForTimeout(16);
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  const near = await distance();
+  assert.ok(near < 0.9 * far, `pinch: camera distance ${far} → ${near}`);
+  await page.click("#reset-view");
   // A tap on the wrist centre names it.
   const b = await page.locator("#vertebra-canvas").boundingBox();
   const hit = await page.evaluate(() => {
