@@ -1,15 +1,11 @@
 // The tilt-and-torsion cross-section as SVG (the paper's Figs. 4, 19, 20): the polar plane
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
-import {
-  legendItems,
-  legendSvg,
-  MIRROR_STYLE,
-  renderLegendHtml,
-  UNREACHABLE_FILL,
-} from "./legend.js";
+import { legendItems, MIRROR_STYLE, renderLegendHtml } from "./legend.js";
+import { overlayImage } from "./overlay.js";
 import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
-import { diverging, viridis, zeroContour } from "./ramps.js";
+import { plotPngBlob, plotSvgText } from "./polar-export.js";
+import { zeroContour } from "./ramps.js";
 
 const NS = "http://www.w3.org/2000/svg";
 const SIZE = 600;
@@ -18,8 +14,6 @@ const PAD = 34;
 /** The smallest text on screen, in CSS px (labels), and the title's. */
 const LABEL_PX = 12;
 const TITLE_PX = 14;
-/** The overlay is upsampled this many times with bilinear smoothing (no blocky cells). */
-const UPSAMPLE = 8;
 
 function el(name, attrs = {}, parent = null) {
   const e = document.createElementNS(NS, name);
@@ -230,40 +224,10 @@ export class PolarPlot {
       // One raster image of nx × ny cells, upsampled with bilinear smoothing (no blocky cell
       // edges); cells no leg reaches are drawn as the "unreachable" fill. Shown twice: faint
       // over the whole disc, brighter inside the slice's boundary (clip path).
-      const values = map[kind];
-      let maxAbs = 0;
-      if (kind === "detA") {
-        for (const v of values) if (Number.isFinite(v)) maxAbs = Math.max(maxAbs, Math.abs(v));
-      }
-      const cells = document.createElement("canvas");
-      cells.width = map.nx;
-      cells.height = map.ny;
-      const ctx = cells.getContext("2d");
-      const rMax = this.radius;
-      for (let j = 0; j < map.ny; j++) {
-        for (let i = 0; i < map.nx; i++) {
-          const v = values[j * map.nx + i];
-          if (Number.isFinite(v)) {
-            ctx.fillStyle = kind === "detA" ? diverging(v / (maxAbs || 1)) : viridis(v);
-          } else {
-            ctx.fillStyle = UNREACHABLE_FILL;
-            const x = map.x0 + i * map.dx;
-            const y = map.y0 + j * map.dy;
-            if (Math.hypot(x, y) < rMax) this.unreachable = true;
-          }
-          ctx.fillRect(i, map.ny - 1 - j, 1, 1); // row j grows with y, image rows grow down
-        }
-      }
-      const smooth = document.createElement("canvas");
-      smooth.width = map.nx * UPSAMPLE;
-      smooth.height = map.ny * UPSAMPLE;
-      const sctx = smooth.getContext("2d");
-      sctx.imageSmoothingEnabled = true;
-      sctx.imageSmoothingQuality = "high";
-      sctx.drawImage(cells, 0, 0, smooth.width, smooth.height);
+      const { href, unreachable } = overlayImage(map, kind, this.radius);
+      this.unreachable = unreachable;
       const [left, top] = this.toPx(map.x0 - map.dx / 2, map.y0 + (map.ny - 0.5) * map.dy);
       const [right, bottom] = this.toPx(map.x0 + (map.nx - 0.5) * map.dx, map.y0 - map.dy / 2);
-      const href = smooth.toDataURL("image/png");
       for (const [opacity, clip] of [
         [0.3, null],
         [0.7, `url(#${this.id}-inside)`],
@@ -423,53 +387,13 @@ export class PolarPlot {
     this.onPick({ azimuth: (Math.atan2(y, x) * 180) / Math.PI, tilt: Math.hypot(x, y) });
   }
 
-  /**
-   * The plot as a standalone SVG document: a title line, the plot, its legend (the same items
-   * as on the page) below.
-   */
+  /** The plot as a standalone SVG document with a title and its legend (polar-export.js). */
   toSvgText(meta, heading = "") {
-    const clone = this.svg.cloneNode(true);
-    const title = 34;
-    const { group, height } = legendSvg(legendItems(this.legendContext()), SIZE - 20, {
-      columns: 1,
-    });
-    const total = title + SIZE + this.band + height + 16;
-    this.exportHeight = total;
-    const doc = el("svg", {
-      xmlns: NS,
-      viewBox: `0 0 ${SIZE} ${total}`,
-      width: SIZE,
-      height: total,
-    });
-    el("rect", { x: 0, y: 0, width: SIZE, height: total, fill: "#ffffff" }, doc);
-    const desc = el("desc", {}, doc);
-    desc.textContent = JSON.stringify(meta);
-    const h = el("text", { x: 10, y: 22, "font-size": 15, "font-weight": 600 }, doc);
-    h.setAttribute("fill", "#1d1d1f");
-    h.setAttribute("class", "figure-title");
-    h.textContent = heading || this.title.textContent;
-    const plot = el("g", { transform: `translate(0, ${title})` }, doc);
-    for (const child of [...clone.childNodes]) plot.append(child);
-    group.setAttribute("transform", `translate(10, ${title + SIZE + this.band + 6})`);
-    doc.append(group);
-    return `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString(doc)}`;
+    return plotSvgText(this, meta, heading);
   }
 
   /** The plot rasterised to a PNG blob (2× resolution). */
-  async toPngBlob(meta, heading = "") {
-    const svg = this.toSvgText(meta, heading);
-    const url = URL.createObjectURL(new Blob([svg], { type: "image/svg+xml" }));
-    try {
-      const img = new Image();
-      img.src = url;
-      await img.decode();
-      const canvas = document.createElement("canvas");
-      canvas.width = SIZE * 2;
-      canvas.height = (this.exportHeight ?? SIZE) * 2;
-      canvas.getContext("2d").drawImage(img, 0, 0, canvas.width, canvas.height);
-      return await new Promise((ok) => canvas.toBlob(ok, "image/png"));
-    } finally {
-      URL.revokeObjectURL(url);
-    }
+  toPngBlob(meta, heading = "") {
+    return plotPngBlob(this, meta, heading);
   }
 }
