@@ -84,8 +84,10 @@ test("a click on the plot moves the platform there", async () => {
   const { page, problems, context } = await openPage(env);
   await pause(page);
   await setNumber(page, "plot-torsion", "0");
-  const state = await plotState(page);
   await page.locator("#polar-svg").scrollIntoViewIfNeeded();
+  // The plot's text scale (and so its margin) follows its size on screen: let it settle.
+  await page.waitForTimeout(300);
+  const state = await plotState(page);
   const box = await page.locator("#polar-svg").boundingBox();
   const s = (HALF - Number(state.pad)) / Number(state.radius);
   const band = Number(state.band); // the title's band above the plot
