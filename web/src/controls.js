@@ -11,6 +11,7 @@ export class SliderRow {
   constructor(parent, { id, label, min, max, step, unit = "°", title = "" }) {
     this.min = min;
     this.max = max;
+    this.digits = 2;
     const row = document.createElement("div");
     row.className = "slider-row";
     const name = document.createElement("label");
@@ -51,13 +52,19 @@ export class SliderRow {
       if (v !== typed) this.number.value = String(v);
       this.range.value = String(v);
       this.onInput(v, "number");
+      // The box then shows the value as every other readout does (e.g. "5.00").
+      this.number.value = fmt(v, this.digits);
     });
   }
 
   set(value, digits = 2) {
     if (!Number.isFinite(value)) return;
+    this.digits = digits;
     this.range.value = String(value);
-    this.number.value = fmt(value, digits);
+    // Not under the visitor's fingers: a box being typed in keeps what is typed (Play or the
+    // plot would otherwise overwrite it mid-number).
+    if (document.activeElement !== this.number || this.number.value === "")
+      this.number.value = fmt(value, digits);
   }
 
   get value() {
