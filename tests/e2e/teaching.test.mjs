@@ -26,7 +26,9 @@ const plotState = (page) =>
   }));
 
 const agree = (s) => {
-  assert.ok(s.title.startsWith(`torsion ψ = ${s.box}°`), JSON.stringify(s));
+  // The title's number is the box's (a typed "-2.7" and a shown "-2.70" are the same number).
+  const titled = s.title.match(/^torsion ψ = (-?[\d.]+)°/);
+  assert.ok(titled && Number(titled[1]) === Number(s.box), JSON.stringify(s));
   assert.equal(Number(s.drawn), Number(s.box), JSON.stringify(s));
 };
 

@@ -52,8 +52,6 @@ export class SliderRow {
       if (v !== typed) this.number.value = String(v);
       this.range.value = String(v);
       this.onInput(v, "number");
-      // The box then shows the value as every other readout does (e.g. "5.00").
-      this.number.value = fmt(v, this.digits);
     });
   }
 
