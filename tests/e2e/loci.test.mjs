@@ -23,7 +23,11 @@ const loci = (page) =>
     notes: [...document.querySelectorAll("#polar-svg [data-locus-none]")].map((e) =>
       e.getAttribute("data-locus-none"),
     ),
-    legend: [...document.querySelectorAll("[data-legend-locus]")].map((e) => e.textContent),
+    legend: [
+      ...document.querySelectorAll(
+        "#polar-legend [data-legend='detA'], #polar-legend [data-legend='detB']",
+      ),
+    ].map((e) => e.textContent),
   }));
 
 test("det B = 0 is drawn and named; the absent det A = 0 is said to be absent", async () => {
@@ -41,8 +45,8 @@ test("det B = 0 is drawn and named; the absent det A = 0 is said to be absent", 
   );
   assert.deepEqual(l.notes, ["detA"]);
   assert.deepEqual(l.legend, [
-    "det A = 0 (parallel singularity): none in this plot",
-    "det B = 0 (serial singularity)",
+    "det A = 0 (parallel singularity): none in this plane",
+    "det B = 0: serial singularity (Fig. 8)",
   ]);
   assert.deepEqual(problems, []);
 });

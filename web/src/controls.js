@@ -1,11 +1,17 @@
 // Labelled slider + number pairs (keyboard operable; the number box accepts typed values).
 
-const fmt = (x, digits = 1) => (Number.isFinite(x) ? x.toFixed(digits) : "—");
+/** x with `digits` decimals; never "-0.00" (a value that rounds to zero is written 0.00). */
+const fmt = (x, digits = 1) => {
+  if (!Number.isFinite(x)) return "—";
+  const s = x.toFixed(digits);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+};
 
 export class SliderRow {
   constructor(parent, { id, label, min, max, step, unit = "°", title = "" }) {
     this.min = min;
     this.max = max;
+    this.digits = 2;
     const row = document.createElement("div");
     row.className = "slider-row";
     const name = document.createElement("label");
@@ -51,8 +57,12 @@ export class SliderRow {
 
   set(value, digits = 2) {
     if (!Number.isFinite(value)) return;
+    this.digits = digits;
     this.range.value = String(value);
-    this.number.value = value.toFixed(digits);
+    // Not under the visitor's fingers: a box being typed in keeps what is typed (Play or the
+    // plot would otherwise overwrite it mid-number).
+    if (document.activeElement !== this.number || this.number.value === "")
+      this.number.value = fmt(value, digits);
   }
 
   get value() {

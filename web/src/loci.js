@@ -3,6 +3,8 @@
 // (Kinematics.singularLoci: grid crossings refined by bisection, chained into polylines, in
 // degrees of the polar plane). Where no locus crosses the plotted disc the plot says so.
 
+import { registerLegend } from "./legend.js";
+
 const NS = "http://www.w3.org/2000/svg";
 
 export const LOCUS_STYLE = {
@@ -105,27 +107,15 @@ export function drawLoci(layer, notes, loci, toPx, radius) {
   });
 }
 
-/** A key that changes when the legend's loci entries change. */
-export function lociLegendKey(loci, radius) {
-  const p = lociPresent(loci, radius);
-  return `${loci ? 1 : 0}${p.detA ? 1 : 0}${p.detB ? 1 : 0}`;
-}
-
-/** Legend entries (HTML spans with a swatch) for both kinds of loci. */
-export function lociLegendItems(loci, radius) {
-  if (!loci) return [];
-  const present = lociPresent(loci, radius);
-  return ["detA", "detB"].map((kind) => {
-    const s = LOCUS_STYLE[kind];
-    const span = document.createElement("span");
-    span.dataset.legendLocus = kind;
-    const sw = document.createElement("span");
-    sw.className = "swatch";
-    const [on, off] = (s.dash ?? "").split(" ").map(Number);
-    sw.style.background = s.dash
-      ? `repeating-linear-gradient(90deg, ${s.color} 0 ${on}px, transparent ${on}px ${on + off}px)`
-      : s.color;
-    span.append(sw, present[kind] ? s.label : `${s.label}: none in this plot`);
-    return span;
-  });
-}
+// The serial singularity's legend entry (legend.js reads `ctx.loci` = lociPresent(...)).
+registerLegend({
+  id: "detB",
+  order: 75,
+  items: (ctx) => {
+    const s = LOCUS_STYLE.detB;
+    const swatch = { line: { color: s.color, width: s.width, dash: s.dash } };
+    return ctx.loci?.detB
+      ? [{ label: "det B = 0: serial singularity (Fig. 8)", swatch }]
+      : [{ label: "det B = 0 (serial singularity): none in this plane", swatch, absent: true }];
+  },
+});

@@ -1,6 +1,7 @@
 // Bootstraps the page: loads the wasm core, builds the views, wires the controls.
 
 import { setupDesignPanel } from "./design.js";
+import { setupFigures } from "./figures.js";
 import { loadKinematics } from "./kinematics.js";
 import { Player } from "./player.js";
 import { setupPlots } from "./plots.js";
@@ -9,6 +10,7 @@ import { VertebraView } from "./scene.js";
 import { startShare } from "./share/index.js";
 import { setupSwim } from "./swim/index.js";
 import { WorkspacePanel } from "./workspace.js";
+import "./layout.css";
 
 const $ = (id) => document.getElementById(id);
 
@@ -63,6 +65,10 @@ async function start() {
   });
   workspace.compute();
   app.swim = setupSwim(app);
+  // One animation at a time: Play pauses the eel, the eel's Play (or its tab) pauses Play.
+  player.onStart.push(() => app.swim?.pause());
+  app.swim.onStart = () => player.stop();
+  setupFigures(app, $("figures"));
   // The rest of the URL state: pose, solution, tab, plot options; "Copy link".
   share.attach(app);
 
@@ -72,7 +78,8 @@ async function start() {
   // Time from navigation start to interactive, for the e2e measurement.
   document.body.dataset.readyMs = performance.now().toFixed(0);
   // Move on open unless the visitor prefers reduced motion or the link gives a pose.
-  if (share.autoplay()) player.start();
+  // (Not under the Swim tab: the eel swims there, one animation at a time.)
+  if (share.autoplay() && !app.swim?.state.visible) player.start();
   return app;
 }
 

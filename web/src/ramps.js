@@ -1,32 +1,4 @@
-// Colour ramps of the overlay and the zero contour of a grid field (singularity loci).
-
-/** Marching squares: the segments where a grid field crosses zero (singularity loci). */
-export function zeroContour(map, field) {
-  const { nx, ny, x0, y0, dx, dy } = map;
-  const v = map[field];
-  const segs = [];
-  const at = (i, j) => v[j * nx + i];
-  const lerp = (a, b, fa, fb) => a + ((b - a) * fa) / (fa - fb);
-  for (let j = 0; j + 1 < ny; j++) {
-    for (let i = 0; i + 1 < nx; i++) {
-      const c = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
-      if (c.some((x) => !Number.isFinite(x))) continue;
-      const px = [x0 + i * dx, x0 + (i + 1) * dx, x0 + (i + 1) * dx, x0 + i * dx];
-      const py = [y0 + j * dy, y0 + j * dy, y0 + (j + 1) * dy, y0 + (j + 1) * dy];
-      const cuts = [];
-      for (let e = 0; e < 4; e++) {
-        const a = e;
-        const b = (e + 1) % 4;
-        if (c[a] < 0 !== c[b] < 0) {
-          cuts.push([lerp(px[a], px[b], c[a], c[b]), lerp(py[a], py[b], c[a], c[b])]);
-        }
-      }
-      if (cuts.length >= 2) segs.push([cuts[0], cuts[1]]);
-      if (cuts.length === 4) segs.push([cuts[2], cuts[3]]);
-    }
-  }
-  return segs;
-}
+// Colour ramps of the overlay (the singularity loci are traced by the core: loci.js).
 
 /** A sequential colour-blind-safe ramp (viridis, 5 stops) for t in [0, 1]. */
 export function viridis(t) {
