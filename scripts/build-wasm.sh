@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the wasm package twice: crate/pkg-web (--target web, for the page) and crate/pkg-node
 # (--target nodejs, for node tests and benchmarks), optimised by binaryen's wasm-opt from npm
-# (web/node_modules/.bin; never Debian's wasm-opt 108, whose output traps at load, TOOLCHAIN.md).
+# (web/node_modules/.bin; never Debian's wasm-opt 108, whose output traps at load with "WebAssembly.Table.set(): Argument 1 is invalid for table").
 # Each package's vertebra.js is then the brand-checked entry (scripts/wasm-entry.mjs over the
 # generated glue, moved to vertebra_glue.js; vertebra.d.ts is unchanged).
 # Fails if the optimised wasm exceeds 200 KB gzipped; prints its size.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what building and testing vertebra needs, skipping what is already present at the right
-# version (see shared TOOLCHAIN.md: everything comes from crates.io, npm or Debian, never GitHub).
+# version: everything comes from crates.io, npm, PyPI or Debian, never from GitHub downloads.
 # Safe to run again: a second run costs seconds.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -54,7 +54,7 @@ pub struct DkSolution {
     pub pitch: f64,
     /// Leg-3 roll.
     pub roll: f64,
-    /// pitch = ±π/2: yaw and roll are not separable (DESIGN.md, the paper's Q = 1).
+    /// pitch = ±π/2: yaw and roll are not separable (docs/design.md, the paper's Q = 1).
     pub degenerate: bool,
     /// +1 when det A has its home sign, −1 otherwise.
     pub assembly_mode: i8,

@@ -23,7 +23,7 @@ pub struct Roots {
 /// Relative slack allowed on |k| ≤ n before a near-tangent equation is called unreachable.
 pub(crate) const TANGENT_SLACK: f64 = 1e-12;
 
-/// Solves `a cos x + b sin x = k` (DESIGN.md, "Closed forms"; the paper's quadratics in
+/// Solves `a cos x + b sin x = k` (docs/design.md, "Closed forms"; the paper's quadratics in
 /// R = tan(θ/2) and Q = tan(φ/2)).
 ///
 /// Returns `None` when |k| > √(a² + b²) (no real root) or when a = b = 0.

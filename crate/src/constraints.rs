@@ -1,4 +1,4 @@
-//! The pose check: every constraint of DESIGN.md's "Mechanical constraints" (the paper's
+//! The pose check: every constraint of docs/design.md's "Mechanical constraints" (the paper's
 //! Figs. 15–17) plus the kinematic ones (reachability, working mode, singularities), each
 //! reported by name.
 
@@ -82,7 +82,7 @@ pub fn leg_states(design: &Design, r: &Rotation, theta: [f64; 3]) -> [LegState; 
 }
 
 /// w = x'' × y' = (cos yaw sin pitch, sin yaw sin pitch, cos pitch): leg 3's row of A
-/// (DESIGN.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
+/// (docs/design.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
 #[inline]
 pub(crate) fn leg3_row(r: &Rotation, yaw: f64) -> (Vec3, f64) {
     let (sy, cy) = yaw.sin_cos();
@@ -173,7 +173,7 @@ impl PoseChecker {
     }
 
     /// The check of legs already known to close: the one implementation of every constraint
-    /// (DESIGN.md, "Mechanical constraints"), written on cos/sin of the joints so that the hot
+    /// (docs/design.md, "Mechanical constraints"), written on cos/sin of the joints so that the hot
     /// paths need no trigonometry. With `FULL` every constraint is checked and the margin is
     /// the smallest normalised slack; without it the check stops at the first broken
     /// constraint (for validity scans).
@@ -194,7 +194,7 @@ impl PoseChecker {
         for (i, s) in states.iter().enumerate() {
             let leg = &d.legs()[i];
             let k = &self.legs[i];
-            // B_ii = (l × r)·i = (i × l)·r: the working mode (DESIGN.md erratum). A serially
+            // B_ii = (l × r)·i = (i × l)·r: the working mode (docs/design.md erratum). A serially
             // singular leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its
             // working mode, whatever the rounding of its sign.
             let mode = leg.axis.cross(&s.l).dot(&s.r) * k.inv_l_rho;
@@ -240,7 +240,7 @@ impl PoseChecker {
     }
 
     /// The inverse kinematics in the home working mode and its check, without computing any
-    /// angle: cos θ_i and sin θ_i come from the closed form of DESIGN.md directly
+    /// angle: cos θ_i and sin θ_i come from the closed form of docs/design.md directly
     /// (θ = atan2(b, a) − acos(q), q = k/n, so cos θ = (a q + b √(1 − q²))/n and
     /// sin θ = (b q − a √(1 − q²))/n), and yaw's from the first column of `m`. The hot path of
     /// the workspace algorithm (the paper's last section).
@@ -428,7 +428,7 @@ pub(crate) fn normalized_det(d: &Design, states: &[LegState; 2], w: &Vec3) -> f6
     a1.dot(&a2.cross(w)) / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
 }
 
-/// Every constraint broken by orientation `r` with joints `theta` (DESIGN.md, "Mechanical
+/// Every constraint broken by orientation `r` with joints `theta` (docs/design.md, "Mechanical
 /// constraints"): the cones at B_i and C_i, crank–base, rod–rod, working mode, det A sign and
 /// leg-3 singularity. Convenience over [`PoseChecker`].
 ///

@@ -1,6 +1,6 @@
 //! The geometry of a vertebra: two RUS legs (1 and 2) and the RRR leg 3 whose axes meet at O.
 //!
-//! DESIGN.md, "A design": leg i has its actuated revolute at A_i with unit axis i_i, the crank
+//! docs/design.md, "A design": leg i has its actuated revolute at A_i with unit axis i_i, the crank
 //! direction u_i ⊥ i_i at θ_i = 0, crank length L_i, rod length ρ_i, and its rod ends at
 //! C_i = R c_i with c_1 = p_1 x_m, c_2 = p_2 y_m (the mobile frame is defined by them, as in the
 //! paper's "Kinematics" section).
@@ -54,7 +54,7 @@ impl RusLeg {
         self.axis.cross(&self.crank)
     }
 
-    /// B_i(θ_i) = A_i + L_i (cos θ_i u_i + sin θ_i v_i) (DESIGN.md; the paper's B_1, B_2 of the
+    /// B_i(θ_i) = A_i + L_i (cos θ_i u_i + sin θ_i v_i) (docs/design.md; the paper's B_1, B_2 of the
     /// "Direct and inverse kinematic models" section for the parallel-actuators design).
     ///
     /// ```
@@ -125,7 +125,7 @@ fn default_home() -> YawPitchRoll {
 ///
 /// The home pose is `home` (yaw = π/4, pitch = roll = 0 for the presets) reached in the positive
 /// working mode of both legs; its joints, its rotation and the sign of det A there are cached,
-/// because the constraints (DESIGN.md, "Mechanical constraints") compare against them.
+/// because the constraints (docs/design.md, "Mechanical constraints") compare against them.
 ///
 /// ```
 /// use vertebra::{Design, Preset};
@@ -310,7 +310,7 @@ impl Design {
     /// The axis of the joint-limit cone at B_i for crank vector `l` = B_i − A_i (the paper's
     /// Fig. 16): the rod's home direction, carried by the crank. For the parallel-actuators and
     /// parallel-axes designs the rod is ⊥ the crank at home and this is i_i × l̂_i exactly
-    /// (DESIGN.md); for the orthogonal-axes reconstruction the home rod is at 45° from
+    /// (docs/design.md); for the orthogonal-axes reconstruction the home rod is at 45° from
     /// i_i × l̂_i, and centring the cone on it keeps home inside the cone.
     ///
     /// ```
@@ -395,7 +395,7 @@ impl Design {
 
     /// The two crank angles of leg `i` that close it for orientation `r`: the inverse kinematics
     /// of one RUS leg, `a cos θ + b sin θ = k` with d = C_i − A_i, a = d·u_i, b = d·v_i,
-    /// k = (|d|² + L_i² − ρ_i²)/(2 L_i) (DESIGN.md, "Closed forms"; the paper's R = tan(θ_1/2)
+    /// k = (|d|² + L_i² − ρ_i²)/(2 L_i) (docs/design.md, "Closed forms"; the paper's R = tan(θ_1/2)
     /// quadratic). `minus` is the positive working mode. `None` if the leg cannot reach.
     ///
     /// ```

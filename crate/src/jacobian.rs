@@ -1,5 +1,5 @@
 //! Velocities and singularities: A ω = B θ̇ (the paper's Eqs. (7)–(9), with the exact leg-3 row
-//! of DESIGN.md's erratum), J⁻¹ = B⁻¹A, determinants and condition numbers.
+//! of docs/design.md's erratum), J⁻¹ = B⁻¹A, determinants and condition numbers.
 
 use crate::constraints::{leg3_row, leg_states, normalized_det};
 use crate::design::Design;
@@ -29,7 +29,7 @@ pub enum Singularity {
 ///
 /// Rows of A: (p_1 × r_1)ᵀ, (p_2 × r_2)ᵀ and wᵀ with w = (cos yaw sin pitch, sin yaw sin pitch,
 /// cos pitch); B = diag((l_1 × r_1)·i_1, (l_2 × r_2)·i_2, cos pitch). The paper's third rows
-/// [0 0 1] and 1 hold only at pitch = 0 (DESIGN.md erratum).
+/// [0 0 1] and 1 hold only at pitch = 0 (docs/design.md erratum).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Jacobians {

@@ -1,5 +1,5 @@
 //! Closed-form inverse and direct kinematics, all real solutions (the paper's "Direct and
-//! inverse kinematic models", Figs. 13–14), with DESIGN.md's erratum on choosing among them.
+//! inverse kinematic models", Figs. 13–14), with docs/design.md's erratum on choosing among them.
 
 use crate::closed_form::{solve_trig, wrap};
 use crate::constraints::{
@@ -38,7 +38,7 @@ pub struct DirectSolution {
     /// Leg 1's equation holds for every θ there (pitch = ±π/2, the paper's Q = 1): yaw and roll
     /// are not separable and leg 1 is serially singular.
     pub degenerate: bool,
-    /// +1 when det A has its home sign, −1 otherwise (DESIGN.md erratum).
+    /// +1 when det A has its home sign, −1 otherwise (docs/design.md erratum).
     pub assembly_mode: i8,
     /// True when no constraint is broken (and not degenerate).
     pub valid: bool,
@@ -104,7 +104,7 @@ pub fn inverse_kinematics(
     Ok(out)
 }
 
-/// All real direct solutions of joints `theta` (up to 4, the paper's Fig. 13; DESIGN.md,
+/// All real direct solutions of joints `theta` (up to 4, the paper's Fig. 13; docs/design.md,
 /// "Closed forms"). C_1 depends on yaw = θ3 and pitch only, so leg 1 gives pitch from
 /// `a cos p + b sin p = k` with a = p_1 (cos yaw B_1x + sin yaw B_1y), b = −p_1 B_1z,
 /// k = (p_1² + |B_1|² − ρ_1²)/2; then leg 2 gives roll likewise. Ordered: non-degenerate before
@@ -201,7 +201,7 @@ impl PoseChecker {
     }
 }
 
-/// The index of the inverse solution nearest `previous` joints: the continuity rule of DESIGN.md
+/// The index of the inverse solution nearest `previous` joints: the continuity rule of docs/design.md
 /// ("Choosing a solution": along a path, the solution nearest the previous one), measured as
 /// the largest wrapped joint difference. `None` for an empty list.
 ///
@@ -224,7 +224,7 @@ pub fn nearest_inverse(solutions: &[InverseSolution], previous: [f64; 3]) -> Opt
 }
 
 /// The index of the direct solution nearest `previous` orientation (Frobenius distance of the
-/// rotation matrices), the continuity rule of DESIGN.md for animating the joints.
+/// rotation matrices), the continuity rule of docs/design.md for animating the joints.
 ///
 /// ```
 /// use vertebra::{direct_kinematics, kinematics::nearest_direct, Design, Limits};

@@ -12,7 +12,7 @@
 //! - [`check_pose`] / [`PoseChecker`]: every mechanical constraint, by name;
 //! - [`pose_geometry`]: the points and axes a renderer draws.
 //!
-//! Conventions (DESIGN.md): radians everywhere, z up, `fixed_from_mobile` rotations,
+//! Conventions (docs/design.md): radians everywhere, z up, `fixed_from_mobile` rotations,
 //! `R = Rz(yaw) Ry(pitch) Rx(roll)`, T&T `R = Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) R_home`.
 //!
 //! ```

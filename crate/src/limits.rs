@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 /// The limits a pose is checked against ([`crate::check_pose`]). Lengths are in the design's
 /// unit (the presets are unit mechanisms: ρ_i = p_i = 1).
 ///
-/// Defaults, chosen because the paper gives no numbers (DESIGN.md): a 45° cone (a common range
+/// Defaults, chosen because the paper gives no numbers (docs/design.md): a 45° cone (a common range
 /// for a ball joint), 0.2 of crank drop below the actuator axis (θ_i ≥ −16.4° on the
 /// parallel-actuators design, near the paper's −17°), rods kept 0.1 apart (10 mm on a 100 mm
 /// vertebra), a singularity margin of 0.05, and knee cones not turned (γ = 0).

@@ -189,7 +189,7 @@ impl TiltTorsion {
     }
 
     /// `Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) · home` (the paper's T&T formula, then the
-    /// design's home, DESIGN.md "Frames").
+    /// design's home, docs/design.md "Frames").
     ///
     /// ```
     /// use vertebra::TiltTorsion;

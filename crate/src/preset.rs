@@ -24,9 +24,9 @@ pub enum Preset {
     /// Fig. 11, the design the paper analyses: a = √2/2, b = 0, c = −1, actuator axes along x.
     ParallelActuators,
     /// Fig. 5: a = √2/2, b = (√2 − 2)/2, c = −1; L_i = 1 so B is isotropic at home (our
-    /// reconstruction from the paper's isotropy conditions, DESIGN.md).
+    /// reconstruction from the paper's isotropy conditions, docs/design.md).
     ParallelAxes,
-    /// Fig. 9: A_1 = A_2 = O with orthogonal actuator axes (our reconstruction, DESIGN.md).
+    /// Fig. 9: A_1 = A_2 = O with orthogonal actuator axes (our reconstruction, docs/design.md).
     OrthogonalAxes,
 }
 

@@ -19,7 +19,7 @@ pub enum Constraint {
     UnreachableLeg1,
     /// Leg 2 cannot close.
     UnreachableLeg2,
-    /// Leg 1 is not in its home working mode: (l_1 × r_1)·i_1 ≤ 0 (DESIGN.md erratum).
+    /// Leg 1 is not in its home working mode: (l_1 × r_1)·i_1 ≤ 0 (docs/design.md erratum).
     WorkingModeLeg1,
     /// The rod leaves the cone at B_1 (axis [`crate::Design::knee_cone_axis`], the paper's Fig. 16).
     ConeB1,

@@ -104,7 +104,7 @@ proptest! {
 }
 
 /// J⁻¹ = B⁻¹A against central finite differences of the inverse kinematics along
-/// exp([ω]h)·R, at 2000 random poses of every preset (DESIGN.md, "Velocities and singularities").
+/// exp([ω]h)·R, at 2000 random poses of every preset (docs/design.md, "Velocities and singularities").
 #[test]
 fn inverse_jacobian_matches_finite_differences() {
     let mut rng = proptest::test_runner::TestRng::deterministic_rng(

@@ -1,4 +1,4 @@
-//! The workspace algorithm (the paper's last section, DESIGN.md "Workspace"): symmetry,
+//! The workspace algorithm (the paper's last section, docs/design.md "Workspace"): symmetry,
 //! boundary exactness, agreement with a brute-force scan, monotonicity in the limits, the
 //! joint space and option validation (meshes and the builder: workspace_mesh.rs). Debug builds are slow, so most tests use fewer
 //! rays than the paper's 360; the algorithm does not depend on the count.
@@ -52,7 +52,7 @@ fn distance_to_polygon(p: [f64; 2], poly: &[BoundaryPoint]) -> f64 {
 
 #[test]
 fn mirror_symmetry_of_parallel_actuators() {
-    // x → −x swaps legs 1 and 2 (DESIGN.md, Fig. 19): the slice at −ψ is the slice at +ψ with
+    // x → −x swaps legs 1 and 2 (docs/design.md, Fig. 19): the slice at −ψ is the slice at +ψ with
     // azimuth → π − azimuth, i.e. (x, y) → (−x, y).
     // Also with the knee cones turned (both towards x = 0, or both away): the sign convention
     // of `Limits::knee_cone_rotation` keeps the two legs mirror images.

@@ -1,4 +1,4 @@
-//! Torsion-plane maps (DESIGN.md "Velocities and singularities": 1/κ as a dexterity map over
+//! Torsion-plane maps (docs/design.md "Velocities and singularities": 1/κ as a dexterity map over
 //! each torsion plane) against the workspace slice of the same plane.
 
 use std::f64::consts::PI;

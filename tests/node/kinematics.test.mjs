@@ -97,7 +97,7 @@ test("presets, limits and constraint names", () => {
   assert.equal(paper.coneLimit, (37.3 * Math.PI) / 180);
   assert.equal(paper.kneeConeRotation, (14.3 * Math.PI) / 180);
   assert.deepEqual(v.validateDesign(design), design);
-  // The paper's prototype limits reproduce its θ1, θ2 ∈ [−17°, 38°] (DESIGN.md, Workspace).
+  // The paper's prototype limits reproduce its θ1, θ2 ∈ [−17°, 38°] (docs/design.md, Workspace).
   const deg = (x) => (x * 180) / Math.PI;
   const ranges = v.computeWorkspace(design, paper).jointRangesFromHome;
   for (const i of [0, 1]) {

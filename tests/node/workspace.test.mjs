@@ -1,6 +1,6 @@
 // The workspace exports as the page uses them: typed arrays of the right sizes and types, the
 // incremental handle equal to the one-shot computation, closed meshes and their STL/OBJ text,
-// torsion maps, and the parallel-actuators mirror symmetry of DESIGN.md (Fig. 19).
+// torsion maps, and the parallel-actuators mirror symmetry of docs/design.md (Fig. 19).
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { assertClose, vertebra as v } from "./helpers.mjs";

@@ -11,7 +11,7 @@ const AXES = ["x", "y", "z"];
 const norm = (v) => Math.hypot(v[0], v[1], v[2]);
 
 /**
- * Editing one component at a time cannot keep i_i a unit vector and u_i ⊥ i_i (DESIGN.md, "A
+ * Editing one component at a time cannot keep i_i a unit vector and u_i ⊥ i_i (docs/design.md, "A
  * design"), so the panel normalises i_i and projects u_i off i_i (Gram–Schmidt) after each
  * edit. A zero axis or a crank along its axis is left as is, for the core to reject by name.
  */

@@ -1,5 +1,5 @@
 //! `vertebra jacobian`: the velocity equations A ω = B θ̇ (the paper's Eqs. (7)–(9), exact leg-3
-//! row of DESIGN.md), determinants, condition numbers and the singularity of one pose.
+//! row of docs/design.md), determinants, condition numbers and the singularity of one pose.
 
 use crate::error::CliError;
 use crate::options::{parse_theta, Context, OrientationArgs};

@@ -1,4 +1,4 @@
-//! `vertebra map`: one torsion plane on a grid (DESIGN.md: "1/κ as a dexterity map over each
+//! `vertebra map`: one torsion plane on a grid (docs/design.md: "1/κ as a dexterity map over each
 //! torsion plane"): per cell validity, the first broken constraint, det A and 1/κ(J⁻¹); in
 //! JSON also the plane's singularity loci (det A = 0, B_11 = 0, B_22 = 0 as polylines, cos pitch
 //! = 0 as points; `vertebra::workspace::singular_loci`).

@@ -55,8 +55,8 @@ pub use ctrl::{actuator_names, ctrl_series, CtrlSeries};
 pub use eel::eel_mjcf;
 pub use xml::number;
 
-use crate::design::Design;
 use crate::budget::Range;
+use crate::design::Design;
 use crate::error::VertebraError;
 use crate::limits::Limits;
 use parts::{Drive, VertebraNames};

@@ -1,5 +1,5 @@
 //! The eel's body: ten vertebrae stacked along the platform normal, with a head and a tail
-//! (the paper's Figs. 1 and 6; DESIGN.md, "The eel").
+//! (the paper's Figs. 1 and 6; docs/design.md, "The eel").
 
 use super::gait::Bend;
 use crate::budget::Range;
@@ -99,7 +99,7 @@ impl Body {
 
 /// The vertebra's `fixed_from_mobile` for a bend: `Rx(yaw) Ry(pitch) Rz(roll) · R_home` (eel
 /// yaw about the actuators' axis x, pitch about y, roll as torsion about z, relative to home;
-/// DESIGN.md, "The eel").
+/// docs/design.md, "The eel").
 ///
 /// ```
 /// use vertebra::{swim::{orientation_of, Bend}, Design, TiltTorsion};

@@ -243,7 +243,7 @@ impl WorkspaceBuilder {
     }
 }
 
-/// The whole workspace (the paper's algorithm, DESIGN.md "Workspace"): see
+/// The whole workspace (the paper's algorithm, docs/design.md "Workspace"): see
 /// [`WorkspaceBuilder`].
 ///
 /// ```

@@ -1,4 +1,4 @@
-//! Singularity loci of one torsion plane (DESIGN.md, "Velocities and singularities"; the
+//! Singularity loci of one torsion plane (docs/design.md, "Velocities and singularities"; the
 //! paper's Figs. 7 and 8) as polylines in the polar plane: det A = 0 (parallel) and det B = 0
 //! (serial: B_11 = 0, B_22 = 0, and leg 3's cos pitch = 0).
 //!

@@ -1,4 +1,4 @@
-//! Maps of one torsion plane (the paper's Figs. 19–20 planes, DESIGN.md "Velocities and
+//! Maps of one torsion plane (the paper's Figs. 19–20 planes, docs/design.md "Velocities and
 //! singularities"): per cell of a grid over the polar plane, validity, the first broken
 //! constraint, det A and the dexterity 1/κ(J⁻¹), for colour overlays.
 
@@ -133,7 +133,7 @@ impl TorsionMap {
     }
 }
 
-/// The map of the plane `torsion` (DESIGN.md: "1/κ as a dexterity map over each torsion
+/// The map of the plane `torsion` (docs/design.md: "1/κ as a dexterity map over each torsion
 /// plane"); each cell is the pose `TiltTorsion::from_polar(x, y, torsion)` relative to home,
 /// solved by [`PoseChecker::inverse_home`] and measured by [`jacobians`]. Errors name
 /// `torsion`, `limits.<field>` or the grid's field.

@@ -1,5 +1,5 @@
 //! The workspace (the paper's last section, "The algorithm used to determine the workspace",
-//! Figs. 18–21), then better (DESIGN.md, "Workspace"): per torsion slice, rays from the slice's
+//! Figs. 18–21), then better (docs/design.md, "Workspace"): per torsion slice, rays from the slice's
 //! centre in the polar plane (x, y) = (tilt cos azimuth, tilt sin azimuth); each ray's boundary
 //! bracketed and refined to an angular tolerance, with the constraint that stops it; the next
 //! centre is the area centroid of the boundary polygon; up from torsion 0 by a step, then down,
