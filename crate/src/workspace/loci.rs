@@ -48,7 +48,7 @@ impl SingularLoci {
     ///
     /// ```
     /// use vertebra::{workspace::{singular_loci, MapOptions}, Design, Limits};
-    /// let o = MapOptions { resolution: 11, extent: 0.2, center: [0.0, 0.0] };
+    /// let o = MapOptions { resolution: 11, extent: 0.2, ..Default::default() };
     /// let l = singular_loci(&Design::default(), &Limits::default(), 0.0, &o).unwrap();
     /// assert!(l.det_a.is_empty() && l.det_b_is_empty());
     /// ```
