@@ -280,5 +280,21 @@ fn option_types_track_the_core() {
     // The defaults the JS side reports are the core's.
     let defaults: Value =
         serde_wasm_bindgen::from_value(ok(wasm::default_workspace_options())).unwrap();
-    assert_eq!(defaults, serde_json::to_value(core).unwrap());
+    // Compared as numbers: JS has one number type, so 1e8 comes back as an integer.
+    assert_eq!(
+        as_f64s(defaults),
+        as_f64s(serde_json::to_value(core).unwrap())
+    );
+}
+
+/// Every number of an object as f64, by key.
+fn as_f64s(v: Value) -> Vec<(String, f64)> {
+    let mut out: Vec<(String, f64)> = v
+        .as_object()
+        .unwrap()
+        .iter()
+        .map(|(k, x)| (k.clone(), x.as_f64().unwrap()))
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
 }
