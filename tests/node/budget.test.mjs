@@ -41,7 +41,8 @@ test("options whose one step would run for minutes are refused naming the field"
 });
 
 test("a long sweep steps one slice at a time but is not run whole in one call", () => {
-  const o = { rays: 3, torsionStep: 1e-4, starScanStep: 2e-4 };
+  // maxWork lets the core accept the sweep; the wasm side still refuses to run it whole.
+  const o = { rays: 3, torsionStep: 1e-4, starScanStep: 2e-4, maxWork: 1e12 };
   const w = new v.Workspace(design, limits, o);
   const first = w.step();
   assert.equal(first.torsion, 0);

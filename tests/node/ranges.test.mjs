@@ -35,12 +35,13 @@ const expected = {
     "starScanStep",
     "starScanExtent",
     "maxTorsion",
+    "maxWork",
   ],
-  MapOptions: ["resolution", "extent"],
-  Limits: ["coneLimit", "rodClearance", "singularityMargin"],
+  MapOptions: ["resolution", "extent", "maxWork"],
+  Limits: ["coneLimit", "kneeConeRotation", "rodClearance", "singularityMargin"],
   Gait: ["frequency", "wavelength", "tailAmplitude", "envelopeGrowth", "divePitch"],
   Body: ["vertebrae", "spacing", "headLength", "tailLength"],
-  SwimOptions: ["duration", "rate"],
+  SwimOptions: ["duration", "rate", "maxWork"],
 };
 
 const f64 = new Float64Array(1);
@@ -104,6 +105,8 @@ test("the .d.ts ranges are the ranges the API enforces", () => {
   for (const [type, fields] of Object.entries(ranges)) {
     const [arg, call] = probes[type];
     for (const [field, r] of Object.entries(fields)) {
+      // The budget's bounds are probed below: even a tiny job costs more than maxWork = 1.
+      if (field === "maxWork") continue;
       const accept = (x) => {
         try {
           call({ [field]: x });
@@ -143,6 +146,17 @@ test("the .d.ts ranges are the ranges the API enforces", () => {
     }
   }
   assert.ok(probed >= 80, `${probed} probes`);
+  // maxWork: [1, 1e12] on every job; 1e12 is accepted, just outside either end is rejected.
+  for (const type of ["WorkspaceOptions", "MapOptions", "SwimOptions"]) {
+    const r = ranges[type].maxWork;
+    assert.deepEqual([r.lo, r.hi, r.loOpen, r.hiOpen], [1, 1e12, false, false], type);
+    const [arg, call] = probes[type];
+    call({ maxWork: 1e12 });
+    for (const x of [nextDown(1), nextUp(1e12)]) {
+      const e = thrown(() => call({ maxWork: x }));
+      assert.ok(e.message.startsWith(`${arg}.maxWork:`), `${type}.maxWork = ${x}: ${e.message}`);
+    }
+  }
 });
 
 test("{tolerance: 0.1} alone is accepted (the star-scan step's default follows it)", () => {

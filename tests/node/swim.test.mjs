@@ -318,7 +318,7 @@ test("defaults round-trip and the types are declared", () => {
   );
   assert.deepEqual(
     accepted(() => v.swim(design, limits, {}, {}, { nope: 1 })),
-    ["duration", "rate"],
+    ["duration", "maxWork", "rate"],
   );
   const d = declarations();
   for (const s of [
