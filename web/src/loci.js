@@ -45,9 +45,10 @@ export function lociPresent(loci, radius) {
 
 /**
  * Draws `loci` into the SVG group `layer` with `toPx(x, y)` (degrees to pixels), and a note for
- * each kind that does not cross the disc of `radius` into `notes` (an unclipped group).
+ * each kind that does not cross the disc of `radius` into `notes` (an unclipped group), in text
+ * of `fontPx` SVG units (the plot scales it so that it stays ≥ 12 CSS px on screen).
  */
-export function drawLoci(layer, notes, loci, toPx, radius) {
+export function drawLoci(layer, notes, loci, toPx, radius, fontPx = 12) {
   notes.replaceChildren();
   if (!loci) return;
   const path = (lines, kind, field) => {
@@ -96,8 +97,8 @@ export function drawLoci(layer, notes, loci, toPx, radius) {
       "text",
       {
         x: 10,
-        y: 590 - 16 * (missing.length - 1 - i),
-        "font-size": 12,
+        y: 590 - (fontPx + 4) * (missing.length - 1 - i),
+        "font-size": f2(fontPx),
         fill: "#5b5b60",
         "data-locus-none": kind,
       },

@@ -253,7 +253,14 @@ export class PolarPlot {
     }
     // det A = 0 and det B = 0 as the core traces them (web/src/loci.js); the legend says
     // which kinds cross this plot.
-    drawLoci(loci, lociNotes(this.svg), map.loci, (x, y) => this.toPx(x, y), this.radius);
+    drawLoci(
+      loci,
+      lociNotes(this.svg),
+      map.loci,
+      (x, y) => this.toPx(x, y),
+      this.radius,
+      LABEL_PX * this.fontScale,
+    );
     this.lociCount = lociPresent(map.loci, this.radius);
   }
 
