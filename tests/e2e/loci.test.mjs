@@ -20,9 +20,6 @@ const loci = (page) =>
       dash: e.getAttribute("stroke-dasharray"),
       length: e.getAttribute("d").length,
     })),
-    notes: [...document.querySelectorAll("#polar-svg [data-locus-none]")].map((e) =>
-      e.getAttribute("data-locus-none"),
-    ),
     legend: [
       ...document.querySelectorAll(
         "#polar-legend [data-legend='detA'], #polar-legend [data-legend='detB']",
@@ -43,7 +40,6 @@ test("det B = 0 is drawn and named; the absent det A = 0 is said to be absent", 
     l.paths.filter((p) => p.kind === "detA"),
     [],
   );
-  assert.deepEqual(l.notes, ["detA"]);
   assert.deepEqual(l.legend, [
     "det A = 0 (parallel singularity): none in this plane",
     "det B = 0: serial singularity (Fig. 8)",

@@ -21,17 +21,6 @@ function el(name, attrs, parent) {
 
 const f2 = (x) => x.toFixed(2);
 
-/** The plot's unclipped group for the "no locus" notes, created on first use (drawn last). */
-export function lociNotes(svg) {
-  let g = svg.querySelector(":scope > g.layer-loci-notes");
-  if (!g) {
-    g = document.createElementNS(NS, "g");
-    g.setAttribute("class", "layer-loci-notes");
-    svg.append(g);
-  }
-  return g;
-}
-
 /** Which loci cross the disc of `radius` degrees: {detA, detB} booleans. */
 export function lociPresent(loci, radius) {
   const inside = (p) => Math.hypot(p[0], p[1]) <= radius;
@@ -44,12 +33,11 @@ export function lociPresent(loci, radius) {
 }
 
 /**
- * Draws `loci` into the SVG group `layer` with `toPx(x, y)` (degrees to pixels), and a note for
- * each kind that does not cross the disc of `radius` into `notes` (an unclipped group), in text
- * of `fontPx` SVG units (the plot scales it so that it stays ≥ 12 CSS px on screen).
+ * Draws `loci` into the SVG group `layer` with `toPx(x, y)` (degrees to pixels). A kind that does
+ * not cross the plotted disc is said to be absent by its legend entry ("none in this plane"),
+ * which the exported figures carry too: a note on the disc itself ran into the spoke labels.
  */
-export function drawLoci(layer, notes, loci, toPx, radius, fontPx = 12) {
-  notes.replaceChildren();
+export function drawLoci(layer, loci, toPx) {
   if (!loci) return;
   const path = (lines, kind, field) => {
     const d = lines
@@ -90,22 +78,6 @@ export function drawLoci(layer, notes, loci, toPx, radius, fontPx = 12) {
     );
     el("title", {}, e).textContent = `${s.label}: cos pitch = 0`;
   }
-  const present = lociPresent(loci, radius);
-  const missing = ["detA", "detB"].filter((k) => !present[k]);
-  missing.forEach((kind, i) => {
-    const t = el(
-      "text",
-      {
-        x: 10,
-        y: 590 - (fontPx + 4) * (missing.length - 1 - i),
-        "font-size": f2(fontPx),
-        fill: "#5b5b60",
-        "data-locus-none": kind,
-      },
-      notes,
-    );
-    t.textContent = `no ${kind === "detA" ? "det A = 0" : "det B = 0"} locus crosses this plot`;
-  });
 }
 
 // The serial singularity's legend entry (legend.js reads `ctx.loci` = lociPresent(...)).

@@ -2,7 +2,7 @@
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
 import { legendItems, MIRROR_STYLE, renderLegendHtml } from "./legend.js";
-import { drawLoci, lociNotes, lociPresent } from "./loci.js";
+import { drawLoci, lociPresent } from "./loci.js";
 import { overlayImage } from "./overlay.js";
 import { CONSTRAINT_STYLE, constraintLabel } from "./palette.js";
 import { plotPngBlob, plotSvgText } from "./polar-export.js";
@@ -217,7 +217,6 @@ export class PolarPlot {
     g.replaceChildren();
     const loci = this.layers.loci;
     loci.replaceChildren();
-    lociNotes(this.svg).replaceChildren();
     this.lociCount = {};
     this.unreachable = false;
     if (!map) return;
@@ -253,14 +252,7 @@ export class PolarPlot {
     }
     // det A = 0 and det B = 0 as the core traces them (web/src/loci.js); the legend says
     // which kinds cross this plot.
-    drawLoci(
-      loci,
-      lociNotes(this.svg),
-      map.loci,
-      (x, y) => this.toPx(x, y),
-      this.radius,
-      LABEL_PX * this.fontScale,
-    );
+    drawLoci(loci, map.loci, (x, y) => this.toPx(x, y));
     this.lociCount = lociPresent(map.loci, this.radius);
   }
 
