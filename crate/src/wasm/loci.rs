@@ -1,6 +1,7 @@
 //! The singularity loci of one torsion plane (`crate::workspace::singular_loci`): det A = 0
 //! and det B = 0 (B_11, B_22 as polylines, cos pitch = 0 as points), for the cross-section.
 
+use super::workspace::options_or_default;
 use super::workspace_types::MapOptions;
 use super::{core_error, number, to_js};
 use crate::workspace as ws;
@@ -38,16 +39,7 @@ pub fn singular_loci(
     let d = super::design(&design)?;
     let l = super::limits(&limits)?;
     let torsion = number(&torsion, "torsion")?;
-    let o = if options.is_undefined() || options.is_null() {
-        ws::MapOptions::default()
-    } else {
-        super::known_fields(
-            &options,
-            <MapOptions as super::types::Fields>::FIELDS,
-            "options",
-        )?;
-        super::parse::<MapOptions>(&options, "options")?.to_core()?
-    };
+    let o = options_or_default::<MapOptions>(&options)?.to_core()?;
     let loci = ws::singular_loci(&d, &l, torsion, &o).map_err(|e| core_error(e, "options"))?;
     to_js(&SingularLociData {
         torsion: loci.torsion,

@@ -72,22 +72,6 @@ pub(crate) fn from_plain<T: DeserializeOwned>(plain: &Plain, arg: &str) -> Resul
     })
 }
 
-/// Rejects keys of a plain object that are not among `fields` (every input type also denies
-/// unknown fields itself; this is for callers that check an object before parsing it).
-#[allow(dead_code)]
-pub(crate) fn known_fields(value: &JsValue, fields: &[&str], path: &str) -> Result<(), JsError> {
-    if let Plain::Object(entries) = read::read(value, path).map_err(|m| JsError::new(&m))? {
-        if let Some((key, _)) = entries.iter().find(|(k, _)| !fields.contains(&k.as_str())) {
-            return Err(JsError::new(&format!(
-                "{}: unknown field, expected one of {}",
-                join(path, key),
-                fields.join(", ")
-            )));
-        }
-    }
-    Ok(())
-}
-
 /// A finite number argument.
 pub fn number(value: &JsValue, arg: &str) -> Result<f64, JsError> {
     match value.as_f64() {

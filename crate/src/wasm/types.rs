@@ -331,7 +331,7 @@ pub struct PoseGeometry {
     pub fixed_from_mobile: Mat3,
 }
 
-/// The JS field names of each input type, for [`super::known_fields`] (the wasm tests check
+/// The JS field names of each input type (the wasm tests check
 /// them against the serialised keys).
 pub trait Fields {
     /// The accepted keys.

@@ -13,7 +13,7 @@ use std::cell::{RefCell, RefMut};
 use wasm_bindgen::prelude::*;
 
 /// `options`, where `undefined` or `null` means every default.
-fn options_or_default<T: serde::de::DeserializeOwned + Default>(
+pub(super) fn options_or_default<T: serde::de::DeserializeOwned + Default>(
     value: &JsValue,
 ) -> Result<T, JsError> {
     if value.is_undefined() || value.is_null() {
