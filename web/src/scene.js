@@ -28,6 +28,7 @@ import {
   setBroken,
   shapeCone,
 } from "./parts.js";
+import { poseToThree } from "./three-adapters.js";
 
 // Okabe–Ito colours (colour-blind safe); broken parts turn red (parts.js BROKEN).
 const LEG_COLORS = [0x0072b2, 0xcc79a7];
@@ -237,18 +238,26 @@ export class VertebraView {
     for (const m of Object.values(this.leg3)) s.add(m);
   }
 
-  /** Rebuilds what depends on the design only (the base plate height). */
+  /**
+   * Rebuilds what depends on the design only (the base plate height).
+   * @param {PoseGeometry} homeGeometry the home pose's geometry (Kinematics.geometry)
+   */
   setDesign(homeGeometry) {
-    const zs = [...homeGeometry.pivots, ...homeGeometry.knees].map((p) => p.z);
+    const zs = [...homeGeometry.pivots, ...homeGeometry.knees].map((p) => p[2]);
     this.baseZ = Math.min(-1, ...zs) - 0.14;
     this.base.position.set(0, 0, this.baseZ - PLATE_THICKNESS);
   }
 
   /**
-   * Draws one pose. `g` comes from Kinematics.geometry, `coneLimit` in radians, `broken` the
-   * names of broken constraints.
+   * Draws one pose. `geometry` comes from Kinematics.geometry, `coneLimit` in radians, `broken`
+   * the names of broken constraints.
+   * @param {PoseGeometry} geometry
+   * @param {number} coneLimit
+   * @param {string[]} broken
+   * @param {object} pose what is drawn, in degrees (for tests and screen readers)
    */
-  update(g, coneLimit, broken, pose) {
+  update(geometry, coneLimit, broken, pose) {
+    const g = poseToThree(geometry);
     this.platform.matrix.copy(g.rotation);
     this.platform.matrixWorldNeedsUpdate = true;
     this.legs.forEach((leg, i) => {

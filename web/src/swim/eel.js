@@ -15,6 +15,7 @@ import {
 } from "three";
 import { ball, bar, ellipticPlate, partMaterial, placeBar, setBroken } from "../parts.js";
 import { createViewport, fitToBox } from "../scene.js";
+import { rotationAt, toVector3, vector3At } from "../three-adapters.js";
 
 // One design unit (ρ = p = 1) is 50 mm: the prototype's 150 × 100 mm section (Fig. 6) has
 // semi-axes 1.5 and 1.0 units, its major axis along the actuators' x (scene.js does the same).
@@ -30,28 +31,6 @@ const CHOSEN = 0xe69f00;
 /** The eel's body frame (z along the body, x the actuators' axis) in the Z-up scene: x → up,
  * y → y, z → −x (the eel lies along −x with its head at the origin, swimming toward +x). */
 const BODY_TO_SCENE = new Matrix4().set(0, 0, -1, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1);
-
-const rotation4 = (m, o = 0) =>
-  new Matrix4().set(
-    m[o],
-    m[o + 1],
-    m[o + 2],
-    0,
-    m[o + 3],
-    m[o + 4],
-    m[o + 5],
-    0,
-    m[o + 6],
-    m[o + 7],
-    m[o + 8],
-    0,
-    0,
-    0,
-    0,
-    1,
-  );
-
-const vec = (a, o) => new Vector3(a[o], a[o + 1], a[o + 2]);
 
 /** One wrist: its parts in the vertebra's own fixed frame (design units). */
 class VertebraParts {
@@ -103,11 +82,11 @@ class VertebraParts {
 
   /** Poses the wrist from frame `f` of Swimmer.frame, vertebra `k`. */
   update(f, k) {
-    this.platform.matrix.copy(rotation4(f.fixedFromMobile, 9 * k));
+    this.platform.matrix.copy(rotationAt(f.fixedFromMobile, 9 * k));
     const reach = !Number.isNaN(f.knees[6 * k]);
     for (const i of [0, 1]) {
-      const knee = reach ? vec(f.knees, 6 * k + 3 * i) : null;
-      const tip = vec(f.tips, 6 * k + 3 * i);
+      const knee = reach ? vector3At(f.knees, 6 * k + 3 * i) : null;
+      const tip = vector3At(f.tips, 6 * k + 3 * i);
       this.cranks[i].visible = reach;
       this.rods[i].visible = reach;
       this.knees[i].visible = reach;
@@ -123,7 +102,7 @@ class VertebraParts {
 }
 
 export class EelView {
-  /** `geometry`: the design's home geometry from the facade (pivots as Vector3, design units). */
+  /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {
     this.canvas = canvas;
     Object.assign(
@@ -156,8 +135,13 @@ export class EelView {
     this.controls.update();
   }
 
-  /** (Re)builds the vertebrae for a design: `pivots` A_1, A_2 (Vector3, design units). */
-  build(n, pivots, body) {
+  /**
+   * (Re)builds the vertebrae for a design: `pivots` A_1, A_2 (the core's arrays, design units).
+   * @param {number} n @param {import("vertebra-wasm").Vec3[]} pivotArrays
+   * @param {import("vertebra-wasm").Body} body
+   */
+  build(n, pivotArrays, body) {
+    const pivots = pivotArrays.map(toVector3);
     for (const v of this.vertebrae) this.eel.remove(v.group, v.spacer);
     if (this.head) this.eel.remove(this.head, this.tail);
     const baseZ = Math.min(pivots[0].z, pivots[1].z);
@@ -195,11 +179,11 @@ export class EelView {
     const scale = new Matrix4().makeScale(UNIT, UNIT, UNIT);
     let before = new Matrix4(); // the world frame of the segment before wrist k
     for (let k = 0; k < f.n; k++) {
-      const at = new Matrix4().setPosition(vec(f.positions, 3 * k));
+      const at = new Matrix4().setPosition(vector3At(f.positions, 3 * k));
       const v = this.vertebrae[k];
       v.group.matrix.copy(at).multiply(before).multiply(scale);
       v.update(f, k);
-      const after = rotation4(f.rotations, 9 * k);
+      const after = rotationAt(f.rotations, 9 * k);
       // The spacer ends at the next base plate, one spacing minus the wrist below O.
       const spacerLength = f.spacing / UNIT + Math.min(this.vertebrae[k].base.position.z, 0);
       const stretch = new Matrix4().makeScale(UNIT, UNIT, spacerLength * UNIT);

@@ -1,0 +1,290 @@
+// @ts-check
+// The design the page works on (a validated wasm `Design` handle and the limits) and its poses:
+// inverse and direct kinematics (Figs. 13–14), Jacobians (Eqs. 7–9), pose checks (Figs. 15–17),
+// the geometry to draw, and which solution follows a path. Angles in degrees; the core's
+// arrays as the core returns them (three-adapters.js turns them into three.js objects).
+
+import {
+  limitsFromUi,
+  limitsToUi,
+  loadWasm,
+  ttDeg,
+  ttRad,
+  vec3Deg,
+  vec3Rad,
+  wasm,
+  yprDeg,
+  yprRad,
+} from "./wasm.js";
+import { LIVE_SLICE_OPTIONS, singularLoci, slice, torsionMap, WorkspaceJob } from "./workspace.js";
+
+/** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
+/** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
+/** @typedef {import("vertebra-wasm").Limits} Limits */
+/** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
+/** @typedef {import("vertebra-wasm").PresetName} PresetName */
+/** @typedef {import("vertebra-wasm").ConstraintName} ConstraintName */
+/** @typedef {import("vertebra-wasm").InverseSolution} InverseSolution */
+/** @typedef {import("vertebra-wasm").DirectSolution} DirectSolution */
+/** @typedef {import("vertebra-wasm").Jacobians} Jacobians */
+/** @typedef {import("vertebra-wasm").PoseCheck} PoseCheck */
+/** @typedef {import("vertebra-wasm").PoseGeometry} PoseGeometry */
+/** @typedef {import("vertebra-wasm").WorkspaceOptions} WorkspaceOptions */
+/** @typedef {import("vertebra-wasm").Vec3} Vec3 */
+/** @typedef {import("./wasm.js").LimitsUi} LimitsUi */
+
+/**
+ * The Jacobians' measures the page reads; condition numbers are Infinity at a singularity (the
+ * core sends those as null).
+ * @typedef {Jacobians & { condA: number, condB: number, condJInv: number }} JacobiansUi
+ */
+
+/** The named limit sets (the core's `Limits::default` and `Limits::paper_prototype`). */
+export const LIMITS_PRESETS = ["default", "paper-prototype"];
+
+/** @type {Promise<Kinematics> | null} */
+let ready = null;
+/** Loads and instantiates the wasm module once; resolves to a {@link Kinematics}. */
+export function loadKinematics() {
+  ready ??= loadWasm().then(() => new Kinematics());
+  return ready;
+}
+
+/** Infinity for the core's null (an infinite condition number). @param {number | null | undefined} x */
+const infinite = (x) => x ?? Number.POSITIVE_INFINITY;
+
+export class Kinematics {
+  constructor() {
+    /** @type {PresetName[]} */
+    this.presetNames = Array.from(wasm.presetNames());
+    /** @type {ConstraintName[]} */
+    this.constraintNames = Array.from(wasm.constraintNames());
+    /** @type {Limits} */
+    this.limits = wasm.defaultLimits();
+    /** @type {import("vertebra-wasm").Design | undefined} */
+    this.handle = undefined;
+    /** @type {DesignSpec} */
+    this.design = undefined;
+    /** @type {string} */
+    this.presetName = undefined;
+    this.usePreset(this.presetNames[0]);
+  }
+
+  /** Uses a preset by name. @param {PresetName} name */
+  usePreset(name) {
+    this.setHandle(wasm.Design.preset(name), name);
+  }
+
+  /** Uses a custom design spec (validated by the core; throws an Error naming the field). @param {DesignSpec} spec */
+  useDesign(spec) {
+    this.setHandle(new wasm.Design(spec), "custom");
+  }
+
+  /** @param {import("vertebra-wasm").Design} handle @param {string} name */
+  setHandle(handle, name) {
+    this.handle?.free();
+    // A validated design held by the wasm side: each call skips re-validation.
+    this.handle = handle;
+    this.design = handle.spec();
+    this.presetName = name;
+  }
+
+  /** Uses limits given as {coneLimitDeg, baseClearance, rodClearance, singularityMargin}. @param {LimitsUi} ui */
+  useLimits(ui) {
+    const limits = limitsFromUi(ui);
+    // The core exports no limits check: checking the home pose validates the limits and throws
+    // an Error naming a bad field.
+    this.handle.checkPose(limits, this.handle.homeOrientation(), [0, 0, 0]);
+    this.limits = limits;
+  }
+
+  limitsUi() {
+    return limitsToUi(this.limits);
+  }
+
+  defaultLimitsUi() {
+    return limitsToUi(wasm.defaultLimits());
+  }
+
+  /** This vertebra as a MuJoCo model (MJCF text, issue 15); `note` goes in its leading comment. @param {string} note */
+  mjcf(note) {
+    return wasm.vertebraMjcf(this.design, this.limits, undefined, note);
+  }
+
+  /** The limits of a named preset ("default" or "paper-prototype", the CLI's `--limits`). @param {string} name */
+  limitsPresetUi(name) {
+    if (!LIMITS_PRESETS.includes(name)) throw new Error(`limits: unknown preset ${name}`);
+    return limitsToUi(
+      name === "paper-prototype" ? wasm.paperPrototypeLimits() : wasm.defaultLimits(),
+    );
+  }
+
+  /** The preset the current limits are exactly, or "custom". */
+  limitsPresetName() {
+    const now = this.limitsUi();
+    return (
+      LIMITS_PRESETS.find((name) => {
+        const p = this.limitsPresetUi(name);
+        return Object.keys(p).every((k) => Math.abs(p[k] - now[k]) < 1e-12);
+      }) ?? "custom"
+    );
+  }
+
+  /** @returns {YawPitchRoll} degrees */
+  homeYpr() {
+    return yprDeg(this.handle.homeOrientation());
+  }
+
+  /** @param {YawPitchRoll} ypr degrees @returns {TiltTorsion} degrees */
+  yprToTt(ypr) {
+    return ttDeg(this.handle.yprToTiltTorsion(yprRad(ypr)));
+  }
+
+  /** @param {TiltTorsion} tt degrees @returns {YawPitchRoll} degrees */
+  ttToYpr(tt) {
+    return yprDeg(this.handle.tiltTorsionToYpr(ttRad(tt)));
+  }
+
+  /**
+   * The inverse kinematics (Fig. 14): up to 4 solutions, the core's with theta in degrees.
+   * @param {YawPitchRoll} ypr degrees
+   * @returns {InverseSolution[]}
+   */
+  inverse(ypr) {
+    return this.handle
+      .inverseKinematics(this.limits, yprRad(ypr))
+      .map((s) => ({ ...s, theta: vec3Deg(s.theta) }));
+  }
+
+  /**
+   * The direct kinematics (Fig. 13): up to 4 solutions, the core's with the orientation in degrees.
+   * @param {Vec3} theta degrees
+   * @returns {DirectSolution[]}
+   */
+  direct(theta) {
+    return this.handle
+      .directKinematics(this.limits, vec3Rad(theta))
+      .map((s) => ({ ...s, orientation: yprDeg(s.orientation) }));
+  }
+
+  /**
+   * det A, det B, condition numbers and the singular flag (Eqs. 7–9 with the erratum's third
+   * row); `singular` is null, "parallel", "serial" or "parallel_and_serial".
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   * @returns {JacobiansUi}
+   */
+  jacobians(ypr, theta) {
+    const j = this.handle.jacobians(this.limits, yprRad(ypr), vec3Rad(theta));
+    return {
+      ...j,
+      condA: infinite(j.condA),
+      condB: infinite(j.condB),
+      condJInv: infinite(j.condJInv),
+    };
+  }
+
+  /**
+   * The mechanical constraints of a pose (Figs. 15–17): {valid, violations: names}.
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   * @returns {PoseCheck}
+   */
+  checkPose(ypr, theta) {
+    return this.handle.checkPose(this.limits, yprRad(ypr), vec3Rad(theta));
+  }
+
+  /**
+   * Everything needed to draw a pose (the core's arrays, fixed frame, design units), with the
+   * knee cones the check uses: turned by the limits' knee-cone rotation when there is one.
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   * @returns {PoseGeometry}
+   */
+  geometry(ypr, theta) {
+    const g = this.handle.poseGeometry(yprRad(ypr), vec3Rad(theta));
+    if (this.limits.kneeConeRotation) {
+      g.kneeConeAxes = wasm.kneeConeAxes(this.design, this.limits, yprRad(ypr), vec3Rad(theta));
+    }
+    return g;
+  }
+
+  /**
+   * One torsion slice of the workspace (Figs. 19–20) traced from `centerDeg`, in degrees; null
+   * when the centre itself is not a valid pose (workspace.js).
+   * @param {number} torsionDeg
+   * @param {[number, number]} [centerDeg]
+   * @param {WorkspaceOptions} [options]
+   */
+  slice(torsionDeg, centerDeg = [0, 0], options = LIVE_SLICE_OPTIONS) {
+    return slice(this, torsionDeg, centerDeg, options);
+  }
+
+  /** The per-cell map of one torsion plane, degrees (workspace.js). @param {number} torsionDeg @param {number} extentDeg @param {number} [resolution] */
+  torsionMap(torsionDeg, extentDeg, resolution = 72) {
+    return torsionMap(this, torsionDeg, extentDeg, resolution);
+  }
+
+  /** The singularity loci of one torsion plane, degrees (workspace.js). @param {number} torsionDeg @param {number} extentDeg @param {number} [resolution] */
+  singularLoci(torsionDeg, extentDeg, resolution = 48) {
+    return singularLoci(this, torsionDeg, extentDeg, resolution);
+  }
+
+  /** A full-workspace computation (Fig. 18), one slice per `step()`; used by the worker. @param {WorkspaceOptions} [options] */
+  workspaceJob(options = {}) {
+    return new WorkspaceJob(this, options);
+  }
+
+  // ---- Continuity along a path: which solution follows the previous pose. ----
+  // JS copies of the core's nearest_direct / nearest_inverse (with other metrics: the
+  // quaternion angle with a degenerate penalty, the joints' Euclidean distance). The binding
+  // branch exports the core's functions; these two methods are the one place to switch to them.
+
+  /**
+   * The index of the candidate nearest to a previous orientation (degrees), -1 for none.
+   * @param {DirectSolution[]} solutions @param {YawPitchRoll} previous
+   */
+  nearestDirect(solutions, previous) {
+    let best = -1;
+    let bestDistance = Number.POSITIVE_INFINITY;
+    solutions.forEach((s, k) => {
+      const d = orientationDistance(s.orientation, previous) + (s.degenerate ? 1e-3 : 0);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = k;
+      }
+    });
+    return best;
+  }
+
+  /**
+   * The index of the inverse solution nearest to previous joints (degrees), -1 for none.
+   * @param {InverseSolution[]} solutions @param {Vec3} previous
+   */
+  nearestInverse(solutions, previous) {
+    let best = -1;
+    let bestDistance = Number.POSITIVE_INFINITY;
+    solutions.forEach((s, k) => {
+      const d = jointDistance(s.theta, previous);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = k;
+      }
+    });
+    return best;
+  }
+}
+
+/**
+ * Angular distance between two yaw/pitch/roll orientations (degrees in, radians out).
+ * @param {YawPitchRoll} a @param {YawPitchRoll} b
+ */
+function orientationDistance(a, b) {
+  const qa = wasm.yprToQuaternion(yprRad(a));
+  const qb = wasm.yprToQuaternion(yprRad(b));
+  const dot = Math.abs(qa.w * qb.w + qa.x * qb.x + qa.y * qb.y + qa.z * qb.z);
+  return 2 * Math.acos(Math.min(1, dot));
+}
+
+/** @param {Vec3} a @param {Vec3} b */
+const jointDistance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);

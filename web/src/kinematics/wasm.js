@@ -1,0 +1,137 @@
+// @ts-check
+// Loading the wasm core, and units: the one place that converts between the core's radians and
+// the page's degrees. The core works in radians, with row-major 3 × 3 matrices, in the paper's
+// frame (z up, O at the wrist centre); the three.js side (three-adapters.js, beside scene.js)
+// takes the core's arrays as they are.
+
+import init, * as wasm from "vertebra-wasm";
+
+/** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
+/** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
+/** @typedef {import("vertebra-wasm").Limits} Limits */
+/** @typedef {import("vertebra-wasm").Gait} Gait */
+/** @typedef {import("vertebra-wasm").Vec3} Vec3 */
+/** @typedef {[[number, number], [number, number], [number, number]]} Ranges */
+
+/**
+ * Limits as the UI shows them: the cone half-angle and the knee-cone rotation in degrees,
+ * lengths in design units.
+ * @typedef {{
+ *   coneLimitDeg: number,
+ *   baseClearance: number,
+ *   rodClearance: number,
+ *   singularityMargin: number,
+ *   kneeConeRotationDeg?: number,
+ * }} LimitsUi
+ */
+
+/**
+ * The gait as the UI shows it: amplitudes in degrees, the rest as the core has it.
+ * @typedef {{
+ *   frequency: number,
+ *   wavelength: number,
+ *   tailAmplitudeDeg: number,
+ *   envelopeGrowth: number,
+ *   direction: import("vertebra-wasm").SwimDirection,
+ *   divePitchDeg: number,
+ *   rollCompensation: boolean,
+ * }} GaitUi
+ */
+
+export { wasm };
+
+/** @type {Promise<unknown> | null} */
+let ready = null;
+
+/** Loads and instantiates the wasm module once. */
+export function loadWasm() {
+  ready ??= init();
+  return ready;
+}
+
+const DEG = Math.PI / 180;
+/** @param {number} deg */
+export const toRad = (deg) => deg * DEG;
+/** @param {number} rad */
+export const toDeg = (rad) => rad / DEG;
+/** Square degrees per square radian (slice areas). */
+export const DEG_AREA = (180 / Math.PI) ** 2;
+
+/** @param {number | null | undefined} x radians, or none (the core sends none as null) */
+export const degOrNull = (x) => (x === null || x === undefined ? null : toDeg(x));
+
+/** @param {YawPitchRoll} o @returns {YawPitchRoll} */
+export const yprDeg = (o) => ({ yaw: toDeg(o.yaw), pitch: toDeg(o.pitch), roll: toDeg(o.roll) });
+/** @param {YawPitchRoll} o @returns {YawPitchRoll} */
+export const yprRad = (o) => ({ yaw: toRad(o.yaw), pitch: toRad(o.pitch), roll: toRad(o.roll) });
+/** @param {TiltTorsion} o @returns {TiltTorsion} */
+export const ttDeg = (o) => ({
+  azimuth: toDeg(o.azimuth),
+  tilt: toDeg(o.tilt),
+  torsion: toDeg(o.torsion),
+});
+/** @param {TiltTorsion} o @returns {TiltTorsion} */
+export const ttRad = (o) => ({
+  azimuth: toRad(o.azimuth),
+  tilt: toRad(o.tilt),
+  torsion: toRad(o.torsion),
+});
+/** @param {ArrayLike<number>} a @returns {Vec3} */
+export const vec3Deg = (a) => /** @type {Vec3} */ (Array.from(a, toDeg));
+/** @param {ArrayLike<number>} a @returns {Vec3} */
+export const vec3Rad = (a) => /** @type {Vec3} */ (Array.from(a, toRad));
+/** @template {number[]} T @param {T} a @returns {T} */
+export const listDeg = (a) => /** @type {T} */ (a.map(toDeg));
+/** @param {ArrayLike<number>} a */
+export const float64Deg = (a) => Float64Array.from(a, toDeg);
+/** [min, max] pairs in degrees; null stays null. @param {Ranges | null} r @returns {Ranges | null} */
+export const rangesDeg = (r) =>
+  r ? /** @type {Ranges} */ (r.map((pair) => pair.map(toDeg))) : null;
+
+/** @param {Limits} l @returns {LimitsUi} */
+export function limitsToUi(l) {
+  return {
+    coneLimitDeg: toDeg(l.coneLimit),
+    baseClearance: l.baseClearance,
+    rodClearance: l.rodClearance,
+    singularityMargin: l.singularityMargin,
+    kneeConeRotationDeg: toDeg(l.kneeConeRotation ?? 0),
+  };
+}
+
+/** @param {LimitsUi} u @returns {Limits} */
+export function limitsFromUi(u) {
+  return {
+    coneLimit: toRad(u.coneLimitDeg),
+    baseClearance: u.baseClearance,
+    rodClearance: u.rodClearance,
+    singularityMargin: u.singularityMargin,
+    kneeConeRotation: toRad(u.kneeConeRotationDeg ?? 0),
+  };
+}
+
+/** @param {Gait} g @returns {GaitUi} */
+export function gaitToUi(g) {
+  return {
+    frequency: g.frequency,
+    wavelength: g.wavelength,
+    tailAmplitudeDeg: toDeg(g.tailAmplitude),
+    envelopeGrowth: g.envelopeGrowth,
+    direction: g.direction,
+    divePitchDeg: toDeg(g.divePitch),
+    rollCompensation: g.rollCompensation,
+  };
+}
+
+/** @param {GaitUi} u @returns {Gait} */
+export function gaitFromUi(u) {
+  return {
+    frequency: u.frequency,
+    wavelength: u.wavelength,
+    tailAmplitude: toRad(u.tailAmplitudeDeg),
+    envelopeGrowth: u.envelopeGrowth,
+    direction: u.direction,
+    divePitch: toRad(u.divePitchDeg),
+    rollCompensation: u.rollCompensation,
+  };
+}
