@@ -43,10 +43,10 @@ fi
 
 # npm ci again when a pinned tool is missing or web/package-lock.json changed since the install.
 npm_stale=false
-for bin in wasm-opt biome vite; do
+for bin in wasm-opt biome vite tsc; do
   [ -x "web/node_modules/.bin/$bin" ] || npm_stale=true
 done
-for dir in three lil-gui playwright-core; do
+for dir in three lil-gui playwright-core @types/three; do
   [ -d "web/node_modules/$dir" ] || npm_stale=true
 done
 if [ ! -f web/node_modules/.package-lock.json ] ||

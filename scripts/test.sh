@@ -3,7 +3,8 @@
 #   toolchain (scripts/setup.sh, skips what is present) → rustfmt → Biome (web/, tests/) →
 #   clippy (native, then the core on wasm32) → rustdoc → cargo test (unit, integration, doc) →
 #   the MuJoCo checks of the MJCF export (scripts/test-mujoco.sh) → the wasm tests
-#   (scripts/test-wasm.sh) → the browser tests (scripts/test-e2e.sh).
+#   (scripts/test-wasm.sh) → tsc on the page's JS against the wasm .d.ts (scripts/typecheck.sh) →
+#   the browser tests (scripts/test-e2e.sh).
 # Fails fast: the first failing step stops the run with its status.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -50,7 +51,7 @@ section "cargo test --workspace (unit, integration and doc tests)"
 cargo test --workspace
 done_step
 
-for hook in test-mujoco test-wasm test-e2e; do
+for hook in test-mujoco test-wasm typecheck test-e2e; do
   if [ -f "scripts/$hook.sh" ]; then
     section "$hook: scripts/$hook.sh"
     bash "scripts/$hook.sh"

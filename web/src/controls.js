@@ -1,3 +1,4 @@
+// @ts-check
 // Labelled slider + number pairs (keyboard operable; the number box accepts typed values).
 
 /** x with `digits` decimals; never "-0.00" (a value that rounds to zero is written 0.00). */
@@ -39,6 +40,7 @@ export class SliderRow {
     row.append(name, this.range, this.number, u);
     parent.append(row);
     this.row = row;
+    /** Called with the new value and where it came from ("range" or "number"). @type {(value: number, source: string) => void} */
     this.onInput = () => {};
     this.range.addEventListener("input", () => {
       this.number.value = this.range.value;

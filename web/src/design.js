@@ -1,3 +1,4 @@
+// @ts-check
 // The "Design & limits" panel (lil-gui): a preset or custom numbers (Eq. 1 and the legs), and the
 // mechanical limits (Figs. 15–17). Limits apply live while dragged; the full workspace is
 // recomputed in the worker when a change is finished.
@@ -28,6 +29,10 @@ function orthonormalise(spec) {
   }
 }
 
+/**
+ * @param {import("./main.js").App} app
+ * @param {{ onLive: (kind: string) => void, onFinish: (kind: string) => void }} hooks
+ */
 export function setupDesignPanel(app, { onLive, onFinish }) {
   const { kin } = app;
   const errorBox = document.getElementById("design-error");

@@ -1,3 +1,4 @@
+// @ts-check
 // The paper's figures one click away: each button sets the page to the state of one figure
 // (the paper-prototype limits, the pose, the drive, the tab; Fig. 19's two slices side by side).
 
@@ -41,13 +42,18 @@ export const FIGURES = [
   { id: "21", title: "Fig. 21: the joint space", tab: "joints" },
 ];
 
-/** Sets the page to figure `fig` (one of FIGURES). */
+/**
+ * Sets the page to figure `fig` (one of FIGURES).
+ * @param {import("./main.js").App} app @param {(typeof FIGURES)[number]} fig
+ */
 export function showFigure(app, fig) {
   const { pose, player } = app;
   player.stop();
   app.setLimitsPreset?.("paper-prototype");
   if (fig.drive) {
-    const radio = document.querySelector(`input[name="drive"][value="${fig.drive}"]`);
+    const radio = /** @type {HTMLInputElement | null} */ (
+      document.querySelector(`input[name="drive"][value="${fig.drive}"]`)
+    );
     if (radio) radio.checked = true;
     pose.setDrive(fig.drive);
   }
@@ -60,7 +66,7 @@ export function showFigure(app, fig) {
     pose.workingMode = [1, 1];
     pose.setTiltTorsion(fig.tt);
   }
-  const compare = $("compare");
+  const compare = /** @type {HTMLInputElement | null} */ ($("compare"));
   if (fig.compare !== undefined && compare && compare.checked !== fig.compare) {
     compare.checked = fig.compare;
     compare.dispatchEvent(new Event("change"));
@@ -72,6 +78,7 @@ export function showFigure(app, fig) {
 }
 
 /** The row of figure buttons in `container`. */
+/** @param {import("./main.js").App} app @param {HTMLElement} container */
 export function setupFigures(app, container) {
   if (!container) return;
   const label = document.createElement("span");

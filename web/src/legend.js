@@ -1,3 +1,4 @@
+// @ts-check
 // The cross-section's legend: one registry of what can be drawn, each entry saying from the
 // drawn state (`ctx`) which items it shows. The same items are written as HTML under the plot
 // and as SVG into the exported figures, so the two never disagree. A new mark needs one call:

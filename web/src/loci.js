@@ -1,3 +1,4 @@
+// @ts-check
 // The singularity loci on the cross-section (the paper's Figs. 7 and 8): det A = 0 (parallel)
 // and det B = 0 (serial: B₁₁ = 0, B₂₂ = 0, and leg 3's cos pitch = 0), as the core traces them
 // (Kinematics.singularLoci: grid crossings refined by bisection, chained into polylines, in

@@ -1,3 +1,4 @@
+// @ts-check
 // Bootstraps the page: loads the wasm core, builds the views, wires the controls.
 
 import { setupDesignPanel } from "./design.js";
@@ -12,6 +13,24 @@ import { setupSwim } from "./swim/index.js";
 import { WorkspacePanel } from "./workspace.js";
 import "./layout.css";
 
+/**
+ * What the page's modules share: main.js builds it, the panels add their hooks.
+ * @typedef {object} App
+ * @property {import("./kinematics.js").Kinematics} kin
+ * @property {VertebraView} view
+ * @property {PoseController} pose
+ * @property {Player} player
+ * @property {ReturnType<typeof setupSwim>} [swim]
+ * @property {ReturnType<import("./kinematics.js").WorkspaceJob["result"]> | null} [workspaceResult]
+ *   the worker's last full workspace
+ * @property {(result: ReturnType<import("./kinematics.js").WorkspaceJob["result"]>) => void} [onWorkspace]
+ * @property {() => (import("./kinematics/workspace.js").SliceUi | null)} [liveSlice]
+ * @property {import("./polar.js").PolarPlot} [polar]
+ * @property {(name: string) => void} [setLimitsPreset]
+ * @property {() => string} [shareLink]
+ * @property {() => object} [shareState]
+ */
+
 const $ = (id) => document.getElementById(id);
 
 async function start() {
@@ -20,7 +39,10 @@ async function start() {
   // Design and limits from the URL first: the views and the design panel read them from kin.
   const share = startShare(kin);
   document.body.dataset.wasmMs = performance.now().toFixed(0);
-  const view = new VertebraView($("vertebra-canvas"), $("hover-label"));
+  const view = new VertebraView(
+    /** @type {HTMLCanvasElement} */ ($("vertebra-canvas")),
+    $("hover-label"),
+  );
   view.setDesign(kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]));
   const pose = new PoseController(kin, view, {
     sliders: $("sliders"),
@@ -33,7 +55,10 @@ async function start() {
   });
   pose.setDrive("ypr");
 
-  for (const radio of document.querySelectorAll('input[name="drive"]')) {
+  const drives = /** @type {NodeListOf<HTMLInputElement>} */ (
+    document.querySelectorAll('input[name="drive"]')
+  );
+  for (const radio of drives) {
     radio.addEventListener("change", () => pose.setDrive(radio.value));
   }
   $("reset-view").addEventListener("click", () => view.resetView());
@@ -45,6 +70,7 @@ async function start() {
   const player = new Player(kin, pose, $("play"));
   pose.onUserInput = () => player.stop();
 
+  /** @type {App} */
   const app = { kin, view, pose, player };
   const plots = setupPlots(app);
   const workspace = new WorkspacePanel(app);

@@ -1,3 +1,4 @@
+// @ts-check
 // The workspace and joint-space meshes as CAD text in degrees, like the page, the CSV and the
 // JSON (the core's writers, Mesh::to_stl / to_obj, write its radians). Same layout as the core's.
 

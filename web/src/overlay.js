@@ -1,3 +1,4 @@
+// @ts-check
 // The cross-section's overlay as a raster image: one cell per map cell (1/κ(J⁻¹) on viridis,
 // det A on a diverging ramp, cells no leg reaches in the "unreachable" fill), upsampled with
 // bilinear smoothing so no blocky cell edges show.

@@ -1,3 +1,4 @@
+// @ts-check
 // Colours for the constraint that bounds the workspace: the Okabe–Ito palette (distinguishable
 // with the common colour-vision deficiencies), leg 2's variant dashed so colour is never the only cue.
 

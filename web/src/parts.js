@@ -1,3 +1,4 @@
+// @ts-check
 // Small three.js building blocks for the vertebra: bars between two points, cones, arrows, plates.
 
 import {

@@ -1,3 +1,4 @@
+// @ts-check
 // "Play": a smooth closed path through the workspace, so the page moves when it opens.
 //
 // The path is a rosette in the tilt-and-torsion angles around the home pose. Its amplitude is
@@ -17,6 +18,11 @@ function pathPoint(u, scale) {
 }
 
 export class Player {
+  /**
+   * @param {import("./kinematics.js").Kinematics} kin
+   * @param {import("./pose.js").PoseController} pose
+   * @param {HTMLElement} button
+   */
   constructor(kin, pose, button) {
     this.kin = kin;
     this.pose = pose;

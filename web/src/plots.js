@@ -1,3 +1,4 @@
+// @ts-check
 // Wires the cross-section plot to the pose: the slice at the platform's torsion, its −ψ mirror,
 // the 1/κ or det A overlay, clicks that move the platform, SVG/PNG export.
 
@@ -8,6 +9,7 @@ import { setupTabs } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
 
+/** @param {import("./main.js").App} app */
 export function setupPlots(app) {
   const { kin, pose, player } = app;
   const plot = new PolarPlot($("polar-box"), $("polar-legend"));
@@ -27,7 +29,7 @@ export function setupPlots(app) {
   let mapTimer = 0;
 
   const recomputeMap = () => {
-    const overlay = $("overlay").value;
+    const overlay = /** @type {HTMLSelectElement} */ ($("overlay")).value;
     state.map = kin.torsionMap(state.torsion, plot.radius);
     state.mapRadius = plot.radius;
     plot.draw({ ...frame(), map: state.map, overlay });
@@ -36,26 +38,26 @@ export function setupPlots(app) {
 
   /** The −ψ plot of the side-by-side view (its own slice, the same overlay kind). */
   const drawMinus = (withMap = false) => {
-    const on = $("compare").checked;
+    const on = /** @type {HTMLInputElement} */ ($("compare")).checked;
     $("compare-box").hidden = !on;
     document.documentElement.classList.toggle("comparing", on);
     if (!on || state.torsion === null) return;
     const torsion = -state.torsion;
     const slice = kin.slice(torsion, centerFor(app.workspaceResult, torsion));
-    const overlay = $("overlay").value;
+    const overlay = /** @type {HTMLSelectElement} */ ($("overlay")).value;
     const map = withMap || !minus.overlayState ? kin.torsionMap(torsion, plot.radius) : undefined;
     minus.draw({ slice, mirror: null, torsion, pose: null, map, overlay });
   };
 
   const frame = () => ({
     slice: state.slice,
-    mirror: $("mirror").checked ? state.mirror : null,
+    mirror: /** @type {HTMLInputElement} */ ($("mirror")).checked ? state.mirror : null,
     torsion: state.torsion,
     pose: {
       x: pose.tt.tilt * Math.cos(rad(pose.tt.azimuth)),
       y: pose.tt.tilt * Math.sin(rad(pose.tt.azimuth)),
     },
-    overlay: $("overlay").value,
+    overlay: /** @type {HTMLSelectElement} */ ($("overlay")).value,
   });
 
   /** Recomputes the slices for a torsion (≈ 1 ms each) and redraws; the map follows when idle. */
@@ -82,7 +84,7 @@ export function setupPlots(app) {
       clearTimeout(mapTimer);
       // The overlay map costs more than a slice: recompute it once the torsion holds still.
       mapTimer = setTimeout(recomputeMap, player.playing ? 400 : 60);
-      if ($("compare").checked) drawMinus();
+      if (/** @type {HTMLInputElement} */ ($("compare")).checked) drawMinus();
     }
     torsionRow.set(state.torsion);
     plot.draw(frame());
@@ -115,7 +117,7 @@ export function setupPlots(app) {
     designSpec: kin.design,
     limits: kin.limitsUi(),
     torsionDeg: state.torsion,
-    overlay: $("overlay").value,
+    overlay: /** @type {HTMLSelectElement} */ ($("overlay")).value,
     rays: state.slice?.points.length ?? 0,
     link: app.shareLink?.(),
   });

@@ -1,3 +1,4 @@
+// @ts-check
 // The cross-section as a figure to keep: a standalone SVG document (a title line, the plot,
 // the same legend as on the page) and that SVG rasterised to PNG. The parameters go in <desc>.
 

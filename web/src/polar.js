@@ -1,3 +1,4 @@
+// @ts-check
 // The tilt-and-torsion cross-section as SVG (the paper's Figs. 4, 19, 20): the polar plane
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
@@ -60,6 +61,7 @@ export class PolarPlot {
     this.layers.overlay.setAttribute("clip-path", `url(#${id}-clip)`);
     this.layers.loci.setAttribute("clip-path", `url(#${id}-clip)`);
     this.svg.addEventListener("click", (e) => this.click(e));
+    /** Called with the clicked point (degrees). @type {(point: { azimuth: number, tilt: number }) => void} */
     this.onPick = () => {};
     this.drawGrid();
     // Text keeps its size on screen: the labels are ≥ 12 CSS px however small the plot is.

@@ -1,3 +1,4 @@
+// @ts-check
 // The pose controller: what drives the platform (orientation → inverse kinematics, or joints →
 // direct kinematics), which solution is followed, and the readouts.
 
@@ -29,13 +30,23 @@ const SLIDERS = {
   ],
 };
 
+/** @typedef {import("./kinematics.js").Kinematics} Kinematics */
+/** @typedef {import("./scene.js").VertebraView} VertebraView */
+
 const modeLabel = (m) => m.map((s) => (s > 0 ? "+" : "−")).join("");
 
 export class PoseController {
+  /**
+   * @param {Kinematics} kin
+   * @param {VertebraView} view
+   * @param {Record<"sliders" | "driveExplain" | "solutionList" | "solutionsLegend" | "readouts" | "violations" | "singularBanner", HTMLElement>} elements
+   */
   constructor(kin, view, elements) {
     this.kin = kin;
     this.view = view;
     this.el = elements;
+    /** Called when the visitor moves a slider (before the pose changes). @type {(() => void) | undefined} */
+    this.onUserInput = undefined;
     this.drive = "ypr";
     this.workingMode = [1, 1];
     this.listeners = [];
@@ -202,6 +213,7 @@ export class PoseController {
       return;
     }
     list.dataset.shape = shape;
+    /** @type {HTMLElement[]} */
     const rows = items.map((s, k) => {
       const label = document.createElement("label");
       label.className = "solution";

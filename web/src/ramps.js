@@ -1,3 +1,4 @@
+// @ts-check
 // Colour ramps of the overlay (the singularity loci are traced by the core: loci.js).
 
 /** A sequential colour-blind-safe ramp (viridis, 5 stops) for t in [0, 1]. */

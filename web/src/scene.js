@@ -1,3 +1,4 @@
+// @ts-check
 // The vertebra in three.js (Figs. 5, 11, 15, 16): plates, legs 1 and 2, leg 3's axes, the limit
 // cones, the fixed and mobile frames. World frame = the paper's fixed frame, Z up.
 
@@ -29,6 +30,8 @@ import {
   shapeCone,
 } from "./parts.js";
 import { poseToThree } from "./three-adapters.js";
+
+/** @typedef {import("vertebra-wasm").PoseGeometry} PoseGeometry */
 
 // Okabe–Ito colours (colour-blind safe); broken parts turn red (parts.js BROKEN).
 const LEG_COLORS = [0x0072b2, 0xcc79a7];
@@ -73,6 +76,16 @@ export function softwareRenderer() {
  * software renderer, where drawing is fill-rate bound; `softwareRatio` pixels rendered per pixel
  * shown there), scene, perspective camera (`camera` = [fov, near, far]), orbit controls and a
  * hemisphere, an ambient and a directional light. Shared by the vertebra, workspace and eel views.
+ * @param {HTMLCanvasElement} canvas
+ * @param {{
+ *   background: number,
+ *   camera: [number, number, number],
+ *   lights: {
+ *     ground: number, hemisphere: number, ambient?: number, sun: number,
+ *     sunAt: [number, number, number],
+ *   },
+ *   softwareRatio?: number,
+ * }} options
  */
 export function createViewport(
   canvas,
@@ -110,20 +123,22 @@ export function fitToBox({ canvas, renderer, camera }) {
 }
 
 export class VertebraView {
+  /** @param {HTMLCanvasElement} canvas @param {HTMLElement} hoverLabel */
   constructor(canvas, hoverLabel) {
     this.canvas = canvas;
     this.hoverLabel = hoverLabel;
     // On a software renderer (SwiftShader) drawing is fill-rate bound: three pixels rendered
     // for four shown.
-    Object.assign(
-      this,
-      createViewport(canvas, {
-        background: 0xf4f2ee,
-        camera: [40, 0.05, 100],
-        lights: { ground: 0x8a8070, hemisphere: 1.6, ambient: 0.4, sun: 1.8, sunAt: [3, -2, 6] },
-        softwareRatio: 0.75,
-      }),
-    );
+    const viewport = createViewport(canvas, {
+      background: 0xf4f2ee,
+      camera: [40, 0.05, 100],
+      lights: { ground: 0x8a8070, hemisphere: 1.6, ambient: 0.4, sun: 1.8, sunAt: [3, -2, 6] },
+      softwareRatio: 0.75,
+    });
+    this.renderer = viewport.renderer;
+    this.scene = viewport.scene;
+    this.camera = viewport.camera;
+    this.controls = viewport.controls;
     this.controls.target.set(0, 0, -0.4);
     this.controls.maxDistance = 30; // a link holds the camera within ±50 units
     this.controls.addEventListener("change", () => {
@@ -191,7 +206,7 @@ export class VertebraView {
       arrow(c, 0.9, 0.018, `mobile frame ${"xyz"[k]}_m (R_mobile)`),
     );
     this.mobileFrame.forEach((a, k) => {
-      pointArrow(a, new Vector3(), new Vector3(k === 0, k === 1, k === 2));
+      pointArrow(a, new Vector3(), new Vector3(Number(k === 0), Number(k === 1), Number(k === 2)));
       this.platform.add(a);
     });
     s.add(this.platform);
@@ -200,7 +215,7 @@ export class VertebraView {
       arrow(c, 0.55, 0.03, `fixed frame ${"xyz"[k]} (R_fixed, x from A₂ to A₁)`),
     );
     this.fixedFrame.forEach((a, k) => {
-      pointArrow(a, new Vector3(), new Vector3(k === 0, k === 1, k === 2));
+      pointArrow(a, new Vector3(), new Vector3(Number(k === 0), Number(k === 1), Number(k === 2)));
       s.add(a);
     });
 

@@ -1,3 +1,4 @@
+// @ts-check
 // The 3D workspace (Fig. 18: stacked slices (tilt cos φ, tilt sin φ, ψ)) and the joint space
 // (Fig. 21: θ1, θ2, θ3) as surfaces, degrees on every axis, with the current pose as a ball.
 
@@ -40,16 +41,18 @@ function tickStep(span) {
 }
 
 export class SpaceView {
+  /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {
     this.canvas = canvas;
-    Object.assign(
-      this,
-      createViewport(canvas, {
-        background: 0xf4f2ee,
-        camera: [40, 0.5, 5000],
-        lights: { ground: 0x8a8070, hemisphere: 1.5, sun: 1.6, sunAt: [1, -2, 3] },
-      }),
-    );
+    const viewport = createViewport(canvas, {
+      background: 0xf4f2ee,
+      camera: [40, 0.5, 5000],
+      lights: { ground: 0x8a8070, hemisphere: 1.5, sun: 1.6, sunAt: [1, -2, 3] },
+    });
+    this.renderer = viewport.renderer;
+    this.scene = viewport.scene;
+    this.camera = viewport.camera;
+    this.controls = viewport.controls;
     this.controls.addEventListener("change", () => this.requestRender());
     this.material = new MeshStandardMaterial({
       color: 0x56b4e9,
@@ -192,12 +195,13 @@ export class SpaceView {
     this.canvas.dataset.axes = JSON.stringify(data);
   }
 
+  /** @param {string} text @param {number[]} position [x, y, z] @param {string} kind */
   label(text, position, kind) {
     const div = document.createElement("div");
     div.className = `axis-label ${kind}`;
     div.textContent = text;
     const o = new CSS2DObject(div);
-    o.position.set(...position);
+    o.position.fromArray(position);
     return o;
   }
 

@@ -1,3 +1,4 @@
+// @ts-check
 // An accessible tab list (arrow keys move between tabs, as in the WAI-ARIA tabs pattern).
 
 const listeners = [];
@@ -24,10 +25,12 @@ export function selectTab(tab) {
 }
 
 export function setupTabs() {
-  const tabs = [...document.querySelectorAll('.tabs [role="tab"]')];
+  const tabs = [
+    .../** @type {NodeListOf<HTMLElement>} */ (document.querySelectorAll('.tabs [role="tab"]')),
+  ];
   tabs.forEach((tab, k) => {
     tab.addEventListener("click", () => selectTab(tab));
-    tab.addEventListener("keydown", (e) => {
+    tab.addEventListener("keydown", (/** @type {KeyboardEvent} */ e) => {
       const step = { ArrowRight: 1, ArrowLeft: -1 }[e.key];
       if (!step) return;
       const next = tabs[(k + step + tabs.length) % tabs.length];

@@ -1,3 +1,4 @@
+// @ts-check
 // The full workspace (Fig. 18) in a module worker, one slice at a time, so the page never
 // freezes. Messages in: {type: "compute", id, design, limits, options} and
 // {type: "export", id, surface, format}; out: progress, done (with meshes), export, error.

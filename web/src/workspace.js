@@ -1,3 +1,4 @@
+// @ts-check
 // The full workspace: computed in the worker (progress bar), shown as the 3D workspace (Fig. 18)
 // and the joint space (Fig. 21), with the joint ranges and the downloads.
 
@@ -7,6 +8,8 @@ import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
+/** The progress bar (index.html). */
+const progressBar = () => /** @type {HTMLProgressElement} */ ($("workspace-progress"));
 
 const EXPLAIN = {
   workspace:
@@ -16,9 +19,10 @@ const EXPLAIN = {
 };
 
 export class WorkspacePanel {
+  /** @param {import("./main.js").App} app */
   constructor(app) {
     this.app = app;
-    this.view = new SpaceView($("space-canvas"));
+    this.view = new SpaceView(/** @type {HTMLCanvasElement} */ ($("space-canvas")));
     this.surface = "workspace";
     this.request = 0;
     this.pendingExports = new Map();
@@ -35,7 +39,10 @@ export class WorkspacePanel {
       $(`export-${format}`).addEventListener("click", () => this.exportMesh(format));
     }
     $("export-csv").addEventListener("click", () => this.exportCsv());
-    for (const b of document.querySelectorAll("[data-space-view]"))
+    const views = /** @type {NodeListOf<HTMLElement>} */ (
+      document.querySelectorAll("[data-space-view]")
+    );
+    for (const b of views)
       b.addEventListener("click", () => this.view.standardView(b.dataset.spaceView));
     $("export-json").addEventListener("click", () => this.exportJson());
   }
@@ -51,7 +58,7 @@ export class WorkspacePanel {
       enumerable: true,
       get: () => this.app.shareLink?.(),
     });
-    $("workspace-progress").value = 0;
+    progressBar().value = 0;
     $("workspace-progress-text").textContent = "computing…";
     document.body.dataset.workspace = "computing";
     this.worker.postMessage({
@@ -68,13 +75,13 @@ export class WorkspacePanel {
     if (data.type === "progress") {
       const f = Math.min(data.slices / Math.max(data.maxSlices, 1), 1);
       // The sweep stops early at the workspace's torsion limits; show slices done.
-      $("workspace-progress").value = f;
+      progressBar().value = f;
       $("workspace-progress-text").textContent =
         `${data.slices} slices${data.torsion === null ? "" : `, at ψ = ${fmt(data.torsion)}°`}`;
     } else if (data.type === "done") {
       this.result = data.result;
       this.surfaces = data.surfaces;
-      $("workspace-progress").value = 1;
+      progressBar().value = 1;
       const r = data.result.torsionRange;
       $("workspace-progress-text").textContent =
         `${data.result.slices.length} slices in ${(data.ms / 1000).toFixed(1)} s` +

@@ -1,3 +1,4 @@
+// @ts-check
 // Embed mode (?embed=1: minimal chrome for an iframe in course notes) and single views
 // (?view=vertebra | polar | workspace | joints: one view filling its box). Layout lives in
 // share.css (a stylesheet file: no inline styles, for a strict CSP); this module sets the classes,

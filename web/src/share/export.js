@@ -1,3 +1,4 @@
+// @ts-check
 // Parameters inside exported files, so a figure in a course note can be regenerated: a PNG gets
 // an iTXt chunk (keyword "vertebra", UTF-8 JSON), an ASCII STL gets them on its `solid` line.
 // (SVG, CSV, JSON and OBJ carry them in a <desc>, a comment or a field; see plots.js, workspace.js.)

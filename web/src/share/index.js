@@ -1,3 +1,4 @@
+// @ts-check
 // The page's state in its URL: read at start (design and limits before the views are built, the
 // pose, tab and plot options once they are), kept in the address bar while the visitor works,
 // and copied by "Copy link". Rejected parameters are listed in a notice, as text only.
@@ -28,6 +29,7 @@ const sameNumbers = (a, b, keys) => keys.every((k) => Object.is(a[k], b[k]));
 /**
  * Reads the URL and applies what must be known before the views are built: embed classes, the
  * design and the limits. Returns the share controller; call `attach(app)` once the page is built.
+ * @param {import("../kinematics.js").Kinematics} kin @param {string} [search]
  */
 export function startShare(kin, search = location.search) {
   const { values, given, rejected } = parseState(search);
@@ -86,7 +88,9 @@ class Share {
     this.app = app;
     const { kin, pose } = app;
     const v = this.initial;
-    const radio = document.querySelector(`input[name="drive"][value="${v.drive}"]`);
+    const radio = /** @type {HTMLInputElement | null} */ (
+      document.querySelector(`input[name="drive"][value="${v.drive}"]`)
+    );
     if (radio) radio.checked = true;
     pose.setDrive(v.drive);
     pose.workingMode = [Number(v.mode1), Number(v.mode2)];
@@ -238,9 +242,9 @@ class Share {
     v.mode1 = String(pose.workingMode[0]);
     v.mode2 = String(pose.workingMode[1]);
     if (v.pose === "joints" && pose.chosen >= 0) v.solution = pose.chosen + 1;
-    v.overlay = $("overlay")?.value ?? v.overlay;
-    v.mirror = $("mirror")?.checked ?? v.mirror;
-    v.compare = $("compare")?.checked ?? v.compare;
+    v.overlay = /** @type {HTMLSelectElement | null} */ ($("overlay"))?.value ?? v.overlay;
+    v.mirror = /** @type {HTMLInputElement | null} */ ($("mirror"))?.checked ?? v.mirror;
+    v.compare = /** @type {HTMLInputElement | null} */ ($("compare"))?.checked ?? v.compare;
     const camera = this.app.view.cameraState().map((x) => Number(x.toPrecision(12)));
     v.camera = this.app.view.cameraAtHome() || camera.some((x) => Math.abs(x) > 50) ? null : camera;
     v.play = player.playing ? true : null;

@@ -1,3 +1,4 @@
+// @ts-check
 // MuJoCo downloads (issue 15): the vertebra's MJCF in the Design & limits tab, the eel's MJCF and
 // its actuator targets (CSV) in the Swim tab. The core writes the files (through the facade);
 // the parameters and the page link are in their leading comment.
@@ -15,7 +16,10 @@ const button = (id, text, title, onClick) => {
   return b;
 };
 
-/** Adds "Download MJCF" under the design panel and the eel downloads to the Swim tab's controls. */
+/**
+ * Adds "Download MJCF" under the design panel and the eel downloads to the Swim tab's controls.
+ * @param {import("../main.js").App} app
+ */
 export function addMjcfExports(app) {
   const note = (what) => `${what}; design ${app.kin.presetName}; page ${app.shareLink?.() ?? ""}`;
   const designPane = document.getElementById("design-gui");

@@ -1,3 +1,4 @@
+// @ts-check
 // The page's state as URL parameters: the schema (every parameter with its type, range and
 // default), a parser that rejects parameters one by one (a rejected parameter falls back to its
 // default and is reported), and the serializer for "copy link". Pure functions, no DOM: the
@@ -22,6 +23,7 @@ export const POSE_GROUPS = {
   joints: ["theta1", "theta2", "theta3"],
 };
 
+/** Each leg field: name, how many numbers, their bounds. @type {[string, number, number, number][]} */
 const LEG_FIELDS = [
   ["pivot", 3, -2, 2],
   ["axis", 3, -2, 2],
@@ -415,12 +417,16 @@ export function serializeState(values) {
   return s ? `?${s}` : "";
 }
 
-/** The custom design spec (core's DesignSpec, radians for home) from the `legs`/`home` values. */
+/**
+ * The custom design spec (core's DesignSpec, radians for home) from the `legs`/`home` values.
+ * @param {number[]} legs @param {number[]} homeDeg
+ * @returns {import("vertebra-wasm").DesignSpec}
+ */
 export function specFromLists(legs, homeDeg) {
   const rad = Math.PI / 180;
   const leg = (k) => {
     const xs = legs.slice(k * LEG_SIZE, (k + 1) * LEG_SIZE);
-    const spec = {};
+    const spec = /** @type {import("vertebra-wasm").RusLeg} */ ({});
     let i = 0;
     for (const [key, n] of LEG_FIELDS) {
       spec[key] = n === 1 ? xs[i] : xs.slice(i, i + n);

@@ -1,3 +1,4 @@
+// @ts-check
 // The Swim tab's time series as CSV (issue 7): one row per sample and vertebra over one gait
 // cycle, as the tab computes it (Swimmer.cycle), with the parameters that regenerate it in a
 // leading comment (design, limits, gait, body, samples and the page link).
@@ -32,7 +33,10 @@ export function swimCsv(cycle, params) {
   return `${lines.join("\n")}\n`;
 }
 
-/** Adds "Export CSV" to the Swim tab's first control row. */
+/**
+ * Adds "Export CSV" to the Swim tab's first control row.
+ * @param {import("../main.js").App} app
+ */
 export function addSwimExport(app) {
   const row = document.querySelector("#swim-root .plot-controls");
   if (!row || document.getElementById("swim-export-csv")) return;

@@ -1,3 +1,4 @@
+// @ts-check
 // The whole eel in three.js (the paper's Figs. 1–2, 6): ten vertebrae, each drawn as the actual
 // wrist (base and mobile elliptic plates, cranks and rods of legs 1 and 2, leg 3's centre), a
 // rigid spacer between successive wrists, the head and the tail. Poses come from the core's
@@ -105,14 +106,15 @@ export class EelView {
   /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {
     this.canvas = canvas;
-    Object.assign(
-      this,
-      createViewport(canvas, {
-        background: 0xeef3f5,
-        camera: [35, 0.01, 50],
-        lights: { ground: 0x7d8a90, hemisphere: 1.5, ambient: 0.4, sun: 1.8, sunAt: [1, -2, 4] },
-      }),
-    );
+    const viewport = createViewport(canvas, {
+      background: 0xeef3f5,
+      camera: [35, 0.01, 50],
+      lights: { ground: 0x7d8a90, hemisphere: 1.5, ambient: 0.4, sun: 1.8, sunAt: [1, -2, 4] },
+    });
+    this.renderer = viewport.renderer;
+    this.scene = viewport.scene;
+    this.camera = viewport.camera;
+    this.controls = viewport.controls;
     this.resetView();
     const grid = new GridHelper(3, 30, 0xb8c4c8, 0xd6dee0);
     grid.rotation.x = Math.PI / 2; // into the scene's xy plane, below the eel

@@ -1,3 +1,4 @@
+// @ts-check
 // The "Swim" tab (issue 6): the whole eel undulating in real time from the core's `swimFrame`,
 // gait sliders, the chosen vertebra's joints over a cycle and its place on the T&T section,
 // and the feasibility report in words. Animates only while the tab and the page are visible.
@@ -12,6 +13,7 @@ import "./swim.css";
 
 const $ = (id) => document.getElementById(id);
 
+/** Each gait slider: key, label, min, max, step, unit, title. @type {[string, string, number, number, number, string, string][]} */
 const SLIDERS = [
   ["frequency", "frequency", 0, 3, 0.05, " Hz", "Tail-beat frequency f (eels cruise near 1 Hz)"],
   [
@@ -58,6 +60,7 @@ function element(tag, attrs, parent) {
   return e;
 }
 
+/** @param {import("../main.js").App} app */
 export function setupSwim(app) {
   const { kin } = app;
   const swimmer = new Swimmer(kin);

@@ -1,3 +1,4 @@
+// @ts-check
 // The swim view's two SVG plots: the chosen vertebra's joint angles over one cycle against the
 // joint ranges, and its current orientation on the tilt-and-torsion cross-section of the
 // workspace at its torsion (the polar plane of the paper's Figs. 4, 19, 20).

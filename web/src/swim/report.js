@@ -1,3 +1,4 @@
+// @ts-check
 // The feasibility report of a swim in words: feasible or not, which vertebrae leave their
 // workspace, when and by how much, the largest tail amplitude, the paper's envelope.
 
