@@ -32,6 +32,7 @@ pub mod closed_form;
 pub mod constraints;
 pub mod design;
 pub mod error;
+pub mod explore;
 pub mod geometry;
 pub mod jacobian;
 pub mod kinematics;

@@ -1,0 +1,249 @@
+//! The measures integrated over a workspace's slices (docs/design.md, "Exploring designs"):
+//! each slice is the fan of triangles (centre, b_k, b_k+1) of its rays (the paper's polar
+//! cross-section, Fig. 4), slices are joined by the trapezoid rule in torsion.
+
+use crate::constraints::PoseChecker;
+use crate::design::Design;
+use crate::jacobian::{a_and_b, condition_number};
+use crate::orientation::TiltTorsion;
+use crate::workspace::{Slice, Workspace};
+use nalgebra::{Matrix3, Vector3};
+
+/// What [`measure`] sums up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Measures {
+    /// ∫ dx dy dψ, rad³.
+    pub volume: f64,
+    /// ∫ sin|p|/|p| dx dy dψ / (8π²): the Haar fraction of SO(3).
+    pub haar: f64,
+    /// Weighted mean of 1/κ(J⁻¹) over the interior samples (None without valid samples).
+    pub mean_dexterity: Option<f64>,
+    /// Least 1/κ(J⁻¹) over the samples, boundary points and centres.
+    pub min_dexterity: Option<f64>,
+    /// Least |det A| over the same points.
+    pub min_abs_det_a: Option<f64>,
+    /// Interior samples evaluated (valid or not).
+    pub samples: usize,
+    /// Interior samples that are not valid poses (a slice not star-shaped from its centre).
+    pub invalid_samples: usize,
+}
+
+/// Radon's degree-5 rule on a triangle: barycentric points and weights (sum 1).
+fn radon() -> [([f64; 3], f64); 7] {
+    let r = 15f64.sqrt();
+    let (a, b) = ((6.0 - r) / 21.0, (6.0 + r) / 21.0);
+    let (wa, wb) = ((155.0 - r) / 1200.0, (155.0 + r) / 1200.0);
+    [
+        ([1.0 / 3.0; 3], 9.0 / 40.0),
+        ([a, a, 1.0 - 2.0 * a], wa),
+        ([a, 1.0 - 2.0 * a, a], wa),
+        ([1.0 - 2.0 * a, a, a], wa),
+        ([b, b, 1.0 - 2.0 * b], wb),
+        ([b, 1.0 - 2.0 * b, b], wb),
+        ([1.0 - 2.0 * b, b, b], wb),
+    ]
+}
+
+/// sin r / r, 1 at r = 0: the Haar density of SO(3) in the polar plane (tilt = r).
+fn sinc(r: f64) -> f64 {
+    if r < 1e-4 {
+        1.0 - r * r / 6.0
+    } else {
+        r.sin() / r
+    }
+}
+
+/// The fan triangles' signed areas T_k = ½ (b_k − c) × (b_k+1 − c) of a slice.
+fn fan_areas(s: &Slice) -> Vec<f64> {
+    let n = s.boundary.len();
+    let c = s.center;
+    (0..n)
+        .map(|k| {
+            let (p, q) = (&s.boundary[k], &s.boundary[(k + 1) % n]);
+            0.5 * ((p.x - c[0]) * (q.y - c[1]) - (p.y - c[1]) * (q.x - c[0]))
+        })
+        .collect()
+}
+
+/// ∫ sin|p|/|p| dA over the fan of a slice, Radon's rule on each triangle.
+fn haar_area(s: &Slice, areas: &[f64]) -> f64 {
+    let n = s.boundary.len();
+    let c = s.center;
+    let rule = radon();
+    (0..n)
+        .map(|k| {
+            let (p, q) = (&s.boundary[k], &s.boundary[(k + 1) % n]);
+            let mean: f64 = rule
+                .iter()
+                .map(|(l, w)| {
+                    let x = l[0] * c[0] + l[1] * p.x + l[2] * q.x;
+                    let y = l[0] * c[1] + l[1] * p.y + l[2] * q.y;
+                    w * sinc(x.hypot(y))
+                })
+                .sum();
+            areas[k] * mean
+        })
+        .sum()
+}
+
+/// The trapezoid weights in torsion of `n` slices `step` apart (1 for a lone slice, which
+/// then has no volume but still its samples).
+fn torsion_weights(n: usize, step: f64) -> Vec<f64> {
+    (0..n)
+        .map(|i| match n {
+            1 => 1.0,
+            _ if i == 0 || i == n - 1 => 0.5 * step,
+            _ => step,
+        })
+        .collect()
+}
+
+/// 1/κ(J⁻¹) and |det A| of the polar point (x, y) of torsion plane `torsion` when it is a
+/// valid pose in the home working mode.
+fn dexterity(
+    design: &Design,
+    checker: &PoseChecker,
+    x: f64,
+    y: f64,
+    torsion: f64,
+) -> Option<(f64, f64)> {
+    let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&design.home_rotation());
+    let e = checker.evaluate_home::<false>(r.matrix());
+    if !e.evaluation.violations.is_empty() {
+        return None;
+    }
+    let theta = e.joints?.theta();
+    let (a, b) = a_and_b(design, &r, theta);
+    let det = a.determinant().abs();
+    let inv_kappa = if b.x != 0.0 && b.y != 0.0 && b.z != 0.0 {
+        let j_inv = Matrix3::from_diagonal(&Vector3::new(1.0 / b.x, 1.0 / b.y, 1.0 / b.z)) * a;
+        1.0 / condition_number(&j_inv)
+    } else {
+        0.0
+    };
+    Some((inv_kappa, det))
+}
+
+/// The measures of `w` (computed for `design` with the limits of `checker`): per slice the fan
+/// areas and their Haar integrals; 1/κ(J⁻¹) and |det A| at `radial` interior samples per ray,
+/// c + s (b_k − c) at s = (j − ½)/radial, j = 1 … radial, weighted by s times the ray's sector
+/// (½ (T_k−1 + T_k)) times the slice's torsion weight (a midpoint rule of the fan in polar
+/// coordinates about the centre), and at every boundary point and centre for the minima.
+pub(crate) fn measure(
+    design: &Design,
+    checker: &PoseChecker,
+    w: &Workspace,
+    radial: usize,
+) -> Measures {
+    let weights = torsion_weights(w.slices.len(), w.options.torsion_step);
+    let mut m = Measures {
+        volume: 0.0,
+        haar: 0.0,
+        mean_dexterity: None,
+        min_dexterity: None,
+        min_abs_det_a: None,
+        samples: 0,
+        invalid_samples: 0,
+    };
+    let (mut sum, mut total) = (0.0, 0.0);
+    let least = |m: &mut Measures, (k, d): (f64, f64)| {
+        m.min_dexterity = Some(m.min_dexterity.map_or(k, |x: f64| x.min(k)));
+        m.min_abs_det_a = Some(m.min_abs_det_a.map_or(d, |x: f64| x.min(d)));
+    };
+    let lone = w.slices.len() == 1;
+    for (s, &wt) in w.slices.iter().zip(&weights) {
+        let areas = fan_areas(s);
+        let area: f64 = areas.iter().sum();
+        if !lone {
+            m.volume += wt * area;
+            m.haar += wt * haar_area(s, &areas);
+        }
+        let n = s.boundary.len();
+        let c = s.center;
+        if let Some(v) = dexterity(design, checker, c[0], c[1], s.torsion) {
+            least(&mut m, v);
+        }
+        for (k, p) in s.boundary.iter().enumerate() {
+            if let Some(v) = dexterity(design, checker, p.x, p.y, s.torsion) {
+                least(&mut m, v);
+            }
+            let sector = 0.5 * (areas[(k + n - 1) % n] + areas[k]);
+            for j in 0..radial {
+                let f = (j as f64 + 0.5) / radial as f64;
+                let (x, y) = (c[0] + f * (p.x - c[0]), c[1] + f * (p.y - c[1]));
+                m.samples += 1;
+                match dexterity(design, checker, x, y, s.torsion) {
+                    Some(v) => {
+                        let weight = wt * sector.max(0.0) * f;
+                        sum += weight * v.0;
+                        total += weight;
+                        least(&mut m, v);
+                    }
+                    None => m.invalid_samples += 1,
+                }
+            }
+        }
+    }
+    m.haar /= 8.0 * std::f64::consts::PI * std::f64::consts::PI;
+    m.mean_dexterity = (total > 0.0).then(|| sum / total);
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn radon_integrates_quintics_exactly() {
+        // ∫ x⁵ over the triangle (0,0), (1,0), (0,1) is 5! 0! 0! · 2 / 7! · ½ · 2 = 1/42.
+        let rule = radon();
+        let approx: f64 = rule.iter().map(|(l, w)| w * l[1].powi(5)).sum::<f64>() * 0.5;
+        assert!((approx - 1.0 / 42.0).abs() < 1e-15);
+        assert!((rule.iter().map(|r| r.1).sum::<f64>() - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_haar_density_integrates_to_one_over_so3() {
+        // A disc of radius π in every torsion plane over 2π of torsion: the whole SO(3).
+        let n = 720;
+        let rule = radon();
+        let mut disc = 0.0;
+        for k in 0..n {
+            let (a0, a1) = (
+                2.0 * std::f64::consts::PI * k as f64 / n as f64,
+                2.0 * std::f64::consts::PI * (k + 1) as f64 / n as f64,
+            );
+            // Radial strips keep the triangles small where sin r / r curves.
+            let strips = 64;
+            for j in 0..strips {
+                let (r0, r1) = (
+                    std::f64::consts::PI * j as f64 / strips as f64,
+                    std::f64::consts::PI * (j + 1) as f64 / strips as f64,
+                );
+                let pts = [
+                    [r0 * a0.cos(), r0 * a0.sin()],
+                    [r1 * a0.cos(), r1 * a0.sin()],
+                    [r1 * a1.cos(), r1 * a1.sin()],
+                    [r0 * a1.cos(), r0 * a1.sin()],
+                ];
+                for tri in [[0, 1, 2], [0, 2, 3]] {
+                    let [p, q, r] = tri.map(|i| pts[i]);
+                    let area =
+                        0.5 * ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+                    let mean: f64 = rule
+                        .iter()
+                        .map(|(l, w)| {
+                            let x = l[0] * p[0] + l[1] * q[0] + l[2] * r[0];
+                            let y = l[0] * p[1] + l[1] * q[1] + l[2] * r[1];
+                            w * sinc(x.hypot(y))
+                        })
+                        .sum();
+                    disc += area * mean;
+                }
+            }
+        }
+        // ∫ over the disc = 2π ∫₀^π sin r dr = 4π; times 2π of torsion over 8π².
+        let fraction = disc * 2.0 * std::f64::consts::PI / (8.0 * std::f64::consts::PI.powi(2));
+        assert!((fraction - 1.0).abs() < 1e-4, "{fraction}");
+    }
+}
