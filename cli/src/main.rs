@@ -56,7 +56,7 @@ where
         Err(Ok(text)) => return out!(out, "{text}"),
         Err(Err(e)) => return Err(e),
     };
-    let ctx = cli.common.context()?;
+    let ctx = cli.common.context(cli.command.takes_many_designs())?;
     cli.command.run(&ctx, out)
 }
 

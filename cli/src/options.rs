@@ -18,9 +18,10 @@ pub struct CommonArgs {
     pub design: Preset,
 
     /// Custom design: a JSON file holding a DesignSpec (camelCase keys, as `vertebra::DesignSpec`),
-    /// at most 1 MiB; `-` reads stdin
-    #[arg(long, global = true, value_name = "FILE", allow_hyphen_values = true)]
-    pub design_file: Option<PathBuf>,
+    /// at most 1 MiB; `-` reads stdin. `compare` takes it up to 16 times (one row each)
+    #[arg(long, global = true, value_name = "FILE", allow_hyphen_values = true,
+          action = clap::ArgAction::Append)]
+    pub design_file: Vec<PathBuf>,
 
     /// Starting limits, before the flags below: `default`, or `paper-prototype` (chosen so the
     /// joint ranges match the paper's prototype: 37.3° cones, knee cones turned 14.3° towards
@@ -115,16 +116,42 @@ pub struct Context {
     pub pretty: bool,
     /// The work budget of a job (`max_work` of its options).
     pub max_work: f64,
+    /// Every `--design-file` with its name (the path as given), in order (`compare`).
+    pub design_files: Vec<(String, Design)>,
 }
 
+/// The most `--design-file` flags (`compare`; every other command takes one).
+pub const MAX_DESIGN_FILES: usize = 16;
+
 impl CommonArgs {
-    /// Builds and validates the design and the limits.
-    pub fn context(&self) -> Result<Context, CliError> {
-        let design = match &self.design_file {
-            Some(path) => crate::design_file::load_design(path)?,
-            None => Design::preset(self.design),
-        };
+    /// Builds and validates the design and the limits; `many` when the command takes several
+    /// `--design-file` (at most [`MAX_DESIGN_FILES`]), else one at most.
+    pub fn context(&self, many: bool) -> Result<Context, CliError> {
+        let most = if many { MAX_DESIGN_FILES } else { 1 };
+        if self.design_file.len() > most {
+            return Err(CliError::new(
+                "--design-file",
+                format!(
+                    "given {} times, at most {most} here{}",
+                    self.design_file.len(),
+                    if many {
+                        ""
+                    } else {
+                        " (only `compare` takes several)"
+                    }
+                ),
+            ));
+        }
+        let mut design_files = Vec::with_capacity(self.design_file.len());
+        for path in &self.design_file {
+            let d = crate::design_file::load_design(path)?;
+            design_files.push((path.display().to_string(), d));
+        }
+        let design = design_files
+            .first()
+            .map_or_else(|| Design::preset(self.design), |f| f.1);
         Ok(Context {
+            design_files,
             design,
             limits: self.limits()?,
             units: Units { deg: self.deg },

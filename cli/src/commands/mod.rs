@@ -8,12 +8,16 @@ use crate::options::Context;
 use clap::Subcommand;
 use std::io::Write;
 
+pub mod compare;
 pub mod dk;
+pub mod explore_args;
 pub mod export;
 pub mod ik;
 pub mod jacobian;
 pub mod map;
+pub mod optimize;
 pub mod surface;
+pub mod sweep;
 pub mod swim;
 pub mod workspace;
 
@@ -36,9 +40,22 @@ pub enum Command {
     Map(map::MapArgs),
     /// The vertebra or the whole eel as a MuJoCo model (MJCF), closed loops and actuators
     Export(export::ExportArgs),
+    /// The three designs and each --design-file side by side: torsion range, volume, SO(3)
+    /// fraction, joint ranges, dexterity, det A, bounding constraints, envelope margin
+    Compare(compare::CompareArgs),
+    /// One design or limit parameter across a range, the metrics of each step (invalid
+    /// steps are gaps with their reason)
+    Sweep(sweep::SweepArgs),
+    /// The design within bounds on chosen parameters that maximises a metric
+    Optimize(optimize::OptimizeArgs),
 }
 
 impl Command {
+    /// True for the commands that take several `--design-file` (`compare`).
+    pub fn takes_many_designs(&self) -> bool {
+        matches!(self, Command::Compare(_))
+    }
+
     /// Runs the command against `ctx`, writing to `out`.
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), CliError> {
         let text = match self {
@@ -50,6 +67,9 @@ impl Command {
             Command::Workspace(args) => return workspace::run(args, ctx, out),
             Command::Surface(args) => return surface::run(args, ctx, out),
             Command::Map(args) => return map::run(args, ctx, out),
+            Command::Compare(args) => return compare::run(args, ctx, out),
+            Command::Sweep(args) => return sweep::run(args, ctx, out),
+            Command::Optimize(args) => return optimize::run(args, ctx, out),
         };
         crate::out!(out, "{text}")
     }

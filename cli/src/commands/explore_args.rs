@@ -1,0 +1,346 @@
+//! What `compare`, `sweep` and `optimize` share: the resolution each design is measured at
+//! (`vertebra::explore::ExploreOptions`, its ranges those of `WorkspaceOptions::RANGES` in
+//! degrees), the metrics' JSON form, and a JSON document written piece by piece (so rows
+//! stream out as designs finish and Ctrl-C stops between designs).
+
+use crate::error::CliError;
+use crate::options::{check_degrees, parse_count, parse_finite, Context, Units};
+use crate::output::render;
+use clap::Args;
+use serde::Serialize;
+use std::io::Write;
+use vertebra::explore::{DesignMetrics, ExploreOptions};
+use vertebra::{VertebraError, WorkspaceOptions};
+
+/// The resolution of each design's workspace and samples (defaults: 90 rays, 2° slices, no
+/// star-shape scan, 4 samples per ray).
+#[derive(Args, Debug, Clone)]
+#[command(next_help_heading = "Resolution of each design")]
+pub struct ExploreArgs {
+    /// Distance between torsion slices, degrees, in [0.00573, 180]
+    #[arg(long, default_value_t = 2.0, value_parser = parse_finite, allow_hyphen_values = true)]
+    torsion_step_deg: f64,
+    /// Rays per slice, from 3 to 100000
+    #[arg(long, default_value_t = 90, value_parser = parse_count, allow_hyphen_values = true)]
+    rays: usize,
+    /// Boundary tolerance along each ray, degrees, in [5.73e-8, 5.729]
+    #[arg(long, default_value_t = 0.01, value_parser = parse_finite, allow_hyphen_values = true)]
+    tolerance_deg: f64,
+    /// Step of the star-shape scan, degrees, 0 (off) or in [5.73e-8, 57.29], and at least
+    /// --tolerance-deg
+    #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
+    star_scan_step_deg: f64,
+    /// How far beyond each boundary the scan looks, degrees, in [0, 360]
+    #[arg(long, default_value_t = 10.0, value_parser = parse_finite, allow_hyphen_values = true)]
+    star_scan_extent_deg: f64,
+    /// The largest |torsion| computed, degrees, in (0, 180]
+    #[arg(long, default_value_t = 180.0, value_parser = parse_finite, allow_hyphen_values = true)]
+    max_torsion_deg: f64,
+    /// Interior samples per ray of each slice (dexterity, det A), from 1 to 64
+    #[arg(long, default_value_t = 4, value_parser = parse_count, allow_hyphen_values = true)]
+    radial_samples: usize,
+    /// Use one core (the results are the same on every core)
+    #[arg(long)]
+    serial: bool,
+}
+
+/// The degree flags and their core fields.
+const DEGREE_FLAGS: [(&str, &str); 5] = [
+    ("--torsion-step-deg", "torsionStep"),
+    ("--tolerance-deg", "tolerance"),
+    ("--star-scan-step-deg", "starScanStep"),
+    ("--star-scan-extent-deg", "starScanExtent"),
+    ("--max-torsion-deg", "maxTorsion"),
+];
+
+/// The flag of a core field of `ExploreOptions` or of the job (`extra`: the command's own
+/// fields and flags).
+pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
+    let f = field.strip_prefix("workspace.").unwrap_or(field);
+    let known = match f {
+        "rays" => Some("--rays"),
+        "radialSamples" => Some("--radial-samples"),
+        "maxWork" => Some("--max-work"),
+        _ => DEGREE_FLAGS
+            .iter()
+            .chain(extra)
+            .find(|(_, core)| *core == f)
+            .map(|(flag, _)| *flag),
+    };
+    known.map_or_else(|| field.to_string(), str::to_string)
+}
+
+impl ExploreArgs {
+    /// The core's options, each degree flag checked against its range in degrees.
+    pub fn options(&self, ctx: &Context) -> Result<ExploreOptions, CliError> {
+        let given = [
+            self.torsion_step_deg,
+            self.tolerance_deg,
+            self.star_scan_step_deg,
+            self.star_scan_extent_deg,
+            self.max_torsion_deg,
+        ];
+        let mut rad = [0.0; 5];
+        for (k, (flag, field)) in DEGREE_FLAGS.iter().enumerate() {
+            let range = WorkspaceOptions::range(field).expect("a field of the table");
+            rad[k] = check_degrees(flag, given[k], range)?;
+        }
+        let o = ExploreOptions {
+            workspace: WorkspaceOptions {
+                torsion_step: rad[0],
+                rays: self.rays,
+                tolerance: rad[1],
+                star_scan_step: rad[2],
+                star_scan_extent: rad[3],
+                max_torsion: rad[4],
+                max_work: ctx.max_work,
+            },
+            radial_samples: self.radial_samples,
+            parallel: !self.serial,
+            max_work: ctx.max_work,
+        };
+        o.validate().map_err(|e| self.error(&e, &[]))
+    }
+
+    /// A core error as one line naming the flag.
+    pub fn error(&self, e: &VertebraError, extra: &[(&str, &str)]) -> CliError {
+        let flag = flag_of(e.field(), extra);
+        match e {
+            VertebraError::Inconsistent { .. } if e.field().starts_with("workspace.") => {
+                CliError::new(
+                    flag,
+                    format!(
+                        "--star-scan-step-deg ({}) must be 0 (off) or at least --tolerance-deg \
+                         ({})",
+                        self.star_scan_step_deg, self.tolerance_deg
+                    ),
+                )
+            }
+            _ => CliError::from_core(&flag, e),
+        }
+    }
+}
+
+/// One constraint's share of the boundary.
+#[derive(Serialize)]
+pub struct ShareOut {
+    /// The constraint's name, `none` for rays that reach tilt = 180° valid.
+    constraint: &'static str,
+    share: f64,
+}
+
+/// The margin to the swimming envelope.
+#[derive(Serialize)]
+pub struct EnvelopeOut {
+    scale: f64,
+    margin: f64,
+    binding: Option<&'static str>,
+}
+
+/// The metrics of one design, angles in the user's unit.
+#[derive(Serialize)]
+pub struct MetricsOut {
+    torsion_range: Option<[f64; 2]>,
+    torsion_span: f64,
+    volume_rad3: f64,
+    volume_deg3: f64,
+    so3_fraction: f64,
+    joint_ranges: Option<[[f64; 2]; 3]>,
+    joint_ranges_from_home: Option<[[f64; 2]; 3]>,
+    mean_dexterity: Option<f64>,
+    min_dexterity: Option<f64>,
+    min_abs_det_a: Option<f64>,
+    bound_by: Vec<ShareOut>,
+    envelope: EnvelopeOut,
+    slices: usize,
+    samples: usize,
+    invalid_samples: usize,
+    star_shaped: bool,
+}
+
+fn ranges(r: Option<[[f64; 2]; 3]>, u: Units) -> Option<[[f64; 2]; 3]> {
+    r.map(|r| r.map(|x| x.map(|a| u.output(a))))
+}
+
+impl MetricsOut {
+    /// The JSON form of `m`.
+    pub fn new(m: &DesignMetrics, u: Units) -> Self {
+        MetricsOut {
+            torsion_range: m.torsion_range.map(|r| r.map(|a| u.output(a))),
+            torsion_span: u.output(m.torsion_span),
+            volume_rad3: m.volume,
+            volume_deg3: m.volume_deg3,
+            so3_fraction: m.so3_fraction,
+            joint_ranges: ranges(m.joint_ranges, u),
+            joint_ranges_from_home: ranges(m.joint_ranges_from_home, u),
+            mean_dexterity: m.mean_dexterity,
+            min_dexterity: m.min_dexterity,
+            min_abs_det_a: m.min_abs_det_a,
+            bound_by: m
+                .bound_by
+                .iter()
+                .map(|b| ShareOut {
+                    constraint: b.constraint.map_or("none", |c| c.name()),
+                    share: b.share,
+                })
+                .collect(),
+            envelope: EnvelopeOut {
+                scale: m.envelope.scale,
+                margin: m.envelope.margin,
+                binding: m.envelope.binding.map(|c| c.name()),
+            },
+            slices: m.slices,
+            samples: m.samples,
+            invalid_samples: m.invalid_samples,
+            star_shaped: m.star_shaped,
+        }
+    }
+}
+
+/// A JSON object written field by field, with one array streamed item by item; `--pretty`
+/// output is what serde_json's pretty printer would give for the whole document.
+pub struct JsonStream<'a> {
+    out: &'a mut dyn Write,
+    pretty: bool,
+    fields: usize,
+    items: Option<usize>,
+}
+
+impl<'a> JsonStream<'a> {
+    /// Opens the object.
+    pub fn new(out: &'a mut dyn Write, pretty: bool) -> Result<Self, CliError> {
+        let mut s = JsonStream {
+            out,
+            pretty,
+            fields: 0,
+            items: None,
+        };
+        s.raw("{")?;
+        Ok(s)
+    }
+
+    fn raw(&mut self, text: &str) -> Result<(), CliError> {
+        self.out
+            .write_all(text.as_bytes())
+            .map_err(|e| CliError::output(&e))
+    }
+
+    /// `value` rendered and indented by `depth` levels after its first line.
+    fn value<T: Serialize>(&self, value: &T, depth: usize) -> Result<String, CliError> {
+        let text = render(value, self.pretty)?;
+        Ok(if self.pretty {
+            text.replace('\n', &format!("\n{}", "  ".repeat(depth)))
+        } else {
+            text
+        })
+    }
+
+    fn key(&mut self, name: &str) -> Result<(), CliError> {
+        let sep = if self.fields > 0 { "," } else { "" };
+        let key =
+            serde_json::to_string(name).map_err(|e| CliError::new("output", e.to_string()))?;
+        let text = if self.pretty {
+            format!("{sep}\n  {key}: ")
+        } else {
+            format!("{sep}{key}:")
+        };
+        self.fields += 1;
+        self.raw(&text)
+    }
+
+    /// One field.
+    pub fn field<T: Serialize>(&mut self, name: &str, value: &T) -> Result<(), CliError> {
+        self.key(name)?;
+        let v = self.value(value, 1)?;
+        self.raw(&v)
+    }
+
+    /// Opens the streamed array `name`.
+    pub fn begin_array(&mut self, name: &str) -> Result<(), CliError> {
+        self.key(name)?;
+        self.items = Some(0);
+        self.raw("[")
+    }
+
+    /// One item of the open array, flushed at once.
+    pub fn item<T: Serialize>(&mut self, value: &T) -> Result<(), CliError> {
+        let n = self.items.unwrap_or(0);
+        let sep = if n > 0 { "," } else { "" };
+        let v = self.value(value, 2)?;
+        let text = if self.pretty {
+            format!("{sep}\n    {v}")
+        } else {
+            format!("{sep}{v}")
+        };
+        self.items = Some(n + 1);
+        self.raw(&text)?;
+        self.out.flush().map_err(|e| CliError::output(&e))
+    }
+
+    /// Closes the open array.
+    pub fn end_array(&mut self) -> Result<(), CliError> {
+        let n = self.items.take().unwrap_or(0);
+        let text = if self.pretty && n > 0 { "\n  ]" } else { "]" };
+        self.raw(text)
+    }
+
+    /// Closes the object and ends the line.
+    pub fn finish(mut self) -> Result<(), CliError> {
+        let text = if self.pretty && self.fields > 0 {
+            "\n}\n"
+        } else {
+            "}\n"
+        };
+        self.raw(text)
+    }
+}
+
+/// A CSV cell: quoted (with quotes doubled) when it holds a comma, a quote or a newline.
+pub fn csv_cell(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stream_writes_what_serde_json_would() {
+        #[derive(Serialize)]
+        struct Doc {
+            a: u32,
+            rows: Vec<[u32; 2]>,
+            b: &'static str,
+        }
+        let doc = Doc {
+            a: 1,
+            rows: vec![[1, 2], [3, 4]],
+            b: "x",
+        };
+        for pretty in [false, true] {
+            let mut buf = Vec::new();
+            let mut s = JsonStream::new(&mut buf, pretty).unwrap();
+            s.field("a", &doc.a).unwrap();
+            s.begin_array("rows").unwrap();
+            for r in &doc.rows {
+                s.item(r).unwrap();
+            }
+            s.end_array().unwrap();
+            s.field("b", &doc.b).unwrap();
+            s.finish().unwrap();
+            let want = format!("{}\n", render(&doc, pretty).unwrap());
+            assert_eq!(String::from_utf8(buf).unwrap(), want, "pretty: {pretty}");
+        }
+    }
+
+    #[test]
+    fn csv_cells_are_quoted_when_needed() {
+        assert_eq!(csv_cell("a"), "a");
+        assert_eq!(csv_cell("a, b"), "\"a, b\"");
+        assert_eq!(csv_cell("say \"x\""), "\"say \"\"x\"\"\"");
+    }
+}
