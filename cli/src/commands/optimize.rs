@@ -27,7 +27,7 @@ pub struct OptimizeArgs {
     #[arg(long, default_value_t = 5, value_parser = parse_count, allow_hyphen_values = true)]
     starts: usize,
     /// The most designs measured, start points included, from 1 to 10000
-    #[arg(long, default_value_t = 200, value_parser = parse_count, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 100, value_parser = parse_count, allow_hyphen_values = true)]
     max_evaluations: usize,
     /// The smallest step as a fraction of each parameter's range, in [1e-6, 0.5]
     #[arg(long, default_value_t = 1e-3, value_parser = parse_finite, allow_hyphen_values = true)]
@@ -133,7 +133,7 @@ pub fn run(args: &OptimizeArgs, ctx: &Context, out: &mut dyn Write) -> Result<()
     };
     spec.validate().map_err(|e| error(&e))?;
     options
-        .check_budget(spec.max_evaluations as f64, "maxEvaluations", 200.0)
+        .check_budget(spec.max_evaluations as f64, "maxEvaluations", 100.0)
         .map_err(|e| error(&e))?;
     crate::interrupt::install();
     let values = |v: &[f64]| -> Vec<f64> {

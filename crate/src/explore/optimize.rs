@@ -40,7 +40,7 @@ pub struct ParamBound {
 /// ```
 /// use vertebra::explore::{Metric, OptimizeSpec, Param, ParamBound};
 /// let s = OptimizeSpec::new(vec![ParamBound { param: Param::ConeLimit, min: 0.5, max: 1.0 }], Metric::Volume);
-/// assert_eq!((s.starts, s.max_evaluations), (5, 200));
+/// assert_eq!((s.starts, s.max_evaluations), (5, 100));
 /// assert!(s.validate().is_ok());
 /// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,7 +53,7 @@ pub struct OptimizeSpec {
     /// Start values per parameter, 1 to 101 [default 5].
     #[serde(default = "default_starts")]
     pub starts: usize,
-    /// The most designs measured, start points included, 1 to 10 000 [default 200].
+    /// The most designs measured, start points included, 1 to 10 000 [default 100].
     #[serde(default = "default_max_evaluations")]
     pub max_evaluations: usize,
     /// The smallest step, as a fraction of each parameter's range, in [1e-6, 0.5]
@@ -66,7 +66,7 @@ fn default_starts() -> usize {
     5
 }
 fn default_max_evaluations() -> usize {
-    200
+    100
 }
 fn default_tolerance() -> f64 {
     1e-3
@@ -329,7 +329,7 @@ pub fn optimize_with(
 ) -> Result<Option<Optimum>, VertebraError> {
     spec.validate()?;
     let options = options.validate()?;
-    options.check_budget(spec.max_evaluations as f64, "maxEvaluations", 200.0)?;
+    options.check_budget(spec.max_evaluations as f64, "maxEvaluations", 100.0)?;
     let limits = limits.validate().map_err(|e| e.within("limits"))?;
     let d = spec.bounds.len();
     let base_spec = base.spec();
