@@ -4,9 +4,10 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use vertebra::explore::{
-    compare, design_metrics, sweep, ExploreOptions, NamedDesign, Param, SweepSpec,
+    compare, design_metrics, envelope_margin, sweep, workspace_metrics, ExploreOptions,
+    NamedDesign, Param, SweepSpec,
 };
-use vertebra::{Design, Limits};
+use vertebra::{compute_workspace, Design, Limits, PoseChecker};
 
 fn bench(c: &mut Criterion) {
     let (d, l) = (Design::default(), Limits::default());
@@ -19,6 +20,18 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("design_metrics_90rays_2deg", |b| {
         b.iter(|| design_metrics(black_box(&d), &l, &serial).unwrap())
+    });
+    // Its parts: the workspace, then the measures of it (samples, envelope).
+    g.bench_function("workspace_90rays_2deg", |b| {
+        b.iter(|| compute_workspace(black_box(&d), &l, &o.workspace).unwrap())
+    });
+    let w = compute_workspace(&d, &l, &o.workspace).unwrap();
+    g.bench_function("workspace_metrics_90rays_2deg", |b| {
+        b.iter(|| workspace_metrics(black_box(&d), &l, &w, o.radial_samples).unwrap())
+    });
+    let checker = PoseChecker::new(&d, &l);
+    g.bench_function("envelope_margin", |b| {
+        b.iter(|| envelope_margin(black_box(&checker)))
     });
     let presets = NamedDesign::presets();
     g.bench_function("compare_presets_parallel", |b| {

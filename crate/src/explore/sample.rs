@@ -2,10 +2,9 @@
 //! each slice is the fan of triangles (centre, b_k, b_k+1) of its rays (the paper's polar
 //! cross-section, Fig. 4), slices are joined by the trapezoid rule in torsion.
 
-use crate::constraints::PoseChecker;
+use crate::constraints::{leg3_row_trig, PoseChecker};
 use crate::design::Design;
-use crate::jacobian::{a_and_b, condition_number};
-use crate::orientation::TiltTorsion;
+use crate::orientation::tilt_torsion_matrix;
 use crate::workspace::{Slice, Workspace};
 use nalgebra::{Matrix3, Vector3};
 
@@ -98,30 +97,94 @@ fn torsion_weights(n: usize, step: f64) -> Vec<f64> {
         .collect()
 }
 
-/// 1/κ(J⁻¹) and |det A| of the polar point (x, y) of torsion plane `torsion` when it is a
-/// valid pose in the home working mode.
-fn dexterity(
+/// The smallest and largest eigenvalues of the symmetric positive semi-definite JᵀJ, from its
+/// invariants e1 = ‖J‖²_F, e2 = Σ λ_i λ_j, e3 = det² J: the largest by the trigonometric
+/// solution of the characteristic cubic (accurate relative to itself), then the other two
+/// from λ2 λ3 = e3/λ1 and λ2 + λ3 = (e2 − e3/λ1)/λ1 (sums of positive terms, no cancellation),
+/// the smallest as e3/(λ1 λ2): accurate however ill-conditioned J is.
+fn extreme_eigenvalues(j: &Matrix3<f64>, det: f64) -> (f64, f64) {
+    let m = j.transpose() * j;
+    let e1 = m.trace();
+    let e3 = det * det;
+    let e2 = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)] + m[(0, 0)] * m[(2, 2)]
+        - m[(0, 2)] * m[(2, 0)]
+        + m[(1, 1)] * m[(2, 2)]
+        - m[(1, 2)] * m[(2, 1)];
+    let q = e1 / 3.0;
+    let off = m[(0, 1)].powi(2) + m[(0, 2)].powi(2) + m[(1, 2)].powi(2);
+    let p2 =
+        (m[(0, 0)] - q).powi(2) + (m[(1, 1)] - q).powi(2) + (m[(2, 2)] - q).powi(2) + 2.0 * off;
+    let l1 = if p2 <= 0.0 {
+        q
+    } else {
+        let p = (p2 / 6.0).sqrt();
+        let b = (m - Matrix3::identity() * q) / p;
+        let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
+        q + 2.0 * p * (r.acos() / 3.0).cos()
+    };
+    if !(l1 > 0.0) {
+        return (0.0, 0.0);
+    }
+    let prod = e3 / l1;
+    let sum = ((e2 - prod) / l1).max(0.0);
+    let l2 = 0.5 * (sum + (sum * sum - 4.0 * prod).max(0.0).sqrt());
+    let l3 = if l2 > 0.0 { prod / l2 } else { 0.0 };
+    (l3.max(0.0), l1)
+}
+
+/// 1/κ(J⁻¹) (2-norm, √(λ_min/λ_max) of J⁻ᵀJ⁻¹) and |det A| of the polar point (x, y) of the
+/// plane whose torsion has sine and cosine `torsion_sc` when it is a valid pose in the home
+/// working mode: the rotation as the workspace's inner loop builds it (one `sin_cos`), A and
+/// B of Eqs. (7)–(9) (docs/design.md's corrected third rows) from the joints' cosines and sines.
+pub(crate) fn dexterity(
     design: &Design,
     checker: &PoseChecker,
     x: f64,
     y: f64,
-    torsion: f64,
+    torsion_sc: (f64, f64),
 ) -> Option<(f64, f64)> {
-    let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&design.home_rotation());
-    let e = checker.evaluate_home::<false>(r.matrix());
+    let tilt = (x * x + y * y).sqrt();
+    let (ca, sa) = if tilt > 0.0 {
+        (x / tilt, y / tilt)
+    } else {
+        (1.0, 0.0)
+    };
+    let (st, ct) = tilt.sin_cos();
+    let (s_tor, c_tor) = torsion_sc;
+    let (cg, sg) = (c_tor * ca + s_tor * sa, s_tor * ca - c_tor * sa);
+    let m = tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg)) * design.home_rotation().matrix();
+    let e = checker.evaluate_home::<false>(&m);
     if !e.evaluation.violations.is_empty() {
         return None;
     }
-    let theta = e.joints?.theta();
-    let (a, b) = a_and_b(design, &r, theta);
-    let det = a.determinant().abs();
+    let jt = e.joints?;
+    let mut rows = [Vector3::zeros(); 3];
+    let mut b = Vector3::zeros();
+    for (i, leg) in design.legs().iter().enumerate() {
+        let l = leg.crank_length * (jt.cos[i] * leg.crank + jt.sin[i] * design.crank_normal(i));
+        let knee = leg.pivot + l;
+        let tip = leg.platform_radius * Vector3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+        let r = tip - knee;
+        rows[i] = tip.cross(&r);
+        b[i] = leg.axis.cross(&l).dot(&r);
+    }
+    let (w, cos_pitch) = leg3_row_trig(&m, jt.cos[2], jt.sin[2]);
+    rows[2] = w;
+    b[2] = cos_pitch;
+    let a = Matrix3::from_rows(&[
+        rows[0].transpose(),
+        rows[1].transpose(),
+        rows[2].transpose(),
+    ]);
+    let det_a = a.determinant();
     let inv_kappa = if b.x != 0.0 && b.y != 0.0 && b.z != 0.0 {
         let j_inv = Matrix3::from_diagonal(&Vector3::new(1.0 / b.x, 1.0 / b.y, 1.0 / b.z)) * a;
-        1.0 / condition_number(&j_inv)
+        let (lo, hi) = extreme_eigenvalues(&j_inv, det_a / (b.x * b.y * b.z));
+        (lo / hi).sqrt()
     } else {
         0.0
     };
-    Some((inv_kappa, det))
+    Some((inv_kappa, det_a.abs()))
 }
 
 /// The measures of `w` (computed for `design` with the limits of `checker`): per slice the fan
@@ -160,11 +223,12 @@ pub(crate) fn measure(
         }
         let n = s.boundary.len();
         let c = s.center;
-        if let Some(v) = dexterity(design, checker, c[0], c[1], s.torsion) {
+        let sc = s.torsion.sin_cos();
+        if let Some(v) = dexterity(design, checker, c[0], c[1], sc) {
             least(&mut m, v);
         }
         for (k, p) in s.boundary.iter().enumerate() {
-            if let Some(v) = dexterity(design, checker, p.x, p.y, s.torsion) {
+            if let Some(v) = dexterity(design, checker, p.x, p.y, sc) {
                 least(&mut m, v);
             }
             let sector = 0.5 * (areas[(k + n - 1) % n] + areas[k]);
@@ -172,7 +236,7 @@ pub(crate) fn measure(
                 let f = (j as f64 + 0.5) / radial as f64;
                 let (x, y) = (c[0] + f * (p.x - c[0]), c[1] + f * (p.y - c[1]));
                 m.samples += 1;
-                match dexterity(design, checker, x, y, s.torsion) {
+                match dexterity(design, checker, x, y, sc) {
                     Some(v) => {
                         let weight = wt * sector.max(0.0) * f;
                         sum += weight * v.0;
@@ -192,6 +256,57 @@ pub(crate) fn measure(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The fast path agrees with `jacobians` (nalgebra's SVD) on random valid poses of every
+    /// preset, near-singular ones included.
+    #[test]
+    fn dexterity_agrees_with_jacobians() {
+        use crate::{jacobians, Limits, Preset, TiltTorsion};
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        // No margin: poses close to det A = 0 and to cos pitch = 0 are valid.
+        let limits = Limits {
+            singularity_margin: 0.0,
+            cone_limit: std::f64::consts::PI,
+            base_clearance: 10.0,
+            rod_clearance: 0.0,
+            ..Limits::default()
+        };
+        let mut valid = 0;
+        let mut least = f64::INFINITY;
+        for preset in Preset::ALL {
+            let d = Design::preset(preset);
+            let checker = PoseChecker::new(&d, &limits);
+            for _ in 0..4000 {
+                let torsion = (rnd() - 0.5) * 3.0;
+                let (x, y) = ((rnd() - 0.5) * 3.0, (rnd() - 0.5) * 3.0);
+                let Some((k, det)) = dexterity(&d, &checker, x, y, torsion.sin_cos()) else {
+                    continue;
+                };
+                let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&d.home_rotation());
+                let (theta, v) = checker.inverse_home(&r);
+                assert!(v.is_empty());
+                let j = jacobians(&d, &r, theta.unwrap(), 0.0);
+                let want = 1.0 / j.cond_j_inv;
+                assert!(
+                    (k - want).abs() <= 1e-9 * want.max(1e-3),
+                    "{preset}: {k} vs {want}"
+                );
+                assert!((det - j.det_a.abs()).abs() < 1e-12, "{det} vs {}", j.det_a);
+                valid += 1;
+                least = least.min(want);
+            }
+        }
+        assert!(
+            valid > 1000 && least < 1e-2,
+            "{valid} valid, least 1/κ {least}"
+        );
+    }
 
     #[test]
     fn radon_integrates_quintics_exactly() {
