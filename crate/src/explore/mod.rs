@@ -30,6 +30,7 @@ mod compare;
 mod envelope;
 mod metrics;
 mod optimize;
+mod optimize_spec;
 mod param;
 mod sample;
 mod sweep;
@@ -37,9 +38,8 @@ mod sweep;
 pub use compare::{compare, compare_with, Comparison, ComparisonRow, NamedDesign, MAX_DESIGNS};
 pub use envelope::{envelope_margin, EnvelopeMargin, ENVELOPE_HALF_WIDTHS, MAX_ENVELOPE_SCALE};
 pub use metrics::{design_metrics, workspace_metrics, BoundShare, DesignMetrics, Metric};
-pub use optimize::{
-    optimize, optimize_with, Evaluated, OptimizeSpec, OptimizeStep, Optimum, ParamBound,
-};
+pub use optimize::{optimize, optimize_with};
+pub use optimize_spec::{Evaluated, OptimizeSpec, OptimizeStep, Optimum, ParamBound};
 pub use param::{candidate, Param};
 pub use sweep::{sweep, sweep_with, Gap, Sweep, SweepPoint, SweepSpec};
 
