@@ -287,6 +287,14 @@ fn bad_input_is_one_line_naming_the_flag() {
     let r = vertebra(&["sweep", "--param", &long, "--from", "0", "--to", "1"]);
     assert_eq!(r.code, 2);
     assert!(r.stderr.len() < 2000, "{} bytes", r.stderr.len());
+    refused(
+        &["sweep", "--param", "a", "--from", "-1e308", "--to", "1e308"],
+        "--to",
+    );
+    refused(
+        &["optimize", "--bound", "a:-1e308:1e308", "--goal", "volume"],
+        "--bound",
+    );
     refused(&["optimize", "--goal", "volume"], "--bound");
     refused(
         &["optimize", "--bound", "a:1", "--goal", "volume"],

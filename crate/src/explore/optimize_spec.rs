@@ -97,8 +97,8 @@ impl OptimizeSpec {
             finite(&format!("bounds[{i}].max"), b.max)?;
             range(
                 &format!("bounds[{i}].max"),
-                b.max > b.min,
-                "above min",
+                b.max > b.min && (b.max - b.min).is_finite(),
+                "above min, within a finite distance",
                 b.max,
             )?;
             if self.bounds[..i].iter().any(|o| o.param == b.param) {

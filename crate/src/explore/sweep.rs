@@ -41,6 +41,13 @@ impl SweepSpec {
     pub fn values(&self) -> Result<Vec<f64>, VertebraError> {
         finite("from", self.from)?;
         finite("to", self.to)?;
+        if !(self.to - self.from).is_finite() {
+            return Err(VertebraError::OutOfRange {
+                field: "to".into(),
+                expected: "within a finite distance of from",
+                got: self.to,
+            });
+        }
         if !(1..=Self::MAX_STEPS).contains(&self.steps) {
             return Err(VertebraError::OutOfRange {
                 field: "steps".into(),
