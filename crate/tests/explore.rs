@@ -64,6 +64,11 @@ fn the_volume_is_the_mesh_volume_and_bounds_the_haar_fraction() {
     let w = compute_workspace(&d, &l, &o.workspace).unwrap();
     let m = workspace_metrics(&d, &l, &w, o.radial_samples).unwrap();
     let mesh = workspace_surface(&w).signed_volume();
+    eprintln!(
+        "volume {} rad³, mesh {mesh} rad³, relative difference {:.2e}",
+        m.volume,
+        (m.volume - mesh) / mesh
+    );
     assert!(
         (m.volume - mesh).abs() < 0.01 * mesh,
         "{} vs mesh {mesh}",
