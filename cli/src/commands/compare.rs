@@ -13,11 +13,11 @@ use vertebra::explore::{compare_with, NamedDesign};
 /// Arguments of `compare` (the designs: the three presets, then every `--design-file`).
 #[derive(Args, Debug, Clone)]
 pub struct CompareArgs {
-    #[command(flatten)]
-    resolution: ExploreArgs,
     /// Only the --design-file designs, not the three presets
     #[arg(long)]
     no_presets: bool,
+    #[command(flatten)]
+    resolution: ExploreArgs,
 }
 
 #[derive(Serialize)]
