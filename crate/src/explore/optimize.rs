@@ -1,0 +1,260 @@
+//! The design that maximises a goal within bounds (issue 14 item 4): a derivative-free
+//! search over the sweep machinery. The goals are the measures of [`DesignMetrics`] (the
+//! workspace of the paper's last section, its dexterity, its room for the swimming envelope).
+//!
+//! Method (deterministic): the parameters are mapped to the unit box u ∈ [0, 1]^d by their
+//! bounds. Start points: the base design (its values clamped into the bounds) and, for each
+//! parameter, `starts` values evenly across its bounds with the others at the base's (a sweep
+//! per parameter). From the best start a compass search (coordinate pattern search): poll
+//! u ± h e_i for every parameter (clamped to the box), move to the best poll that strictly
+//! improves, else halve h; h starts at half the start grid's spacing (¼ with one start) and
+//! the search stops when h < `tolerance` or `max_evaluations` designs have been measured.
+//! Each batch of polls runs on every core; ties go to the earlier point in poll order. A
+//! design that cannot be built or whose goal is undefined counts as −∞. Moves are strict
+//! improvements, so the result is at least as good as every start point.
+
+use super::metrics::DesignMetrics;
+use super::optimize_spec::{Evaluated, OptimizeSpec, OptimizeStep, Optimum};
+use super::param::Param;
+use super::sweep::step_point;
+use super::{map, ExploreOptions};
+use crate::design::{Design, DesignSpec};
+use crate::error::VertebraError;
+use crate::limits::Limits;
+use std::collections::HashMap;
+
+struct Search<'a> {
+    base: &'a Design,
+    limits: &'a Limits,
+    spec: &'a OptimizeSpec,
+    options: &'a ExploreOptions,
+    cache: HashMap<Vec<u64>, (Evaluated, Option<Built>)>,
+}
+
+/// A measured design: its spec, limits and metrics.
+type Built = (DesignSpec, Limits, DesignMetrics);
+
+fn key(u: &[f64]) -> Vec<u64> {
+    u.iter().map(|x| x.to_bits()).collect()
+}
+
+fn score(m: Option<f64>) -> f64 {
+    m.filter(|x| !x.is_nan()).unwrap_or(f64::NEG_INFINITY)
+}
+
+impl Search<'_> {
+    fn values(&self, u: &[f64]) -> Vec<f64> {
+        self.spec
+            .bounds
+            .iter()
+            .zip(u)
+            .map(|(b, &u)| {
+                if u >= 1.0 {
+                    b.max
+                } else {
+                    b.min + u * (b.max - b.min)
+                }
+            })
+            .collect()
+    }
+
+    /// Measures the points not measured yet (every core), then returns each point's score.
+    fn evaluate(&mut self, points: &[Vec<f64>]) -> Result<Vec<f64>, VertebraError> {
+        let mut fresh: Vec<Vec<f64>> = Vec::new();
+        for u in points {
+            if !self.cache.contains_key(&key(u)) && !fresh.contains(u) {
+                fresh.push(u.clone());
+            }
+        }
+        let room = self.spec.max_evaluations.saturating_sub(self.cache.len());
+        fresh.truncate(room);
+        let params: Vec<Param> = self.spec.bounds.iter().map(|b| b.param).collect();
+        let jobs: Vec<Vec<(Param, f64)>> = fresh
+            .iter()
+            .map(|u| params.iter().copied().zip(self.values(u)).collect())
+            .collect();
+        let (base, limits, options, goal) = (self.base, self.limits, self.options, self.spec.goal);
+        let done = map(&jobs, options.parallel, |job| {
+            step_point(base, limits, job, options)
+        });
+        for (u, r) in fresh.iter().zip(done) {
+            let (point, built) = r?;
+            let metric = point.metrics.as_ref().and_then(|m| goal.value(m));
+            let values = self.values(u);
+            let built = match (built, point.metrics) {
+                (Some((d, l)), Some(m)) => Some((d.spec(), l, m)),
+                _ => None,
+            };
+            let e = Evaluated {
+                values,
+                metric,
+                gap: point.gap,
+            };
+            self.cache.insert(key(u), (e, built));
+        }
+        Ok(points
+            .iter()
+            .map(|u| {
+                self.cache
+                    .get(&key(u))
+                    .map_or(f64::NEG_INFINITY, |e| score(e.0.metric))
+            })
+            .collect())
+    }
+}
+
+/// Maximises `spec.goal` over the bounded parameters from `base` and `limits` (see the
+/// module's method); the budget of `max_evaluations` designs is checked first (an estimate
+/// over it names `maxEvaluations` or an option). Errors name a field of `spec`,
+/// `limits.<field>` or an option.
+///
+/// ```
+/// use vertebra::explore::{optimize, ExploreOptions, Metric, OptimizeSpec, Param, ParamBound};
+/// use vertebra::{Design, Limits};
+/// let bounds = vec![ParamBound { param: Param::ConeLimit, min: 0.5, max: 0.9 }];
+/// let spec = OptimizeSpec { max_evaluations: 12, ..OptimizeSpec::new(bounds, Metric::TorsionRange) };
+/// let o = optimize(&Design::default(), &Limits::default(), &spec, &ExploreOptions::coarse()).unwrap();
+/// let best = o.metric.unwrap();
+/// assert!(o.start_points.iter().all(|s| s.metric.unwrap() <= best));
+/// assert!(o.evaluations <= 12);
+/// ```
+pub fn optimize(
+    base: &Design,
+    limits: &Limits,
+    spec: &OptimizeSpec,
+    options: &ExploreOptions,
+) -> Result<Optimum, VertebraError> {
+    match optimize_with(base, limits, spec, options, &mut |_| true)? {
+        Some(o) => Ok(o),
+        None => unreachable!("on_step never stops the search"),
+    }
+}
+
+/// [`optimize`] handing the best point to `on_step` after the start points and after every
+/// iteration; stops when it returns false (`Ok(None)`).
+pub fn optimize_with(
+    base: &Design,
+    limits: &Limits,
+    spec: &OptimizeSpec,
+    options: &ExploreOptions,
+    on_step: &mut dyn FnMut(&OptimizeStep) -> bool,
+) -> Result<Option<Optimum>, VertebraError> {
+    spec.validate()?;
+    let options = options.validate()?;
+    options.check_budget(spec.max_evaluations as f64, "maxEvaluations", 100.0)?;
+    let limits = limits.validate().map_err(|e| e.within("limits"))?;
+    let d = spec.bounds.len();
+    let base_spec = base.spec();
+    let u_base: Vec<f64> = spec
+        .bounds
+        .iter()
+        .map(|b| ((b.param.get(&base_spec, &limits) - b.min) / (b.max - b.min)).clamp(0.0, 1.0))
+        .collect();
+    let grid = |j: usize| match spec.starts {
+        1 => 0.5,
+        n => j as f64 / (n - 1) as f64,
+    };
+    let mut starts = vec![u_base.clone()];
+    for i in 0..d {
+        for j in 0..spec.starts {
+            let mut u = u_base.clone();
+            u[i] = grid(j);
+            starts.push(u);
+        }
+    }
+    let mut s = Search {
+        base,
+        limits: &limits,
+        spec,
+        options: &options,
+        cache: HashMap::new(),
+    };
+    let start_scores = s.evaluate(&starts)?;
+    let start_points: Vec<Evaluated> = starts.iter().map(|u| s.cache[&key(u)].0.clone()).collect();
+    // The best start (the first of equals).
+    let (mut x, mut fx) = (starts[0].clone(), start_scores[0]);
+    for (u, &f) in starts.iter().zip(&start_scores) {
+        if f > fx {
+            (x, fx) = (u.clone(), f);
+        }
+    }
+    let mut h = if spec.starts > 1 {
+        0.5 / (spec.starts - 1) as f64
+    } else {
+        0.25
+    };
+    let mut history = Vec::new();
+    let step = |it: usize, s: &Search, x: &[f64], fx: f64, h: f64| OptimizeStep {
+        iteration: it,
+        values: s.values(x),
+        metric: fx.is_finite().then_some(fx),
+        step: h,
+        evaluations: s.cache.len(),
+    };
+    let first = step(0, &s, &x, fx, h);
+    if !on_step(&first) {
+        return Ok(None);
+    }
+    history.push(first);
+    let mut iterations = 0;
+    let stopped_by = loop {
+        if h < spec.tolerance {
+            break "tolerance";
+        }
+        if s.cache.len() >= spec.max_evaluations {
+            break "maxEvaluations";
+        }
+        iterations += 1;
+        let mut polls = Vec::with_capacity(2 * d);
+        for i in 0..d {
+            for sign in [1.0, -1.0] {
+                let mut u = x.clone();
+                u[i] = (u[i] + sign * h).clamp(0.0, 1.0);
+                if u != x {
+                    polls.push(u);
+                }
+            }
+        }
+        let scores = s.evaluate(&polls)?;
+        let mut moved = false;
+        for (u, &f) in polls.iter().zip(&scores) {
+            if f > fx {
+                (x, fx, moved) = (u.clone(), f, true);
+            }
+        }
+        if !moved {
+            h *= 0.5;
+        }
+        let now = step(iterations, &s, &x, fx, h);
+        if !on_step(&now) {
+            return Ok(None);
+        }
+        history.push(now);
+    };
+    let best = s.cache.get(&key(&x)).and_then(|e| e.1.clone());
+    let method = format!(
+        "{} start points (the base, then {} values across each of the {d} parameters' bounds), \
+         then a compass search in the unit box from the best start: poll ±h along each \
+         parameter, move to the best strict improvement, else halve h (from {}); stopped by \
+         {stopped_by} after {iterations} iterations and {} designs",
+        starts.len(),
+        spec.starts,
+        history[0].step,
+        s.cache.len()
+    );
+    Ok(Some(Optimum {
+        goal: spec.goal,
+        bounds: spec.bounds.clone(),
+        values: s.values(&x),
+        metric: fx.is_finite().then_some(fx),
+        design: best.as_ref().map(|b| b.0),
+        limits: best.as_ref().map(|b| b.1),
+        metrics: best.map(|b| b.2),
+        start_points,
+        history,
+        evaluations: s.cache.len(),
+        iterations,
+        stopped_by,
+        method,
+    }))
+}
