@@ -49,7 +49,7 @@ async function start() {
   const plots = setupPlots(app);
   const workspace = new WorkspacePanel(app);
   setupDesignPanel(app, {
-    // While a value is dragged: the pose and the current slice (≈ 1 ms) follow live.
+    // While a value is dragged: the pose, the current slice (≈ 1 ms) and the workspace follow.
     onLive(kind) {
       if (kind === "design") {
         app.workspaceResult = null;
@@ -59,8 +59,10 @@ async function start() {
         pose.refresh();
       }
       plots.update(true);
+      // The 3D workspace and joint space follow: a coarse preview, then the paper's resolution.
+      workspace.compute({ live: true });
     },
-    // When the change is finished: the full workspace, in the worker.
+    // When the change is finished: the full workspace, unless already requested for it.
     onFinish: () => workspace.compute(),
   });
   workspace.compute();

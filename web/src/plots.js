@@ -4,7 +4,7 @@
 import { download, SliderRow } from "./controls.js";
 import { formatDeg, PolarPlot } from "./polar.js";
 import { pngBlobWithParams } from "./share/export.js";
-import { setupTabs } from "./tabs.js";
+import { onTab, setupTabs } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -26,7 +26,14 @@ export function setupPlots(app) {
   const state = { torsion: null, slice: null, mirror: null, map: null, tracedAt: 0 };
   let mapTimer = 0;
 
+  // Hidden (another tab, e.g. "Design & limits" while a slider is dragged): the slices are
+  // kept current (the 3D view draws the current one) and the drawing waits until it is shown.
+  const hidden = () => $("pane-polar").hidden;
   const recomputeMap = () => {
+    if (hidden()) {
+      state.stale = true;
+      return;
+    }
     const overlay = $("overlay").value;
     state.map = kin.torsionMap(state.torsion, plot.radius);
     state.mapRadius = plot.radius;
@@ -80,11 +87,19 @@ export function setupPlots(app) {
       state.sliceMs = performance.now() - t0;
       plot.svg.dataset.sliceMs = state.sliceMs.toFixed(3);
       clearTimeout(mapTimer);
-      // The overlay map costs more than a slice: recompute it once the torsion holds still.
-      mapTimer = setTimeout(recomputeMap, player.playing ? 400 : 60);
-      if ($("compare").checked) drawMinus();
+      if (hidden()) {
+        state.stale = true;
+      } else {
+        // The overlay map costs more than a slice: recompute it once the torsion holds still.
+        mapTimer = setTimeout(recomputeMap, player.playing ? 400 : 60);
+        if ($("compare").checked) drawMinus();
+      }
     }
     torsionRow.set(state.torsion);
+    if (hidden()) {
+      state.stale = true;
+      return;
+    }
     plot.draw(frame());
     if (plot.radius !== state.mapRadius && state.mapRadius !== undefined) {
       clearTimeout(mapTimer);
@@ -138,6 +153,12 @@ export function setupPlots(app) {
     drawMinus();
     app.swim?.refresh?.(); // the Swim plot's joint-range lines
   };
+  onTab((id) => {
+    if (id === "tab-polar" && state.stale) {
+      state.stale = false;
+      update(true);
+    }
+  });
   setupTabs();
   update(true);
   recomputeMap();

@@ -39,6 +39,16 @@ function tickStep(span) {
   return [1, 2, 5, 10].map((m) => m * p).find((m) => m >= raw) ?? 10 * p;
 }
 
+/** What the axes drawn for a box depend on: the kind and each axis' ticks. */
+function axesKey(box, kind) {
+  const lo = [box.min.x, box.min.y, box.min.z].map((v) => Math.min(v, 0));
+  const hi = [box.max.x, box.max.y, box.max.z].map((v) => Math.max(v, 0));
+  const span = Math.max(...hi.map((h, i) => h - lo[i]));
+  const step = tickStep(span);
+  const ticks = lo.map((l, a) => [Math.floor(l / step), Math.ceil(hi[a] / step)]);
+  return JSON.stringify([kind, step, ticks, Math.ceil((span * 1.2) / step)]);
+}
+
 export class SpaceView {
   constructor(canvas) {
     this.canvas = canvas;
@@ -87,28 +97,34 @@ export class SpaceView {
   }
 
   /**
-   * Shows a mesh {positions: Float64Array (degrees), indices: Uint32Array} of `kind`
-   * ("workspace" or "joints"); frames it on first show.
+   * Shows a mesh {positions (degrees), indices: Uint32Array, normals?} of `kind` ("workspace"
+   * or "joints"); frames it on first show. `live`: a preview while dragging (the axes' labels
+   * are kept when their ticks are the same).
    */
-  setMesh(mesh, reframe, kind = this.kind) {
+  setMesh(mesh, reframe, kind = this.kind, { live = false } = {}) {
     this.kind = kind;
     const g = new BufferGeometry();
-    g.setAttribute("position", new BufferAttribute(Float32Array.from(mesh.positions), 3));
-    g.setIndex(new BufferAttribute(Uint32Array.from(mesh.indices), 1));
-    g.computeVertexNormals();
+    // The worker's arrays as they came (transferred, Float32 positions and normals): no copy.
+    const f32 = (a) => (a instanceof Float32Array ? a : Float32Array.from(a));
+    g.setAttribute("position", new BufferAttribute(f32(mesh.positions), 3));
+    g.setIndex(new BufferAttribute(mesh.indices, 1));
+    if (mesh.normals) g.setAttribute("normal", new BufferAttribute(f32(mesh.normals), 3));
+    else g.computeVertexNormals();
     g.computeBoundingSphere();
     this.surface.geometry.dispose();
     this.surface.geometry = g;
     const { center, radius } = g.boundingSphere;
     this.marker.scale.setScalar(Math.max(radius * 0.045, 0.5));
     g.computeBoundingBox();
-    this.drawAxes(g.boundingBox);
+    this.drawAxes(g.boundingBox, live);
     this.bounds = { center: center.clone(), radius };
-    if (reframe || !this.framed) {
+    // A surface that grew or shrank a lot while a design is dragged is framed again.
+    const rescaled = this.framed && (radius > 1.6 * this.framed || radius < this.framed / 1.6);
+    if (reframe || !this.framed || rescaled) {
       this.camera.near = radius / 100;
       this.camera.far = radius * 100;
-      this.standardView("iso");
-      this.framed = true;
+      this.standardView(reframe || !this.framed ? "iso" : (this.canvas.dataset.view ?? "iso"));
+      this.framed = radius;
     }
     this.requestRender();
   }
@@ -117,7 +133,12 @@ export class SpaceView {
    * Axes through the origin (ψ = 0, θ − home = 0) spanning the surface's box, with ticks and
    * numbers in degrees and the axis names at their ends; a grid under the surface.
    */
-  drawAxes(box) {
+  drawAxes(box, live = false) {
+    // While a design is dragged, the same ticks keep their labels (no DOM rebuild per frame);
+    // the final surface redraws them exactly.
+    const key = axesKey(box, this.kind);
+    if (live && key === this.axesKey) return;
+    this.axesKey = key;
     for (const h of this.helpers) {
       this.scene.remove(h);
       h.traverse?.((o) => o.element?.remove());
@@ -253,6 +274,7 @@ export class SpaceView {
       this.pending = false;
       this.renderer.render(this.scene, this.camera);
       this.labels.render(this.scene, this.camera);
+      this.onRender?.();
     });
   }
 }

@@ -2,6 +2,8 @@
 // and the joint space (Fig. 21), with the joint ranges and the downloads.
 
 import { download, fillList, fmt } from "./controls.js";
+import { placeSpaceView, STAGES, setupLiveSlot } from "./explore/live.js";
+import { meshSummary } from "./explore/mesh.js";
 import { stlWithParams } from "./share/export.js";
 import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
@@ -21,14 +23,30 @@ export class WorkspacePanel {
     this.view = new SpaceView($("space-canvas"));
     this.surface = "workspace";
     this.request = 0;
+    /** The latest mesh of each surface: {mesh, quality, id}. */
+    this.surfaces = {};
     this.pendingExports = new Map();
     this.worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
     this.worker.onmessage = ({ data }) => this.message(data);
     this.worker.onerror = (e) => this.fail(e.message ?? "the worker failed");
+    // When a new mesh reaches the screen: a mark for the e2e timings (explore.test.mjs).
+    this.view.onRender = () => {
+      const s = this.shown;
+      if (!s || s === this.rendered) return;
+      this.rendered = s;
+      const detail = { id: s.id, quality: s.quality, requestedAt: this.requestedAt[s.id] };
+      performance.mark("vertebra:space-render", { detail });
+    };
+    this.requestedAt = {};
+    this.liveSlot = setupLiveSlot((surface) => this.showSurface(surface));
+    this.liveSlot.select(this.surface);
     onTab((id) => {
+      // The design tab shows the 3D view above its sliders (live.js), the surface last chosen.
       const space = id === "tab-workspace" || id === "tab-joints";
-      this.view.show(space);
+      placeSpaceView(id);
+      this.view.show(space || id === "tab-design");
       if (space) this.showSurface(id === "tab-joints" ? "joints" : "workspace");
+      else if (id === "tab-design") this.showSurface(this.surface);
     });
     app.pose.subscribe(() => this.updatePoint());
     for (const format of ["stl", "obj"]) {
@@ -40,11 +58,20 @@ export class WorkspacePanel {
     $("export-json").addEventListener("click", () => this.exportJson());
   }
 
-  /** Starts a fresh computation for the current design and limits (a running one is dropped). */
-  compute() {
+  /**
+   * Computes the workspace of the current design and limits: a coarse preview, then the paper's
+   * resolution (live.js), in the worker; a running request is cancelled. `live` marks a change
+   * still being dragged; a finished change whose state is already requested is not recomputed.
+   */
+  compute({ live = false, reframe = false } = {}) {
     const { kin } = this.app;
+    const key = JSON.stringify([kin.design, kin.limits]);
+    if (!live && key === this.key && !reframe) return;
+    this.key = key;
     this.request += 1;
-    this.result = null;
+    this.full = false;
+    this.reframe ||= reframe;
+    this.requestedAt = { [this.request]: performance.now() };
     this.params = { design: kin.presetName, designSpec: kin.design, limits: kin.limitsUi() };
     // The link that reopens the page in its state at export time (share/index.js).
     Object.defineProperty(this.params, "link", {
@@ -54,12 +81,14 @@ export class WorkspacePanel {
     $("workspace-progress").value = 0;
     $("workspace-progress-text").textContent = "computing…";
     document.body.dataset.workspace = "computing";
+    const other = this.surface === "workspace" ? "joints" : "workspace";
     this.worker.postMessage({
       type: "compute",
       id: this.request,
       design: kin.design,
       limits: kin.limits,
-      options: {},
+      stages: STAGES,
+      surfaces: [this.surface, other],
     });
   }
 
@@ -68,21 +97,29 @@ export class WorkspacePanel {
     if (data.type === "progress") {
       const f = Math.min(data.slices / Math.max(data.maxSlices, 1), 1);
       // The sweep stops early at the workspace's torsion limits; show slices done.
-      $("workspace-progress").value = f;
+      $("workspace-progress").value = data.quality === "full" ? f : 0;
       $("workspace-progress-text").textContent =
-        `${data.slices} slices${data.torsion === null ? "" : `, at ψ = ${fmt(data.torsion)}°`}`;
+        `${data.quality === "full" ? "" : "preview: "}${data.slices} slices${data.torsion === null ? "" : `, at ψ = ${fmt(data.torsion)}°`}`;
     } else if (data.type === "done") {
+      const full = data.quality === "full";
       this.result = data.result;
-      this.surfaces = data.surfaces;
-      $("workspace-progress").value = 1;
+      this.full = full;
+      for (const [name, mesh] of Object.entries(data.surfaces))
+        this.surfaces[name] = { mesh, quality: data.quality, id: data.id, ms: data.ms };
       const r = data.result.torsionRange;
+      $("workspace-progress").value = full ? 1 : 0;
       $("workspace-progress-text").textContent =
-        `${data.result.slices.length} slices in ${(data.ms / 1000).toFixed(1)} s` +
+        (full
+          ? `${data.result.slices.length} slices in ${(data.ms / 1000).toFixed(2)} s`
+          : `preview (${data.result.slices.length} slices), refining…`) +
         (r ? `, torsion ψ ∈ [${fmt(r[0])}°, ${fmt(r[1])}°]` : "");
-      document.body.dataset.workspace = "done";
+      document.body.dataset.workspace = full ? "done" : "preview";
       this.renderRanges();
-      this.showSurface(this.surface, true);
-      this.app.onWorkspace?.(data.result);
+      this.showSurface(this.surface);
+      if (full) this.app.onWorkspace?.(data.result);
+    } else if (data.type === "mesh") {
+      this.surfaces[data.surface] = { mesh: data.mesh, quality: data.quality, id: data.id };
+      if (data.surface === this.surface) this.showSurface(this.surface);
     } else if (data.type === "export") {
       this.pendingExports.get(data.id)?.(data.text);
       this.pendingExports.delete(data.id);
@@ -96,12 +133,34 @@ export class WorkspacePanel {
     document.body.dataset.workspace = "failed";
   }
 
-  showSurface(surface, reframe = false) {
+  showSurface(surface) {
     const changed = surface !== this.surface;
     this.surface = surface;
+    this.liveSlot.select(surface);
     $("space-explain").textContent = EXPLAIN[surface];
-    if (!this.surfaces) return;
-    this.view.setMesh(this.surfaces[surface], reframe || changed, surface);
+    const shown = this.surfaces[surface];
+    if (!shown || !this.view.visible) return;
+    if (shown === this.shown && !changed) return;
+    this.shown = shown;
+    this.view.setMesh(shown.mesh, changed || this.reframe, surface, {
+      live: shown.quality !== "full",
+    });
+    this.reframe = false;
+    this.view.canvas.dataset.mesh = JSON.stringify({
+      surface,
+      quality: shown.quality,
+      id: shown.id,
+      ...meshSummary(shown.mesh),
+    });
+    // The mesh handed to three.js (drawn at the next frame), for the e2e timings.
+    performance.mark("vertebra:space-set", {
+      detail: {
+        id: shown.id,
+        quality: shown.quality,
+        requestedAt: this.requestedAt[shown.id],
+        workerMs: shown.ms,
+      },
+    });
     this.updatePoint();
   }
 
@@ -140,7 +199,7 @@ export class WorkspacePanel {
   }
 
   async exportMesh(format) {
-    if (!this.result) return;
+    if (!this.full) return;
     const id = this.request;
     const text = await new Promise((resolve) => {
       this.pendingExports.set(id, resolve);
@@ -157,7 +216,7 @@ export class WorkspacePanel {
   }
 
   exportCsv() {
-    if (!this.result) return;
+    if (!this.full) return;
     const lines = [
       `# vertebra workspace boundary (Chablat 2008, Figs. 18-21), degrees; parameters: ${JSON.stringify(this.params)}`,
       "torsion_deg,ray,azimuth_deg,tilt_deg,x_deg,y_deg,bound_by,theta1_deg,theta2_deg,theta3_deg",
@@ -175,7 +234,7 @@ export class WorkspacePanel {
   }
 
   exportJson() {
-    if (!this.result) return;
+    if (!this.full) return;
     const { slices, constraintNames: names, ...summary } = this.result;
     const json = {
       about: "vertebra workspace boundary (Chablat 2008, Figs. 18-21); angles in degrees",

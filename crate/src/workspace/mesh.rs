@@ -328,9 +328,11 @@ fn slice_samples(workspace: &Workspace) -> Vec<Samples> {
                     })
                     .sum()
             };
+            // Each shift's cost once (the first of equal minima, as `min_by` on the costs).
             let best = (0..n)
-                .min_by(|&a, &b| cost(a).total_cmp(&cost(b)))
-                .unwrap_or(0);
+                .map(|shift| (shift, cost(shift)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map_or(0, |(shift, _)| shift);
             at.rotate_left(best);
         }
         previous = Some(interpolate(&ring, &at));

@@ -1,0 +1,220 @@
+// Live exploration (issue 14 item 1): dragging a design or limit slider reshapes the 3D
+// workspace as it moves (a coarse preview, then the paper's resolution when the input rests),
+// the design panel and the 3D view in sight together, and the final state equal to a fresh
+// load of the same design. Timings are measured and printed, never asserted.
+import assert from "node:assert/strict";
+import { after, before, test } from "node:test";
+import { openPage, pause, setup } from "./harness.mjs";
+
+let env;
+before(async () => {
+  env = await setup();
+});
+after(async () => {
+  await env?.close();
+});
+
+const done = (page) => page.waitForSelector("body[data-workspace='done']", { timeout: 60000 });
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[Math.floor((s.length - 1) / 2)] : Number.NaN;
+};
+const mesh = async (page) => JSON.parse(await page.getAttribute("#space-canvas", "data-mesh"));
+
+/** A lil-gui slider by its label. */
+const slider = (page, label) =>
+  page
+    .locator(".lil-gui .lil-controller", { has: page.locator(".lil-name", { hasText: label }) })
+    .locator(".lil-slider");
+
+/** Records input times, rendered meshes and long tasks in the page from now on. */
+async function record(page) {
+  await page.evaluate(() => {
+    const r = { inputs: [], meshes: [], long: [] };
+    window.__explore = r;
+    addEventListener("mousemove", (e) => r.inputs.push(e.timeStamp), { capture: true });
+    new PerformanceObserver((l) => {
+      for (const e of l.getEntries()) r.long.push({ at: e.startTime, ms: e.duration });
+    }).observe({ type: "longtask" });
+    new MutationObserver(() =>
+      r.meshes.push(document.getElementById("space-canvas").dataset.mesh),
+    ).observe(document.getElementById("space-canvas"), { attributeFilter: ["data-mesh"] });
+  });
+}
+
+/**
+ * Drags a slider from `from` to `to` (fractions of its width) in `moves` mouse moves a frame
+ * apart, waits for the paper-resolution workspace of the last value, and returns the timings:
+ * per move, from the input event to the first mesh on screen computed for it or a later move;
+ * from the last move (the input at rest) to the paper-resolution mesh on screen; the longest
+ * main-thread task in between.
+ */
+async function drag(page, label, from, to, moves = 16) {
+  const s = slider(page, label);
+  await s.scrollIntoViewIfNeeded();
+  const box = await s.boundingBox();
+  const y = box.y + box.height / 2;
+  const x = (f) => box.x + box.width * f;
+  await page.evaluate(() => {
+    const r = window.__explore;
+    r.inputs.length = 0;
+    r.meshes.length = 0;
+    r.long.length = 0;
+    performance.clearMarks("vertebra:space-render");
+  });
+  await page.mouse.move(x(from), y);
+  await page.mouse.down();
+  for (let k = 1; k <= moves; k++) {
+    await page.mouse.move(x(from + ((to - from) * k) / moves), y);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+  await page.waitForFunction(() => {
+    const m = JSON.parse(document.getElementById("space-canvas").dataset.mesh ?? "{}");
+    const last = performance.getEntriesByName("vertebra:space-render").at(-1);
+    return m.quality === "full" && last?.detail.quality === "full";
+  });
+  await done(page);
+  return page.evaluate(() => {
+    const r = window.__explore;
+    const marks = performance.getEntriesByName("vertebra:space-render");
+    const sets = performance.getEntriesByName("vertebra:space-set");
+    const inputs = r.inputs;
+    const after = (list) =>
+      inputs
+        .map((t) => list.find((m) => m.detail.requestedAt >= t))
+        .map((m, k) => (m ? m.startTime - inputs[k] : null))
+        .filter((v) => v !== null);
+    const latency = after(marks);
+    const setLatency = after(sets);
+    const rest = inputs.at(-1);
+    const fullOf = (list) =>
+      list.find((m) => m.detail.quality === "full" && m.detail.requestedAt >= rest);
+    const full = fullOf(marks);
+    const fullSet = fullOf(sets);
+    const end = marks.at(-1).startTime;
+    const long = r.long.filter((e) => e.at >= inputs[0] && e.at <= end).map((e) => e.ms);
+    return {
+      inputs: inputs.length,
+      previews: marks.filter((m) => m.detail.quality === "preview").length,
+      distinctMeshes: new Set(r.meshes.map((m) => JSON.stringify({ ...JSON.parse(m), id: 0 })))
+        .size,
+      latency,
+      setLatency,
+      restToFull: full ? full.startTime - rest : null,
+      restToFullSet: fullSet ? fullSet.startTime - rest : null,
+      workerPreview: sets
+        .filter((m) => m.detail.quality === "preview")
+        .map((m) => m.detail.workerMs),
+      workerFull: fullSet?.detail.workerMs ?? null,
+      longest: Math.max(0, ...long),
+    };
+  });
+}
+
+test("dragging a limit or a design slider reshapes the 3D workspace live; the final state is a fresh load's", async () => {
+  const { page, problems, context } = await openPage(env, {
+    query: "?play=0",
+    viewport: { width: 1366, height: 768 },
+  });
+  await pause(page);
+  await done(page);
+  await page.click("#tab-design");
+  await page.waitForSelector("#design-live #space-canvas");
+  const initial = await mesh(page);
+  assert.equal(initial.quality, "full");
+  await record(page);
+  const runs = [];
+  // A limit: the cone half-angle (the default limits' binding constraint), back and forth.
+  for (const [from, to] of [
+    [0.3, 0.45],
+    [0.45, 0.3],
+    [0.3, 0.5],
+    [0.5, 0.35],
+    [0.35, 0.42],
+  ])
+    runs.push(await drag(page, "cone half-angle", from, to));
+  for (const r of runs) {
+    // The mesh follows the drag: several different meshes reach the screen while it moves.
+    assert.ok(r.previews >= 2 && r.distinctMeshes >= 3, JSON.stringify(r));
+    assert.ok(r.restToFull !== null);
+  }
+  const cone = await mesh(page);
+  assert.notDeepEqual({ ...cone, id: 0 }, { ...initial, id: 0 });
+  // A design number (leg 1's rod) in the custom design folder, further down the panel.
+  await page.click(".lil-gui .lil-title:has-text('Custom design')");
+  const design = await drag(page, "ρ1 rod", 0.33, 0.36);
+  runs.push(design);
+  assert.ok(design.previews >= 2, JSON.stringify(design));
+  // The slider being dragged and the 3D view are both on screen.
+  const inView = async (locator) => {
+    const r = await locator.boundingBox();
+    return r.y >= 0 && r.y + r.height <= 768;
+  };
+  assert.equal(await inView(page.locator("#space-canvas")), true);
+  assert.equal(await inView(slider(page, "ρ1 rod")), true);
+  assert.ok((await page.locator("#space-canvas").boundingBox()).height > 150);
+  assert.equal(await page.$eval(".lil-gui select", (s) => s.value), "custom");
+  const final = await mesh(page);
+  const ranges = await page.getAttribute("#joint-ranges", "data-ranges");
+
+  const all = runs.flatMap((r) => r.latency);
+  const set = runs.flatMap((r) => r.setLatency);
+  const ms = (xs) => xs.map((x) => x.toFixed(0)).join(", ");
+  // "On screen" is the frame callback that drew the mesh; "handed over" is when three.js got it.
+  console.log(
+    `# live exploration at 1366×768, ${runs.length} drags of ${runs[0].inputs} moves: ` +
+      `input → mesh on screen median ${median(all).toFixed(0)} ms (max ${Math.max(...all).toFixed(0)}), ` +
+      `handed to three.js median ${median(set).toFixed(0)} ms; ` +
+      `rest → paper-resolution mesh on screen median ${median(runs.map((r) => r.restToFull)).toFixed(0)} ms ` +
+      `(${ms(runs.map((r) => r.restToFull))}), handed over median ${median(runs.map((r) => r.restToFullSet)).toFixed(0)} ms; ` +
+      `longest main-thread task per drag ${ms(runs.map((r) => r.longest))} ms; ` +
+      `in the worker: preview median ${median(runs.flatMap((r) => r.workerPreview)).toFixed(1)} ms, ` +
+      `paper resolution (with the first mesh) median ${median(runs.map((r) => r.workerFull)).toFixed(0)} ms`,
+  );
+
+  // The same design and limits opened fresh from the page's link: the same surface and ranges.
+  await page.click("#copy-link");
+  await page.waitForFunction(() => document.getElementById("share-link").value !== "");
+  const link = await page.inputValue("#share-link");
+  const fresh = await openPage(env, {
+    query: new URL(link).search,
+    viewport: { width: 1366, height: 768 },
+  });
+  await done(fresh.page);
+  await fresh.page.click("#tab-design");
+  await fresh.page.waitForSelector("#design-live #space-canvas");
+  await fresh.page.waitForFunction(
+    () =>
+      JSON.parse(document.getElementById("space-canvas").dataset.mesh ?? "{}").quality === "full",
+  );
+  assert.deepEqual({ ...(await mesh(fresh.page)), id: 0 }, { ...final, id: 0 });
+  assert.equal(await fresh.page.getAttribute("#joint-ranges", "data-ranges"), ranges);
+  assert.deepEqual(fresh.problems, []);
+  await fresh.context.close();
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("1920×1080: the design panel and the 3D workspace are in sight together", async () => {
+  const { page, problems, context } = await openPage(env, {
+    query: "?play=0&tab=design",
+    viewport: { width: 1920, height: 1080 },
+  });
+  await done(page);
+  await page.waitForSelector("#design-live #space-canvas");
+  const rect = (sel) =>
+    page.$eval(sel, (e) => {
+      const r = e.getBoundingClientRect();
+      return { top: r.top, bottom: r.bottom, height: r.height };
+    });
+  const view = await rect("#space-canvas");
+  const cone = await rect(".lil-controller:has(.lil-name:text-is('cone half-angle (°)'))");
+  assert.ok(view.top >= 0 && view.bottom <= 1080 && view.height > 250, JSON.stringify(view));
+  assert.ok(cone.top >= 0 && cone.bottom <= 1080, JSON.stringify(cone));
+  // Back on the 3D workspace tab, the view is in its own pane again.
+  await page.click("#tab-workspace");
+  assert.equal(await page.$eval("#space-box", (b) => b.parentElement.id), "pane-space");
+  assert.deepEqual(problems, []);
+  await context.close();
+});
