@@ -108,10 +108,20 @@ test("limits and design are editable: live slice, worker recompute, broken parts
   await page.click("#tab-design");
   const revision = async () => Number(await page.getAttribute("#polar-svg", "data-revision"));
   const r0 = await revision();
+  const meshId = () =>
+    page.$eval("#space-canvas", (c) => JSON.parse(c.dataset.mesh ?? '{"id":0}').id);
+  const m0 = await meshId();
   const cone = guiInput(page, "cone half-angle");
-  // Typing is a drag of the value: the pose and the current slice follow at once.
+  // Typing is a drag of the value: the 3D view above the sliders follows at once (a preview,
+  // then the paper's resolution), the cross-section when its tab is shown.
   await cone.fill("30");
+  await page.waitForFunction(
+    (m0) => JSON.parse(document.getElementById("space-canvas").dataset.mesh).id > m0,
+    m0,
+  );
+  await page.click("#tab-polar");
   assert.ok((await revision()) > r0);
+  await page.click("#tab-design");
   // Enter finishes the change: the worker recomputes the full workspace, the page stays live.
   await cone.press("Enter");
   const gaps = await page.evaluate(

@@ -103,6 +103,12 @@ export class SpaceView {
    */
   setMesh(mesh, reframe, kind = this.kind, { live = false } = {}) {
     this.kind = kind;
+    // An empty workspace (no valid orientation at all): nothing to draw or frame.
+    this.surface.visible = mesh.positions.length > 0;
+    if (!this.surface.visible) {
+      this.requestRender();
+      return;
+    }
     const g = new BufferGeometry();
     // The worker's arrays as they came (transferred, Float32 positions and normals): no copy.
     const f32 = (a) => (a instanceof Float32Array ? a : Float32Array.from(a));
