@@ -4,7 +4,8 @@
 # (web/node_modules/.bin; never Debian's wasm-opt 108, whose output traps at load with "WebAssembly.Table.set(): Argument 1 is invalid for table").
 # Each package's vertebra.js is then the brand-checked entry (scripts/wasm-entry.mjs over the
 # generated glue, moved to vertebra_glue.js; vertebra.d.ts is unchanged).
-# Fails if the optimised wasm exceeds 200 KB gzipped; prints its size.
+# Fails if the optimised wasm exceeds 224 KB gzipped (200 KB before the explorations of
+# crate/src/wasm/explore.rs, about 35 KB); prints its size.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -33,11 +34,11 @@ for target in web nodejs; do
   node scripts/wasm-entry.mjs "crate/$out" "$target"
 done
 
-limit=$((200 * 1024))
+limit=$((224 * 1024))
 raw=$(stat -c %s crate/pkg-web/vertebra_bg.wasm)
 gz=$(gzip -9 -c crate/pkg-web/vertebra_bg.wasm | wc -c)
 log "vertebra_bg.wasm: $raw bytes, $gz bytes gzipped (limit $limit)"
 if [ "$gz" -gt "$limit" ]; then
-  log "the wasm is over 200 KB gzipped"
+  log "the wasm is over 224 KB gzipped"
   exit 1
 fi

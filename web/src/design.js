@@ -4,7 +4,7 @@
 
 import GUI from "lil-gui";
 import "lil-gui.css";
-import { LIMITS_PRESETS } from "./kinematics.js";
+import { LIMITS_PRESETS, limitsToUi } from "./kinematics.js";
 
 const AXES = ["x", "y", "z"];
 
@@ -169,6 +169,27 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
   });
   const refreshLegs = () => {
     for (const c of legControllers) c.updateDisplay();
+  };
+  /**
+   * Loads a design and limits from elsewhere (a sweep point, the search's result: the core's
+   * shapes, radians) as if set here: the panel shows them, the page follows.
+   */
+  app.loadDesign = (designSpec, coreLimits) => {
+    kin.useDesign(designSpec);
+    spec = structuredClone(kin.design);
+    choice.preset = "custom";
+    presetCtl.updateDisplay();
+    refreshLegs();
+    if (coreLimits) {
+      Object.assign(limits, limitsToUi(coreLimits));
+      kin.useLimits(limits);
+      for (const c of lim.controllersRecursive()) c.updateDisplay();
+      preset.limits = kin.limitsPresetName();
+      presetLimits.updateDisplay();
+    }
+    report(null);
+    onLive("design");
+    onFinish("design");
   };
   return gui;
 }

@@ -1,6 +1,7 @@
 // Bootstraps the page: loads the wasm core, builds the views, wires the controls.
 
 import { setupDesignPanel } from "./design.js";
+import { setupExplore } from "./explore/index.js";
 import { setupFigures } from "./figures.js";
 import { loadKinematics } from "./kinematics.js";
 import { Player } from "./player.js";
@@ -71,6 +72,8 @@ async function start() {
   player.onStart.push(() => app.swim?.pause());
   app.swim.onStart = () => player.stop();
   setupFigures(app, $("figures"));
+  // The Compare tab: the designs side by side, a sweep, the search (web/src/explore/).
+  await setupExplore(app);
   // The rest of the URL state: pose, solution, tab, plot options; "Copy link".
   share.attach(app);
 

@@ -12,6 +12,7 @@
 mod api;
 mod budget;
 mod convert;
+mod explore;
 mod handle;
 mod loci;
 mod mjcf;
@@ -23,6 +24,7 @@ mod workspace;
 pub mod workspace_types;
 
 pub use api::*;
+pub use explore::*;
 pub use handle::DesignHandle;
 pub use mjcf::*;
 pub use swim::*;

@@ -8,7 +8,7 @@
 // reproduces the page's numbers bit for bit.
 
 export const PRESETS = ["parallel-actuators", "parallel-axes", "orthogonal-axes"];
-export const TABS = ["polar", "workspace", "joints", "design", "swim"];
+export const TABS = ["polar", "workspace", "joints", "design", "swim", "compare"];
 export const VIEWS = ["all", "vertebra", "polar", "workspace", "joints"];
 export const DRIVES = ["ypr", "tt", "joints"];
 

@@ -1,0 +1,268 @@
+//! The exploration exports (issue 14 items 2–4, `crate::explore`): one design's measures, the
+//! values and the steps of a sweep, and the bounded search for a better design. One design per
+//! call for the comparison and the sweep, so a page's workers report progress and stop
+//! between designs; the search runs whole, reporting each iteration to an optional callback.
+//! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
+
+use super::types::{DesignSpec, Limits};
+use super::{core_error, number, parse, to_js};
+use crate::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const EXPLORE_TS: &str = r#"
+/** How each design of an exploration is measured (missing fields: the defaults). */
+export interface ExploreOptions { workspace?: WorkspaceOptions; radialSamples?: number; parallel?: boolean; maxWork?: number }
+/** `steps` values of `param` from `from` to `to` (angles in radians). */
+export interface SweepSpec { param: string; from: number; to: number; steps: number }
+/** The parameters searched within their bounds and the metric maximised. */
+export interface OptimizeSpec { bounds: { param: string; min: number; max: number }[]; goal: string; starts?: number; maxEvaluations?: number; tolerance?: number }
+/** The best point after the start points (iteration 0) or an iteration. */
+export interface OptimizeStep { iteration: number; values: number[]; metric: number | null; step: number; evaluations: number }
+/** One design's measures (radians; volumes in rad³ and deg³). */
+export interface DesignMetrics {
+  torsionRange: [number, number] | null; torsionSpan: number; volume: number; volumeDeg3: number;
+  so3Fraction: number; jointRanges: [number, number][] | null; jointRangesFromHome: [number, number][] | null;
+  meanDexterity: number | null; minDexterity: number | null; minAbsDetA: number | null;
+  boundBy: { constraint: ConstraintName | null; share: number }[];
+  envelope: { scale: number; margin: number; binding: ConstraintName | null };
+  slices: number; samples: number; invalidSamples: number; starShaped: boolean;
+}
+"#;
+
+/// The options of an exploration (`undefined` or `null`: the defaults, 90 rays, 2° slices,
+/// 4 samples per ray), validated; errors name `options.<field>`.
+fn options(value: &JsValue) -> Result<ExploreOptions, JsError> {
+    let o: ExploreOptions = super::workspace::options_or_default(value)?;
+    o.validate().map_err(|e| core_error(e, "options"))
+}
+
+/// What the page offers: the default options, every parameter's name (angles in radians)
+/// with whether it is a limit or an angle, and every metric's name.
+#[wasm_bindgen(
+    js_name = exploreCatalog,
+    unchecked_return_type = "{ options: ExploreOptions; params: { name: string; limit: boolean; angle: boolean }[]; metrics: string[] }"
+)]
+pub fn explore_catalog() -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct ParamInfo {
+        name: String,
+        limit: bool,
+        angle: bool,
+    }
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Catalog {
+        options: ExploreOptions,
+        params: Vec<ParamInfo>,
+        metrics: Vec<&'static str>,
+    }
+    to_js(&Catalog {
+        options: ExploreOptions::default(),
+        params: Param::ALL
+            .iter()
+            .map(|p| ParamInfo {
+                name: p.to_string(),
+                limit: p.is_limit(),
+                angle: p.is_angle(),
+            })
+            .collect(),
+        metrics: Metric::ALL.iter().map(|m| m.name()).collect(),
+    })
+}
+
+/// The measures of one design under `limits` at `options` (`crate::explore::design_metrics`,
+/// one row of `vertebra compare`): refused when over the work budget, naming the option.
+#[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
+pub fn design_metrics(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = super::design(&design)?;
+    let l = super::limits(&limits)?;
+    let o = options(&options_arg)?;
+    let m = ex::design_metrics(&d, &l, &o).map_err(|e| core_error(e, "options"))?;
+    to_js(&m)
+}
+
+/// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
+/// 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's mark).
+#[wasm_bindgen(js_name = sweepPlan, unchecked_return_type = "{ values: number[]; baseValue: number }")]
+pub fn sweep_plan(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
+) -> Result<JsValue, JsError> {
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Plan {
+        values: Vec<f64>,
+        base_value: f64,
+    }
+    let d = super::design(&design)?;
+    let l = super::limits(&limits)?;
+    let s: SweepSpec = parse(&spec, "spec")?;
+    let values = s.values().map_err(|e| core_error(e, "spec"))?;
+    to_js(&Plan {
+        values,
+        base_value: s.param.get(&d.spec(), &l),
+    })
+}
+
+/// One step of a sweep as the page receives it: the design and limits in the shapes the
+/// other exports take.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Point {
+    value: f64,
+    design: Option<DesignSpec>,
+    limits: Option<Limits>,
+    metrics: Option<ex::DesignMetrics>,
+    gap: Option<ex::Gap>,
+}
+
+/// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
+/// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
+/// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
+#[wasm_bindgen(
+    js_name = sweepPoint,
+    unchecked_return_type = "{ value: number; design: DesignSpec | null; limits: Limits | null; metrics: DesignMetrics | null; gap: { field: string; reason: string } | null }"
+)]
+pub fn sweep_point(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "string")] param: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = super::design(&design)?;
+    let l = super::limits(&limits)?;
+    let p: Param = parse(&param, "param")?;
+    let v = number(&value, "value")?;
+    let o = options(&options_arg)?;
+    let point = match ex::candidate(&d, &l, &[(p, v)]) {
+        Err(e) => Point {
+            value: v,
+            design: None,
+            limits: None,
+            metrics: None,
+            gap: Some(ex::Gap {
+                field: e.field().to_string(),
+                reason: e.to_string(),
+            }),
+        },
+        Ok((d2, l2)) => Point {
+            value: v,
+            design: Some(d2.spec().into()),
+            limits: Some(l2.into()),
+            metrics: Some(ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?),
+            gap: None,
+        },
+    };
+    to_js(&point)
+}
+
+/// The search's result as the page receives it (`crate::explore::Optimum` with the design and
+/// limits in the shapes the other exports take).
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Found {
+    values: Vec<f64>,
+    metric: Option<f64>,
+    design: Option<DesignSpec>,
+    limits: Option<Limits>,
+    metrics: Option<ex::DesignMetrics>,
+    evaluations: usize,
+    iterations: usize,
+    stopped_by: &'static str,
+    method: String,
+}
+
+/// The design within `spec.bounds` that maximises `spec.goal` (`crate::explore::optimize`:
+/// start points, then a compass search; `vertebra optimize`), refused when its
+/// `maxEvaluations` designs could exceed the work budget. `onStep`, when given, is called with
+/// the best point after the start points and after every iteration; returning `false` stops
+/// the search (the result is then `null`), and an error it throws stops it and is rethrown.
+#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "any")]
+pub fn optimize_design(
+    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "OptimizeSpec")] spec: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
+    on_step: JsValue,
+) -> Result<JsValue, JsError> {
+    let d = super::design(&design)?;
+    let l = super::limits(&limits)?;
+    let s: OptimizeSpec = parse(&spec, "spec")?;
+    let o = options(&options_arg)?;
+    let callback = if on_step.is_undefined() || on_step.is_null() {
+        None
+    } else if let Some(f) = on_step.dyn_ref::<js_sys::Function>() {
+        Some(f.clone())
+    } else {
+        return Err(JsError::new("onStep: must be a function"));
+    };
+    let mut thrown: Option<String> = None;
+    let mut report = |step: &ex::OptimizeStep| -> bool {
+        let Some(f) = &callback else { return true };
+        let arg = match to_js(step) {
+            Ok(a) => a,
+            Err(_) => {
+                thrown = Some("onStep: the step could not be converted".into());
+                return false;
+            }
+        };
+        match f.call1(&JsValue::NULL, &arg) {
+            Ok(r) => r.as_bool() != Some(false),
+            Err(e) => {
+                let text = e
+                    .dyn_ref::<js_sys::Error>()
+                    .map(|e| String::from(e.message()))
+                    .or_else(|| e.as_string())
+                    .unwrap_or_else(|| "it threw".into());
+                thrown = Some(format!(
+                    "onStep: {}",
+                    text.chars().take(200).collect::<String>()
+                ));
+                false
+            }
+        }
+    };
+    let result = ex::optimize_with(&d, &l, &s, &o, &mut report).map_err(|e| {
+        let field = e.field().to_string();
+        // Errors of the spec name its fields; the rest are the options' or the limits'.
+        let arg = if field.starts_with("limits") {
+            ""
+        } else if field.starts_with("workspace") || field == "radialSamples" || field == "maxWork" {
+            "options"
+        } else {
+            "spec"
+        };
+        if arg.is_empty() {
+            JsError::new(&e.to_string())
+        } else {
+            core_error(e, arg)
+        }
+    })?;
+    if let Some(message) = thrown {
+        return Err(JsError::new(&message));
+    }
+    let Some(r) = result else {
+        return Ok(JsValue::NULL);
+    };
+    to_js(&Found {
+        values: r.values,
+        metric: r.metric,
+        design: r.design.map(DesignSpec::from),
+        limits: r.limits.map(Limits::from),
+        metrics: r.metrics,
+        evaluations: r.evaluations,
+        iterations: r.iterations,
+        stopped_by: r.stopped_by,
+        method: r.method,
+    })
+}

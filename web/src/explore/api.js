@@ -1,0 +1,68 @@
+// The page's one door to the core's explorations (crate::explore through the wasm exports of
+// crate/src/wasm/explore.rs): the calls, and the conversions to what the page shows (degrees,
+// deg³, percent). Used by the exploration worker (worker.js) and the views.
+
+import init, * as wasm from "vertebra-wasm";
+import { toDeg, toRad } from "../kinematics.js";
+
+let ready = null;
+/** Instantiates the wasm module once (in the page it is already; in a worker, here). */
+export function load() {
+  ready ??= init().then(() => wasm.exploreCatalog());
+  return ready;
+}
+
+/**
+ * The comparison's resolution: the 3D workspace view's (the core's default workspace options:
+ * 360 rays, 1° slices), so its torsion and joint ranges are the ones that view shows.
+ */
+export const COMPARE_OPTIONS = { workspace: {}, maxWork: 1e9 };
+/** Sweeps and the search measure each design as `vertebra sweep`/`optimize` do by default. */
+export const SWEEP_OPTIONS = {};
+/** The search's budget: its `maxEvaluations` designs at the default resolution. */
+export const OPTIMIZE_OPTIONS = { maxWork: 1e10 };
+
+export const presetDesign = (name) => wasm.presetDesign(name);
+export const designMetrics = (design, limits, options) =>
+  wasm.designMetrics(design, limits, options);
+export const sweepPlan = (design, limits, spec) => wasm.sweepPlan(design, limits, spec);
+export const sweepPoint = (design, limits, param, value, options) =>
+  wasm.sweepPoint(design, limits, param, value, options);
+export const optimizeDesign = (design, limits, spec, options, onStep) =>
+  wasm.optimizeDesign(design, limits, spec, options, onStep);
+/** One torsion slice of a design (the cross-section's rays), boundary points in degrees. */
+export function section(design, limits, torsionDeg) {
+  const s = wasm.workspaceSlice(design, limits, toRad(torsionDeg), [0, 0], {
+    rays: 180,
+    tolerance: toRad(0.02),
+  });
+  return s && Array.from(s.x, (x, k) => [toDeg(x), toDeg(s.y[k])]);
+}
+
+/** The metrics the page plots and maximises, with their labels and units on screen. */
+export const METRICS = {
+  torsionRange: { label: "torsion range (°)", value: (m) => toDeg(m.torsionSpan) },
+  volume: { label: "volume (deg³)", value: (m) => m.volumeDeg3 },
+  so3Fraction: { label: "share of SO(3) (%)", value: (m) => 100 * m.so3Fraction },
+  meanDexterity: { label: "mean 1/κ(J⁻¹)", value: (m) => m.meanDexterity },
+  minDexterity: { label: "min 1/κ(J⁻¹)", value: (m) => m.minDexterity },
+  minAbsDetA: { label: "min |det A|", value: (m) => m.minAbsDetA },
+  envelopeMargin: { label: "swimming-envelope margin", value: (m) => m.envelope.margin },
+};
+
+/** A parameter's value as the page shows it (angles in degrees) and back. */
+export const paramToUi = (param, v) => (param.angle ? toDeg(v) : v);
+export const paramFromUi = (param, v) => (param.angle ? toRad(v) : v);
+
+/** Joint and torsion ranges of metrics in degrees ([lo, hi] pairs, null when absent). */
+export const rangeDeg = (r) => (r ? [toDeg(r[0]), toDeg(r[1])] : null);
+
+const DEG3 = (180 / Math.PI) ** 3;
+/** A goal's value from the core (radians, rad³, fractions) as the page shows it. */
+export function goalToUi(goal, v) {
+  if (v === null || v === undefined) return null;
+  if (goal === "torsionRange") return toDeg(v);
+  if (goal === "volume") return v * DEG3;
+  if (goal === "so3Fraction") return 100 * v;
+  return v;
+}

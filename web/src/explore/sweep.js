@@ -1,0 +1,310 @@
+// The sweep (issue 14 item 3): one design or limit parameter across a range, every step's
+// design measured in one of two workers; the chosen metric as a curve, the current design
+// marked, steps whose design cannot be built shown as gaps with their reason; a click on a
+// point loads that step's design and limits.
+
+import * as api from "./api.js";
+import { num, svgEl, ticks } from "./chart.js";
+
+const W = 640;
+const H = 300;
+const PAD = { left: 64, right: 16, top: 16, bottom: 44 };
+
+/** A first range for a parameter around its current value (page units). */
+function defaultRange(param, v) {
+  if (param.name === "coneLimit") return [Math.max(5, v - 20), Math.min(90, v + 20)];
+  if (param.name === "kneeConeRotation") return [-30, 30];
+  if (param.name === "singularityMargin") return [0, 0.2];
+  if (param.name === "rodClearance") return [0, 0.3];
+  if (param.limit) return [v - 0.3, v + 0.3];
+  if (/(^|\.)[abc]$/.test(param.name)) return [v - 0.5, v + 0.5];
+  return [v * 0.7, v * 1.3];
+}
+
+const round = (v) => Number(v.toPrecision(4));
+
+export class SweepPanel {
+  constructor(app, root, pool, catalog) {
+    this.app = app;
+    this.pool = pool;
+    this.params = catalog.params;
+    const options = (list) => list.map(([v, t]) => `<option value="${v}">${t}</option>`).join("");
+    root.insertAdjacentHTML(
+      "beforeend",
+      `<section class="explore-block" aria-labelledby="sweep-title">
+        <h3 id="sweep-title">Sweep a parameter</h3>
+        <div class="explore-row">
+          <label>parameter <select id="sweep-param">${options(
+            this.params.map((p) => [p.name, p.angle ? `${p.name} (°)` : p.name]),
+          )}</select></label>
+          <label>from <input id="sweep-from" type="number" step="any" /></label>
+          <label>to <input id="sweep-to" type="number" step="any" /></label>
+          <label>steps <input id="sweep-steps" type="number" min="2" max="101" step="1" value="11" /></label>
+        </div>
+        <div class="explore-row">
+          <label>curve <select id="sweep-metric">${options(
+            Object.entries(api.METRICS).map(([k, m]) => [k, m.label]),
+          )}</select></label>
+          <button type="button" id="sweep-run">Sweep</button>
+          <button type="button" id="sweep-cancel" disabled>Cancel</button>
+          <progress id="sweep-progress" max="1" value="0"></progress>
+          <span id="sweep-status" role="status"></span>
+        </div>
+        <svg id="sweep-chart" class="sweep-chart" viewBox="0 0 ${W} ${H}" role="img"
+          aria-label="The chosen metric against the swept parameter"></svg>
+        <ul id="sweep-gaps" class="sweep-gaps"></ul>
+        <p class="explain">Each step is the current design and limits with one parameter
+          changed (a, b, c move both pivots as Eq. 1 places them; leg1.… one leg), measured as
+          <code>vertebra sweep</code> does (90 rays, 2° slices). The dashed line is the current
+          value; a cross on the axis is a step whose design cannot be built, with its reason.
+          Click or press Enter on a point to load its design.</p>
+      </section>`,
+    );
+    const $ = (id) => root.querySelector(`#${id}`);
+    this.el = {
+      param: $("sweep-param"),
+      from: $("sweep-from"),
+      to: $("sweep-to"),
+      steps: $("sweep-steps"),
+      metric: $("sweep-metric"),
+      run: $("sweep-run"),
+      cancel: $("sweep-cancel"),
+      progress: $("sweep-progress"),
+      status: $("sweep-status"),
+      chart: $("sweep-chart"),
+      gaps: $("sweep-gaps"),
+    };
+    this.el.param.value = "c";
+    this.el.param.addEventListener("change", () => this.resetRange());
+    this.el.metric.value = "volume";
+    this.el.metric.addEventListener("change", () => this.draw());
+    this.el.run.addEventListener("click", () => this.run());
+    this.el.cancel.addEventListener("click", () => this.cancel("cancelled"));
+  }
+
+  param() {
+    return this.params.find((p) => p.name === this.el.param.value);
+  }
+
+  /** The parameter's current value, in page units. */
+  baseValue() {
+    const { kin } = this.app;
+    const p = this.param();
+    const plan = api.sweepPlan(kin.design, kin.limits, { param: p.name, from: 0, to: 0, steps: 1 });
+    return api.paramToUi(p, plan.baseValue);
+  }
+
+  resetRange() {
+    const [lo, hi] = defaultRange(this.param(), this.baseValue());
+    this.el.from.value = String(round(lo));
+    this.el.to.value = String(round(hi));
+  }
+
+  cancel(why) {
+    this.pool.cancel();
+    this.pool.running = false;
+    this.el.cancel.disabled = true;
+    this.el.status.textContent = why;
+  }
+
+  run() {
+    const { kin } = this.app;
+    const p = this.param();
+    if (this.el.from.value === "") this.resetRange();
+    const spec = {
+      param: p.name,
+      from: api.paramFromUi(p, Number(this.el.from.value)),
+      to: api.paramFromUi(p, Number(this.el.to.value)),
+      steps: Number(this.el.steps.value),
+    };
+    let plan;
+    try {
+      if (spec.steps > 101) throw new Error("steps: at most 101 on this page");
+      plan = api.sweepPlan(kin.design, kin.limits, spec);
+    } catch (error) {
+      this.el.status.textContent = `Rejected: ${error.message ?? error}`;
+      return;
+    }
+    this.sweep = { param: p, plan, points: [], base: api.paramToUi(p, plan.baseValue) };
+    const n = plan.values.length;
+    const steps = plan.values.map((v, k) => [k, v]);
+    const messages = [0, 1]
+      .map((w) => steps.filter(([k]) => k % 2 === w))
+      .filter((s) => s.length)
+      .map((s) => ({
+        type: "sweep",
+        design: kin.design,
+        limits: kin.limits,
+        param: p.name,
+        steps: s,
+        options: api.SWEEP_OPTIONS,
+      }));
+    this.el.cancel.disabled = false;
+    this.el.status.textContent = `0 of ${n} steps`;
+    this.el.progress.value = 0;
+    document.body.dataset.sweep = "running";
+    this.pool.running = true;
+    const started = performance.now();
+    this.draw();
+    this.pool.run(messages, (data) => {
+      if (data.type === "point") {
+        this.sweep.points[data.index] = data.point;
+        const done = this.sweep.points.filter(Boolean).length;
+        this.el.progress.value = done / n;
+        this.el.status.textContent = `${done} of ${n} steps`;
+        this.draw();
+      } else if (data.type === "error") {
+        this.cancel(`failed: ${data.message}`);
+        document.body.dataset.sweep = "failed";
+      } else if (data.finished) {
+        this.pool.running = false;
+        this.el.cancel.disabled = true;
+        const s = ((performance.now() - started) / 1000).toFixed(1);
+        this.el.status.textContent = `${n} steps in ${s} s (two workers)`;
+        document.body.dataset.sweep = "done";
+      }
+    });
+  }
+
+  /** The curve of the chosen metric over the steps done so far. */
+  draw() {
+    const svg = this.el.chart;
+    svg.replaceChildren();
+    this.el.gaps.replaceChildren();
+    if (!this.sweep) return;
+    const { param, plan, points, base } = this.sweep;
+    const metric = api.METRICS[this.el.metric.value];
+    const xs = plan.values.map((v) => api.paramToUi(param, v));
+    const ys = points.map((p) => (p?.metrics ? metric.value(p.metrics) : null));
+    const known = ys.filter((y) => y !== null && Number.isFinite(y));
+    let [x0, x1] = [Math.min(...xs, base), Math.max(...xs, base)];
+    if (x0 === x1) [x0, x1] = [x0 - 1, x1 + 1];
+    let [y0, y1] = known.length ? [Math.min(...known), Math.max(...known)] : [0, 1];
+    if (y0 === y1) [y0, y1] = [y0 - 1, y1 + 1];
+    const pad = (y1 - y0) * 0.08;
+    [y0, y1] = [y0 - pad, y1 + pad];
+    const X = (x) => PAD.left + ((x - x0) / (x1 - x0)) * (W - PAD.left - PAD.right);
+    const Y = (y) => H - PAD.bottom - ((y - y0) / (y1 - y0)) * (H - PAD.top - PAD.bottom);
+    const axis = { stroke: "#5b5b60", "stroke-width": 1 };
+    svgEl(
+      "path",
+      { d: `M${PAD.left} ${PAD.top}V${H - PAD.bottom}H${W - PAD.right}`, fill: "none", ...axis },
+      svg,
+    );
+    for (const t of ticks(x0, x1)) {
+      svgEl("path", { d: `M${X(t)} ${H - PAD.bottom}v5`, ...axis }, svg);
+      svgEl(
+        "text",
+        { x: X(t), y: H - PAD.bottom + 18, "font-size": 13, "text-anchor": "middle" },
+        svg,
+      ).textContent = num(t);
+    }
+    for (const t of ticks(y0, y1)) {
+      svgEl("path", { d: `M${PAD.left - 5} ${Y(t)}h5`, ...axis }, svg);
+      svgEl(
+        "text",
+        { x: PAD.left - 8, y: Y(t) + 4, "font-size": 13, "text-anchor": "end" },
+        svg,
+      ).textContent = num(t);
+    }
+    svgEl(
+      "text",
+      { x: (PAD.left + W - PAD.right) / 2, y: H - 6, "font-size": 13, "text-anchor": "middle" },
+      svg,
+    ).textContent = param.angle ? `${param.name} (°)` : param.name;
+    svgEl("text", { x: PAD.left + 4, y: PAD.top + 12, "font-size": 13 }, svg).textContent =
+      metric.label;
+    // The current design's value.
+    svgEl(
+      "path",
+      {
+        d: `M${X(base)} ${PAD.top}V${H - PAD.bottom}`,
+        stroke: "#d55e00",
+        "stroke-dasharray": "5 4",
+        "data-base": base,
+      },
+      svg,
+    );
+    svgEl(
+      "text",
+      { x: X(base) + 4, y: H - PAD.bottom - 6, "font-size": 12, fill: "#a04000" },
+      svg,
+    ).textContent = "current";
+    // The curve, broken at every gap or undefined value.
+    let run = [];
+    const flush = () => {
+      if (run.length > 1)
+        svgEl(
+          "polyline",
+          { points: run.join(" "), fill: "none", stroke: "#0072b2", "stroke-width": 2 },
+          svg,
+        );
+      run = [];
+    };
+    xs.forEach((x, k) => {
+      const y = ys[k];
+      if (y === null || !Number.isFinite(y)) flush();
+      else run.push(`${X(x).toFixed(1)},${Y(y).toFixed(1)}`);
+    });
+    flush();
+    let drawn = 0;
+    let gaps = 0;
+    xs.forEach((x, k) => {
+      const p = points[k];
+      if (!p) return;
+      if (p.gap) {
+        gaps += 1;
+        const g = svgEl(
+          "path",
+          {
+            d: `M${X(x) - 5} ${H - PAD.bottom - 5}l10 10m0 -10l-10 10`,
+            stroke: "#c0152a",
+            "stroke-width": 2,
+            "data-gap": k,
+          },
+          svg,
+        );
+        svgEl("title", {}, g).textContent = `${param.name} = ${num(x)}: ${p.gap.reason}`;
+        const li = document.createElement("li");
+        li.textContent = `gap at ${param.name} = ${num(x)}: ${p.gap.reason}`;
+        this.el.gaps.append(li);
+        return;
+      }
+      const y = ys[k];
+      if (y === null || !Number.isFinite(y)) return;
+      drawn += 1;
+      const c = svgEl(
+        "circle",
+        {
+          cx: X(x),
+          cy: Y(y),
+          r: 6,
+          fill: "#0072b2",
+          tabindex: 0,
+          role: "button",
+          class: "sweep-point",
+          "data-index": k,
+          "aria-label": `load the design at ${param.name} = ${num(x)} (${metric.label} ${num(y)})`,
+        },
+        svg,
+      );
+      svgEl("title", {}, c).textContent =
+        `${param.name} = ${num(x)}: ${metric.label} ${num(y)} — click to load`;
+      const load = () => this.load(k);
+      c.addEventListener("click", load);
+      c.addEventListener("keydown", (e) => {
+        if (e.key === "Enter" || e.key === " ") load();
+      });
+    });
+    svg.dataset.points = String(drawn);
+    svg.dataset.gaps = String(gaps);
+  }
+
+  load(k) {
+    const p = this.sweep.points[k];
+    if (!p?.design) return;
+    this.app.loadDesign(p.design, p.limits);
+    this.el.status.textContent = `loaded the design at ${this.sweep.param.name} = ${num(api.paramToUi(this.sweep.param, p.value))}`;
+    document.body.dataset.sweepLoaded = String(k);
+  }
+}
