@@ -3,8 +3,9 @@
 // the design panel and the 3D view in sight together, and the final state equal to a fresh
 // load of the same design. Timings are measured and printed, never asserted.
 import assert from "node:assert/strict";
+import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { openPage, pause, setup } from "./harness.mjs";
+import { openPage, pause, screenshots, setup } from "./harness.mjs";
 
 let env;
 before(async () => {
@@ -216,5 +217,107 @@ test("1920×1080: the design panel and the 3D workspace are in sight together", 
   await page.click("#tab-workspace");
   assert.equal(await page.$eval("#space-box", (b) => b.parentElement.id), "pane-space");
   assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("Compare: three preset rows whose torsion ranges are the 3D workspace's; a sweep's curve, its gap, a click loads the point's design", async () => {
+  const { page, problems, context } = await openPage(env, {
+    query: "?play=0&tab=compare",
+    viewport: { width: 1366, height: 768 },
+  });
+  await page.waitForSelector("body[data-compare='done']", { timeout: 120000 });
+  const rows = await page.$$eval("#compare-table tbody tr", (rs) =>
+    rs.map((r) => ({ name: r.dataset.design, torsion: JSON.parse(r.dataset.torsion) })),
+  );
+  assert.deepEqual(
+    rows.map((r) => r.name),
+    ["parallel-actuators", "parallel-axes", "orthogonal-axes"],
+  );
+  // Each preset's range in the table is the one the workspace view shows for it.
+  const guiSelect = page
+    .locator(".lil-gui .lil-controller", { has: page.locator(".lil-name", { hasText: "design" }) })
+    .locator("select")
+    .first();
+  for (const row of rows) {
+    await page.click("#tab-design");
+    if ((await guiSelect.inputValue()) !== row.name) {
+      await guiSelect.selectOption(row.name);
+      await page.waitForFunction(() => document.body.dataset.workspace !== "done");
+    }
+    await done(page);
+    const shown = JSON.parse(await page.getAttribute("#joint-ranges", "data-ranges"));
+    assert.deepEqual(shown.torsion, row.torsion, row.name);
+  }
+  await guiSelect.selectOption("parallel-actuators");
+  await done(page);
+  // The overlaid cross-sections: one outline per design.
+  await page.click("#tab-compare");
+  assert.equal(await page.locator("#compare-overlay polygon").count(), 3);
+  // A sweep of the pivots' c from -1 to -3: a curve, and the last steps are gaps (legs that
+  // cannot reach home), with their reason.
+  await page.selectOption("#sweep-param", "c");
+  await page.fill("#sweep-from", "-1");
+  await page.fill("#sweep-to", "-3");
+  await page.fill("#sweep-steps", "5");
+  await page.selectOption("#sweep-metric", "torsionRange");
+  await page.click("#sweep-run");
+  await page.waitForSelector("body[data-sweep='done']", { timeout: 120000 });
+  assert.ok(Number(await page.getAttribute("#sweep-chart", "data-points")) >= 2);
+  assert.equal((await page.locator("#sweep-chart polyline").count()) >= 1, true);
+  assert.ok(Number(await page.getAttribute("#sweep-chart", "data-gaps")) >= 1);
+  assert.match(await page.textContent("#sweep-gaps"), /gap at c = -3(\.00)?: legs\[0\]/);
+  // Clicking the second point (c = -1.5) loads that design: custom, both pivots at z = -1.5.
+  await page.click("#sweep-chart .sweep-point[data-index='1']");
+  await page.waitForFunction(() => document.body.dataset.sweepLoaded === "1");
+  await done(page);
+  await page.click("#tab-design");
+  assert.equal(await guiSelect.inputValue(), "custom");
+  await page.click(".lil-gui .lil-title:has-text('Custom design')");
+  const z = (leg) =>
+    page
+      .locator(".lil-gui .lil-controller", {
+        has: page.locator(".lil-name", { hasText: `A${leg}.z` }),
+      })
+      .locator("input")
+      .inputValue();
+  assert.equal(Number(await z(1)), -1.5);
+  assert.equal(Number(await z(2)), -1.5);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("Compare at every size: 390×844 touch, 1366×768, 1920×1080 and a 640×520 iframe", async () => {
+  const sizes = {
+    phone: { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true },
+    laptop: { viewport: { width: 1366, height: 768 } },
+    projector: { viewport: { width: 1920, height: 1080 } },
+  };
+  for (const [name, options] of Object.entries(sizes)) {
+    const context = await env.browser.newContext(options);
+    const page = await context.newPage();
+    const problems = [];
+    page.on("console", (m) => m.type() === "error" && problems.push(m.text()));
+    await page.goto(`${env.url}?play=0&tab=compare`);
+    await page.waitForSelector("body[data-compare='done']", { timeout: 120000 });
+    const wide = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(wide <= options.viewport.width, `${name}: the page is ${wide} px wide`);
+    await page.locator("#pane-compare").scrollIntoViewIfNeeded();
+    await page.screenshot({ path: join(screenshots, `explore-compare-${name}.png`), scale: "css" });
+    assert.deepEqual(problems, []);
+    await context.close();
+  }
+  const context = await env.browser.newContext({ viewport: { width: 700, height: 560 } });
+  const page = await context.newPage();
+  await page.setContent(
+    `<iframe id="f" src="${env.url}?embed=1&tab=compare&play=0" width="640" height="520"></iframe>`,
+  );
+  const frame = await (await page.$("#f")).contentFrame();
+  await frame.waitForSelector("body[data-compare='done']", { timeout: 120000 });
+  const m = await frame.evaluate(() => ({
+    sw: document.documentElement.scrollWidth,
+    cw: document.documentElement.clientWidth,
+  }));
+  assert.ok(m.sw <= m.cw, `the frame scrolls sideways: ${JSON.stringify(m)}`);
+  await page.screenshot({ path: join(screenshots, "explore-compare-iframe.png") });
   await context.close();
 });

@@ -19,7 +19,7 @@ export const VIEWPORTS = {
   laptop: { viewport: { width: 1366, height: 768 } },
   projector: { viewport: { width: 1920, height: 1080 } },
 };
-const TABS = ["polar", "workspace", "joints", "design", "swim"];
+const TABS = ["polar", "workspace", "joints", "design", "swim", "compare"];
 const numbers = (s) => s.split(",").map(Number);
 
 let env;

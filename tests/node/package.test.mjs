@@ -36,6 +36,12 @@ const covered = new Set([
   // loci.test
   "singularLoci",
   "kneeConeAxes",
+  // explore.test
+  "exploreCatalog",
+  "designMetrics",
+  "sweepPlan",
+  "sweepPoint",
+  "optimizeDesign",
 ]);
 
 test("every export of the package is covered by a test", () => {

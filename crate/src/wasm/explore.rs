@@ -20,6 +20,11 @@ export interface SweepSpec { param: string; from: number; to: number; steps: num
 export interface OptimizeSpec { bounds: { param: string; min: number; max: number }[]; goal: string; starts?: number; maxEvaluations?: number; tolerance?: number }
 /** The best point after the start points (iteration 0) or an iteration. */
 export interface OptimizeStep { iteration: number; values: number[]; metric: number | null; step: number; evaluations: number }
+/** What `optimizeDesign` found: the bounded parameters' values, the goal there, the design. */
+export interface OptimizeResult {
+  values: number[]; metric: number | null; design: DesignSpec | null; limits: Limits | null;
+  metrics: DesignMetrics | null; evaluations: number; iterations: number; stoppedBy: string; method: string;
+}
 /** One design's measures (radians; volumes in rad³ and deg³). */
 export interface DesignMetrics {
   torsionRange: [number, number] | null; torsionSpan: number; volume: number; volumeDeg3: number;
@@ -186,7 +191,7 @@ struct Found {
 /// `maxEvaluations` designs could exceed the work budget. `onStep`, when given, is called with
 /// the best point after the start points and after every iteration; returning `false` stops
 /// the search (the result is then `null`), and an error it throws stops it and is rethrown.
-#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "any")]
+#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimizeResult | null")]
 pub fn optimize_design(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,

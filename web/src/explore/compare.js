@@ -195,10 +195,13 @@ export class ComparePanel {
     for (let ring = every; ring <= r; ring += every)
       svgEl("circle", { cx: 180, cy: 180, r: ring * s, fill: "none", stroke: "#dedad2" }, svg);
     svgEl("path", { d: "M20 180H340M180 20V340", stroke: "#b9b2a5" }, svg);
-    svgEl("text", { x: 344, y: 176, "font-size": 12, "text-anchor": "end" }, svg).textContent =
-      `${r}°`;
-    svgEl("text", { x: 180, y: 14, "font-size": 13, "text-anchor": "middle" }, svg).textContent =
-      `torsion ψ = ${num(torsion)}°`;
+    // Labels of at least 12 px on screen, however small the drawing.
+    const k = Math.max(1, 360 / (svg.getBoundingClientRect().width || 360));
+    const label = (x, y, anchor, text) => {
+      svgEl("text", { x, y, "font-size": 12 * k, "text-anchor": anchor }, svg).textContent = text;
+    };
+    label(344, 176, "end", `${r}°`);
+    label(180, 4 + 12 * k, "middle", `torsion ψ = ${num(torsion)}°`);
     sections.forEach((points, k) => {
       const color = SERIES[k % SERIES.length];
       const item = document.createElement("span");

@@ -6,7 +6,6 @@
 import * as api from "./api.js";
 import { num, svgEl, ticks } from "./chart.js";
 
-const W = 640;
 const H = 300;
 const PAD = { left: 64, right: 16, top: 16, bottom: 44 };
 
@@ -50,7 +49,7 @@ export class SweepPanel {
           <progress id="sweep-progress" max="1" value="0"></progress>
           <span id="sweep-status" role="status"></span>
         </div>
-        <svg id="sweep-chart" class="sweep-chart" viewBox="0 0 ${W} ${H}" role="img"
+        <svg id="sweep-chart" class="sweep-chart" viewBox="0 0 640 ${H}" role="img"
           aria-label="The chosen metric against the swept parameter"></svg>
         <ul id="sweep-gaps" class="sweep-gaps"></ul>
         <p class="explain">Each step is the current design and limits with one parameter
@@ -170,6 +169,9 @@ export class SweepPanel {
   draw() {
     const svg = this.el.chart;
     svg.replaceChildren();
+    // As wide as drawn (so its 13-unit labels are 13 px on every screen).
+    const W = Math.max(320, Math.round(svg.getBoundingClientRect().width) || 640);
+    svg.setAttribute("viewBox", `0 0 ${W} ${H}`);
     this.el.gaps.replaceChildren();
     if (!this.sweep) return;
     const { param, plan, points, base } = this.sweep;
