@@ -266,6 +266,20 @@ test("Compare: three preset rows whose torsion ranges are the 3D workspace's; a 
   assert.equal((await page.locator("#sweep-chart polyline").count()) >= 1, true);
   assert.ok(Number(await page.getAttribute("#sweep-chart", "data-gaps")) >= 1);
   assert.match(await page.textContent("#sweep-gaps"), /gap at c = -3(\.00)?: legs\[0\]/);
+  const curve = await page.getAttribute("#sweep-chart", "data-points");
+  // A long sweep stops at once when cancelled: no step arrives afterwards.
+  await page.fill("#sweep-steps", "101");
+  await page.click("#sweep-run");
+  await page.click("#sweep-cancel");
+  assert.equal(await page.textContent("#sweep-status"), "cancelled");
+  const stopped = await page.getAttribute("#sweep-chart", "data-points");
+  await page.waitForTimeout(600);
+  assert.equal(await page.getAttribute("#sweep-chart", "data-points"), stopped);
+  assert.ok(Number(stopped) < 101);
+  await page.fill("#sweep-steps", "5");
+  await page.click("#sweep-run");
+  await page.waitForSelector("body[data-sweep='done']", { timeout: 120000 });
+  assert.equal(await page.getAttribute("#sweep-chart", "data-points"), curve);
   // Clicking the second point (c = -1.5) loads that design: custom, both pivots at z = -1.5.
   await page.click("#sweep-chart .sweep-point[data-index='1']");
   await page.waitForFunction(() => document.body.dataset.sweepLoaded === "1");

@@ -117,7 +117,6 @@ export class ComparePanel {
     progress.value = 0;
     document.body.dataset.compare = "running";
     this.drawOverlay();
-    this.pool.running = true;
     // One design per worker call, the designs shared between the two workers.
     const messages = [0, 1]
       .map((w) => designs.filter((_, k) => k % 2 === w))
@@ -137,11 +136,9 @@ export class ComparePanel {
         progress.value = n / designs.length;
         status.textContent = `${n} of ${designs.length} designs`;
       } else if (data.type === "error") {
-        this.pool.running = false;
         status.textContent = `failed: ${data.message}`;
         document.body.dataset.compare = "failed";
       } else if (data.finished) {
-        this.pool.running = false;
         const s = ((performance.now() - started) / 1000).toFixed(1);
         status.textContent = `${designs.length} designs in ${s} s`;
         document.body.dataset.compare = "done";

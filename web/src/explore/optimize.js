@@ -71,7 +71,6 @@ export class OptimizePanel {
 
   stop(why) {
     this.pool.cancel();
-    this.pool.running = false;
     this.el.cancel.disabled = true;
     this.el.status.textContent = why;
   }
@@ -96,7 +95,6 @@ export class OptimizePanel {
     this.el.cancel.disabled = false;
     this.el.status.textContent = "measuring the start points…";
     document.body.dataset.optimize = "running";
-    this.pool.running = true;
     const message = {
       type: "optimize",
       design: kin.design,
@@ -114,7 +112,6 @@ export class OptimizePanel {
         this.stop(`Rejected: ${data.message}`);
         document.body.dataset.optimize = "failed";
       } else if (data.finished) {
-        this.pool.running = false;
         this.el.cancel.disabled = true;
         document.body.dataset.optimize = "done";
       }

@@ -101,7 +101,7 @@ export class SweepPanel {
 
   cancel(why) {
     this.pool.cancel();
-    this.pool.running = false;
+    document.body.dataset.sweep = "cancelled";
     this.el.cancel.disabled = true;
     this.el.status.textContent = why;
   }
@@ -142,7 +142,6 @@ export class SweepPanel {
     this.el.status.textContent = `0 of ${n} steps`;
     this.el.progress.value = 0;
     document.body.dataset.sweep = "running";
-    this.pool.running = true;
     const started = performance.now();
     this.draw();
     this.pool.run(messages, (data) => {
@@ -156,7 +155,6 @@ export class SweepPanel {
         this.cancel(`failed: ${data.message}`);
         document.body.dataset.sweep = "failed";
       } else if (data.finished) {
-        this.pool.running = false;
         this.el.cancel.disabled = true;
         const s = ((performance.now() - started) / 1000).toFixed(1);
         this.el.status.textContent = `${n} steps in ${s} s (two workers)`;
