@@ -3,7 +3,11 @@
 // deg³, percent). Used by the exploration worker (worker.js) and the views.
 
 import init, * as wasm from "vertebra-wasm";
-import { toDeg, toRad } from "../kinematics.js";
+
+// Degrees at the edges, as kinematics.js converts them (not imported: that module brings
+// three.js, which the exploration worker does not need).
+const toDeg = (rad) => (rad * 180) / Math.PI;
+const toRad = (deg) => (deg * Math.PI) / 180;
 
 let ready = null;
 /** Instantiates the wasm module once (in the page it is already; in a worker, here). */
