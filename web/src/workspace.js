@@ -63,14 +63,13 @@ export class WorkspacePanel {
    * resolution (live.js), in the worker; a running request is cancelled. `live` marks a change
    * still being dragged; a finished change whose state is already requested is not recomputed.
    */
-  compute({ live = false, reframe = false } = {}) {
+  compute({ live = false } = {}) {
     const { kin } = this.app;
     const key = JSON.stringify([kin.design, kin.limits]);
-    if (!live && key === this.key && !reframe) return;
+    if (!live && key === this.key) return;
     this.key = key;
     this.request += 1;
     this.full = false;
-    this.reframe ||= reframe;
     this.requestedAt = { [this.request]: performance.now() };
     this.params = { design: kin.presetName, designSpec: kin.design, limits: kin.limitsUi() };
     // The link that reopens the page in its state at export time (share/index.js).
@@ -142,10 +141,7 @@ export class WorkspacePanel {
     if (!shown || !this.view.visible) return;
     if (shown === this.shown && !changed) return;
     this.shown = shown;
-    this.view.setMesh(shown.mesh, changed || this.reframe, surface, {
-      live: shown.quality !== "full",
-    });
-    this.reframe = false;
+    this.view.setMesh(shown.mesh, changed, surface, { live: shown.quality !== "full" });
     this.view.canvas.dataset.mesh = JSON.stringify({
       surface,
       quality: shown.quality,
