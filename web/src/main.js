@@ -2,6 +2,7 @@
 // Bootstraps the page: loads the wasm core, builds the views, wires the controls.
 
 import { setupDesignPanel } from "./design.js";
+import { setupExplore } from "./explore/index.js";
 import { setupFigures } from "./figures.js";
 import { loadKinematics } from "./kinematics.js";
 import { Player } from "./player.js";
@@ -75,7 +76,7 @@ async function start() {
   const plots = setupPlots(app);
   const workspace = new WorkspacePanel(app);
   setupDesignPanel(app, {
-    // While a value is dragged: the pose and the current slice (≈ 1 ms) follow live.
+    // While a value is dragged: the pose, the current slice (≈ 1 ms) and the workspace follow.
     onLive(kind) {
       if (kind === "design") {
         app.workspaceResult = null;
@@ -85,8 +86,10 @@ async function start() {
         pose.refresh();
       }
       plots.update(true);
+      // The 3D workspace and joint space follow: a coarse preview, then the paper's resolution.
+      workspace.compute({ live: true });
     },
-    // When the change is finished: the full workspace, in the worker.
+    // When the change is finished: the full workspace, unless already requested for it.
     onFinish: () => workspace.compute(),
   });
   workspace.compute();
@@ -95,6 +98,8 @@ async function start() {
   player.onStart.push(() => app.swim?.pause());
   app.swim.onStart = () => player.stop();
   setupFigures(app, $("figures"));
+  // The Compare tab: the designs side by side, a sweep, the search (web/src/explore/).
+  await setupExplore(app);
   // The rest of the URL state: pose, solution, tab, plot options; "Copy link".
   share.attach(app);
 
