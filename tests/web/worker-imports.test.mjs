@@ -1,4 +1,4 @@
-// The workspace worker's import graph holds no three.js: the bundler (rolldown, the one Vite
+// The workers' import graphs (workspace, exploration) hold no three.js: the bundler (rolldown, the one Vite
 // builds with) resolves web/src/worker.js and every module it reaches, each bare import left
 // external, and the externals it meets are only the wasm package. The page's own graph does
 // import three (a check that the test sees externals at all).
@@ -42,6 +42,12 @@ test("the worker's import graph has no three.js, only the wasm package", async (
     files.filter((f) => drawing.includes(f)),
     [],
   );
+});
+
+test("the exploration worker's import graph has no three.js either", async () => {
+  const { bare, modules } = await graph("explore/worker.js");
+  assert.deepEqual(bare, ["vertebra-wasm"]);
+  assert.ok(local(modules).includes("explore/worker.js"));
 });
 
 test("the page's import graph does reach three.js (the check sees bare imports)", async () => {

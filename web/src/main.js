@@ -30,6 +30,8 @@ import "./layout.css";
  * @property {(name: string) => void} [setLimitsPreset]
  * @property {() => string} [shareLink]
  * @property {() => object} [shareState]
+ * @property {(designSpec: import("vertebra-wasm").DesignSpec, coreLimits: import("vertebra-wasm").Limits) => void} [loadDesign]
+ *   loads a design and limits from elsewhere (a sweep point, the search's result)
  */
 
 const $ = (id) => document.getElementById(id);

@@ -54,6 +54,8 @@ export class SpaceView {
   /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {
     this.canvas = canvas;
+    /** @type {(() => void) | undefined} called after each frame is drawn (tests, labels) */
+    this.onRender = undefined;
     const viewport = createViewport(canvas, {
       background: 0xf4f2ee,
       camera: [40, 0.5, 5000],

@@ -1,3 +1,4 @@
+// @ts-check
 // The page's one door to the core's explorations (crate::explore through the wasm exports of
 // crate/src/wasm/explore.rs): the calls, and the conversions to what the page shows (degrees,
 // deg³, percent). Used by the exploration worker (worker.js) and the views.

@@ -1,3 +1,4 @@
+// @ts-check
 // Small SVG drawing helpers for the Compare tab: elements, a nice tick step, number text.
 
 const NS = "http://www.w3.org/2000/svg";

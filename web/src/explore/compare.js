@@ -1,3 +1,4 @@
+// @ts-check
 // The comparison (issue 14 item 2): the paper's three designs, and the current design when it
 // is a custom one, measured under the current limits in a worker (a row each as soon as it is
 // done), as a table; and their cross-sections at a chosen torsion drawn over each other.
@@ -112,7 +113,9 @@ export class ComparePanel {
     this.rows = [];
     this.table.replaceChildren();
     const status = document.getElementById("compare-status");
-    const progress = document.getElementById("compare-progress");
+    const progress = /** @type {HTMLProgressElement} */ (
+      document.getElementById("compare-progress")
+    );
     status.textContent = `measuring ${designs.length} designs…`;
     progress.value = 0;
     document.body.dataset.compare = "running";

@@ -1,3 +1,4 @@
+// @ts-check
 // The Compare tab (issue 14 items 2–4): the designs side by side with their cross-sections,
 // a sweep of one parameter, and the search for a better design. Its jobs run in workers
 // (two for the comparison and the sweep), cancellable, with progress.

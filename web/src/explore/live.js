@@ -1,3 +1,4 @@
+// @ts-check
 // Live exploration (issue 14 item 1): what the worker computes for each change of the design
 // or limits, and where the 3D view goes while the "Design & limits" tab is open.
 

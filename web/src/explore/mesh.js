@@ -1,3 +1,4 @@
+// @ts-check
 // Mesh helpers for the live workspace: vertex normals computed in the worker (so the page does
 // not run three.js's computeVertexNormals on the main thread) and a mesh's summary for tests.
 

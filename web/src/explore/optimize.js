@@ -1,3 +1,4 @@
+// @ts-check
 // The search (issue 14 item 4): the design within bounds the reader sets that maximises a
 // goal (the core's start points then compass search, `vertebra optimize`), in a worker with
 // its progress after every iteration, cancellable; the design found, its metric, how it was

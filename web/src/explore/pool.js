@@ -1,3 +1,4 @@
+// @ts-check
 // Workers for the explorations: a job is split over `size` workers (two for sweeps), its
 // messages go to one handler, and cancelling a job still running terminates its workers at
 // once (a wasm call cannot be interrupted otherwise); fresh workers take the next job.

@@ -1,3 +1,4 @@
+// @ts-check
 // The sweep (issue 14 item 3): one design or limit parameter across a range, every step's
 // design measured in one of two workers; the chosen metric as a curve, the current design
 // marked, steps whose design cannot be built shown as gaps with their reason; a click on a

@@ -1,3 +1,4 @@
+// @ts-check
 // The explorations' worker: one design per call (a row of the comparison, a step of a sweep),
 // each posted at once; the search whole, its progress posted after every iteration. The page
 // cancels a job by terminating the worker (pool.js). Messages in: {type: "metrics", id,
