@@ -120,12 +120,7 @@ impl CliError {
         if let Some(e) = CliError::from_budget(flag, err) {
             return e;
         }
-        let text = err.to_string();
-        let message = text
-            .strip_prefix(err.field())
-            .and_then(|m| m.strip_prefix(": "))
-            .unwrap_or(&text);
-        CliError::new(flag, message)
+        CliError::new(flag, err.reason())
     }
 
     /// A clap parse error as one line: the flag it is about, then clap's reason (usage and

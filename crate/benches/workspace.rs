@@ -7,11 +7,11 @@
 mod native {
     use criterion::{criterion_group, Criterion};
     use std::hint::black_box;
-    use vertebra::workspace::MapOptions;
-    use vertebra::{
-        compute_slice, compute_workspace, joint_surface, torsion_map, workspace_surface, Design,
-        Limits, WorkspaceOptions,
+    use vertebra::workspace::{
+        compute_slice, compute_workspace, joint_surface, torsion_map, workspace_surface,
+        MapOptions, WorkspaceOptions,
     };
+    use vertebra::{Design, Limits};
 
     fn bench(c: &mut Criterion) {
         let design = Design::default();

@@ -21,7 +21,8 @@
 //! assert!(e.to_string().contains("over the budget"));
 //! ```
 
-use crate::error::VertebraError;
+pub use crate::error::number;
+use crate::error::{finite, VertebraError};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -236,24 +237,6 @@ impl Range {
     }
 }
 
-/// A number as messages print it: shortest round-trip form, with an exponent when tiny or
-/// huge (`5.73e-8`, not `0.0000000573`).
-///
-/// ```
-/// use vertebra::budget::number;
-/// assert_eq!(number(5.73e-8), "5.73e-8");
-/// assert_eq!(number(0.00573), "0.00573");
-/// assert_eq!(number(-180.0), "-180");
-/// ```
-pub fn number(x: f64) -> String {
-    let a = x.abs();
-    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
-
 /// `x` rounded to 4 significant digits, up or down.
 fn round4(x: f64, up: bool) -> f64 {
     if x == 0.0 || !x.is_finite() {
@@ -301,6 +284,19 @@ pub const MAX_WORK_TEXT: &str = "in [1, 1e12]";
 /// Finds a field's range in a table.
 pub(crate) fn find(table: &'static [Range], field: &str) -> Option<&'static Range> {
     table.iter().find(|r| r.field == field)
+}
+
+/// Checks a value against its entry in a table of ranges ([`Range`]), or that it is finite
+/// when the table has none.
+pub(crate) fn in_table(
+    table: &'static [Range],
+    field: &str,
+    value: f64,
+) -> Result<f64, VertebraError> {
+    match find(table, field) {
+        Some(r) => r.check(value),
+        None => finite(field, value),
+    }
 }
 
 /// 2π, for tables.

@@ -3,10 +3,11 @@
 //! reported by name.
 
 use crate::design::Design;
+use crate::leg::{leg3_row_trig, normalized_det, JointTrig, LegState};
 use crate::limits::Limits;
 use crate::orientation::{Rotation, Vec3};
-pub use crate::segment::segment_distance_sq;
-pub use crate::violations::{Constraint, Violations};
+use crate::segment::segment_distance_sq;
+use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
 /// What the check needs of a design and its limits, precomputed once (the cosine of the cone,
@@ -34,68 +35,6 @@ struct LegScales {
     /// 1 / (2 L_i) and L_i² − ρ_i²: k = (|d|² + L_i² − ρ_i²) / (2 L_i) of the leg's inverse.
     inv_2l: f64,
     l2_minus_rho2: f64,
-}
-
-/// The state of legs 1 and 2 at one pose: B_i, C_i and the derived vectors of the paper's
-/// Jacobian section (l_i = B_i − A_i, r_i = C_i − B_i, p_i = C_i − O).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LegState {
-    /// B_i, the knee.
-    pub knee: Vec3,
-    /// C_i, the platform point.
-    pub tip: Vec3,
-    /// l_i = B_i − A_i.
-    pub l: Vec3,
-    /// r_i = C_i − B_i.
-    pub r: Vec3,
-}
-
-impl LegState {
-    const ZERO: LegState = LegState {
-        knee: Vec3::new(0.0, 0.0, 0.0),
-        tip: Vec3::new(0.0, 0.0, 0.0),
-        l: Vec3::new(0.0, 0.0, 0.0),
-        r: Vec3::new(0.0, 0.0, 0.0),
-    };
-}
-
-/// B_i and C_i of both legs at orientation `r` with joints `theta` (the paper's Eq. (2)).
-///
-/// ```
-/// let d = vertebra::Design::default();
-/// let s = vertebra::constraints::leg_states(&d, &d.home_rotation(), d.home_theta());
-/// assert!((s[0].r - nalgebra::Vector3::z()).norm() < 1e-12); // rods vertical at home
-/// ```
-#[inline]
-pub fn leg_states(design: &Design, r: &Rotation, theta: [f64; 3]) -> [LegState; 2] {
-    let state = |i: usize| {
-        let knee = design.knee(i, theta[i]);
-        let tip = design.platform_point(i, r);
-        LegState {
-            knee,
-            tip,
-            l: knee - design.legs()[i].pivot,
-            r: tip - knee,
-        }
-    };
-    [state(0), state(1)]
-}
-
-/// w = x'' × y' = (cos yaw sin pitch, sin yaw sin pitch, cos pitch): leg 3's row of A
-/// (docs/design.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
-#[inline]
-pub(crate) fn leg3_row(r: &Rotation, yaw: f64) -> (Vec3, f64) {
-    let (sy, cy) = yaw.sin_cos();
-    leg3_row_trig(r.matrix(), cy, sy)
-}
-
-/// [`leg3_row`] from cos and sin of yaw.
-#[inline]
-pub(crate) fn leg3_row_trig(m: &Matrix3<f64>, cy: f64, sy: f64) -> (Vec3, f64) {
-    let sp = -m[(2, 0)];
-    // x'' = (cy cp, sy cp, −sp), so cp = cy R00 + sy R10 keeps its sign beyond |pitch| = π/2.
-    let cp = cy * m[(0, 0)] + sy * m[(1, 0)];
-    (Vec3::new(cy * sp, sy * sp, cp), cp)
 }
 
 impl PoseChecker {
@@ -158,12 +97,12 @@ impl PoseChecker {
     /// ```
     pub fn check(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
         let joints = JointTrig::from_theta(theta);
-        let states = leg_states_trig(&self.design, r.matrix(), &joints);
+        let states = self.design.leg_states_trig(r.matrix(), &joints);
         let mut v = Violations::EMPTY;
         for (i, s) in states.iter().enumerate() {
             let rho = self.design.legs()[i].rod_length;
             let closes = (s.r.norm() - rho).abs() <= 1e-7 * rho.max(1.0);
-            v = v.with_if(UNREACHABLE[i], !closes);
+            v = v.with_if(LEG[i].unreachable, !closes);
         }
         if !v.is_empty() {
             return v;
@@ -188,7 +127,7 @@ impl PoseChecker {
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
-            slacks: [f64::NAN; 13],
+            slacks: [f64::NAN; Constraint::ALL.len()],
         };
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
         for (i, s) in states.iter().enumerate() {
@@ -202,12 +141,12 @@ impl PoseChecker {
                 - self.cos_cone;
             let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
             let base = joints.sin[i] + k.base_over_l;
-            let [c_mode, c_cone_b, c_cone_c, c_base] = PER_LEG[i];
+            let c = &LEG[i];
             let checks = [
-                (c_mode, mode > WORKING_MODE_EPS, mode),
-                (c_cone_b, cone_b >= 0.0, cone_b),
-                (c_cone_c, cone_c >= 0.0, cone_c),
-                (c_base, base >= 0.0, base),
+                (c.working_mode, mode > WORKING_MODE_EPS, mode),
+                (c.cone_b, cone_b >= 0.0, cone_b),
+                (c.cone_c, cone_c >= 0.0, cone_c),
+                (c.base, base >= 0.0, base),
             ];
             for (c, ok, slack) in checks {
                 if !out.record::<FULL>(c, ok, slack) {
@@ -223,7 +162,7 @@ impl PoseChecker {
         ) {
             return out;
         }
-        let det = normalized_det(d, states, &w) * d.home_det_a_sign();
+        let det = normalized_det(d.legs(), states, &w) * d.home_det_a_sign();
         if !out.record::<FULL>(Constraint::DetASign, det >= self.margin, det - self.margin) {
             return out;
         }
@@ -262,7 +201,7 @@ impl PoseChecker {
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
-            slacks: [f64::NAN; 13],
+            slacks: [f64::NAN; Constraint::ALL.len()],
         };
         let mut states = [LegState::ZERO; 2];
         for (i, leg) in d.legs().iter().enumerate() {
@@ -278,7 +217,11 @@ impl PoseChecker {
             let q = k * inv_n;
             let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
             let reaches = n > 0.0 && slack >= 0.0;
-            if !out.record::<FULL>(UNREACHABLE[i], reaches, if n > 0.0 { slack } else { -1.0 }) {
+            if !out.record::<FULL>(
+                LEG[i].unreachable,
+                reaches,
+                if n > 0.0 { slack } else { -1.0 },
+            ) {
                 return HomeEvaluation {
                     evaluation: out,
                     joints: None,
@@ -292,14 +235,7 @@ impl PoseChecker {
             let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
             joints.cos[i] = c;
             joints.sin[i] = s;
-            let l = len * (c * leg.crank + s * normal);
-            let knee = leg.pivot + l;
-            states[i] = LegState {
-                knee,
-                tip,
-                l,
-                r: tip - knee,
-            };
+            states[i] = LegState::new(leg.pivot, len * (c * leg.crank + s * normal), tip);
         }
         if !out.violations.is_empty() {
             return HomeEvaluation {
@@ -325,42 +261,32 @@ impl PoseChecker {
 /// mode: the verdict must not depend on the last bit of a libm's sin and cos.
 pub const WORKING_MODE_EPS: f64 = 1e-9;
 
-const UNREACHABLE: [Constraint; 2] = [Constraint::ALL[0], Constraint::ALL[1]];
-/// Working mode, cone at B, cone at C, base, of legs 1 and 2 (their order in [`Constraint::ALL`]).
-const PER_LEG: [[Constraint; 4]; 2] = {
-    let a = Constraint::ALL;
-    [[a[2], a[3], a[4], a[5]], [a[6], a[7], a[8], a[9]]]
-};
-
-/// cos and sin of the three joints θ1, θ2, θ3 (= yaw).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JointTrig {
-    /// cos θ1, cos θ2, cos θ3.
-    pub cos: [f64; 3],
-    /// sin θ1, sin θ2, sin θ3.
-    pub sin: [f64; 3],
+/// The constraints of one RUS leg, by name.
+struct LegConstraints {
+    unreachable: Constraint,
+    working_mode: Constraint,
+    cone_b: Constraint,
+    cone_c: Constraint,
+    base: Constraint,
 }
 
-impl JointTrig {
-    /// The cosines and sines of `theta`.
-    ///
-    /// ```
-    /// let j = vertebra::constraints::JointTrig::from_theta([0.0, 0.5, -1.0]);
-    /// assert!((j.theta()[1] - 0.5).abs() < 1e-15);
-    /// ```
-    pub fn from_theta(theta: [f64; 3]) -> Self {
-        let sc = theta.map(f64::sin_cos);
-        JointTrig {
-            cos: sc.map(|x| x.1),
-            sin: sc.map(|x| x.0),
-        }
-    }
-
-    /// The angles, in (−π, π].
-    pub fn theta(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.sin[i].atan2(self.cos[i]))
-    }
-}
+/// The constraints of legs 1 and 2.
+const LEG: [LegConstraints; 2] = [
+    LegConstraints {
+        unreachable: Constraint::UnreachableLeg1,
+        working_mode: Constraint::WorkingModeLeg1,
+        cone_b: Constraint::ConeB1,
+        cone_c: Constraint::ConeC1,
+        base: Constraint::BaseB1,
+    },
+    LegConstraints {
+        unreachable: Constraint::UnreachableLeg2,
+        working_mode: Constraint::WorkingModeLeg2,
+        cone_b: Constraint::ConeB2,
+        cone_c: Constraint::ConeC2,
+        base: Constraint::BaseB2,
+    },
+];
 
 /// The result of checking one pose: the broken constraints and the margin, the smallest
 /// normalised slack of all constraints (positive inside the workspace, negative outside,
@@ -375,7 +301,7 @@ pub struct Evaluation {
     /// Each constraint's normalised slack by [`Constraint::code`] (NaN where not evaluated):
     /// the workspace search follows the slack of the constraint that stops a ray, smooth where
     /// the minimum has kinks.
-    pub slacks: [f64; 13],
+    pub slacks: [f64; Constraint::ALL.len()],
 }
 
 impl Evaluation {
@@ -398,34 +324,6 @@ pub struct HomeEvaluation {
     pub evaluation: Evaluation,
     /// cos/sin of θ1, θ2 (home working mode) and yaw; `None` when a leg cannot reach.
     pub joints: Option<JointTrig>,
-}
-
-/// B_i and C_i of both legs at orientation `m` with joints given by their cos/sin.
-#[inline]
-pub(crate) fn leg_states_trig(design: &Design, m: &Matrix3<f64>, j: &JointTrig) -> [LegState; 2] {
-    let state = |i: usize| {
-        let leg = &design.legs()[i];
-        let l = leg.crank_length * (j.cos[i] * leg.crank + j.sin[i] * design.crank_normal(i));
-        let knee = leg.pivot + l;
-        let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
-        LegState {
-            knee,
-            tip,
-            l,
-            r: tip - knee,
-        }
-    };
-    [state(0), state(1)]
-}
-
-/// det A / (p_1 ρ_1 p_2 ρ_2) with A's rows p_1 × r_1, p_2 × r_2, w: in [−1, 1], ±1 when A is
-/// isotropic.
-#[inline]
-pub(crate) fn normalized_det(d: &Design, states: &[LegState; 2], w: &Vec3) -> f64 {
-    let [l1, l2] = d.legs();
-    let a1 = states[0].tip.cross(&states[0].r);
-    let a2 = states[1].tip.cross(&states[1].r);
-    a1.dot(&a2.cross(w)) / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
 }
 
 /// Every constraint broken by orientation `r` with joints `theta` (docs/design.md, "Mechanical

@@ -6,103 +6,13 @@
 //! paper's "Kinematics" section).
 
 use crate::closed_form::solve_trig;
-use crate::error::{finite, positive, VertebraError};
+use crate::error::VertebraError;
+use crate::leg::{leg3_row, normalized_det, JointTrig, LegState, RusLeg};
 use crate::orientation::{Rotation, Vec3, YawPitchRoll};
-pub use crate::preset::Preset;
+use crate::preset::Preset;
+use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_4;
-
-/// How far from 1 the norm of a given axis may be, and how far from 0 the dot product of an
-/// axis and its crank direction, before a design is rejected. Within it, directions are
-/// re-normalised (so `0.7071` is accepted for √2/2).
-pub const UNIT_TOLERANCE: f64 = 1e-4;
-
-/// One RUS leg (legs 1 and 2 of the paper's Fig. 5): actuated revolute at `pivot` (A_i) about
-/// `axis` (i_i), crank of `crank_length` (L_i) pointing along `crank` (u_i) at θ_i = 0, rod of
-/// `rod_length` (ρ_i) to the platform point at distance `platform_radius` (p_i) from O.
-///
-/// ```
-/// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
-/// assert_eq!(leg.crank_length, std::f64::consts::FRAC_1_SQRT_2);
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct RusLeg {
-    /// A_i, the actuated joint's centre, fixed frame.
-    pub pivot: Vec3,
-    /// i_i, unit axis of the actuated joint.
-    pub axis: Vec3,
-    /// u_i, unit crank direction at θ_i = 0, perpendicular to `axis`.
-    pub crank: Vec3,
-    /// L_i = |A_i B_i|.
-    pub crank_length: f64,
-    /// ρ_i = |B_i C_i|.
-    pub rod_length: f64,
-    /// p_i = |O C_i|.
-    pub platform_radius: f64,
-}
-
-impl RusLeg {
-    /// v_i = i_i × u_i: with u_i the crank turns in the plane (u_i, v_i).
-    ///
-    /// ```
-    /// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
-    /// assert_eq!(leg.crank_normal(), nalgebra::Vector3::z());
-    /// ```
-    #[inline]
-    pub fn crank_normal(&self) -> Vec3 {
-        self.axis.cross(&self.crank)
-    }
-
-    /// B_i(θ_i) = A_i + L_i (cos θ_i u_i + sin θ_i v_i) (docs/design.md; the paper's B_1, B_2 of the
-    /// "Direct and inverse kinematic models" section for the parallel-actuators design).
-    ///
-    /// ```
-    /// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
-    /// let b = leg.knee(0.0);
-    /// assert!((b - nalgebra::Vector3::new(0.5f64.sqrt(), 0.5f64.sqrt(), -1.0)).norm() < 1e-15);
-    /// ```
-    #[inline]
-    pub fn knee(&self, theta: f64) -> Vec3 {
-        let (s, c) = theta.sin_cos();
-        self.pivot + self.crank_length * (c * self.crank + s * self.crank_normal())
-    }
-
-    fn validated(mut self) -> Result<Self, VertebraError> {
-        for (name, v) in [
-            ("pivot", self.pivot),
-            ("axis", self.axis),
-            ("crank", self.crank),
-        ] {
-            for (k, x) in v.iter().enumerate() {
-                finite(&format!("{name}[{k}]"), *x)?;
-            }
-        }
-        for (name, v) in [("axis", self.axis), ("crank", self.crank)] {
-            let norm = v.norm();
-            if (norm - 1.0).abs() > UNIT_TOLERANCE {
-                return Err(VertebraError::NotUnit {
-                    field: name.into(),
-                    norm,
-                });
-            }
-        }
-        let dot = self.axis.dot(&self.crank);
-        if dot.abs() > UNIT_TOLERANCE {
-            return Err(VertebraError::NotPerpendicular {
-                field: "crank".into(),
-                other: "axis",
-                dot,
-            });
-        }
-        positive("crankLength", self.crank_length)?;
-        positive("rodLength", self.rod_length)?;
-        positive("platformRadius", self.platform_radius)?;
-        self.axis = self.axis.normalize();
-        self.crank = (self.crank - self.axis * self.axis.dot(&self.crank)).normalize();
-        Ok(self)
-    }
-}
 
 /// The serialisable form of a [`Design`]: what a design file holds. Deserialising a [`Design`]
 /// goes through it and validates.
@@ -164,7 +74,7 @@ impl Design {
     }
 
     /// Validates a custom design: finite numbers, unit axes and cranks with u_i ⊥ i_i (within
-    /// [`UNIT_TOLERANCE`], then re-normalised), positive lengths, and a home pose that both legs
+    /// [`crate::UNIT_TOLERANCE`], then re-normalised), positive lengths, and a home pose that both legs
     /// reach in their positive working mode, off a parallel singularity. Errors name the field,
     /// e.g. `legs[1].crankLength`.
     ///
@@ -224,7 +134,7 @@ impl Design {
             let side = design.platform_point(i, &home_rotation).x;
             design.knee_cone_turn[i] = if d.x * side > 0.0 { -1.0 } else { 1.0 };
         }
-        let det = crate::jacobian::normalized_det_a(&design, &home_rotation, design.home_theta);
+        let det = design.normalized_det_a(&home_rotation, design.home_theta);
         if !(det.abs() > 1e-9) {
             return Err(VertebraError::Unbuildable {
                 field: "home".into(),
@@ -391,6 +301,48 @@ impl Design {
     pub fn platform_point(&self, i: usize, r: &Rotation) -> Vec3 {
         let column = r.matrix().column(i);
         self.legs[i].platform_radius * Vec3::new(column[0], column[1], column[2])
+    }
+
+    /// B_i and C_i of both legs at orientation `r` with joints `theta` (the paper's Eq. (2)).
+    ///
+    /// ```
+    /// let d = vertebra::Design::default();
+    /// let s = d.leg_states(&d.home_rotation(), d.home_theta());
+    /// assert!((s[0].r - nalgebra::Vector3::z()).norm() < 1e-12); // rods vertical at home
+    /// ```
+    #[inline]
+    pub fn leg_states(&self, r: &Rotation, theta: [f64; 3]) -> [LegState; 2] {
+        let state = |i: usize| {
+            let knee = self.knee(i, theta[i]);
+            let tip = self.platform_point(i, r);
+            LegState {
+                knee,
+                tip,
+                l: knee - self.legs[i].pivot,
+                r: tip - knee,
+            }
+        };
+        [state(0), state(1)]
+    }
+
+    /// [`Design::leg_states`] at orientation `m` with joints given by their cos/sin.
+    #[inline]
+    pub(crate) fn leg_states_trig(&self, m: &Matrix3<f64>, j: &JointTrig) -> [LegState; 2] {
+        let state = |i: usize| {
+            let leg = &self.legs[i];
+            let l = leg.crank_length * (j.cos[i] * leg.crank + j.sin[i] * self.normals[i]);
+            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+            LegState::new(leg.pivot, l, tip)
+        };
+        [state(0), state(1)]
+    }
+
+    /// det A / (p_1 ρ_1 p_2 ρ_2) at orientation `r` with joints `theta`: a scale-free
+    /// parallel-singularity measure in [−1, 1] (the paper's "Singular configurations").
+    pub(crate) fn normalized_det_a(&self, r: &Rotation, theta: [f64; 3]) -> f64 {
+        let s = self.leg_states(r, theta);
+        let (w, _) = leg3_row(r, theta[2]);
+        normalized_det(&self.legs, &s, &w)
     }
 
     /// The two crank angles of leg `i` that close it for orientation `r`: the inverse kinematics

@@ -32,7 +32,7 @@ pub enum VertebraError {
         /// The value that was given.
         got: f64,
     },
-    /// A direction that must be a unit vector is not (within [`crate::design::UNIT_TOLERANCE`]).
+    /// A direction that must be a unit vector is not (within [`crate::UNIT_TOLERANCE`]).
     NotUnit {
         /// The offending field.
         field: String,
@@ -115,8 +115,36 @@ impl VertebraError {
         }
     }
 
+    fn field_mut(&mut self) -> &mut String {
+        match self {
+            Self::NotFinite { field }
+            | Self::OutOfRange { field, .. }
+            | Self::NotUnit { field, .. }
+            | Self::NotPerpendicular { field, .. }
+            | Self::WrongLength { field, .. }
+            | Self::Unknown { field, .. }
+            | Self::Unbuildable { field, .. }
+            | Self::Inconsistent { field, .. }
+            | Self::OverBudget { field, .. } => field,
+        }
+    }
+
+    /// What is wrong with the field, in words, without the field: the error displays as
+    /// `{field}: {reason}`, so a caller that names the field its own way (a CLI flag, a JS
+    /// argument) shows its name and this.
+    ///
+    /// ```
+    /// use vertebra::VertebraError;
+    /// let e = VertebraError::OutOfRange { field: "rays".into(), expected: "in [3, 4096]", got: 1.0 };
+    /// assert_eq!(e.reason(), "must be in [3, 4096], got 1");
+    /// assert_eq!(e.to_string(), format!("{}: {}", e.field(), e.reason()));
+    /// ```
+    pub fn reason(&self) -> String {
+        Reason(self).to_string()
+    }
+
     /// The same error with its field path prefixed by `parent` (`legs[0]` + `axis` →
-    /// `legs[0].axis`).
+    /// `legs[0].axis`, `theta` + `[1]` → `theta[1]`).
     ///
     /// ```
     /// use vertebra::VertebraError;
@@ -129,83 +157,79 @@ impl VertebraError {
         } else {
             format!("{parent}.{}", self.field())
         };
-        match &mut self {
-            Self::NotFinite { field }
-            | Self::OutOfRange { field, .. }
-            | Self::NotUnit { field, .. }
-            | Self::NotPerpendicular { field, .. }
-            | Self::WrongLength { field, .. }
-            | Self::Unknown { field, .. }
-            | Self::Unbuildable { field, .. }
-            | Self::Inconsistent { field, .. }
-            | Self::OverBudget { field, .. } => *field = path,
-        }
+        *self.field_mut() = path;
         self
+    }
+
+    /// The same error about another field (the name a caller gives it: `quaternion[0]` →
+    /// `q.w`), its reason unchanged.
+    ///
+    /// ```
+    /// use vertebra::VertebraError;
+    /// let e = VertebraError::NotFinite { field: "quaternion[0]".into() }.with_field("q.w");
+    /// assert_eq!(e.to_string(), "q.w: must be a finite number");
+    /// ```
+    pub fn with_field(mut self, field: impl Into<String>) -> Self {
+        *self.field_mut() = field.into();
+        self
+    }
+}
+
+/// The reason of an error, its Display without the field.
+struct Reason<'a>(&'a VertebraError);
+
+impl fmt::Display for Reason<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            VertebraError::NotFinite { .. } => f.write_str("must be a finite number"),
+            VertebraError::OutOfRange { expected, got, .. } => {
+                write!(f, "must be {expected}, got {}", number(*got))
+            }
+            VertebraError::NotUnit { norm, .. } => {
+                write!(f, "must be a unit vector, its norm is {norm}")
+            }
+            VertebraError::NotPerpendicular { other, dot, .. } => write!(
+                f,
+                "must be perpendicular to {other}, their dot product is {dot}"
+            ),
+            VertebraError::WrongLength { expected, got, .. } => {
+                write!(f, "needs {expected} values, got {got}")
+            }
+            VertebraError::Unknown { got, expected, .. } => {
+                write!(f, "unknown value `{got}`, expected one of {expected}")
+            }
+            VertebraError::Unbuildable { reason, .. }
+            | VertebraError::Inconsistent { reason, .. } => f.write_str(reason),
+            VertebraError::OverBudget {
+                memory: false,
+                estimate,
+                limit,
+                ..
+            } => write!(
+                f,
+                "this job needs about {estimate:.2e} units of work (pose checks and output \
+                 numbers, estimated), over the budget of {limit:e}; lower it, or raise maxWork \
+                 (at most 1e12)"
+            ),
+            VertebraError::OverBudget {
+                memory: true,
+                estimate,
+                limit,
+                ..
+            } => write!(
+                f,
+                "this job's result would hold about {:.0} MiB, over the memory ceiling of {:.0} \
+                 MiB",
+                estimate / 1048576.0,
+                limit / 1048576.0
+            ),
+        }
     }
 }
 
 impl fmt::Display for VertebraError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::NotFinite { field } => write!(f, "{field}: must be a finite number"),
-            Self::OutOfRange {
-                field,
-                expected,
-                got,
-            } => write!(
-                f,
-                "{field}: must be {expected}, got {}",
-                crate::budget::number(*got)
-            ),
-            Self::NotUnit { field, norm } => {
-                write!(f, "{field}: must be a unit vector, its norm is {norm}")
-            }
-            Self::NotPerpendicular { field, other, dot } => {
-                write!(
-                    f,
-                    "{field}: must be perpendicular to {other}, their dot product is {dot}"
-                )
-            }
-            Self::WrongLength {
-                field,
-                expected,
-                got,
-            } => write!(f, "{field}: needs {expected} values, got {got}"),
-            Self::Unknown {
-                field,
-                got,
-                expected,
-            } => write!(
-                f,
-                "{field}: unknown value `{got}`, expected one of {expected}"
-            ),
-            Self::Unbuildable { field, reason } | Self::Inconsistent { field, reason } => {
-                write!(f, "{field}: {reason}")
-            }
-            Self::OverBudget {
-                field,
-                memory: false,
-                estimate,
-                limit,
-            } => write!(
-                f,
-                "{field}: this job needs about {estimate:.2e} units of work (pose checks and \
-                 output numbers, estimated), over the budget of {limit:e}; lower it, or raise \
-                 maxWork (at most 1e12)"
-            ),
-            Self::OverBudget {
-                field,
-                memory: true,
-                estimate,
-                limit,
-            } => write!(
-                f,
-                "{field}: this job's result would hold about {:.0} MiB, over the memory \
-                 ceiling of {:.0} MiB",
-                estimate / 1048576.0,
-                limit / 1048576.0
-            ),
-        }
+        write!(f, "{}: {}", self.field(), Reason(self))
     }
 }
 
@@ -236,14 +260,20 @@ pub(crate) fn positive(field: &str, value: f64) -> Result<f64, VertebraError> {
     }
 }
 
-/// Checks a value against its entry in a table of ranges ([`crate::budget::Range`]).
-pub(crate) fn in_table(
-    table: &'static [crate::budget::Range],
-    field: &str,
-    value: f64,
-) -> Result<f64, VertebraError> {
-    match crate::budget::find(table, field) {
-        Some(r) => r.check(value),
-        None => finite(field, value),
+/// A number as messages print it: shortest round-trip form, with an exponent when tiny or
+/// huge (`5.73e-8`, not `0.0000000573`).
+///
+/// ```
+/// use vertebra::budget::number;
+/// assert_eq!(number(5.73e-8), "5.73e-8");
+/// assert_eq!(number(0.00573), "0.00573");
+/// assert_eq!(number(-180.0), "-180");
+/// ```
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
     }
 }

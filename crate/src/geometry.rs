@@ -1,7 +1,8 @@
 //! Everything a renderer needs to draw one pose (the paper's Figs. 5, 15, 16) in one call.
 
-use crate::constraints::leg_states;
+use crate::constraints::PoseChecker;
 use crate::design::Design;
+use crate::limits::Limits;
 use crate::orientation::{Rotation, Vec3};
 use serde::Serialize;
 
@@ -19,7 +20,7 @@ pub struct PoseGeometry {
     pub tips: [Vec3; 2],
     /// Leg 3's revolute axes through O: z, y' (after yaw), x'' (after pitch).
     pub leg3_axes: [Vec3; 3],
-    /// The joint-limit cone axes at B_1, B_2 ([`crate::Design::knee_cone_axis`], Fig. 16).
+    /// The joint-limit cone axes at B_1, B_2 ([`Design::knee_cone_axis`], Fig. 16).
     pub knee_cone_axes: [Vec3; 2],
     /// The platform normal z_m = R e_z: the cone axis at C_1 and C_2.
     pub platform_normal: Vec3,
@@ -37,7 +38,7 @@ pub struct PoseGeometry {
 /// assert!((g.tips[1] - g.knees[1] - nalgebra::Vector3::z()).norm() < 1e-12);
 /// ```
 pub fn pose_geometry(design: &Design, r: &Rotation, theta: [f64; 3]) -> PoseGeometry {
-    let states = leg_states(design, r, theta);
+    let states = design.leg_states(r, theta);
     let legs = design.legs();
     let (sy, cy) = theta[2].sin_cos();
     let m = r.matrix();
@@ -55,7 +56,7 @@ pub fn pose_geometry(design: &Design, r: &Rotation, theta: [f64; 3]) -> PoseGeom
 }
 
 /// [`pose_geometry`] with the knee cone axes turned by `limits.knee_cone_rotation` (the cones
-/// the check uses, [`crate::PoseChecker::knee_cone_axis`], Fig. 16).
+/// the check uses, [`PoseChecker::knee_cone_axis`], Fig. 16).
 ///
 /// ```
 /// use vertebra::{pose_geometry_with_limits, Design, Limits};
@@ -67,12 +68,12 @@ pub fn pose_geometry(design: &Design, r: &Rotation, theta: [f64; 3]) -> PoseGeom
 /// ```
 pub fn pose_geometry_with_limits(
     design: &Design,
-    limits: &crate::Limits,
+    limits: &Limits,
     r: &Rotation,
     theta: [f64; 3],
 ) -> PoseGeometry {
     let mut g = pose_geometry(design, r, theta);
-    let checker = crate::PoseChecker::new(design, limits);
+    let checker = PoseChecker::new(design, limits);
     g.knee_cone_axes = [0, 1].map(|i| checker.knee_cone_axis(i, g.knees[i] - g.pivots[i]));
     g
 }

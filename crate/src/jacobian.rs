@@ -1,8 +1,8 @@
 //! Velocities and singularities: A ω = B θ̇ (the paper's Eqs. (7)–(9), with the exact leg-3 row
 //! of docs/design.md's erratum), J⁻¹ = B⁻¹A, determinants and condition numbers.
 
-use crate::constraints::{leg3_row, leg_states, normalized_det};
 use crate::design::Design;
+use crate::leg::leg3_row;
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
 use serde::Serialize;
@@ -60,7 +60,7 @@ fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
 /// κ = σ_max/σ_min of a 3×3 matrix in the 2-norm (infinite when σ_min = 0).
 ///
 /// ```
-/// let k = vertebra::jacobian::condition_number(&nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(1.0, 2.0, 4.0)));
+/// let k = vertebra::condition_number(&nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(1.0, 2.0, 4.0)));
 /// assert!((k - 4.0).abs() < 1e-12);
 /// ```
 pub fn condition_number(m: &Matrix3<f64>) -> f64 {
@@ -78,25 +78,18 @@ pub fn condition_number(m: &Matrix3<f64>) -> f64 {
 ///
 /// ```
 /// let d = vertebra::Design::default();
-/// let (a, b) = vertebra::jacobian::a_and_b(&d, &d.home_rotation(), d.home_theta());
+/// let (a, b) = vertebra::a_and_b(&d, &d.home_rotation(), d.home_theta());
 /// assert!((a.determinant() - 1.0).abs() < 1e-12);
 /// assert!((b.x - 0.5f64.sqrt()).abs() < 1e-12 && (b.z - 1.0).abs() < 1e-12);
 /// ```
 pub fn a_and_b(design: &Design, r: &Rotation, theta: [f64; 3]) -> (Matrix3<f64>, Vec3) {
-    let s = leg_states(design, r, theta);
+    let s = design.leg_states(r, theta);
     let (w, cos_pitch) = leg3_row(r, theta[2]);
     let a1 = s[0].tip.cross(&s[0].r);
     let a2 = s[1].tip.cross(&s[1].r);
     let a = Matrix3::from_rows(&[a1.transpose(), a2.transpose(), w.transpose()]);
     let b_ii = |i: usize| design.legs()[i].axis.cross(&s[i].l).dot(&s[i].r);
     (a, Vec3::new(b_ii(0), b_ii(1), cos_pitch))
-}
-
-/// det A / (p_1 ρ_1 p_2 ρ_2), a scale-free parallel-singularity measure in [−1, 1].
-pub(crate) fn normalized_det_a(design: &Design, r: &Rotation, theta: [f64; 3]) -> f64 {
-    let s = leg_states(design, r, theta);
-    let (w, _) = leg3_row(r, theta[2]);
-    normalized_det(design, &s, &w)
 }
 
 /// The Jacobians of orientation `r` with joints `theta` (Eqs. (7)–(9), "Singular
@@ -155,7 +148,7 @@ pub fn jacobians(design: &Design, r: &Rotation, theta: [f64; 3], margin: f64) ->
 /// `None` at a serial singularity.
 ///
 /// ```
-/// use vertebra::{jacobian::joint_velocities, Design};
+/// use vertebra::{joint_velocities, Design};
 /// let d = Design::default();
 /// let qd = joint_velocities(&d, &d.home_rotation(), d.home_theta(), nalgebra::Vector3::z()).unwrap();
 /// assert!((qd - nalgebra::Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-12); // pure yaw
@@ -175,7 +168,7 @@ pub fn joint_velocities(
 /// parallel singularity (A singular).
 ///
 /// ```
-/// use vertebra::{jacobian::angular_velocity, Design, Preset};
+/// use vertebra::{angular_velocity, Design, Preset};
 /// let d = Design::preset(Preset::ParallelAxes);
 /// let w = angular_velocity(&d, &d.home_rotation(), d.home_theta(), nalgebra::Vector3::new(1.0, 1.0, 0.0)).unwrap();
 /// // the paper: θ̇ = (1, 1, 0) gives ω = (√2, 0, 0) for the parallel-axes design

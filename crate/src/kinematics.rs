@@ -2,13 +2,13 @@
 //! inverse kinematic models", Figs. 13–14), with docs/design.md's erratum on choosing among them.
 
 use crate::closed_form::{solve_trig, wrap};
-use crate::constraints::{
-    leg3_row, leg_states, normalized_det, JointTrig, PoseChecker, Violations,
-};
+use crate::constraints::PoseChecker;
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
+use crate::leg::{leg3_row, normalized_det, JointTrig};
 use crate::limits::Limits;
 use crate::orientation::{Rotation, YawPitchRoll};
+use crate::violations::Violations;
 use serde::Serialize;
 
 /// |cos pitch| under which a direct solution is flagged degenerate (the paper's Q = 1 root).
@@ -155,9 +155,9 @@ pub fn direct_kinematics(
         for roll in [rolls.minus, rolls.plus] {
             let orientation = YawPitchRoll::new(yaw, wrap(pitch), roll);
             let r = orientation.to_rotation();
-            let states = leg_states(design, &r, theta);
+            let states = design.leg_states(&r, theta);
             let (w, _) = leg3_row(&r, yaw);
-            let det = normalized_det(design, &states, &w) * design.home_det_a_sign();
+            let det = normalized_det(design.legs(), &states, &w) * design.home_det_a_sign();
             let degenerate = cp.abs() < DEGENERATE_EPS;
             let violations = checker.check_closed(&r, theta);
             out.push(DirectSolution {
@@ -195,7 +195,7 @@ impl PoseChecker {
     #[inline]
     pub(crate) fn check_closed(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
         let joints = JointTrig::from_theta(theta);
-        let states = crate::constraints::leg_states_trig(self.design(), r.matrix(), &joints);
+        let states = self.design().leg_states_trig(r.matrix(), &joints);
         self.evaluate::<true>(r.matrix(), &joints, &states)
             .violations
     }
@@ -206,7 +206,7 @@ impl PoseChecker {
 /// the largest wrapped joint difference. `None` for an empty list.
 ///
 /// ```
-/// use vertebra::{inverse_kinematics, kinematics::nearest_inverse, Design, Limits, YawPitchRoll};
+/// use vertebra::{inverse_kinematics, nearest_inverse, Design, Limits, YawPitchRoll};
 /// let d = Design::default();
 /// let r = YawPitchRoll::new(0.8, 0.05, 0.02).to_rotation();
 /// let s = inverse_kinematics(&d, &Limits::default(), &r).unwrap();
@@ -227,7 +227,7 @@ pub fn nearest_inverse(solutions: &[InverseSolution], previous: [f64; 3]) -> Opt
 /// rotation matrices), the continuity rule of docs/design.md for animating the joints.
 ///
 /// ```
-/// use vertebra::{direct_kinematics, kinematics::nearest_direct, Design, Limits};
+/// use vertebra::{direct_kinematics, nearest_direct, Design, Limits};
 /// let d = Design::default();
 /// let s = direct_kinematics(&d, &Limits::default(), [0.1, 0.2, std::f64::consts::FRAC_PI_4]).unwrap();
 /// let i = nearest_direct(&s, &d.home_rotation()).unwrap();

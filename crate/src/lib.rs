@@ -12,6 +12,10 @@
 //! - [`check_pose`] / [`PoseChecker`]: every mechanical constraint, by name;
 //! - [`pose_geometry`]: the points and axes a renderer draws.
 //!
+//! Every kinematic type and function above has one path, at the root (`vertebra::Design`); the
+//! jobs built on them are modules: [`workspace`], [`swim`] and [`mjcf`], with the work
+//! [`budget`] they share and the [`closed_form`] helpers.
+//!
 //! Conventions (docs/design.md): radians everywhere, z up, `fixed_from_mobile` rotations,
 //! `R = Rz(yaw) Ry(pitch) Rx(roll)`, T&T `R = Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) R_home`.
 //!
@@ -27,34 +31,49 @@
 // constraint instead of silently passing.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+// The kinematic core: private modules, every public item re-exported here, so each has one
+// path (`vertebra::Constraint`). Imports run one way, from the leg primitives up:
+// violations, segment, closed_form, error ← orientation, limits, leg ← preset ← design ←
+// constraints, jacobian ← kinematics, geometry.
+mod constraints;
+mod design;
+mod error;
+mod geometry;
+mod jacobian;
+mod kinematics;
+mod leg;
+mod limits;
+mod orientation;
+mod preset;
+mod segment;
+mod violations;
+
+// The jobs built on it, and their helpers: public modules, nothing of them re-exported here.
 pub mod budget;
 pub mod closed_form;
-pub mod constraints;
-pub mod design;
-pub mod error;
-pub mod geometry;
-pub mod jacobian;
-pub mod kinematics;
-pub mod limits;
 pub mod mjcf;
-pub mod orientation;
-pub mod preset;
-pub mod segment;
 pub mod swim;
-pub mod violations;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 pub mod workspace;
 
-pub use constraints::{check_pose, Constraint, PoseChecker, Violations};
-pub use design::{Design, DesignSpec, Preset, RusLeg};
+pub use constraints::{check_pose, Evaluation, HomeEvaluation, PoseChecker, WORKING_MODE_EPS};
+pub use design::{Design, DesignSpec};
 pub use error::VertebraError;
 pub use geometry::{pose_geometry, pose_geometry_with_limits, PoseGeometry};
-pub use jacobian::{jacobians, Jacobians, Singularity};
-pub use kinematics::{direct_kinematics, inverse_kinematics, DirectSolution, InverseSolution};
-pub use limits::Limits;
-pub use orientation::{Rotation, TiltTorsion, Vec3, YawPitchRoll};
-pub use workspace::{
-    compute_slice, compute_workspace, joint_surface, torsion_map, workspace_surface, MapOptions,
-    Mesh, Slice, TorsionMap, Workspace, WorkspaceBuilder, WorkspaceOptions,
+pub use jacobian::{
+    a_and_b, angular_velocity, condition_number, jacobians, joint_velocities, Jacobians,
+    Singularity,
 };
+pub use kinematics::{
+    direct_kinematics, inverse_kinematics, nearest_direct, nearest_inverse, DirectSolution,
+    InverseSolution, DEGENERATE_EPS,
+};
+pub use leg::{JointTrig, LegState, RusLeg, UNIT_TOLERANCE};
+pub use limits::Limits;
+pub use orientation::{
+    from_quaternion, to_quaternion, Rotation, TiltTorsion, Vec3, YawPitchRoll, GIMBAL_EPS,
+};
+pub use preset::Preset;
+pub use segment::segment_distance_sq;
+pub use violations::{Constraint, Violations};

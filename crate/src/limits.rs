@@ -82,7 +82,8 @@ impl Limits {
     /// confirmation of the paper's real limits.
     ///
     /// ```
-    /// use vertebra::{compute_workspace, Design, Limits, WorkspaceOptions};
+    /// use vertebra::{Design, Limits};
+    /// use vertebra::workspace::{compute_workspace, WorkspaceOptions};
     /// let l = Limits::paper_prototype();
     /// assert!((l.cone_limit_deg() - 37.3).abs() < 1e-12 && (l.knee_cone_rotation_deg() - 14.3).abs() < 1e-12);
     /// let o = WorkspaceOptions { rays: 36, ..Default::default() };

@@ -269,7 +269,7 @@ pub(crate) fn tilt_torsion_matrix(
 /// The unit quaternion of a rotation (w, x, y, z), for renderers and interpolation.
 ///
 /// ```
-/// let q = vertebra::orientation::to_quaternion(&nalgebra::Rotation3::identity());
+/// let q = vertebra::to_quaternion(&nalgebra::Rotation3::identity());
 /// assert_eq!(q.w, 1.0);
 /// ```
 pub fn to_quaternion(r: &Rotation) -> UnitQuaternion<f64> {
@@ -280,7 +280,7 @@ pub fn to_quaternion(r: &Rotation) -> UnitQuaternion<f64> {
 /// `quaternion`.
 ///
 /// ```
-/// use vertebra::orientation::from_quaternion;
+/// use vertebra::from_quaternion;
 /// let r = from_quaternion([2.0, 0.0, 0.0, 0.0]).unwrap();
 /// assert!(r.angle().abs() < 1e-15);
 /// assert_eq!(from_quaternion([0.0; 4]).unwrap_err().field(), "quaternion");

@@ -1,8 +1,8 @@
 //! The paper's three designs (its "Condition number and isotropic configurations" section,
 //! Figs. 5, 9 and 11), as presets of [`crate::Design`].
 
-use crate::design::RusLeg;
 use crate::error::VertebraError;
+use crate::leg::RusLeg;
 use crate::orientation::Vec3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_SQRT_2, SQRT_2};

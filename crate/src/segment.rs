@@ -9,7 +9,7 @@ use crate::orientation::Vec3;
 ///
 /// ```
 /// use nalgebra::Vector3 as V;
-/// use vertebra::constraints::segment_distance_sq;
+/// use vertebra::segment_distance_sq;
 /// let d = segment_distance_sq(V::new(0., 0., 0.), V::new(1., 0., 0.), V::new(0.5, 1., -1.), V::new(0.5, 1., 1.));
 /// assert!((d - 1.0).abs() < 1e-15);
 /// // parallel segments, offset along their length

@@ -109,6 +109,17 @@ impl Constraint {
     }
 }
 
+// Each constraint's code is its index in `ALL` (the slack arrays, the typed arrays and
+// `Violations::first` rely on it), and a `Violations` set holds every constraint in its u16.
+const _: () = {
+    let mut i = 0;
+    while i < Constraint::ALL.len() {
+        assert!(Constraint::ALL[i] as usize == i);
+        i += 1;
+    }
+    assert!(Constraint::ALL.len() <= u16::BITS as usize);
+};
+
 impl fmt::Display for Constraint {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())

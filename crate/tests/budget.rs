@@ -5,8 +5,10 @@
 use std::f64::consts::PI;
 use vertebra::budget::{DEFAULT_MAX_WORK, MEMORY_CEILING};
 use vertebra::swim::{swim, Body, Gait, SwimOptions};
-use vertebra::workspace::{compute_slice, MapOptions, WorkspaceBuilder, WorkspaceOptions};
-use vertebra::{torsion_map, Design, Limits, VertebraError};
+use vertebra::workspace::{
+    compute_slice, torsion_map, MapOptions, WorkspaceBuilder, WorkspaceOptions,
+};
+use vertebra::{Design, Limits, VertebraError};
 
 #[test]
 fn default_jobs_are_well_inside_the_budget() {

@@ -5,7 +5,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use serde_json::Value;
-use vertebra::jacobian::angular_velocity;
+use vertebra::angular_velocity;
 use vertebra::{
     direct_kinematics, inverse_kinematics, jacobians, Design, Limits, Preset, Vec3, YawPitchRoll,
 };
@@ -166,9 +166,7 @@ fn parallel_actuators_yaw_is_shared_by_all_three_actuators() {
     // Fig. 11: "the angular velocity of the actuated joints of legs 1 and 2 is equal to yaw
     // velocity" at home.
     let d = Design::default();
-    let qd =
-        vertebra::jacobian::joint_velocities(&d, &d.home_rotation(), d.home_theta(), Vec3::z())
-            .unwrap();
+    let qd = vertebra::joint_velocities(&d, &d.home_rotation(), d.home_theta(), Vec3::z()).unwrap();
     assert!((qd - Vec3::new(0.0, 0.0, 1.0)).norm() < 1e-12);
     let w = angular_velocity(
         &d,

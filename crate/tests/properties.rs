@@ -3,8 +3,8 @@
 
 use proptest::prelude::*;
 use vertebra::closed_form::angle_diff;
-use vertebra::constraints::segment_distance_sq;
-use vertebra::jacobian::joint_velocities;
+use vertebra::joint_velocities;
+use vertebra::segment_distance_sq;
 use vertebra::{
     direct_kinematics, inverse_kinematics, Design, Limits, Preset, Rotation, TiltTorsion, Vec3,
     YawPitchRoll,
@@ -44,8 +44,8 @@ proptest! {
         let r = YawPitchRoll::new(yaw, pitch, roll).to_rotation();
         let via_ypr = YawPitchRoll::from_rotation(&r).to_rotation();
         let via_tt = TiltTorsion::from_rotation(&r, &d.home_rotation()).to_rotation(&d.home_rotation());
-        let q = vertebra::orientation::to_quaternion(&r);
-        let via_q = vertebra::orientation::from_quaternion([q.w, q.i, q.j, q.k]).unwrap();
+        let q = vertebra::to_quaternion(&r);
+        let via_q = vertebra::from_quaternion([q.w, q.i, q.j, q.k]).unwrap();
         prop_assert!(rotation_distance(&r, &via_ypr) < 1e-9);
         prop_assert!(rotation_distance(&r, &via_tt) < 1e-9);
         prop_assert!(rotation_distance(&r, &via_q) < 1e-9);
@@ -132,7 +132,7 @@ fn inverse_jacobian_matches_finite_differences() {
         let Some(analytic) = joint_velocities(&d, &r, theta, omega) else {
             continue;
         };
-        let (_, b) = vertebra::jacobian::a_and_b(&d, &r, theta);
+        let (_, b) = vertebra::a_and_b(&d, &r, theta);
         if b.abs().min() < 0.05 {
             continue; // too close to a serial singularity for finite differences
         }

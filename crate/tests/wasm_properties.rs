@@ -7,7 +7,7 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use vertebra::closed_form::angle_diff;
-use vertebra::jacobian::joint_velocities;
+use vertebra::joint_velocities;
 use vertebra::{
     check_pose, direct_kinematics, inverse_kinematics, Design, Limits, Preset, TiltTorsion, Vec3,
     YawPitchRoll,

@@ -4,11 +4,11 @@
 //! rays than the paper's 360; the algorithm does not depend on the count.
 
 use std::f64::consts::PI;
-use vertebra::workspace::{joint_ranges, BoundaryPoint, StopReason};
-use vertebra::{
-    compute_slice, compute_workspace, Constraint, Design, Limits, PoseChecker, Preset, Slice,
-    TiltTorsion, Workspace, WorkspaceOptions,
+use vertebra::workspace::{
+    compute_slice, compute_workspace, joint_ranges, BoundaryPoint, Slice, StopReason, Workspace,
+    WorkspaceOptions,
 };
+use vertebra::{Constraint, Design, Limits, PoseChecker, Preset, TiltTorsion};
 
 fn options(rays: usize) -> WorkspaceOptions {
     WorkspaceOptions {

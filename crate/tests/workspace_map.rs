@@ -2,8 +2,8 @@
 //! each torsion plane) against the workspace slice of the same plane.
 
 use std::f64::consts::PI;
-use vertebra::workspace::MapOptions;
-use vertebra::{compute_slice, torsion_map, Constraint, Design, Limits, WorkspaceOptions};
+use vertebra::workspace::{compute_slice, torsion_map, MapOptions, WorkspaceOptions};
+use vertebra::{Constraint, Design, Limits};
 
 #[test]
 fn map_cells_agree_with_the_slice() {

@@ -1,10 +1,11 @@
 //! The workspace's meshes (Figs. 18 and 21), its incremental builder and the empty
 //! workspace.
 
-use vertebra::{
-    compute_slice, compute_workspace, joint_surface, workspace_surface, Design, Limits, Workspace,
+use vertebra::workspace::{
+    compute_slice, compute_workspace, joint_surface, workspace_surface, Workspace,
     WorkspaceBuilder, WorkspaceOptions,
 };
+use vertebra::{Design, Limits};
 
 fn options(rays: usize) -> WorkspaceOptions {
     WorkspaceOptions {

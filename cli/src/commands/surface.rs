@@ -8,7 +8,7 @@ use crate::options::{parse_finite, Context};
 use crate::out;
 use clap::{Args, ValueEnum};
 use std::io::Write;
-use vertebra::{joint_surface, workspace_surface, Mesh};
+use vertebra::workspace::{joint_surface, workspace_surface, Mesh};
 
 /// Which surface.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]

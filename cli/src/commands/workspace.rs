@@ -8,8 +8,8 @@ use crate::output::{write_json, Seq};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::io::Write;
-use vertebra::workspace::StopReason;
-use vertebra::{VertebraError, Workspace, WorkspaceBuilder, WorkspaceOptions};
+use vertebra::workspace::{Slice, StopReason, Workspace, WorkspaceBuilder, WorkspaceOptions};
+use vertebra::VertebraError;
 
 /// How finely the workspace is computed (shared by `workspace` and `surface`). The ranges are
 /// those of `WorkspaceOptions::RANGES` in degrees, rounded inward (a test compares them).
@@ -189,7 +189,7 @@ fn ranges(r: Option<[[f64; 2]; 3]>, u: Units) -> Option<[[f64; 2]; 3]> {
 }
 
 /// A slice in JSON form, angles in `u`.
-fn slice_out(s: &vertebra::Slice, u: Units) -> SliceOut {
+fn slice_out(s: &Slice, u: Units) -> SliceOut {
     SliceOut {
         torsion: u.output(s.torsion),
         center: s.center.map(|a| u.output(a)),

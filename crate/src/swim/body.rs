@@ -2,8 +2,8 @@
 //! (the paper's Figs. 1 and 6; docs/design.md, "The eel").
 
 use super::gait::Bend;
-use crate::budget::Range;
-use crate::error::{in_table, VertebraError};
+use crate::budget::{in_table, Range};
+use crate::error::VertebraError;
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};

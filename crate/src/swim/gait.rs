@@ -1,8 +1,8 @@
 //! The anguilliform gait: a wave of body bending travelling along the eel (the paper's
 //! "Biomimetic robotics" section, Figs. 1–2; refs [5], [11]).
 
-use crate::budget::Range;
-use crate::error::{in_table, VertebraError};
+use crate::budget::{in_table, Range};
+use crate::error::VertebraError;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 

@@ -10,13 +10,14 @@ pub use body::{angular_velocity_of, body_poses, orientation_of, Body, SegmentPos
 pub use gait::{Bend, Gait, SwimDirection};
 pub use report::{feasibility, EnvelopeReport, FeasibilityReport, VertebraReport};
 
-use crate::budget::{check_max_work, culprit, Range, WorkEstimate, DEFAULT_MAX_WORK};
-use crate::constraints::{PoseChecker, Violations};
+use crate::budget::{check_max_work, culprit, in_table, Range, WorkEstimate, DEFAULT_MAX_WORK};
+use crate::constraints::PoseChecker;
 use crate::design::Design;
-use crate::error::{in_table, VertebraError};
+use crate::error::VertebraError;
 use crate::jacobian::joint_velocities;
 use crate::limits::Limits;
 use crate::orientation::{Rotation, TiltTorsion};
+use crate::violations::Violations;
 use serde::{Deserialize, Serialize};
 
 /// How long and how finely to sample the gait.

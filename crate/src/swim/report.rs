@@ -3,7 +3,8 @@
 //! (±30° yaw, ±15° pitch, ±4° roll) fits in the workspace.
 
 use super::{orientation_of, Bend, Body, Gait, SwimOptions, VertebraSample};
-use crate::constraints::{Constraint, PoseChecker, Violations};
+use crate::constraints::PoseChecker;
+use crate::violations::{Constraint, Violations};
 use serde::Serialize;
 
 /// One vertebra over the whole swim.

@@ -4,7 +4,7 @@
 
 use super::types::{self, PresetName, Quaternion};
 use super::{core_error, parse, to_js};
-use crate::orientation::from_quaternion;
+use crate::from_quaternion;
 use crate::{Constraint, Design, Preset, TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
 
@@ -131,10 +131,7 @@ pub fn quaternion_to_ypr(
             "quaternion[3]" => "q.z",
             _ => "q",
         };
-        JsError::new(&format!(
-            "{field}: {}",
-            e.to_string().split_once(": ").map_or("", |(_, m)| m)
-        ))
+        JsError::new(&e.with_field(field).to_string())
     })?;
     to_js(&types::YawPitchRoll::from(YawPitchRoll::from_rotation(&r)))
 }

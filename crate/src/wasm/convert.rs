@@ -1,7 +1,7 @@
 //! Conversions between the JS-side shapes of [`super::types`] and their core twins.
 
 use super::types::*;
-use crate::orientation::{Rotation, Vec3 as CoreVec3};
+use crate::{Rotation, Vec3 as CoreVec3};
 
 fn core_vec3(v: Vec3) -> CoreVec3 {
     CoreVec3::new(v[0], v[1], v[2])
@@ -214,7 +214,7 @@ impl From<crate::PoseGeometry> for PoseGeometry {
 impl Quaternion {
     /// The unit quaternion of a rotation.
     pub fn of(r: &Rotation) -> Self {
-        let q = crate::orientation::to_quaternion(r);
+        let q = crate::to_quaternion(r);
         Quaternion {
             w: q.w,
             x: q.i,

@@ -5,7 +5,7 @@
 //! Numbers that may be infinite in the core (condition numbers) are `number | null` here: JSON
 //! has no infinity.
 
-use crate::orientation::Vec3 as CoreVec3;
+use crate::Vec3 as CoreVec3;
 use serde::de::{Deserializer, Error as _, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use std::fmt;

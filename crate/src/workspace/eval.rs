@@ -3,9 +3,11 @@
 //! then [`PoseChecker::evaluate_home`] (the home-working-mode inverse and every check, on
 //! cos/sin of the joints).
 
-use crate::constraints::{Constraint, JointTrig, PoseChecker, Violations};
+use crate::constraints::PoseChecker;
 use crate::design::Design;
+use crate::leg::JointTrig;
 use crate::limits::Limits;
+use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
 /// One evaluated point: violations, margin and per-constraint slacks (normalised, ≥ 0 where a
@@ -14,7 +16,7 @@ use nalgebra::Matrix3;
 pub(crate) struct Point {
     pub violations: Violations,
     pub margin: f64,
-    slacks: [f64; 13],
+    slacks: [f64; Constraint::ALL.len()],
     joints: Option<JointTrig>,
 }
 

@@ -75,7 +75,7 @@ fn reach(design: &Design, i: usize, r: &Rotation) -> f64 {
 /// det A / (p_1 ρ_1 p_2 ρ_2) in the home working mode, NaN where a leg cannot reach.
 fn det_a(design: &Design, checker: &PoseChecker, r: &Rotation) -> f64 {
     match checker.inverse_home(r).0 {
-        Some(theta) => crate::jacobian::normalized_det_a(design, r, theta),
+        Some(theta) => design.normalized_det_a(r, theta),
         None => f64::NAN,
     }
 }

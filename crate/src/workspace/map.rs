@@ -2,13 +2,14 @@
 //! singularities"): per cell of a grid over the polar plane, validity, the first broken
 //! constraint, det A and the dexterity 1/κ(J⁻¹), for colour overlays.
 
-use crate::budget::{check_max_work, Range};
-use crate::constraints::{Constraint, PoseChecker};
+use crate::budget::{check_max_work, in_table, Range};
+use crate::constraints::PoseChecker;
 use crate::design::Design;
-use crate::error::{finite, in_table, VertebraError};
+use crate::error::{finite, VertebraError};
 use crate::jacobian::jacobians;
 use crate::limits::Limits;
 use crate::orientation::TiltTorsion;
+use crate::violations::Constraint;
 use serde::{Deserialize, Serialize};
 
 /// The grid of a [`torsion_map`]: `resolution` × `resolution` cells covering the square of

@@ -40,9 +40,9 @@ pub use loci::{singular_loci, Polyline, SingularLoci};
 pub use map::{torsion_map, torsion_map_until, MapOptions, TorsionMap};
 pub use mesh::{joint_surface, workspace_surface, Mesh};
 
-use crate::budget::{check_max_work, find, Range, TAU};
-use crate::constraints::Constraint;
-use crate::error::{in_table, VertebraError};
+use crate::budget::{check_max_work, find, in_table, Range, TAU};
+use crate::error::VertebraError;
+use crate::violations::Constraint;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

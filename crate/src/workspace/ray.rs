@@ -4,7 +4,7 @@
 //! that detects a ray leaving and re-entering the valid set.
 
 use super::eval::{Evaluator, Point};
-use crate::constraints::{Constraint, Violations};
+use crate::violations::{Constraint, Violations};
 use std::f64::consts::PI;
 
 /// The fixed march of a ray with no warm start (the first ray of a cold slice): 1°.

@@ -193,7 +193,7 @@ fn frame_of(
         let r = core::orientation_of(bend, &home);
         let (theta, violations) = checker.inverse_home(&r);
         let theta_dot = theta.and_then(|th| {
-            crate::jacobian::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
+            crate::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
                 .map(|v| [v.x, v.y, v.z])
         });
         // The rod ends depend on the orientation only; the knees need the joints.

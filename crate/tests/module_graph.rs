@@ -1,0 +1,153 @@
+//! The core's modules import one another without a cycle: read from the sources, every
+//! `crate::module` (or `crate::Item`, resolved through the root's re-exports) a module's code
+//! names is an edge, and the graph of the top-level modules has a topological order.
+//! Native only: it reads the source files.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+fn src() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+}
+
+/// Every `.rs` file under `dir`.
+fn files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in fs::read_dir(dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.is_dir() {
+            files(&p, out);
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// The code of a file without its comments (line comments and doc comments: examples in docs
+/// are the user's view, not an import).
+fn code(text: &str) -> String {
+    text.lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Identifiers following `crate::` in `code`, and after `use crate::{` the first segment of
+/// each group member.
+fn crate_paths(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = code;
+    while let Some(i) = rest.find("crate::") {
+        rest = &rest[i + "crate::".len()..];
+        if let Some(group) = rest.strip_prefix('{') {
+            let end = group.find('}').unwrap_or(group.len());
+            for member in group[..end].split(',') {
+                let name: String = member
+                    .trim()
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                out.push(name);
+            }
+        } else {
+            out.push(
+                rest.chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect(),
+            );
+        }
+    }
+    out
+}
+
+/// Root re-exports: item name → the module that defines it (`pub use design::{Design, …}`).
+fn root_items(lib: &str) -> BTreeMap<String, String> {
+    let mut out = BTreeMap::new();
+    let lib = code(lib);
+    for stmt in lib.split(';') {
+        let Some(rest) = stmt.trim().strip_prefix("pub use ") else {
+            continue;
+        };
+        let (module, items) = rest.split_once("::").unwrap();
+        for item in items
+            .trim_matches(|c: char| c == '{' || c == '}' || c.is_whitespace())
+            .split(',')
+        {
+            let item = item.trim();
+            if !item.is_empty() {
+                out.insert(item.to_string(), module.trim().to_string());
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_core_modules_have_no_cycle() {
+    let root = src();
+    let lib = fs::read_to_string(root.join("lib.rs")).unwrap();
+    let items = root_items(&lib);
+    assert_eq!(
+        items.get("Constraint").map(String::as_str),
+        Some("violations")
+    );
+    let mut all = Vec::new();
+    files(&root, &mut all);
+    // Module → modules it names. The binding (wasm) is a leaf over everything, and lib.rs only
+    // declares and re-exports.
+    let mut edges: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for path in &all {
+        let rel = path.strip_prefix(&root).unwrap();
+        let first = rel.iter().next().unwrap().to_string_lossy();
+        let module = first.trim_end_matches(".rs").to_string();
+        if module == "lib" || module == "wasm" {
+            continue;
+        }
+        let text = fs::read_to_string(path).unwrap();
+        let targets = edges.entry(module.clone()).or_default();
+        for name in crate_paths(&code(&text)) {
+            let target = items.get(&name).cloned().unwrap_or(name);
+            if target != module && !target.is_empty() {
+                targets.insert(target);
+            }
+        }
+    }
+    for module in [
+        "leg",
+        "design",
+        "preset",
+        "constraints",
+        "jacobian",
+        "error",
+        "budget",
+    ] {
+        assert!(edges.contains_key(module), "{module} not read");
+    }
+    assert!(edges["preset"].contains("leg") && !edges["preset"].contains("design"));
+    // Kahn's algorithm: whatever cannot be ordered lies on a cycle.
+    let mut left = edges.clone();
+    loop {
+        let ready: Vec<String> = left
+            .iter()
+            .filter(|(_, to)| to.iter().all(|t| !left.contains_key(t)))
+            .map(|(m, _)| m.clone())
+            .collect();
+        if ready.is_empty() {
+            break;
+        }
+        for m in ready {
+            left.remove(&m);
+        }
+    }
+    // Then drop what only leads into a cycle, to name the cycle's modules alone.
+    loop {
+        let pointed: BTreeSet<String> = left.values().flatten().cloned().collect();
+        let before = left.len();
+        left.retain(|m, _| pointed.contains(m));
+        if left.len() == before {
+            break;
+        }
+    }
+    assert!(left.is_empty(), "modules on a cycle: {left:?}");
+}
