@@ -3,7 +3,7 @@
 //! reported by name.
 
 use crate::design::Design;
-use crate::leg::{leg3_row_trig, normalized_det, JointTrig, LegState};
+use crate::leg::{leg3_row_trig, JointTrig, RusLeg};
 use crate::limits::Limits;
 use crate::orientation::{Rotation, Vec3};
 use crate::segment::segment_distance_sq;
@@ -18,6 +18,9 @@ pub struct PoseChecker {
     cos_cone: f64,
     legs: [LegScales; 2],
     rod_clearance_sq: f64,
+    /// (ρ_1/2 + ρ_2/2 + rod clearance)², a little more: rod midpoints this far apart keep the
+    /// rods clear of each other without the exact segment distance.
+    rod_far_sq: f64,
     margin: f64,
     /// The knee cones' axes in each crank frame, turned by the limits' knee-cone rotation.
     knee_cone: [Vec3; 2],
@@ -35,6 +38,48 @@ struct LegScales {
     /// 1 / (2 L_i) and L_i² − ρ_i²: k = (|d|² + L_i² − ρ_i²) / (2 L_i) of the leg's inverse.
     inv_2l: f64,
     l2_minus_rho2: f64,
+    /// L_i.
+    crank_length: f64,
+}
+
+/// One RUS leg at one pose, as the constraints read it: B_i, C_i, r_i = C_i − B_i, and in the
+/// leg's crank frame d·u_i, d·v_i, d·i_i (d = C_i − A_i) and cos θ_i, sin θ_i.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LegPose {
+    knee: Vec3,
+    tip: Vec3,
+    r: Vec3,
+    a: f64,
+    b: f64,
+    e: f64,
+    c: f64,
+    s: f64,
+}
+
+impl LegPose {
+    /// Leg `leg` (crank normal `normal`) with platform point `tip`, d = `tip` − A_i, (a, b) =
+    /// (d·u_i, d·v_i) and the joint's (cos, sin).
+    #[inline]
+    fn new(
+        leg: &RusLeg,
+        normal: Vec3,
+        tip: Vec3,
+        d: Vec3,
+        (a, b): (f64, f64),
+        (c, s): (f64, f64),
+    ) -> Self {
+        let l = leg.crank_length * (c * leg.crank + s * normal);
+        LegPose {
+            knee: leg.pivot + l,
+            tip,
+            r: d - l,
+            a,
+            b,
+            e: d.dot(&leg.axis),
+            c,
+            s,
+        }
+    }
 }
 
 impl PoseChecker {
@@ -58,8 +103,16 @@ impl PoseChecker {
                 inv_2l: 0.5 / leg.crank_length,
                 l2_minus_rho2: leg.crank_length * leg.crank_length
                     - leg.rod_length * leg.rod_length,
+                crank_length: leg.crank_length,
             }),
             rod_clearance_sq: limits.rod_clearance * limits.rod_clearance,
+            rod_far_sq: {
+                // Half rods, padded for rods that close within check's 1e-7 (and rounding).
+                let [l1, l2] = design.legs();
+                let half = |rho: f64| 0.5 * (rho + 1e-6 * rho.max(1.0));
+                let far = half(l1.rod_length) + half(l2.rod_length) + limits.rod_clearance;
+                far * far
+            },
             margin: limits.singularity_margin,
             knee_cone: [0, 1].map(|i| design.knee_cone_coefficients(i, limits.knee_cone_rotation)),
         }
@@ -97,9 +150,9 @@ impl PoseChecker {
     /// ```
     pub fn check(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
         let joints = JointTrig::from_theta(theta);
-        let states = self.design.leg_states_trig(r.matrix(), &joints);
+        let legs = self.leg_poses(r.matrix(), &joints);
         let mut v = Violations::EMPTY;
-        for (i, s) in states.iter().enumerate() {
+        for (i, s) in legs.iter().enumerate() {
             let rho = self.design.legs()[i].rod_length;
             let closes = (s.r.norm() - rho).abs() <= 1e-7 * rho.max(1.0);
             v = v.with_if(LEG[i].unreachable, !closes);
@@ -107,21 +160,49 @@ impl PoseChecker {
         if !v.is_empty() {
             return v;
         }
-        self.evaluate::<true>(r.matrix(), &joints, &states)
+        self.evaluate::<true, false>(r.matrix(), &joints, &legs)
             .violations
     }
 
-    /// The check of legs already known to close: the one implementation of every constraint
-    /// (docs/design.md, "Mechanical constraints"), written on cos/sin of the joints so that the hot
-    /// paths need no trigonometry. With `FULL` every constraint is checked and the margin is
-    /// the smallest normalised slack; without it the check stops at the first broken
-    /// constraint (for validity scans).
+    /// Legs 1 and 2 at orientation `m` with joints given by their cos/sin.
     #[inline]
-    pub(crate) fn evaluate<const FULL: bool>(
+    pub(crate) fn leg_poses(&self, m: &Matrix3<f64>, j: &JointTrig) -> [LegPose; 2] {
+        let d = &self.design;
+        [0, 1].map(|i| {
+            let leg = &d.legs()[i];
+            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+            let dv = tip - leg.pivot;
+            let normal = d.crank_normal(i);
+            LegPose::new(
+                leg,
+                normal,
+                tip,
+                dv,
+                (dv.dot(&leg.crank), dv.dot(&normal)),
+                (j.cos[i], j.sin[i]),
+            )
+        })
+    }
+
+    /// The check of legs already known to close: the one implementation of every constraint
+    /// (docs/design.md, "Mechanical constraints"), written on cos/sin of the joints and on each
+    /// leg's frame (u_i, v_i, i_i) so that the hot paths need no trigonometry. With `FULL` every
+    /// constraint is checked and the margin is the smallest normalised slack; without it the
+    /// check stops at the first broken constraint (for validity scans). With `EXACT` every
+    /// evaluated slack is exact; without it (verdicts only) the rod–rod slack is a lower bound
+    /// when the rods are clearly apart.
+    ///
+    /// In the crank frame of leg i, with d = C_i − A_i, a = d·u_i, b = d·v_i, e = d·i_i and
+    /// l̂_i = cos θ u_i + sin θ v_i: (i_i × l_i)·r_i = L_i (b cos θ − a sin θ) (the working
+    /// mode, B_ii), l̂_i·r_i = a cos θ + b sin θ − L_i and (i_i × l̂_i)·r_i = b cos θ − a sin θ
+    /// (the cone at B_i, whose axis has coefficients (x, y, z) in (l̂_i, i_i × l̂_i, i_i)), and
+    /// i_i·r_i = e.
+    #[inline]
+    pub(crate) fn evaluate<const FULL: bool, const EXACT: bool>(
         &self,
         m: &Matrix3<f64>,
         joints: &JointTrig,
-        states: &[LegState; 2],
+        legs: &[LegPose; 2],
     ) -> Evaluation {
         let d = &self.design;
         let mut out = Evaluation {
@@ -130,17 +211,19 @@ impl PoseChecker {
             slacks: [f64::NAN; Constraint::ALL.len()],
         };
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
-        for (i, s) in states.iter().enumerate() {
-            let leg = &d.legs()[i];
+        for (i, s) in legs.iter().enumerate() {
             let k = &self.legs[i];
-            // B_ii = (l × r)·i = (i × l)·r: the working mode (docs/design.md erratum). A serially
-            // singular leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its
-            // working mode, whatever the rounding of its sign.
-            let mode = leg.axis.cross(&s.l).dot(&s.r) * k.inv_l_rho;
-            let cone_b = d.knee_cone_axis_with(i, s.l, self.knee_cone[i]).dot(&s.r) * k.inv_rho
-                - self.cos_cone;
+            let cone = &self.knee_cone[i];
+            let across = s.b * s.c - s.a * s.s;
+            // B_ii / (L_i ρ_i): the working mode (docs/design.md erratum). A serially singular
+            // leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its working mode,
+            // whatever the rounding of its sign.
+            let mode = across * k.inv_rho;
+            let along = s.a * s.c + s.b * s.s - k.crank_length;
+            let cone_b =
+                (cone.x * along + cone.y * across + cone.z * s.e) * k.inv_rho - self.cos_cone;
             let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
-            let base = joints.sin[i] + k.base_over_l;
+            let base = s.s + k.base_over_l;
             let c = &LEG[i];
             let checks = [
                 (c.working_mode, mode > WORKING_MODE_EPS, mode),
@@ -149,32 +232,46 @@ impl PoseChecker {
                 (c.base, base >= 0.0, base),
             ];
             for (c, ok, slack) in checks {
-                if !out.record::<FULL>(c, ok, slack) {
+                if !out.record::<FULL, EXACT>(c, ok, slack) {
                     return out;
                 }
             }
         }
         let (w, cos_pitch) = leg3_row_trig(m, joints.cos[2], joints.sin[2]);
-        if !out.record::<FULL>(
+        if !out.record::<FULL, EXACT>(
             Constraint::Leg3Singular,
             cos_pitch >= self.margin,
             cos_pitch - self.margin,
         ) {
             return out;
         }
-        let det = normalized_det(d.legs(), states, &w) * d.home_det_a_sign();
-        if !out.record::<FULL>(Constraint::DetASign, det >= self.margin, det - self.margin) {
+        let [l1, l2] = d.legs();
+        let a1 = legs[0].tip.cross(&legs[0].r);
+        let a2 = legs[1].tip.cross(&legs[1].r);
+        let det = a1.dot(&a2.cross(&w))
+            / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
+            * d.home_det_a_sign();
+        if !out.record::<FULL, EXACT>(Constraint::DetASign, det >= self.margin, det - self.margin) {
             return out;
         }
-        let gap_sq =
-            segment_distance_sq(states[0].knee, states[0].tip, states[1].knee, states[1].tip);
+        if !EXACT {
+            // Rods whose midpoints are far apart are clear: no closest points needed.
+            let gap = (legs[0].knee + legs[0].tip) - (legs[1].knee + legs[1].tip);
+            let far_sq = 0.25 * gap.norm_squared();
+            if far_sq >= self.rod_far_sq {
+                // Verdicts only: the slack is not evaluated.
+                out.record::<FULL, EXACT>(Constraint::RodRod, true, f64::NAN);
+                return out;
+            }
+        }
+        let gap_sq = segment_distance_sq(legs[0].knee, legs[0].tip, legs[1].knee, legs[1].tip);
         let ok = gap_sq >= self.rod_clearance_sq;
         let slack = if FULL {
             gap_sq.sqrt() - self.rod_clearance_sq.sqrt()
         } else {
             0.0
         };
-        out.record::<FULL>(Constraint::RodRod, ok, slack);
+        out.record::<FULL, EXACT>(Constraint::RodRod, ok, slack);
         out
     }
 
@@ -193,6 +290,15 @@ impl PoseChecker {
     /// ```
     #[inline]
     pub fn evaluate_home<const FULL: bool>(&self, m: &Matrix3<f64>) -> HomeEvaluation {
+        self.home::<FULL, true>(m)
+    }
+
+    /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only.
+    #[inline]
+    pub(crate) fn home<const FULL: bool, const EXACT: bool>(
+        &self,
+        m: &Matrix3<f64>,
+    ) -> HomeEvaluation {
         let d = &self.design;
         let mut joints = JointTrig {
             cos: [1.0; 3],
@@ -203,11 +309,10 @@ impl PoseChecker {
             margin: f64::INFINITY,
             slacks: [f64::NAN; Constraint::ALL.len()],
         };
-        let mut states = [LegState::ZERO; 2];
+        let mut legs = [None; 2];
         for (i, leg) in d.legs().iter().enumerate() {
             let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
             let dv = tip - leg.pivot;
-            let len = leg.crank_length;
             let scales = &self.legs[i];
             let k = (dv.norm_squared() + scales.l2_minus_rho2) * scales.inv_2l;
             let normal = d.crank_normal(i);
@@ -217,7 +322,7 @@ impl PoseChecker {
             let q = k * inv_n;
             let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
             let reaches = n > 0.0 && slack >= 0.0;
-            if !out.record::<FULL>(
+            if !out.record::<FULL, EXACT>(
                 LEG[i].unreachable,
                 reaches,
                 if n > 0.0 { slack } else { -1.0 },
@@ -235,23 +340,24 @@ impl PoseChecker {
             let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
             joints.cos[i] = c;
             joints.sin[i] = s;
-            states[i] = LegState::new(leg.pivot, len * (c * leg.crank + s * normal), tip);
+            legs[i] = Some(LegPose::new(leg, normal, tip, dv, (a, b), (c, s)));
         }
-        if !out.violations.is_empty() {
+        let [Some(l1), Some(l2)] = legs else {
             return HomeEvaluation {
                 evaluation: out,
                 joints: None,
             };
-        }
+        };
         let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
         let h = (m00 * m00 + m10 * m10).sqrt();
         (joints.cos[2], joints.sin[2]) = if h > 0.0 {
-            (m00 / h, m10 / h)
+            let inv_h = 1.0 / h;
+            (m00 * inv_h, m10 * inv_h)
         } else {
             (1.0, 0.0)
         };
         HomeEvaluation {
-            evaluation: self.evaluate::<FULL>(m, &joints, &states),
+            evaluation: self.evaluate::<FULL, EXACT>(m, &joints, &[l1, l2]),
             joints: Some(joints),
         }
     }
@@ -305,11 +411,19 @@ pub struct Evaluation {
 }
 
 impl Evaluation {
-    /// Records one constraint; returns false when the check should stop here.
+    /// Records one constraint (its slack only with `EXACT`: verdicts alone need none);
+    /// returns false when the check should stop here.
     #[inline]
-    fn record<const FULL: bool>(&mut self, c: Constraint, ok: bool, slack: f64) -> bool {
-        self.margin = self.margin.min(slack);
-        self.slacks[c as usize] = slack;
+    fn record<const FULL: bool, const EXACT: bool>(
+        &mut self,
+        c: Constraint,
+        ok: bool,
+        slack: f64,
+    ) -> bool {
+        if EXACT {
+            self.margin = self.margin.min(slack);
+            self.slacks[c as usize] = slack;
+        }
         if !ok {
             self.violations = self.violations.with(c);
         }

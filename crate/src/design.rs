@@ -7,10 +7,9 @@
 
 use crate::closed_form::solve_trig;
 use crate::error::VertebraError;
-use crate::leg::{leg3_row, normalized_det, JointTrig, LegState, RusLeg};
+use crate::leg::{leg3_row, normalized_det, LegState, RusLeg};
 use crate::orientation::{Rotation, Vec3, YawPitchRoll};
 use crate::preset::Preset;
-use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_4;
 
@@ -321,18 +320,6 @@ impl Design {
                 l: knee - self.legs[i].pivot,
                 r: tip - knee,
             }
-        };
-        [state(0), state(1)]
-    }
-
-    /// [`Design::leg_states`] at orientation `m` with joints given by their cos/sin.
-    #[inline]
-    pub(crate) fn leg_states_trig(&self, m: &Matrix3<f64>, j: &JointTrig) -> [LegState; 2] {
-        let state = |i: usize| {
-            let leg = &self.legs[i];
-            let l = leg.crank_length * (j.cos[i] * leg.crank + j.sin[i] * self.normals[i]);
-            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
-            LegState::new(leg.pivot, l, tip)
         };
         [state(0), state(1)]
     }

@@ -186,7 +186,7 @@ impl PoseChecker {
     /// ```
     #[inline]
     pub fn inverse_home(&self, r: &Rotation) -> (Option<[f64; 3]>, Violations) {
-        let e = self.evaluate_home::<true>(r.matrix());
+        let e = self.home::<true, false>(r.matrix());
         (e.joints.map(|j| j.theta()), e.evaluation.violations)
     }
 
@@ -195,8 +195,8 @@ impl PoseChecker {
     #[inline]
     pub(crate) fn check_closed(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
         let joints = JointTrig::from_theta(theta);
-        let states = self.design().leg_states_trig(r.matrix(), &joints);
-        self.evaluate::<true>(r.matrix(), &joints, &states)
+        let legs = self.leg_poses(r.matrix(), &joints);
+        self.evaluate::<true, false>(r.matrix(), &joints, &legs)
             .violations
     }
 }

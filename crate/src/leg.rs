@@ -116,28 +116,6 @@ pub struct LegState {
     pub r: Vec3,
 }
 
-impl LegState {
-    pub(crate) const ZERO: LegState = LegState {
-        knee: Vec3::new(0.0, 0.0, 0.0),
-        tip: Vec3::new(0.0, 0.0, 0.0),
-        l: Vec3::new(0.0, 0.0, 0.0),
-        r: Vec3::new(0.0, 0.0, 0.0),
-    };
-
-    /// The state of a leg whose crank vector is `l` = B_i − A_i and whose platform point is
-    /// `tip` = C_i.
-    #[inline]
-    pub(crate) fn new(pivot: Vec3, l: Vec3, tip: Vec3) -> Self {
-        let knee = pivot + l;
-        LegState {
-            knee,
-            tip,
-            l,
-            r: tip - knee,
-        }
-    }
-}
-
 /// w = x'' × y' = (cos yaw sin pitch, sin yaw sin pitch, cos pitch): leg 3's row of A
 /// (docs/design.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
 #[inline]
@@ -189,13 +167,14 @@ impl JointTrig {
         }
     }
 
-    /// The angles, in (−π, π].
+    /// The angles, in (−π, π] (fdlibm's atan2, within an ulp of the platform's).
     ///
     /// ```
     /// let j = vertebra::JointTrig { cos: [0.0, -1.0, 1.0], sin: [1.0, 0.0, 0.0] };
     /// assert_eq!(j.theta(), [std::f64::consts::FRAC_PI_2, std::f64::consts::PI, 0.0]);
     /// ```
+    #[inline]
     pub fn theta(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.sin[i].atan2(self.cos[i]))
+        [0, 1, 2].map(|i| libm::atan2(self.sin[i], self.cos[i]))
     }
 }

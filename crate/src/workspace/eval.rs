@@ -90,7 +90,13 @@ impl Evaluator {
     /// constraint (validity scans).
     #[inline]
     pub fn eval<const FULL: bool>(&self, x: f64, y: f64) -> Point {
-        let e = self.checker.evaluate_home::<FULL>(&self.rotation(x, y));
+        // A full evaluation guides the ray searches by its exact slacks; a partial one (the
+        // star-shape scan) needs only the verdict.
+        let e = if FULL {
+            self.checker.home::<true, true>(&self.rotation(x, y))
+        } else {
+            self.checker.home::<false, false>(&self.rotation(x, y))
+        };
         Point {
             violations: e.evaluation.violations,
             margin: e.evaluation.margin,

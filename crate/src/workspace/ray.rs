@@ -290,7 +290,7 @@ impl Ray<'_> {
             let mut prev = 0.0;
             let mut t = step;
             while t < hit.t {
-                let thin = (step / (t * scan.ray_spacing)).floor().max(1.0) as usize;
+                let thin = ((step / (t * scan.ray_spacing)) as usize).max(1);
                 if scan.ray % thin == 0 {
                     if !self.valid_at(t) {
                         let p = if prev > 0.0 { self.at(prev) } else { center };
@@ -313,7 +313,7 @@ impl Ray<'_> {
                 let mut t = hit.t + self.tolerance + step;
                 while t < end + step {
                     let x = t.min(end);
-                    let thin = (step / (x * scan.ray_spacing)).floor().max(1.0) as usize;
+                    let thin = ((step / (x * scan.ray_spacing)) as usize).max(1);
                     if scan.ray % thin == 0 {
                         let p = self.ev.eval::<false>(
                             self.center[0] + x * self.dir[0],

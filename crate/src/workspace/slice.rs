@@ -13,9 +13,12 @@ use std::f64::consts::PI;
 fn ray_polygon(c: [f64; 2], d: [f64; 2], poly: &[[f64; 2]], k: usize) -> Option<f64> {
     let n = poly.len();
     let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+    // j < 2n: one subtraction instead of a division.
+    let wrap = |j: usize| if j >= n { j - n } else { j };
     let edge = |j: usize| {
-        let p = poly[j % n];
-        let q = poly[(j + 1) % n];
+        let j = wrap(j);
+        let p = poly[j];
+        let q = poly[wrap(j + 1)];
         let e = [q[0] - p[0], q[1] - p[1]];
         let denom = cross(d, e);
         if denom == 0.0 {
@@ -182,7 +185,7 @@ pub(crate) fn trace(
         let x = center[0] + hit.t * dir[0];
         let y = center[1] + hit.t * dir[1];
         boundary.push(BoundaryPoint {
-            azimuth: y.atan2(x),
+            azimuth: libm::atan2(y, x),
             tilt: x.hypot(y),
             x,
             y,
