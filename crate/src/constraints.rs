@@ -211,31 +211,10 @@ impl PoseChecker {
             slacks: [f64::NAN; Constraint::ALL.len()],
         };
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
-        for (i, s) in legs.iter().enumerate() {
-            let k = &self.legs[i];
-            let cone = &self.knee_cone[i];
-            let across = s.b * s.c - s.a * s.s;
-            // B_ii / (L_i ρ_i): the working mode (docs/design.md erratum). A serially singular
-            // leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its working mode,
-            // whatever the rounding of its sign.
-            let mode = across * k.inv_rho;
-            let along = s.a * s.c + s.b * s.s - k.crank_length;
-            let cone_b =
-                (cone.x * along + cone.y * across + cone.z * s.e) * k.inv_rho - self.cos_cone;
-            let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
-            let base = s.s + k.base_over_l;
-            let c = &LEG[i];
-            let checks = [
-                (c.working_mode, mode > WORKING_MODE_EPS, mode),
-                (c.cone_b, cone_b >= 0.0, cone_b),
-                (c.cone_c, cone_c >= 0.0, cone_c),
-                (c.base, base >= 0.0, base),
-            ];
-            for (c, ok, slack) in checks {
-                if !out.record::<FULL, EXACT>(c, ok, slack) {
-                    return out;
-                }
-            }
+        if !self.leg_check::<FULL, EXACT>(0, &legs[0], &z_m, &mut out)
+            || !self.leg_check::<FULL, EXACT>(1, &legs[1], &z_m, &mut out)
+        {
+            return out;
         }
         let (w, cos_pitch) = leg3_row_trig(m, joints.cos[2], joints.sin[2]);
         if !out.record::<FULL, EXACT>(
@@ -275,6 +254,74 @@ impl PoseChecker {
         out
     }
 
+    /// The four constraints of RUS leg `i` at pose `s` (platform normal `z_m`), in check
+    /// order; false when the partial check stops.
+    #[inline(always)]
+    fn leg_check<const FULL: bool, const EXACT: bool>(
+        &self,
+        i: usize,
+        s: &LegPose,
+        z_m: &Vec3,
+        out: &mut Evaluation,
+    ) -> bool {
+        let k = &self.legs[i];
+        let cone = &self.knee_cone[i];
+        let across = s.b * s.c - s.a * s.s;
+        // B_ii / (L_i ρ_i): the working mode (docs/design.md erratum). A serially singular leg
+        // (B_ii = 0, e.g. the degenerate direct solutions) is not in its working mode,
+        // whatever the rounding of its sign.
+        let mode = across * k.inv_rho;
+        let along = s.a * s.c + s.b * s.s - k.crank_length;
+        let cone_b = (cone.x * along + cone.y * across + cone.z * s.e) * k.inv_rho - self.cos_cone;
+        let cone_c = s.r.dot(z_m) * k.inv_rho - self.cos_cone;
+        let base = s.s + k.base_over_l;
+        let c = &LEG[i];
+        out.record::<FULL, EXACT>(c.working_mode, mode > WORKING_MODE_EPS, mode)
+            && out.record::<FULL, EXACT>(c.cone_b, cone_b >= 0.0, cone_b)
+            && out.record::<FULL, EXACT>(c.cone_c, cone_c >= 0.0, cone_c)
+            && out.record::<FULL, EXACT>(c.base, base >= 0.0, base)
+    }
+
+    /// Leg `i` of the home working mode at orientation `m`: its pose, or None when it cannot
+    /// reach (recorded in `out`, with `stop` set when the partial check stops).
+    #[inline(always)]
+    fn home_leg<const FULL: bool, const EXACT: bool>(
+        &self,
+        i: usize,
+        m: &Matrix3<f64>,
+        out: &mut Evaluation,
+        stop: &mut bool,
+    ) -> Option<LegPose> {
+        let d = &self.design;
+        let leg = &d.legs()[i];
+        let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+        let dv = tip - leg.pivot;
+        let scales = &self.legs[i];
+        let k = (dv.norm_squared() + scales.l2_minus_rho2) * scales.inv_2l;
+        let normal = d.crank_normal(i);
+        let (a, b) = (dv.dot(&leg.crank), dv.dot(&normal));
+        let n = (a * a + b * b).sqrt();
+        let inv_n = 1.0 / n;
+        let q = k * inv_n;
+        let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
+        let reaches = n > 0.0 && slack >= 0.0;
+        if !out.record::<FULL, EXACT>(
+            LEG[i].unreachable,
+            reaches,
+            if n > 0.0 { slack } else { -1.0 },
+        ) {
+            *stop = true;
+            return None;
+        }
+        if !reaches {
+            return None;
+        }
+        let qc = q.clamp(-1.0, 1.0);
+        let sb = (1.0 - qc * qc).sqrt();
+        let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
+        Some(LegPose::new(leg, normal, tip, dv, (a, b), (c, s)))
+    }
+
     /// The inverse kinematics in the home working mode and its check, without computing any
     /// angle: cos θ_i and sin θ_i come from the closed form of docs/design.md directly
     /// (θ = atan2(b, a) − acos(q), q = k/n, so cos θ = (a q + b √(1 − q²))/n and
@@ -299,50 +346,19 @@ impl PoseChecker {
         &self,
         m: &Matrix3<f64>,
     ) -> HomeEvaluation {
-        let d = &self.design;
-        let mut joints = JointTrig {
-            cos: [1.0; 3],
-            sin: [0.0; 3],
-        };
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
             slacks: [f64::NAN; Constraint::ALL.len()],
         };
-        let mut legs = [None; 2];
-        for (i, leg) in d.legs().iter().enumerate() {
-            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
-            let dv = tip - leg.pivot;
-            let scales = &self.legs[i];
-            let k = (dv.norm_squared() + scales.l2_minus_rho2) * scales.inv_2l;
-            let normal = d.crank_normal(i);
-            let (a, b) = (dv.dot(&leg.crank), dv.dot(&normal));
-            let n = (a * a + b * b).sqrt();
-            let inv_n = 1.0 / n;
-            let q = k * inv_n;
-            let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
-            let reaches = n > 0.0 && slack >= 0.0;
-            if !out.record::<FULL, EXACT>(
-                LEG[i].unreachable,
-                reaches,
-                if n > 0.0 { slack } else { -1.0 },
-            ) {
-                return HomeEvaluation {
-                    evaluation: out,
-                    joints: None,
-                };
-            }
-            if !reaches {
-                continue;
-            }
-            let qc = q.clamp(-1.0, 1.0);
-            let sb = (1.0 - qc * qc).sqrt();
-            let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
-            joints.cos[i] = c;
-            joints.sin[i] = s;
-            legs[i] = Some(LegPose::new(leg, normal, tip, dv, (a, b), (c, s)));
-        }
-        let [Some(l1), Some(l2)] = legs else {
+        let mut stop = false;
+        let l1 = self.home_leg::<FULL, EXACT>(0, m, &mut out, &mut stop);
+        let l2 = if stop {
+            None
+        } else {
+            self.home_leg::<FULL, EXACT>(1, m, &mut out, &mut stop)
+        };
+        let (Some(l1), Some(l2)) = (l1, l2) else {
             return HomeEvaluation {
                 evaluation: out,
                 joints: None,
@@ -350,11 +366,15 @@ impl PoseChecker {
         };
         let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
         let h = (m00 * m00 + m10 * m10).sqrt();
-        (joints.cos[2], joints.sin[2]) = if h > 0.0 {
+        let (cy, sy) = if h > 0.0 {
             let inv_h = 1.0 / h;
             (m00 * inv_h, m10 * inv_h)
         } else {
             (1.0, 0.0)
+        };
+        let joints = JointTrig {
+            cos: [l1.c, l2.c, cy],
+            sin: [l1.s, l2.s, sy],
         };
         HomeEvaluation {
             evaluation: self.evaluate::<FULL, EXACT>(m, &joints, &[l1, l2]),
