@@ -32,9 +32,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 // The kinematic core: private modules, every public item re-exported here, so each has one
-// path (`vertebra::Constraint`). Imports run one way, from the leg primitives up:
-// violations, segment, closed_form, error ← orientation, limits, leg ← preset ← design ←
-// constraints, jacobian ← kinematics, geometry.
+// path (`vertebra::Constraint`). Imports run one way (tests/module_graph.rs checks it):
+// violations, closed_form, error ← orientation, limits, budget ← segment, leg ← preset ←
+// design ← constraints, jacobian ← kinematics, geometry (and the job modules above them).
 mod constraints;
 mod design;
 mod error;
