@@ -7,7 +7,8 @@ use vertebra::explore::{
     compare, design_metrics, envelope_margin, sweep, workspace_metrics, ExploreOptions,
     NamedDesign, Param, SweepSpec,
 };
-use vertebra::{compute_workspace, Design, Limits, PoseChecker};
+use vertebra::workspace::compute_workspace;
+use vertebra::{Design, Limits, PoseChecker};
 
 fn bench(c: &mut Criterion) {
     let (d, l) = (Design::default(), Limits::default());

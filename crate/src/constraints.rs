@@ -3,10 +3,11 @@
 //! reported by name.
 
 use crate::design::Design;
+use crate::leg::{leg3_row_trig, JointTrig, RusLeg};
 use crate::limits::Limits;
 use crate::orientation::{Rotation, Vec3};
-pub use crate::segment::segment_distance_sq;
-pub use crate::violations::{Constraint, Violations};
+use crate::segment::segment_distance_sq;
+use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
 /// What the check needs of a design and its limits, precomputed once (the cosine of the cone,
@@ -17,6 +18,9 @@ pub struct PoseChecker {
     cos_cone: f64,
     legs: [LegScales; 2],
     rod_clearance_sq: f64,
+    /// (ρ_1/2 + ρ_2/2 + rod clearance)², a little more: rod midpoints this far apart keep the
+    /// rods clear of each other without the exact segment distance.
+    rod_far_sq: f64,
     margin: f64,
     /// The knee cones' axes in each crank frame, turned by the limits' knee-cone rotation.
     knee_cone: [Vec3; 2],
@@ -34,68 +38,48 @@ struct LegScales {
     /// 1 / (2 L_i) and L_i² − ρ_i²: k = (|d|² + L_i² − ρ_i²) / (2 L_i) of the leg's inverse.
     inv_2l: f64,
     l2_minus_rho2: f64,
+    /// L_i.
+    crank_length: f64,
 }
 
-/// The state of legs 1 and 2 at one pose: B_i, C_i and the derived vectors of the paper's
-/// Jacobian section (l_i = B_i − A_i, r_i = C_i − B_i, p_i = C_i − O).
+/// One RUS leg at one pose, as the constraints read it: B_i, C_i, r_i = C_i − B_i, and in the
+/// leg's crank frame d·u_i, d·v_i, d·i_i (d = C_i − A_i) and cos θ_i, sin θ_i.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LegState {
-    /// B_i, the knee.
-    pub knee: Vec3,
-    /// C_i, the platform point.
-    pub tip: Vec3,
-    /// l_i = B_i − A_i.
-    pub l: Vec3,
-    /// r_i = C_i − B_i.
-    pub r: Vec3,
+pub(crate) struct LegPose {
+    knee: Vec3,
+    tip: Vec3,
+    r: Vec3,
+    a: f64,
+    b: f64,
+    e: f64,
+    c: f64,
+    s: f64,
 }
 
-impl LegState {
-    const ZERO: LegState = LegState {
-        knee: Vec3::new(0.0, 0.0, 0.0),
-        tip: Vec3::new(0.0, 0.0, 0.0),
-        l: Vec3::new(0.0, 0.0, 0.0),
-        r: Vec3::new(0.0, 0.0, 0.0),
-    };
-}
-
-/// B_i and C_i of both legs at orientation `r` with joints `theta` (the paper's Eq. (2)).
-///
-/// ```
-/// let d = vertebra::Design::default();
-/// let s = vertebra::constraints::leg_states(&d, &d.home_rotation(), d.home_theta());
-/// assert!((s[0].r - nalgebra::Vector3::z()).norm() < 1e-12); // rods vertical at home
-/// ```
-#[inline]
-pub fn leg_states(design: &Design, r: &Rotation, theta: [f64; 3]) -> [LegState; 2] {
-    let state = |i: usize| {
-        let knee = design.knee(i, theta[i]);
-        let tip = design.platform_point(i, r);
-        LegState {
-            knee,
+impl LegPose {
+    /// Leg `leg` (crank normal `normal`) with platform point `tip`, d = `tip` − A_i, (a, b) =
+    /// (d·u_i, d·v_i) and the joint's (cos, sin).
+    #[inline]
+    fn new(
+        leg: &RusLeg,
+        normal: Vec3,
+        tip: Vec3,
+        d: Vec3,
+        (a, b): (f64, f64),
+        (c, s): (f64, f64),
+    ) -> Self {
+        let l = leg.crank_length * (c * leg.crank + s * normal);
+        LegPose {
+            knee: leg.pivot + l,
             tip,
-            l: knee - design.legs()[i].pivot,
-            r: tip - knee,
+            r: d - l,
+            a,
+            b,
+            e: d.dot(&leg.axis),
+            c,
+            s,
         }
-    };
-    [state(0), state(1)]
-}
-
-/// w = x'' × y' = (cos yaw sin pitch, sin yaw sin pitch, cos pitch): leg 3's row of A
-/// (docs/design.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
-#[inline]
-pub(crate) fn leg3_row(r: &Rotation, yaw: f64) -> (Vec3, f64) {
-    let (sy, cy) = yaw.sin_cos();
-    leg3_row_trig(r.matrix(), cy, sy)
-}
-
-/// [`leg3_row`] from cos and sin of yaw.
-#[inline]
-pub(crate) fn leg3_row_trig(m: &Matrix3<f64>, cy: f64, sy: f64) -> (Vec3, f64) {
-    let sp = -m[(2, 0)];
-    // x'' = (cy cp, sy cp, −sp), so cp = cy R00 + sy R10 keeps its sign beyond |pitch| = π/2.
-    let cp = cy * m[(0, 0)] + sy * m[(1, 0)];
-    (Vec3::new(cy * sp, sy * sp, cp), cp)
+    }
 }
 
 impl PoseChecker {
@@ -119,8 +103,16 @@ impl PoseChecker {
                 inv_2l: 0.5 / leg.crank_length,
                 l2_minus_rho2: leg.crank_length * leg.crank_length
                     - leg.rod_length * leg.rod_length,
+                crank_length: leg.crank_length,
             }),
             rod_clearance_sq: limits.rod_clearance * limits.rod_clearance,
+            rod_far_sq: {
+                // Half rods, padded for rods that close within check's 1e-7 (and rounding).
+                let [l1, l2] = design.legs();
+                let half = |rho: f64| 0.5 * (rho + 1e-6 * rho.max(1.0));
+                let far = half(l1.rod_length) + half(l2.rod_length) + limits.rod_clearance;
+                far * far
+            },
             margin: limits.singularity_margin,
             knee_cone: [0, 1].map(|i| design.knee_cone_coefficients(i, limits.knee_cone_rotation)),
         }
@@ -158,85 +150,176 @@ impl PoseChecker {
     /// ```
     pub fn check(&self, r: &Rotation, theta: [f64; 3]) -> Violations {
         let joints = JointTrig::from_theta(theta);
-        let states = leg_states_trig(&self.design, r.matrix(), &joints);
+        let legs = self.leg_poses(r.matrix(), &joints);
         let mut v = Violations::EMPTY;
-        for (i, s) in states.iter().enumerate() {
+        for (i, s) in legs.iter().enumerate() {
             let rho = self.design.legs()[i].rod_length;
             let closes = (s.r.norm() - rho).abs() <= 1e-7 * rho.max(1.0);
-            v = v.with_if(UNREACHABLE[i], !closes);
+            v = v.with_if(LEG[i].unreachable, !closes);
         }
         if !v.is_empty() {
             return v;
         }
-        self.evaluate::<true>(r.matrix(), &joints, &states)
+        self.evaluate::<true, false>(r.matrix(), &joints, &legs)
             .violations
     }
 
-    /// The check of legs already known to close: the one implementation of every constraint
-    /// (docs/design.md, "Mechanical constraints"), written on cos/sin of the joints so that the hot
-    /// paths need no trigonometry. With `FULL` every constraint is checked and the margin is
-    /// the smallest normalised slack; without it the check stops at the first broken
-    /// constraint (for validity scans).
+    /// Legs 1 and 2 at orientation `m` with joints given by their cos/sin.
     #[inline]
-    pub(crate) fn evaluate<const FULL: bool>(
+    pub(crate) fn leg_poses(&self, m: &Matrix3<f64>, j: &JointTrig) -> [LegPose; 2] {
+        let d = &self.design;
+        [0, 1].map(|i| {
+            let leg = &d.legs()[i];
+            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+            let dv = tip - leg.pivot;
+            let normal = d.crank_normal(i);
+            LegPose::new(
+                leg,
+                normal,
+                tip,
+                dv,
+                (dv.dot(&leg.crank), dv.dot(&normal)),
+                (j.cos[i], j.sin[i]),
+            )
+        })
+    }
+
+    /// The check of legs already known to close: the one implementation of every constraint
+    /// (docs/design.md, "Mechanical constraints"), written on cos/sin of the joints and on each
+    /// leg's frame (u_i, v_i, i_i) so that the hot paths need no trigonometry. With `FULL` every
+    /// constraint is checked and the margin is the smallest normalised slack; without it the
+    /// check stops at the first broken constraint (for validity scans). With `EXACT` every
+    /// evaluated slack is exact; without it (verdicts only) the rod–rod slack is a lower bound
+    /// when the rods are clearly apart.
+    ///
+    /// In the crank frame of leg i, with d = C_i − A_i, a = d·u_i, b = d·v_i, e = d·i_i and
+    /// l̂_i = cos θ u_i + sin θ v_i: (i_i × l_i)·r_i = L_i (b cos θ − a sin θ) (the working
+    /// mode, B_ii), l̂_i·r_i = a cos θ + b sin θ − L_i and (i_i × l̂_i)·r_i = b cos θ − a sin θ
+    /// (the cone at B_i, whose axis has coefficients (x, y, z) in (l̂_i, i_i × l̂_i, i_i)), and
+    /// i_i·r_i = e.
+    #[inline]
+    pub(crate) fn evaluate<const FULL: bool, const EXACT: bool>(
         &self,
         m: &Matrix3<f64>,
         joints: &JointTrig,
-        states: &[LegState; 2],
+        legs: &[LegPose; 2],
     ) -> Evaluation {
         let d = &self.design;
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
-            slacks: [f64::NAN; 13],
+            slacks: [f64::NAN; Constraint::ALL.len()],
         };
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
-        for (i, s) in states.iter().enumerate() {
-            let leg = &d.legs()[i];
-            let k = &self.legs[i];
-            // B_ii = (l × r)·i = (i × l)·r: the working mode (docs/design.md erratum). A serially
-            // singular leg (B_ii = 0, e.g. the degenerate direct solutions) is not in its
-            // working mode, whatever the rounding of its sign.
-            let mode = leg.axis.cross(&s.l).dot(&s.r) * k.inv_l_rho;
-            let cone_b = d.knee_cone_axis_with(i, s.l, self.knee_cone[i]).dot(&s.r) * k.inv_rho
-                - self.cos_cone;
-            let cone_c = s.r.dot(&z_m) * k.inv_rho - self.cos_cone;
-            let base = joints.sin[i] + k.base_over_l;
-            let [c_mode, c_cone_b, c_cone_c, c_base] = PER_LEG[i];
-            let checks = [
-                (c_mode, mode > WORKING_MODE_EPS, mode),
-                (c_cone_b, cone_b >= 0.0, cone_b),
-                (c_cone_c, cone_c >= 0.0, cone_c),
-                (c_base, base >= 0.0, base),
-            ];
-            for (c, ok, slack) in checks {
-                if !out.record::<FULL>(c, ok, slack) {
-                    return out;
-                }
-            }
+        if !self.leg_check::<FULL, EXACT>(0, &legs[0], &z_m, &mut out)
+            || !self.leg_check::<FULL, EXACT>(1, &legs[1], &z_m, &mut out)
+        {
+            return out;
         }
         let (w, cos_pitch) = leg3_row_trig(m, joints.cos[2], joints.sin[2]);
-        if !out.record::<FULL>(
+        if !out.record::<FULL, EXACT>(
             Constraint::Leg3Singular,
             cos_pitch >= self.margin,
             cos_pitch - self.margin,
         ) {
             return out;
         }
-        let det = normalized_det(d, states, &w) * d.home_det_a_sign();
-        if !out.record::<FULL>(Constraint::DetASign, det >= self.margin, det - self.margin) {
+        let [l1, l2] = d.legs();
+        let a1 = legs[0].tip.cross(&legs[0].r);
+        let a2 = legs[1].tip.cross(&legs[1].r);
+        let det = a1.dot(&a2.cross(&w))
+            / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
+            * d.home_det_a_sign();
+        if !out.record::<FULL, EXACT>(Constraint::DetASign, det >= self.margin, det - self.margin) {
             return out;
         }
-        let gap_sq =
-            segment_distance_sq(states[0].knee, states[0].tip, states[1].knee, states[1].tip);
+        if !EXACT {
+            // Rods whose midpoints are far apart are clear: no closest points needed.
+            let gap = (legs[0].knee + legs[0].tip) - (legs[1].knee + legs[1].tip);
+            let far_sq = 0.25 * gap.norm_squared();
+            if far_sq >= self.rod_far_sq {
+                // Verdicts only: the slack is not evaluated.
+                out.record::<FULL, EXACT>(Constraint::RodRod, true, f64::NAN);
+                return out;
+            }
+        }
+        let gap_sq = segment_distance_sq(legs[0].knee, legs[0].tip, legs[1].knee, legs[1].tip);
         let ok = gap_sq >= self.rod_clearance_sq;
         let slack = if FULL {
             gap_sq.sqrt() - self.rod_clearance_sq.sqrt()
         } else {
             0.0
         };
-        out.record::<FULL>(Constraint::RodRod, ok, slack);
+        out.record::<FULL, EXACT>(Constraint::RodRod, ok, slack);
         out
+    }
+
+    /// The four constraints of RUS leg `i` at pose `s` (platform normal `z_m`), in check
+    /// order; false when the partial check stops.
+    #[inline(always)]
+    fn leg_check<const FULL: bool, const EXACT: bool>(
+        &self,
+        i: usize,
+        s: &LegPose,
+        z_m: &Vec3,
+        out: &mut Evaluation,
+    ) -> bool {
+        let k = &self.legs[i];
+        let cone = &self.knee_cone[i];
+        let across = s.b * s.c - s.a * s.s;
+        // B_ii / (L_i ρ_i): the working mode (docs/design.md erratum). A serially singular leg
+        // (B_ii = 0, e.g. the degenerate direct solutions) is not in its working mode,
+        // whatever the rounding of its sign.
+        let mode = across * k.inv_rho;
+        let along = s.a * s.c + s.b * s.s - k.crank_length;
+        let cone_b = (cone.x * along + cone.y * across + cone.z * s.e) * k.inv_rho - self.cos_cone;
+        let cone_c = s.r.dot(z_m) * k.inv_rho - self.cos_cone;
+        let base = s.s + k.base_over_l;
+        let c = &LEG[i];
+        out.record::<FULL, EXACT>(c.working_mode, mode > WORKING_MODE_EPS, mode)
+            && out.record::<FULL, EXACT>(c.cone_b, cone_b >= 0.0, cone_b)
+            && out.record::<FULL, EXACT>(c.cone_c, cone_c >= 0.0, cone_c)
+            && out.record::<FULL, EXACT>(c.base, base >= 0.0, base)
+    }
+
+    /// Leg `i` of the home working mode at orientation `m`: its pose, or None when it cannot
+    /// reach (recorded in `out`, with `stop` set when the partial check stops).
+    #[inline(always)]
+    fn home_leg<const FULL: bool, const EXACT: bool>(
+        &self,
+        i: usize,
+        m: &Matrix3<f64>,
+        out: &mut Evaluation,
+        stop: &mut bool,
+    ) -> Option<LegPose> {
+        let d = &self.design;
+        let leg = &d.legs()[i];
+        let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
+        let dv = tip - leg.pivot;
+        let scales = &self.legs[i];
+        let k = (dv.norm_squared() + scales.l2_minus_rho2) * scales.inv_2l;
+        let normal = d.crank_normal(i);
+        let (a, b) = (dv.dot(&leg.crank), dv.dot(&normal));
+        let n = (a * a + b * b).sqrt();
+        let inv_n = 1.0 / n;
+        let q = k * inv_n;
+        let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
+        let reaches = n > 0.0 && slack >= 0.0;
+        if !out.record::<FULL, EXACT>(
+            LEG[i].unreachable,
+            reaches,
+            if n > 0.0 { slack } else { -1.0 },
+        ) {
+            *stop = true;
+            return None;
+        }
+        if !reaches {
+            return None;
+        }
+        let qc = q.clamp(-1.0, 1.0);
+        let sb = (1.0 - qc * qc).sqrt();
+        let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
+        Some(LegPose::new(leg, normal, tip, dv, (a, b), (c, s)))
     }
 
     /// The inverse kinematics in the home working mode and its check, without computing any
@@ -254,68 +337,47 @@ impl PoseChecker {
     /// ```
     #[inline]
     pub fn evaluate_home<const FULL: bool>(&self, m: &Matrix3<f64>) -> HomeEvaluation {
-        let d = &self.design;
-        let mut joints = JointTrig {
-            cos: [1.0; 3],
-            sin: [0.0; 3],
-        };
+        self.home::<FULL, true>(m)
+    }
+
+    /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only.
+    #[inline]
+    pub(crate) fn home<const FULL: bool, const EXACT: bool>(
+        &self,
+        m: &Matrix3<f64>,
+    ) -> HomeEvaluation {
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
-            slacks: [f64::NAN; 13],
+            slacks: [f64::NAN; Constraint::ALL.len()],
         };
-        let mut states = [LegState::ZERO; 2];
-        for (i, leg) in d.legs().iter().enumerate() {
-            let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
-            let dv = tip - leg.pivot;
-            let len = leg.crank_length;
-            let scales = &self.legs[i];
-            let k = (dv.norm_squared() + scales.l2_minus_rho2) * scales.inv_2l;
-            let normal = d.crank_normal(i);
-            let (a, b) = (dv.dot(&leg.crank), dv.dot(&normal));
-            let n = (a * a + b * b).sqrt();
-            let inv_n = 1.0 / n;
-            let q = k * inv_n;
-            let slack = 1.0 + crate::closed_form::TANGENT_SLACK - q.abs();
-            let reaches = n > 0.0 && slack >= 0.0;
-            if !out.record::<FULL>(UNREACHABLE[i], reaches, if n > 0.0 { slack } else { -1.0 }) {
-                return HomeEvaluation {
-                    evaluation: out,
-                    joints: None,
-                };
-            }
-            if !reaches {
-                continue;
-            }
-            let qc = q.clamp(-1.0, 1.0);
-            let sb = (1.0 - qc * qc).sqrt();
-            let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
-            joints.cos[i] = c;
-            joints.sin[i] = s;
-            let l = len * (c * leg.crank + s * normal);
-            let knee = leg.pivot + l;
-            states[i] = LegState {
-                knee,
-                tip,
-                l,
-                r: tip - knee,
-            };
-        }
-        if !out.violations.is_empty() {
+        let mut stop = false;
+        let l1 = self.home_leg::<FULL, EXACT>(0, m, &mut out, &mut stop);
+        let l2 = if stop {
+            None
+        } else {
+            self.home_leg::<FULL, EXACT>(1, m, &mut out, &mut stop)
+        };
+        let (Some(l1), Some(l2)) = (l1, l2) else {
             return HomeEvaluation {
                 evaluation: out,
                 joints: None,
             };
-        }
+        };
         let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
         let h = (m00 * m00 + m10 * m10).sqrt();
-        (joints.cos[2], joints.sin[2]) = if h > 0.0 {
-            (m00 / h, m10 / h)
+        let (cy, sy) = if h > 0.0 {
+            let inv_h = 1.0 / h;
+            (m00 * inv_h, m10 * inv_h)
         } else {
             (1.0, 0.0)
         };
+        let joints = JointTrig {
+            cos: [l1.c, l2.c, cy],
+            sin: [l1.s, l2.s, sy],
+        };
         HomeEvaluation {
-            evaluation: self.evaluate::<FULL>(m, &joints, &states),
+            evaluation: self.evaluate::<FULL, EXACT>(m, &joints, &[l1, l2]),
             joints: Some(joints),
         }
     }
@@ -325,42 +387,32 @@ impl PoseChecker {
 /// mode: the verdict must not depend on the last bit of a libm's sin and cos.
 pub const WORKING_MODE_EPS: f64 = 1e-9;
 
-const UNREACHABLE: [Constraint; 2] = [Constraint::ALL[0], Constraint::ALL[1]];
-/// Working mode, cone at B, cone at C, base, of legs 1 and 2 (their order in [`Constraint::ALL`]).
-const PER_LEG: [[Constraint; 4]; 2] = {
-    let a = Constraint::ALL;
-    [[a[2], a[3], a[4], a[5]], [a[6], a[7], a[8], a[9]]]
-};
-
-/// cos and sin of the three joints θ1, θ2, θ3 (= yaw).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JointTrig {
-    /// cos θ1, cos θ2, cos θ3.
-    pub cos: [f64; 3],
-    /// sin θ1, sin θ2, sin θ3.
-    pub sin: [f64; 3],
+/// The constraints of one RUS leg, by name.
+struct LegConstraints {
+    unreachable: Constraint,
+    working_mode: Constraint,
+    cone_b: Constraint,
+    cone_c: Constraint,
+    base: Constraint,
 }
 
-impl JointTrig {
-    /// The cosines and sines of `theta`.
-    ///
-    /// ```
-    /// let j = vertebra::constraints::JointTrig::from_theta([0.0, 0.5, -1.0]);
-    /// assert!((j.theta()[1] - 0.5).abs() < 1e-15);
-    /// ```
-    pub fn from_theta(theta: [f64; 3]) -> Self {
-        let sc = theta.map(f64::sin_cos);
-        JointTrig {
-            cos: sc.map(|x| x.1),
-            sin: sc.map(|x| x.0),
-        }
-    }
-
-    /// The angles, in (−π, π].
-    pub fn theta(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.sin[i].atan2(self.cos[i]))
-    }
-}
+/// The constraints of legs 1 and 2.
+const LEG: [LegConstraints; 2] = [
+    LegConstraints {
+        unreachable: Constraint::UnreachableLeg1,
+        working_mode: Constraint::WorkingModeLeg1,
+        cone_b: Constraint::ConeB1,
+        cone_c: Constraint::ConeC1,
+        base: Constraint::BaseB1,
+    },
+    LegConstraints {
+        unreachable: Constraint::UnreachableLeg2,
+        working_mode: Constraint::WorkingModeLeg2,
+        cone_b: Constraint::ConeB2,
+        cone_c: Constraint::ConeC2,
+        base: Constraint::BaseB2,
+    },
+];
 
 /// The result of checking one pose: the broken constraints and the margin, the smallest
 /// normalised slack of all constraints (positive inside the workspace, negative outside,
@@ -375,15 +427,23 @@ pub struct Evaluation {
     /// Each constraint's normalised slack by [`Constraint::code`] (NaN where not evaluated):
     /// the workspace search follows the slack of the constraint that stops a ray, smooth where
     /// the minimum has kinks.
-    pub slacks: [f64; 13],
+    pub slacks: [f64; Constraint::ALL.len()],
 }
 
 impl Evaluation {
-    /// Records one constraint; returns false when the check should stop here.
+    /// Records one constraint (its slack only with `EXACT`: verdicts alone need none);
+    /// returns false when the check should stop here.
     #[inline]
-    fn record<const FULL: bool>(&mut self, c: Constraint, ok: bool, slack: f64) -> bool {
-        self.margin = self.margin.min(slack);
-        self.slacks[c as usize] = slack;
+    fn record<const FULL: bool, const EXACT: bool>(
+        &mut self,
+        c: Constraint,
+        ok: bool,
+        slack: f64,
+    ) -> bool {
+        if EXACT {
+            self.margin = self.margin.min(slack);
+            self.slacks[c as usize] = slack;
+        }
         if !ok {
             self.violations = self.violations.with(c);
         }
@@ -398,34 +458,6 @@ pub struct HomeEvaluation {
     pub evaluation: Evaluation,
     /// cos/sin of θ1, θ2 (home working mode) and yaw; `None` when a leg cannot reach.
     pub joints: Option<JointTrig>,
-}
-
-/// B_i and C_i of both legs at orientation `m` with joints given by their cos/sin.
-#[inline]
-pub(crate) fn leg_states_trig(design: &Design, m: &Matrix3<f64>, j: &JointTrig) -> [LegState; 2] {
-    let state = |i: usize| {
-        let leg = &design.legs()[i];
-        let l = leg.crank_length * (j.cos[i] * leg.crank + j.sin[i] * design.crank_normal(i));
-        let knee = leg.pivot + l;
-        let tip = leg.platform_radius * Vec3::new(m[(0, i)], m[(1, i)], m[(2, i)]);
-        LegState {
-            knee,
-            tip,
-            l,
-            r: tip - knee,
-        }
-    };
-    [state(0), state(1)]
-}
-
-/// det A / (p_1 ρ_1 p_2 ρ_2) with A's rows p_1 × r_1, p_2 × r_2, w: in [−1, 1], ±1 when A is
-/// isotropic.
-#[inline]
-pub(crate) fn normalized_det(d: &Design, states: &[LegState; 2], w: &Vec3) -> f64 {
-    let [l1, l2] = d.legs();
-    let a1 = states[0].tip.cross(&states[0].r);
-    let a2 = states[1].tip.cross(&states[1].r);
-    a1.dot(&a2.cross(w)) / (l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length)
 }
 
 /// Every constraint broken by orientation `r` with joints `theta` (docs/design.md, "Mechanical

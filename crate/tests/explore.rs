@@ -6,7 +6,8 @@ use vertebra::explore::{
     compare, design_metrics, optimize, sweep, workspace_metrics, ExploreOptions, Metric,
     NamedDesign, OptimizeSpec, Param, ParamBound, SweepSpec,
 };
-use vertebra::{compute_workspace, workspace_surface, Design, Limits, Preset, VertebraError};
+use vertebra::workspace::{compute_workspace, workspace_surface};
+use vertebra::{Design, Limits, Preset, VertebraError};
 
 /// 36 rays, 3° slices: enough shape for the checks, quick on a shared machine.
 fn options() -> ExploreOptions {

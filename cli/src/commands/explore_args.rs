@@ -10,7 +10,8 @@ use clap::Args;
 use serde::Serialize;
 use std::io::Write;
 use vertebra::explore::{DesignMetrics, ExploreOptions};
-use vertebra::{VertebraError, WorkspaceOptions};
+use vertebra::workspace::WorkspaceOptions;
+use vertebra::VertebraError;
 
 /// The resolution of each design's workspace and samples (defaults: 90 rays, 2° slices, no
 /// star-shape scan, 4 samples per ray).

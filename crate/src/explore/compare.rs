@@ -4,9 +4,9 @@
 
 use super::metrics::{measure_one, DesignMetrics};
 use super::{map, threads, ExploreOptions};
-use crate::design::{Design, Preset};
 use crate::error::VertebraError;
 use crate::limits::Limits;
+use crate::{Design, Preset};
 use serde::{Deserialize, Serialize};
 
 /// A design with the name a table shows.

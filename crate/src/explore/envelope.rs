@@ -3,8 +3,8 @@
 //! and grid as the swim report's `paper_envelope` ([`crate::swim::EnvelopeReport`]), scaled
 //! past 1 as well as below.
 
-use crate::constraints::{Constraint, PoseChecker};
 use crate::swim::{orientation_of, Bend};
+use crate::{Constraint, PoseChecker};
 use serde::Serialize;
 
 /// The envelope's half-widths: eel yaw, pitch, roll (radians of 30°, 15°, 4°).

@@ -5,11 +5,11 @@
 use super::envelope::{envelope_margin, EnvelopeMargin};
 use super::sample::measure;
 use super::ExploreOptions;
-use crate::constraints::{Constraint, PoseChecker};
 use crate::design::Design;
 use crate::error::VertebraError;
 use crate::limits::Limits;
 use crate::workspace::{compute_workspace, Workspace, WorkspaceOptions};
+use crate::{Constraint, PoseChecker};
 use serde::{Deserialize, Serialize};
 
 /// The share of the boundary one constraint bounds.
@@ -190,7 +190,8 @@ fn bound_shares(w: &Workspace) -> Vec<BoundShare> {
 ///
 /// ```
 /// use vertebra::explore::{workspace_metrics, ExploreOptions};
-/// use vertebra::{compute_workspace, Design, Limits};
+/// use vertebra::workspace::compute_workspace;
+/// use vertebra::{Design, Limits};
 /// let (d, l, o) = (Design::default(), Limits::default(), ExploreOptions::coarse());
 /// let w = compute_workspace(&d, &l, &o.workspace).unwrap();
 /// let m = workspace_metrics(&d, &l, &w, o.radial_samples).unwrap();

@@ -2,10 +2,11 @@
 //! each slice is the fan of triangles (centre, b_k, b_k+1) of its rays (the paper's polar
 //! cross-section, Fig. 4), slices are joined by the trapezoid rule in torsion.
 
-use crate::constraints::{leg3_row_trig, PoseChecker};
 use crate::design::Design;
+use crate::leg::leg3_row_trig;
 use crate::orientation::tilt_torsion_matrix;
 use crate::workspace::{Slice, Workspace};
+use crate::PoseChecker;
 use nalgebra::{Matrix3, Vector3};
 
 /// What [`measure`] sums up.

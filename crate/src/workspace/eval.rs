@@ -3,9 +3,11 @@
 //! then [`PoseChecker::evaluate_home`] (the home-working-mode inverse and every check, on
 //! cos/sin of the joints).
 
-use crate::constraints::{Constraint, JointTrig, PoseChecker, Violations};
+use crate::constraints::PoseChecker;
 use crate::design::Design;
+use crate::leg::JointTrig;
 use crate::limits::Limits;
+use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
 /// One evaluated point: violations, margin and per-constraint slacks (normalised, ≥ 0 where a
@@ -14,7 +16,7 @@ use nalgebra::Matrix3;
 pub(crate) struct Point {
     pub violations: Violations,
     pub margin: f64,
-    slacks: [f64; 13],
+    slacks: [f64; Constraint::ALL.len()],
     joints: Option<JointTrig>,
 }
 
@@ -88,7 +90,13 @@ impl Evaluator {
     /// constraint (validity scans).
     #[inline]
     pub fn eval<const FULL: bool>(&self, x: f64, y: f64) -> Point {
-        let e = self.checker.evaluate_home::<FULL>(&self.rotation(x, y));
+        // A full evaluation guides the ray searches by its exact slacks; a partial one (the
+        // star-shape scan) needs only the verdict.
+        let e = if FULL {
+            self.checker.home::<true, true>(&self.rotation(x, y))
+        } else {
+            self.checker.home::<false, false>(&self.rotation(x, y))
+        };
         Point {
             violations: e.evaluation.violations,
             margin: e.evaluation.margin,
