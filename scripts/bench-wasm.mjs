@@ -2,7 +2,7 @@
 // The wasm speed figures of issue 4, native and wasm in the same run: the paper-resolution
 // workspace (1° torsion step, 360 rays, 0.01° tolerance), one torsion slice, and the per-call
 // cost of inverseKinematics from JS. Native numbers come from the `bench_wasm_native` example
-// (built with --release); wasm numbers from crate/pkg-node (run scripts/build-wasm.sh first).
+// (built with --release); wasm numbers from binding/pkg-node (run scripts/build-wasm.sh first).
 //
 //   node scripts/bench-wasm.mjs            # prints a table and one JSON line
 //   node scripts/bench-wasm.mjs --no-native
@@ -11,7 +11,7 @@ import { createRequire } from 'node:module';
 
 const root = new URL('../', import.meta.url).pathname;
 const require = createRequire(import.meta.url);
-const v = require(`${root}crate/pkg-node/vertebra.js`);
+const v = require(`${root}binding/pkg-node/vertebra.js`);
 
 function medianMs(runs, f) {
   const t = [];

@@ -38,8 +38,9 @@ section "clippy: workspace, all targets, native"
 cargo clippy --workspace --all-targets -- -D warnings
 done_step
 
-section "clippy: core library on wasm32-unknown-unknown"
+section "clippy: core library and the binding (all targets) on wasm32-unknown-unknown"
 cargo clippy -p vertebra --target wasm32-unknown-unknown --lib -- -D warnings
+cargo clippy -p vertebra-wasm --target wasm32-unknown-unknown --all-targets -- -D warnings
 done_step
 
 section "rustdoc: cargo doc --workspace --no-deps, warnings denied"

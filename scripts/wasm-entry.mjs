@@ -1,12 +1,12 @@
 #!/usr/bin/env node
 // Writes the JS entry of a wasm package built by wasm-pack (run by scripts/build-wasm.sh after
 // each build): the generated glue moves to vertebra_glue.js and vertebra.js becomes the entry of
-// crate/src/wasm/entry/brand.js, which re-exports the glue's functions and wraps its classes with
+// binding/src/entry/brand.js, which re-exports the glue's functions and wraps its classes with
 // brand checks (a method called on a foreign `this` or after free() throws an Error naming the
 // class). vertebra.d.ts stays as generated: the entry has exactly the glue's exports.
 //
-//   node scripts/wasm-entry.mjs crate/pkg-web web
-//   node scripts/wasm-entry.mjs crate/pkg-node nodejs
+//   node scripts/wasm-entry.mjs binding/pkg-web web
+//   node scripts/wasm-entry.mjs binding/pkg-node nodejs
 import { existsSync, readFileSync, renameSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 
@@ -16,7 +16,7 @@ if (!dir || !["web", "nodejs"].includes(target)) {
   process.exit(2);
 }
 const root = new URL("../", import.meta.url).pathname;
-const brand = readFileSync(join(root, "crate/src/wasm/entry/brand.js"), "utf8");
+const brand = readFileSync(join(root, "binding/src/entry/brand.js"), "utf8");
 const entry = join(dir, "vertebra.js");
 const glue = join(dir, "vertebra_glue.js");
 const generated = readFileSync(entry, "utf8");

@@ -1,11 +1,11 @@
 import { fileURLToPath } from "node:url";
 import { defineConfig } from "vite";
 
-// The wasm package is built by scripts/build-wasm.sh into crate/pkg-web (wasm-pack --target web).
+// The wasm package is built by scripts/build-wasm.sh into binding/pkg-web (wasm-pack --target web).
 // It is imported through this alias, not an npm dependency: `npm ci` runs before it exists.
 // VERTEBRA_WASM_PKG overrides the folder (a package built elsewhere).
 const wasmDir =
-  process.env.VERTEBRA_WASM_PKG ?? fileURLToPath(new URL("../crate/pkg-web", import.meta.url));
+  process.env.VERTEBRA_WASM_PKG ?? fileURLToPath(new URL("../binding/pkg-web", import.meta.url));
 const wasmPackage = `${wasmDir}/vertebra.js`;
 
 // lil-gui's stylesheet embeds an icon font as a data: URL, which a strict Content-Security-Policy

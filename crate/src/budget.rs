@@ -22,7 +22,6 @@
 //! ```
 
 use crate::error::VertebraError;
-use serde::Serialize;
 use std::f64::consts::PI;
 
 /// The work a job may do unless its `max_work` option says otherwise: 10⁸ units (pose checks
@@ -34,8 +33,9 @@ pub const MAX_WORK_CEILING: f64 = 1e12;
 pub const MEMORY_CEILING: f64 = 1024.0 * 1024.0 * 1024.0;
 
 /// What a job will cost, estimated from its options before it starts.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct WorkEstimate {
     /// Pose checks (inverse kinematics and constraints of one orientation), an upper bound.
     pub pose_checks: f64,

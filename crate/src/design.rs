@@ -9,7 +9,6 @@ use crate::closed_form::solve_trig;
 use crate::error::{finite, positive, VertebraError};
 use crate::orientation::{Rotation, Vec3, YawPitchRoll};
 pub use crate::preset::Preset;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_4;
 
 /// How far from 1 the norm of a given axis may be, and how far from 0 the dot product of an
@@ -25,8 +24,12 @@ pub const UNIT_TOLERANCE: f64 = 1e-4;
 /// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
 /// assert_eq!(leg.crank_length, std::f64::consts::FRAC_1_SQRT_2);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct RusLeg {
     /// A_i, the actuated joint's centre, fixed frame.
     pub pivot: Vec3,
@@ -106,14 +109,18 @@ impl RusLeg {
 
 /// The serialisable form of a [`Design`]: what a design file holds. Deserialising a [`Design`]
 /// goes through it and validates.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct DesignSpec {
     /// Legs 1 and 2.
     pub legs: [RusLeg; 2],
     /// The home orientation (T&T angles are measured from it); yaw = π/4, pitch = roll = 0 when
     /// absent.
-    #[serde(default = "default_home")]
+    #[cfg_attr(feature = "serde", serde(default = "default_home"))]
     pub home: YawPitchRoll,
 }
 
@@ -134,8 +141,9 @@ fn default_home() -> YawPitchRoll {
 /// assert!(t[0].abs() < 1e-12 && t[1].abs() < 1e-12);
 /// assert!((t[2] - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "DesignSpec", into = "DesignSpec")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "DesignSpec", into = "DesignSpec"))]
 pub struct Design {
     legs: [RusLeg; 2],
     normals: [Vec3; 2],

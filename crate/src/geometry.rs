@@ -3,11 +3,11 @@
 use crate::constraints::leg_states;
 use crate::design::Design;
 use crate::orientation::{Rotation, Vec3};
-use serde::Serialize;
 
 /// The points and axes of one pose, fixed frame (z up). The centre O is the origin.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct PoseGeometry {
     /// A_1, A_2: the actuated joints.
     pub pivots: [Vec3; 2],

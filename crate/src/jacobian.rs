@@ -5,7 +5,6 @@ use crate::constraints::{leg3_row, leg_states, normalized_det};
 use crate::design::Design;
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
-use serde::Serialize;
 
 /// Which singularity a pose is at or near (within the singularity margin).
 ///
@@ -13,8 +12,9 @@ use serde::Serialize;
 /// use vertebra::Singularity;
 /// assert_eq!(serde_json::to_string(&Singularity::Parallel).unwrap(), "\"parallel\"");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Singularity {
     /// det A ≈ 0: the platform can move with the actuators locked (Fig. 7).
     Parallel,
@@ -30,8 +30,9 @@ pub enum Singularity {
 /// Rows of A: (p_1 × r_1)ᵀ, (p_2 × r_2)ᵀ and wᵀ with w = (cos yaw sin pitch, sin yaw sin pitch,
 /// cos pitch); B = diag((l_1 × r_1)·i_1, (l_2 × r_2)·i_2, cos pitch). The paper's third rows
 /// [0 0 1] and 1 hold only at pitch = 0 (docs/design.md erratum).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Jacobians {
     /// A (Eq. (8), corrected third row).
     pub a: [[f64; 3]; 3],

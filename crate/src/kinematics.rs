@@ -9,15 +9,15 @@ use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
 use crate::orientation::{Rotation, YawPitchRoll};
-use serde::Serialize;
 
 /// |cos pitch| under which a direct solution is flagged degenerate (the paper's Q = 1 root).
 pub const DEGENERATE_EPS: f64 = 1e-9;
 
 /// One inverse-kinematics solution: joints, the working mode of legs 1 and 2 (+1 is the sign
 /// of (l_i × r_i)·i_i at home), and the pose check.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct InverseSolution {
     /// θ1, θ2 in (−π, π] and θ3 = yaw.
     pub theta: [f64; 3],
@@ -30,8 +30,9 @@ pub struct InverseSolution {
 }
 
 /// One direct-kinematics solution.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct DirectSolution {
     /// The orientation; yaw = θ3, pitch in (−π, π] (it may pass ±π/2 along a branch).
     pub orientation: YawPitchRoll,

@@ -42,8 +42,6 @@ pub mod preset;
 pub mod segment;
 pub mod swim;
 pub mod violations;
-#[cfg(target_arch = "wasm32")]
-pub mod wasm;
 pub mod workspace;
 
 pub use constraints::{check_pose, Constraint, PoseChecker, Violations};

@@ -2,7 +2,6 @@
 //! numbers the paper leaves unpublished chosen here and documented.
 
 use crate::error::{finite, VertebraError};
-use serde::{Deserialize, Serialize};
 
 /// The limits a pose is checked against ([`crate::check_pose`]). Lengths are in the design's
 /// unit (the presets are unit mechanisms: ρ_i = p_i = 1).
@@ -18,8 +17,12 @@ use serde::{Deserialize, Serialize};
 /// assert_eq!(l.cone_limit_deg(), 45.0);
 /// assert!(l.validate().is_ok());
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct Limits {
     /// Half-angle of the joint-limit cones at B_i and C_i (the paper's "Lima"), radians, in
     /// (0, π].

@@ -5,7 +5,6 @@
 use crate::closed_form::wrap;
 use crate::error::{finite, VertebraError};
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
-use serde::{Deserialize, Serialize};
 
 /// A rotation matrix of the platform: maps mobile-frame coordinates to fixed-frame ones.
 pub type Rotation = Rotation3<f64>;
@@ -25,8 +24,9 @@ pub const GIMBAL_EPS: f64 = 1e-12;
 /// let back = YawPitchRoll::from_rotation(&o.to_rotation());
 /// assert!((back.yaw - 0.3).abs() < 1e-12 && (back.pitch + 0.2).abs() < 1e-12);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct YawPitchRoll {
     /// Rotation about the fixed z axis (θ3), radians.
     pub yaw: f64,
@@ -125,7 +125,8 @@ impl YawPitchRoll {
 /// let back = TiltTorsion::from_rotation(&t.to_rotation(&home), &home);
 /// assert!((back.azimuth - 0.5).abs() < 1e-12 && (back.torsion + 0.1).abs() < 1e-12);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TiltTorsion {
     /// Direction of the tilt axis: the angle of the platform normal's projection from x, radians.
     pub azimuth: f64,

@@ -4,7 +4,6 @@
 use crate::design::RusLeg;
 use crate::error::VertebraError;
 use crate::orientation::Vec3;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_SQRT_2, SQRT_2};
 use std::fmt;
 use std::str::FromStr;
@@ -18,8 +17,9 @@ use std::str::FromStr;
 /// assert_eq!(p.to_string(), "parallel-axes");
 /// assert!("nope".parse::<Preset>().is_err());
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Preset {
     /// Fig. 11, the design the paper analyses: a = √2/2, b = 0, c = −1, actuator axes along x.
     ParallelActuators,

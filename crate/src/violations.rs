@@ -1,5 +1,6 @@
 //! The names of the constraints a pose can break, and the set of those it breaks.
 
+#[cfg(feature = "serde")]
 use serde::{Serialize, Serializer};
 use std::fmt;
 
@@ -115,6 +116,7 @@ impl fmt::Display for Constraint {
     }
 }
 
+#[cfg(feature = "serde")]
 impl Serialize for Constraint {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(self.name())
@@ -185,6 +187,7 @@ impl Violations {
     }
 }
 
+#[cfg(feature = "serde")]
 impl Serialize for Violations {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(self.iter())

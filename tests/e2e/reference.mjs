@@ -1,4 +1,4 @@
-// Reference numbers for the browser tests: the very wasm binary the page runs (crate/pkg-web,
+// Reference numbers for the browser tests: the very wasm binary the page runs (binding/pkg-web,
 // built by scripts/build-wasm.sh), instantiated in node. Using pkg-node instead would compare two
 // builds, which can be from different sources while the core is being edited.
 import { existsSync, readFileSync } from "node:fs";
@@ -6,7 +6,7 @@ import { join } from "node:path";
 import { pathToFileURL } from "node:url";
 import { repo } from "./harness.mjs";
 
-const dir = join(repo, "crate", "pkg-web");
+const dir = join(repo, "binding", "pkg-web");
 let loaded = null;
 
 export async function reference() {

@@ -1,7 +1,7 @@
 // Accepted-looking options that used to trap or run for minutes (issue 12) throw an Error naming
 // a field instead, at once; within bounds, a Workspace steps one slice at a time.
 //
-// These pass with the wasm side's own guard (crate/src/wasm/budget.rs); the core's work budget
+// These pass with the wasm side's own guard (binding/src/budget.rs); the core's work budget
 // (issue 12, CLI and wasm alike) may refuse the same calls first, also naming an option field.
 import assert from "node:assert/strict";
 import { test } from "node:test";

@@ -7,7 +7,7 @@ const require = createRequire(import.meta.url);
 const root = new URL("../../", import.meta.url);
 
 /** The nodejs-target package built by scripts/build-wasm.sh. */
-export const vertebra = require(new URL("crate/pkg-node/vertebra.js", root).pathname);
+export const vertebra = require(new URL("binding/pkg-node/vertebra.js", root).pathname);
 
 /** A file of tests/vectors/, parsed. */
 export function vectors(name) {
@@ -16,7 +16,7 @@ export function vectors(name) {
 
 /** The package's TypeScript declarations. */
 export function declarations() {
-  return readFileSync(new URL("crate/pkg-node/vertebra.d.ts", root), "utf8");
+  return readFileSync(new URL("binding/pkg-node/vertebra.d.ts", root), "utf8");
 }
 
 /** Throws unless `got` equals `want` with numbers within tol (relative above 1). */

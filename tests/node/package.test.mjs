@@ -93,7 +93,7 @@ test("the .d.ts types every export, generated from the Rust types", () => {
 test("the package's entry is the brand-checked wrapper over the glue, for node and the web", async () => {
   const { readFileSync } = await import("node:fs");
   const root = new URL("../../", import.meta.url);
-  for (const dir of ["crate/pkg-node", "crate/pkg-web"]) {
+  for (const dir of ["binding/pkg-node", "binding/pkg-web"]) {
     const pkg = JSON.parse(readFileSync(new URL(`${dir}/package.json`, root), "utf8"));
     assert.equal(pkg.main, "vertebra.js");
     assert.equal(pkg.types, "vertebra.d.ts");
@@ -101,8 +101,8 @@ test("the package's entry is the brand-checked wrapper over the glue, for node a
     const entry = readFileSync(new URL(`${dir}/${pkg.main}`, root), "utf8");
     assert.match(entry, /function wrapModule\(glue\)/);
   }
-  const web = await import(new URL("crate/pkg-web/vertebra.js", root).href);
-  web.initSync({ module: readFileSync(new URL("crate/pkg-web/vertebra_bg.wasm", root)) });
+  const web = await import(new URL("binding/pkg-web/vertebra.js", root).href);
+  web.initSync({ module: readFileSync(new URL("binding/pkg-web/vertebra_bg.wasm", root)) });
   assert.deepEqual(
     Object.keys(web)
       .filter((k) => !["default", "initSync"].includes(k))

@@ -6,7 +6,6 @@ use crate::budget::Range;
 use crate::error::{in_table, VertebraError};
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
-use serde::{Deserialize, Serialize};
 
 /// The prototype's body: `vertebrae` wrists `spacing` apart (100 mm thick each, Fig. 6), with a
 /// head and a tail, 1500 mm overall ("we have built an eel robot with 10 vertebrae and an
@@ -17,8 +16,12 @@ use serde::{Deserialize, Serialize};
 /// assert!((b.length() - 1.5).abs() < 1e-12);
 /// assert!((b.joint_position(0) - 0.25 / 1.5).abs() < 1e-12);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct Body {
     /// Number of vertebrae (wrists), ≥ 1.
     pub vertebrae: usize,
@@ -136,8 +139,9 @@ pub fn angular_velocity_of(bend: &Bend) -> Vec3 {
 
 /// One rigid segment of the rendered eel: its centre and orientation in the world (metres,
 /// z along the body at rest).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct SegmentPose {
     /// Wrist centre O_k in the world.
     pub position: Vec3,

@@ -3,12 +3,12 @@
 
 use crate::budget::Range;
 use crate::error::{in_table, VertebraError};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
 /// Which way the bending wave travels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum SwimDirection {
     /// The wave runs from head to tail: the eel swims forward (Fig. 2, forward swimming).
     Forward,
@@ -35,8 +35,12 @@ pub enum SwimDirection {
 /// assert_eq!(g.frequency, 1.0);
 /// assert!(g.validate().is_ok());
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct Gait {
     /// Tail-beat frequency f, Hz, in [0, 1000] (eels cruise at about 1 Hz).
     pub frequency: f64,
@@ -70,8 +74,9 @@ impl Default for Gait {
 
 /// One vertebra's bend at one instant and its time derivative: eel yaw, pitch, roll in radians
 /// and radians per second.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Bend {
     /// Rotation about x (the swimming bend).
     pub yaw: f64,

@@ -17,7 +17,6 @@ use crate::error::{in_table, VertebraError};
 use crate::jacobian::joint_velocities;
 use crate::limits::Limits;
 use crate::orientation::{Rotation, TiltTorsion};
-use serde::{Deserialize, Serialize};
 
 /// How long and how finely to sample the gait.
 ///
@@ -25,8 +24,12 @@ use serde::{Deserialize, Serialize};
 /// let o = vertebra::swim::SwimOptions::default();
 /// assert_eq!((o.duration, o.rate), (1.0, 50.0));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct SwimOptions {
     /// Seconds simulated, from t = 0.
     pub duration: f64,
@@ -200,8 +203,9 @@ impl SwimOptions {
 }
 
 /// One vertebra at one instant.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct VertebraSample {
     /// The gait's bend (eel yaw, pitch, roll and rates).
     pub bend: Bend,
@@ -218,8 +222,9 @@ pub struct VertebraSample {
 }
 
 /// A simulated swim: every vertebra at every sample time, and the feasibility report.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct SwimRun {
     /// The sample times, seconds.
     pub times: Vec<f64>,

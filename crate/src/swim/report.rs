@@ -4,11 +4,11 @@
 
 use super::{orientation_of, Bend, Body, Gait, SwimOptions, VertebraSample};
 use crate::constraints::{Constraint, PoseChecker, Violations};
-use serde::Serialize;
 
 /// One vertebra over the whole swim.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct VertebraReport {
     /// 0 for the vertebra next to the head.
     pub index: usize,
@@ -30,8 +30,9 @@ pub struct VertebraReport {
 
 /// Whether the paper's per-vertebra design envelope fits inside the workspace, checked on a
 /// grid over the box (13 × 7 × 5 = 455 poses including its corners).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct EnvelopeReport {
     /// Half-widths of the box: eel yaw, pitch, roll, radians (30°, 15°, 4°).
     pub half_widths: [f64; 3],
@@ -57,8 +58,9 @@ pub struct EnvelopeReport {
 }
 
 /// The feasibility of a gait on a design.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct FeasibilityReport {
     /// True when no vertebra leaves its workspace.
     pub feasible: bool,

@@ -16,8 +16,9 @@ enum Phase {
 }
 
 /// How far a [`WorkspaceBuilder`] has got.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Progress {
     /// Slices computed so far.
     pub slices: usize,

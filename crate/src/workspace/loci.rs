@@ -20,15 +20,15 @@ use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
 use crate::orientation::{Rotation, TiltTorsion, Vec3};
-use serde::Serialize;
 use std::collections::HashMap;
 
 /// A polyline of the polar plane, (x, y) = (tilt cos azimuth, tilt sin azimuth), radians.
 pub type Polyline = Vec<[f64; 2]>;
 
 /// The singularity loci of one torsion plane ([`singular_loci`]).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct SingularLoci {
     /// The plane's torsion.
     pub torsion: f64,

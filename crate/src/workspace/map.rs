@@ -9,7 +9,6 @@ use crate::error::{finite, in_table, VertebraError};
 use crate::jacobian::jacobians;
 use crate::limits::Limits;
 use crate::orientation::TiltTorsion;
-use serde::{Deserialize, Serialize};
 
 /// The grid of a [`torsion_map`]: `resolution` × `resolution` cells covering the square of
 /// half-width `extent` around `center` in the polar plane (radians).
@@ -19,8 +18,12 @@ use serde::{Deserialize, Serialize};
 /// assert_eq!(o.resolution, 101);
 /// assert!(o.validate().is_ok());
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct MapOptions {
     /// Cells per side, 1 to 2000.
     pub resolution: usize,
@@ -106,8 +109,9 @@ impl MapOptions {
 
 /// Per-cell data of one torsion plane, row-major: cell (col, row) at index
 /// row·resolution + col, x growing with col, y with row.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct TorsionMap {
     /// The plane's torsion.
     pub torsion: f64,

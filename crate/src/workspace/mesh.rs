@@ -3,7 +3,6 @@
 
 use super::Workspace;
 use crate::closed_form::wrap;
-use serde::Serialize;
 use std::collections::HashMap;
 
 /// An indexed triangle mesh in typed-array form: `positions` = [x0, y0, z0, x1, …],
@@ -19,8 +18,9 @@ use std::collections::HashMap;
 /// assert!(m.is_closed() && m.is_consistently_oriented());
 /// assert!((m.signed_volume() - 1.0 / 6.0).abs() < 1e-15);
 /// ```
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Mesh {
     /// Vertex coordinates, three per vertex.
     pub positions: Vec<f64>,

@@ -43,7 +43,6 @@ pub use mesh::{joint_surface, workspace_surface, Mesh};
 use crate::budget::{check_max_work, find, Range, TAU};
 use crate::constraints::Constraint;
 use crate::error::{in_table, VertebraError};
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// How finely the workspace is computed. Angles in radians.
@@ -59,8 +58,12 @@ use std::f64::consts::PI;
 /// let bad = WorkspaceOptions { rays: 0, ..o };
 /// assert_eq!(bad.validate().unwrap_err().field(), "rays");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct WorkspaceOptions {
     /// Distance between torsion slices (the paper's 360°/n_ψ), in [1e-4, π].
     pub torsion_step: f64,
@@ -229,8 +232,9 @@ impl WorkspaceOptions {
 
 /// One boundary point of a slice: the paper's (Wφ, Wθ), its polar-plane point and the first
 /// broken constraint just beyond it along its ray (None when the ray reaches tilt = π valid).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct BoundaryPoint {
     /// T&T azimuth, atan2(y, x), in (−π, π].
     pub azimuth: f64,
@@ -246,8 +250,9 @@ pub struct BoundaryPoint {
 }
 
 /// One torsion slice of the workspace (one horizontal cross-section of Fig. 18).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Slice {
     /// The torsion of the plane.
     pub torsion: f64,
@@ -301,8 +306,9 @@ impl Slice {
 }
 
 /// Why the computation stopped going up (or down) in torsion.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum StopReason {
     /// The next slice's centre (this slice's centroid) is not a valid pose.
     CenterInvalid,
@@ -311,8 +317,9 @@ pub enum StopReason {
 }
 
 /// The whole workspace: its slices sorted by torsion and what they sum up to.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Workspace {
     /// Slices by increasing torsion (empty when the home pose itself is invalid).
     pub slices: Vec<Slice>,

@@ -8,8 +8,8 @@
 //! the issue asks) and as a memory guard.
 
 use super::workspace_types::WorkspaceOptions as JsOptions;
-use crate::workspace as ws;
 use std::f64::consts::PI;
+use vertebra::workspace as ws;
 use wasm_bindgen::JsError;
 
 /// Most pose checks one slice (one `step()`, one `workspaceSlice`) may make, upper bound.

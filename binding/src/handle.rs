@@ -11,7 +11,7 @@ use wasm_bindgen::prelude::*;
 /// `FinalizationRegistry`).
 #[wasm_bindgen(js_name = Design)]
 pub struct DesignHandle {
-    design: crate::Design,
+    design: vertebra::Design,
 }
 
 #[wasm_bindgen(js_class = Design)]
@@ -32,7 +32,7 @@ impl DesignHandle {
     ) -> Result<DesignHandle, JsError> {
         let p: PresetName = parse(&name, "name")?;
         Ok(DesignHandle {
-            design: crate::Design::preset(p.into()),
+            design: vertebra::Design::preset(p.into()),
         })
     }
 

@@ -1,14 +1,14 @@
 //! Conversions between the JS-side shapes of [`super::types`] and their core twins.
 
 use super::types::*;
-use crate::orientation::{Rotation, Vec3 as CoreVec3};
+use vertebra::orientation::{Rotation, Vec3 as CoreVec3};
 
 fn core_vec3(v: Vec3) -> CoreVec3 {
     CoreVec3::new(v[0], v[1], v[2])
 }
 
-impl From<crate::RusLeg> for RusLeg {
-    fn from(l: crate::RusLeg) -> Self {
+impl From<vertebra::RusLeg> for RusLeg {
+    fn from(l: vertebra::RusLeg) -> Self {
         RusLeg {
             pivot: vec3(&l.pivot),
             axis: vec3(&l.axis),
@@ -20,9 +20,9 @@ impl From<crate::RusLeg> for RusLeg {
     }
 }
 
-impl From<RusLeg> for crate::RusLeg {
+impl From<RusLeg> for vertebra::RusLeg {
     fn from(l: RusLeg) -> Self {
-        crate::RusLeg {
+        vertebra::RusLeg {
             pivot: core_vec3(l.pivot),
             axis: core_vec3(l.axis),
             crank: core_vec3(l.crank),
@@ -33,8 +33,8 @@ impl From<RusLeg> for crate::RusLeg {
     }
 }
 
-impl From<crate::YawPitchRoll> for YawPitchRoll {
-    fn from(o: crate::YawPitchRoll) -> Self {
+impl From<vertebra::YawPitchRoll> for YawPitchRoll {
+    fn from(o: vertebra::YawPitchRoll) -> Self {
         YawPitchRoll {
             yaw: o.yaw,
             pitch: o.pitch,
@@ -43,14 +43,14 @@ impl From<crate::YawPitchRoll> for YawPitchRoll {
     }
 }
 
-impl From<YawPitchRoll> for crate::YawPitchRoll {
+impl From<YawPitchRoll> for vertebra::YawPitchRoll {
     fn from(o: YawPitchRoll) -> Self {
-        crate::YawPitchRoll::new(o.yaw, o.pitch, o.roll)
+        vertebra::YawPitchRoll::new(o.yaw, o.pitch, o.roll)
     }
 }
 
-impl From<crate::TiltTorsion> for TiltTorsion {
-    fn from(t: crate::TiltTorsion) -> Self {
+impl From<vertebra::TiltTorsion> for TiltTorsion {
+    fn from(t: vertebra::TiltTorsion) -> Self {
         TiltTorsion {
             azimuth: t.azimuth,
             tilt: t.tilt,
@@ -59,14 +59,14 @@ impl From<crate::TiltTorsion> for TiltTorsion {
     }
 }
 
-impl From<TiltTorsion> for crate::TiltTorsion {
+impl From<TiltTorsion> for vertebra::TiltTorsion {
     fn from(t: TiltTorsion) -> Self {
-        crate::TiltTorsion::new(t.azimuth, t.tilt, t.torsion)
+        vertebra::TiltTorsion::new(t.azimuth, t.tilt, t.torsion)
     }
 }
 
-impl From<crate::DesignSpec> for DesignSpec {
-    fn from(s: crate::DesignSpec) -> Self {
+impl From<vertebra::DesignSpec> for DesignSpec {
+    fn from(s: vertebra::DesignSpec) -> Self {
         DesignSpec {
             legs: s.legs.map(RusLeg::from),
             home: Some(s.home.into()),
@@ -76,20 +76,20 @@ impl From<crate::DesignSpec> for DesignSpec {
 
 impl DesignSpec {
     /// The core spec; a missing home takes the core's default (yaw = π/4).
-    pub fn to_core(self) -> crate::DesignSpec {
+    pub fn to_core(self) -> vertebra::DesignSpec {
         let home = self.home.map_or_else(
-            || crate::Design::default().home(),
-            crate::YawPitchRoll::from,
+            || vertebra::Design::default().home(),
+            vertebra::YawPitchRoll::from,
         );
-        crate::DesignSpec {
-            legs: self.legs.map(crate::RusLeg::from),
+        vertebra::DesignSpec {
+            legs: self.legs.map(vertebra::RusLeg::from),
             home,
         }
     }
 }
 
-impl From<crate::Limits> for Limits {
-    fn from(l: crate::Limits) -> Self {
+impl From<vertebra::Limits> for Limits {
+    fn from(l: vertebra::Limits) -> Self {
         Limits {
             cone_limit: Some(l.cone_limit),
             base_clearance: Some(l.base_clearance),
@@ -100,10 +100,10 @@ impl From<crate::Limits> for Limits {
     }
 }
 
-impl From<Limits> for crate::Limits {
+impl From<Limits> for vertebra::Limits {
     fn from(l: Limits) -> Self {
-        let d = crate::Limits::default();
-        crate::Limits {
+        let d = vertebra::Limits::default();
+        vertebra::Limits {
             cone_limit: l.cone_limit.unwrap_or(d.cone_limit),
             base_clearance: l.base_clearance.unwrap_or(d.base_clearance),
             rod_clearance: l.rod_clearance.unwrap_or(d.rod_clearance),
@@ -113,9 +113,9 @@ impl From<Limits> for crate::Limits {
     }
 }
 
-impl From<crate::Constraint> for ConstraintName {
-    fn from(c: crate::Constraint) -> Self {
-        use crate::Constraint as C;
+impl From<vertebra::Constraint> for ConstraintName {
+    fn from(c: vertebra::Constraint) -> Self {
+        use vertebra::Constraint as C;
         match c {
             C::UnreachableLeg1 => Self::UnreachableLeg1,
             C::UnreachableLeg2 => Self::UnreachableLeg2,
@@ -135,22 +135,22 @@ impl From<crate::Constraint> for ConstraintName {
 }
 
 /// The violations as names.
-pub fn violations(v: crate::Violations) -> Vec<ConstraintName> {
+pub fn violations(v: vertebra::Violations) -> Vec<ConstraintName> {
     v.iter().map(ConstraintName::from).collect()
 }
 
-impl From<PresetName> for crate::Preset {
+impl From<PresetName> for vertebra::Preset {
     fn from(p: PresetName) -> Self {
         match p {
-            PresetName::ParallelActuators => crate::Preset::ParallelActuators,
-            PresetName::ParallelAxes => crate::Preset::ParallelAxes,
-            PresetName::OrthogonalAxes => crate::Preset::OrthogonalAxes,
+            PresetName::ParallelActuators => vertebra::Preset::ParallelActuators,
+            PresetName::ParallelAxes => vertebra::Preset::ParallelAxes,
+            PresetName::OrthogonalAxes => vertebra::Preset::OrthogonalAxes,
         }
     }
 }
 
-impl From<crate::InverseSolution> for InverseSolution {
-    fn from(s: crate::InverseSolution) -> Self {
+impl From<vertebra::InverseSolution> for InverseSolution {
+    fn from(s: vertebra::InverseSolution) -> Self {
         InverseSolution {
             theta: s.theta,
             working_mode: s.working_mode,
@@ -160,8 +160,8 @@ impl From<crate::InverseSolution> for InverseSolution {
     }
 }
 
-impl From<crate::DirectSolution> for DirectSolution {
-    fn from(s: crate::DirectSolution) -> Self {
+impl From<vertebra::DirectSolution> for DirectSolution {
+    fn from(s: vertebra::DirectSolution) -> Self {
         DirectSolution {
             orientation: s.orientation.into(),
             degenerate: s.degenerate,
@@ -176,8 +176,8 @@ fn finite_or_null(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
-impl From<crate::Jacobians> for Jacobians {
-    fn from(j: crate::Jacobians) -> Self {
+impl From<vertebra::Jacobians> for Jacobians {
+    fn from(j: vertebra::Jacobians) -> Self {
         Jacobians {
             a: j.a,
             b: j.b,
@@ -188,16 +188,16 @@ impl From<crate::Jacobians> for Jacobians {
             cond_b: finite_or_null(j.cond_b),
             cond_j_inv: finite_or_null(j.cond_j_inv),
             singular: j.singular.map(|s| match s {
-                crate::Singularity::Parallel => Singularity::Parallel,
-                crate::Singularity::Serial => Singularity::Serial,
-                crate::Singularity::ParallelAndSerial => Singularity::ParallelAndSerial,
+                vertebra::Singularity::Parallel => Singularity::Parallel,
+                vertebra::Singularity::Serial => Singularity::Serial,
+                vertebra::Singularity::ParallelAndSerial => Singularity::ParallelAndSerial,
             }),
         }
     }
 }
 
-impl From<crate::PoseGeometry> for PoseGeometry {
-    fn from(g: crate::PoseGeometry) -> Self {
+impl From<vertebra::PoseGeometry> for PoseGeometry {
+    fn from(g: vertebra::PoseGeometry) -> Self {
         PoseGeometry {
             pivots: g.pivots.map(|v| vec3(&v)),
             axes: g.axes.map(|v| vec3(&v)),
@@ -214,7 +214,7 @@ impl From<crate::PoseGeometry> for PoseGeometry {
 impl Quaternion {
     /// The unit quaternion of a rotation.
     pub fn of(r: &Rotation) -> Self {
-        let q = crate::orientation::to_quaternion(r);
+        let q = vertebra::orientation::to_quaternion(r);
         Quaternion {
             w: q.w,
             x: q.i,

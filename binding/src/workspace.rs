@@ -7,9 +7,9 @@ use super::workspace_types::{
     MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
 };
 use super::{budget, core_error, number, parse, to_js};
-use crate::workspace::{self as ws, WorkspaceBuilder};
 use js_sys::Float64Array;
 use std::cell::{RefCell, RefMut};
+use vertebra::workspace::{self as ws, WorkspaceBuilder};
 use wasm_bindgen::prelude::*;
 
 /// `options`, where `undefined` or `null` means every default.
@@ -64,7 +64,7 @@ trait WithinArg {
     fn within_arg(self, field: &str) -> String;
 }
 
-impl WithinArg for crate::VertebraError {
+impl WithinArg for vertebra::VertebraError {
     fn within_arg(self, field: &str) -> String {
         let is_arg = ["torsion", "center", "limits"]
             .iter()
@@ -183,6 +183,40 @@ impl WorkspaceHandle {
             self.finish(&mut state)?;
         }
         Ok(JsValue::NULL)
+    }
+
+    /// Computes slices until `ms` milliseconds of the global scope's `performance.now()` clock
+    /// (a window, a worker or node) have passed, at least one while the sweep is not over, and
+    /// returns them in order (empty once the sweep is over): a worker's time slice. `ms` is a
+    /// finite number ≥ 0; each slice is bounded like `step()`'s.
+    #[wasm_bindgen(js_name = stepFor, unchecked_return_type = "SliceData[]")]
+    pub fn step_for(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] ms: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let ms = number(&ms, "ms")?;
+        if ms < 0.0 {
+            return Err(JsError::new(&format!("ms: must be at least 0, got {ms}")));
+        }
+        let clock = super::clock::Clock::global()?;
+        let end = clock.now() + ms;
+        let mut state = self.state()?;
+        let mut slices = Vec::new();
+        if let Some(b) = state.builder.as_mut() {
+            loop {
+                match b.next_slice() {
+                    Some(s) => slices.push(SliceData::from(s)),
+                    None => {
+                        self.finish(&mut state)?;
+                        break;
+                    }
+                }
+                if clock.now() >= end {
+                    break;
+                }
+            }
+        }
+        to_js(&slices)
     }
 
     /// How far the sweep has got.

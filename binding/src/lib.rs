@@ -1,4 +1,6 @@
-//! The WebAssembly binding: a thin layer over the pure core, compiled only for `wasm32`.
+//! The WebAssembly binding of the `vertebra` core: a thin layer over the pure core, compiled
+//! only for `wasm32` (on any other target this crate is empty). `wasm-pack build binding`
+//! builds the package the page and node import (scripts/build-wasm.sh).
 //!
 //! Everything crosses as plain JSON-compatible objects (camelCase, no `Map`, no `undefined`,
 //! infinities as `null`) described by the generated TypeScript types of [`types`]; bulk data
@@ -9,8 +11,11 @@
 //! (`design.legs[0].crankLength: must be positive, got -1`). Nothing in this module panics on
 //! input; a panic hook still reports to the console should one ever happen.
 
+#![cfg(target_arch = "wasm32")]
+
 mod api;
 mod budget;
+mod clock;
 mod convert;
 mod handle;
 mod loci;
@@ -28,10 +33,10 @@ pub use mjcf::*;
 pub use swim::*;
 pub use workspace::*;
 
-use crate::VertebraError;
 use plain::Plain;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use vertebra::VertebraError;
 use wasm_bindgen::prelude::*;
 
 pub use read::{MAX_ARRAY, MAX_KEYS};
@@ -101,23 +106,23 @@ pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
 }
 
 /// The `design` argument, validated.
-pub(crate) fn design(value: &JsValue) -> Result<crate::Design, JsError> {
+pub(crate) fn design(value: &JsValue) -> Result<vertebra::Design, JsError> {
     let spec: types::DesignSpec = parse(value, "design")?;
-    crate::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
+    vertebra::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
 }
 
 /// The `limits` argument, validated (missing fields take the defaults).
-pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
+pub(crate) fn limits(value: &JsValue) -> Result<vertebra::Limits, JsError> {
     let l: types::Limits = parse(value, "limits")?;
-    crate::Limits::from(l)
+    vertebra::Limits::from(l)
         .validate()
         .map_err(|e| core_error(e, "limits"))
 }
 
 /// The `ypr` argument, finite.
-pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<crate::YawPitchRoll, JsError> {
+pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<vertebra::YawPitchRoll, JsError> {
     let o: types::YawPitchRoll = parse(value, arg)?;
-    crate::YawPitchRoll::from(o)
+    vertebra::YawPitchRoll::from(o)
         .validate()
         .map_err(|e| core_error(e, arg))
 }

@@ -9,9 +9,9 @@ mod types;
 pub use types::*;
 
 use super::{core_error, design, limits, number, parse, to_js};
-use crate::swim::{self as core, VertebraSample};
-use crate::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
+use vertebra::swim::{self as core, VertebraSample};
+use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use wasm_bindgen::prelude::*;
 
 /// Argument `arg` as `T`, where `undefined` or `null` means every default.
@@ -193,7 +193,7 @@ fn frame_of(
         let r = core::orientation_of(bend, &home);
         let (theta, violations) = checker.inverse_home(&r);
         let theta_dot = theta.and_then(|th| {
-            crate::jacobian::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
+            vertebra::jacobian::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
                 .map(|v| [v.x, v.y, v.z])
         });
         // The rod ends depend on the orientation only; the knees need the joints.

@@ -1,12 +1,12 @@
 //! The JS-side shapes of the eel: gait, body and options in (every field optional, defaults from
 //! the core), the report, the series and the frame out (bulk data as typed arrays).
 
-use super::super::types::{self, Fields};
-use super::super::{convert, core_error};
-use crate::swim as core;
+use crate::types::{self, Fields};
+use crate::{convert, core_error};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
+use vertebra::swim as core;
 use wasm_bindgen::JsError;
 
 /// Which way the bending wave runs: `"forward"` head to tail, `"backward"` tail to head.

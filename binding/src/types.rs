@@ -5,12 +5,12 @@
 //! Numbers that may be infinite in the core (condition numbers) are `number | null` here: JSON
 //! has no infinity.
 
-use crate::orientation::Vec3 as CoreVec3;
 use serde::de::{Deserializer, Error as _, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::marker::PhantomData;
 use tsify::Tsify;
+use vertebra::orientation::Vec3 as CoreVec3;
 
 /// A 3-vector `[x, y, z]` in the fixed frame (z up).
 pub type Vec3 = [f64; 3];

@@ -1,13 +1,13 @@
-//! The workspace binding inside wasm (`wasm-pack test --node crate`): the typed arrays hold
+//! The workspace binding inside wasm (`wasm-pack test --node binding`): the typed arrays hold
 //! exactly the core's numbers, the incremental handle equals the one-shot computation, the
 //! meshes and maps cross intact, and the option types track the core's.
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
 use serde_json::{json, Value};
-use vertebra::wasm::{self, types::Fields, workspace_types as wt};
 use vertebra::workspace::{self as ws, WorkspaceOptions};
 use vertebra::{Design, Limits};
+use vertebra_wasm::{self as wasm, types::Fields, workspace_types as wt};
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -254,7 +254,7 @@ fn option_types_track_the_core() {
         keys(serde_json::to_value(map).unwrap()),
         sorted(wt::MapOptions::FIELDS)
     );
-    use vertebra::wasm::types;
+    use vertebra_wasm::types;
     let d = Design::default();
     assert_eq!(
         keys(serde_json::to_value(d.spec()).unwrap()),

@@ -1,12 +1,12 @@
-//! The singularity loci of one torsion plane (`crate::workspace::singular_loci`): det A = 0
+//! The singularity loci of one torsion plane (`vertebra::workspace::singular_loci`): det A = 0
 //! and det B = 0 (B_11, B_22 as polylines, cos pitch = 0 as points), for the cross-section.
 
 use super::workspace::options_or_default;
 use super::workspace_types::MapOptions;
 use super::{core_error, number, to_js};
-use crate::workspace as ws;
 use serde::Serialize;
 use tsify::Tsify;
+use vertebra::workspace as ws;
 use wasm_bindgen::prelude::*;
 
 /// The loci of one torsion plane, polar plane (x, y) = (tilt cos azimuth, tilt sin azimuth),
@@ -62,6 +62,6 @@ pub fn knee_cone_axes(
     let l = super::limits(&limits)?;
     let r = super::ypr(&ypr, "ypr")?.to_rotation();
     let t = super::theta(&theta)?;
-    let g = crate::pose_geometry_with_limits(&d, &l, &r, t);
+    let g = vertebra::pose_geometry_with_limits(&d, &l, &r, t);
     to_js(&g.knee_cone_axes.map(|a| [a.x, a.y, a.z]))
 }

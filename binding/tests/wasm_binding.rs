@@ -1,15 +1,16 @@
 //! The wasm binding, called as JavaScript calls it (JsValue in, JsValue out), under
-//! `wasm-pack test --node crate`: results equal the native shared vectors, the JS-side types
+//! `wasm-pack test --node binding`: results equal the native shared vectors, the JS-side types
 //! serialise exactly like their core twins, and bad input throws an `Error` naming the field.
 #![cfg(target_arch = "wasm32")]
 
 use serde_json::{json, Value};
-use vertebra::wasm::{self, types};
 use vertebra::{Constraint, Design, Limits, Preset, TiltTorsion, YawPitchRoll};
+use vertebra_wasm::{self as wasm, types};
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 #[allow(dead_code)]
+#[path = "../../crate/tests/common/mod.rs"]
 mod common;
 
 /// A JSON value as JS sees it (objects, not Maps).

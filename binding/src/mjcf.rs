@@ -1,9 +1,9 @@
 //! The MJCF exports (issue 15): one vertebra or the whole eel as a MuJoCo model, and the eel's
-//! actuator targets over a swim as CSV ([`crate::mjcf`]). Strings; radians, seconds, metres.
+//! actuator targets over a swim as CSV ([`vertebra::mjcf`]). Strings; radians, seconds, metres.
 
 use super::swim::{body, gait, options};
 use super::{core_error, design, limits, number};
-use crate::mjcf::{self as core, MjcfOptions};
+use vertebra::mjcf::{self as core, MjcfOptions};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -101,7 +101,7 @@ pub fn eel_ctrl_csv(
     let b = body(&body_spec)?;
     let o = options(&options_spec, &g, &b)?;
     let text = note(&note_arg)?;
-    let run = crate::swim::swim(&d, &l, &g, &b, &o).map_err(|e| core_error(e, "swim"))?;
+    let run = vertebra::swim::swim(&d, &l, &g, &b, &o).map_err(|e| core_error(e, "swim"))?;
     let mut comment = vec![
         "vertebra actuator targets (ctrl) for the eel MJCF model: joints in the home working \
          mode, radians; seconds"

@@ -4,8 +4,8 @@
 
 use super::types::{self, PresetName, Quaternion};
 use super::{core_error, parse, to_js};
-use crate::orientation::from_quaternion;
-use crate::{Constraint, Design, Preset, TiltTorsion, YawPitchRoll};
+use vertebra::orientation::from_quaternion;
+use vertebra::{Constraint, Design, Preset, TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
 
 /// The names of the paper's designs, in the paper's order.
@@ -27,7 +27,7 @@ pub fn preset_design(
 /// singularity margin, knee cones not turned).
 #[wasm_bindgen(js_name = defaultLimits, unchecked_return_type = "Limits")]
 pub fn default_limits() -> Result<JsValue, JsError> {
-    to_js(&types::Limits::from(crate::Limits::default()))
+    to_js(&types::Limits::from(vertebra::Limits::default()))
 }
 
 /// The limits that reproduce the paper's prototype ranges (θ1, θ2 ∈ [−17°, 38°],
@@ -35,7 +35,7 @@ pub fn default_limits() -> Result<JsValue, JsError> {
 /// `Limits::paper_prototype` in the core and docs/prototype.md).
 #[wasm_bindgen(js_name = paperPrototypeLimits, unchecked_return_type = "Limits")]
 pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
-    to_js(&types::Limits::from(crate::Limits::paper_prototype()))
+    to_js(&types::Limits::from(vertebra::Limits::paper_prototype()))
 }
 
 /// The constraint names; the index of a name is the code used in typed arrays
@@ -153,7 +153,7 @@ pub fn inverse_kinematics(
 pub(super) fn inverse_of(d: &Design, limits: &JsValue, ypr: &JsValue) -> Result<JsValue, JsError> {
     let l = super::limits(limits)?;
     let r = super::ypr(ypr, "ypr")?.to_rotation();
-    let s = crate::inverse_kinematics(d, &l, &r).map_err(|e| core_error(e, "ypr"))?;
+    let s = vertebra::inverse_kinematics(d, &l, &r).map_err(|e| core_error(e, "ypr"))?;
     to_js(
         &s.into_iter()
             .map(types::InverseSolution::from)
@@ -175,7 +175,7 @@ pub fn direct_kinematics(
 pub(super) fn direct_of(d: &Design, limits: &JsValue, theta: &JsValue) -> Result<JsValue, JsError> {
     let l = super::limits(limits)?;
     let t = super::theta(theta)?;
-    let s = crate::direct_kinematics(d, &l, t).map_err(|e| JsError::new(&e.to_string()))?;
+    let s = vertebra::direct_kinematics(d, &l, t).map_err(|e| JsError::new(&e.to_string()))?;
     to_js(
         &s.into_iter()
             .map(types::DirectSolution::from)
@@ -204,7 +204,7 @@ pub(super) fn jacobians_of(
     let l = super::limits(limits)?;
     let r = super::ypr(ypr, "ypr")?.to_rotation();
     let t = super::theta(theta)?;
-    to_js(&types::Jacobians::from(crate::jacobians(
+    to_js(&types::Jacobians::from(vertebra::jacobians(
         d,
         &r,
         t,
@@ -232,7 +232,7 @@ pub(super) fn check_of(
     let l = super::limits(limits)?;
     let r = super::ypr(ypr, "ypr")?.to_rotation();
     let t = super::theta(theta)?;
-    let v = crate::check_pose(d, &l, &r, t);
+    let v = vertebra::check_pose(d, &l, &r, t);
     to_js(&types::PoseCheck {
         valid: v.is_empty(),
         violations: super::convert::violations(v),
@@ -253,7 +253,9 @@ pub fn pose_geometry(
 pub(super) fn geometry_of(d: &Design, ypr: &JsValue, theta: &JsValue) -> Result<JsValue, JsError> {
     let r = super::ypr(ypr, "ypr")?.to_rotation();
     let t = super::theta(theta)?;
-    to_js(&types::PoseGeometry::from(crate::pose_geometry(d, &r, t)))
+    to_js(&types::PoseGeometry::from(vertebra::pose_geometry(
+        d, &r, t,
+    )))
 }
 
 /// The size of the module's linear memory, bytes (diagnostics: wasm memory only grows, so this

@@ -1,9 +1,9 @@
 //! Arguments that throw while they are read (issue 12), from inside wasm under
-//! `wasm-pack test --node crate`: each becomes an `Err` naming the field, the module's memory
+//! `wasm-pack test --node binding`: each becomes an `Err` naming the field, the module's memory
 //! does not grow over thousands of them, and a valid call afterwards answers as before.
 #![cfg(target_arch = "wasm32")]
 
-use vertebra::wasm;
+use vertebra_wasm as wasm;
 use wasm_bindgen::{JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 

@@ -1,11 +1,11 @@
 //! The JS-side shapes of the workspace: options in, slices, maps and meshes out, bulk data as
 //! typed arrays (`serde_wasm_bindgen::preserve` hands them through the serializer as they are).
 
-use crate::workspace as ws;
-use crate::Constraint;
 use js_sys::{Float64Array, Uint32Array, Uint8Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
+use vertebra::workspace as ws;
+use vertebra::Constraint;
 use wasm_bindgen::JsError;
 
 /// How finely the workspace is computed, radians; a missing field takes its default
