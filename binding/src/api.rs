@@ -1,11 +1,12 @@
-//! The kinematics exports: free functions taking a `DesignSpec` object (validated on every call,
-//! which costs about as much as one inverse kinematics), sharing their bodies with the methods of
-//! the `Design` handle ([`super::handle`]) that validates once.
+//! The free functions: the ones without a design (presets, defaults, names, conversions that do
+//! not depend on it) and, for callers that hold a `DesignSpec` object, one-liners over the
+//! `Design` handle ([`super::handle`]), which re-validate the spec on every call.
 
+use super::handle::DesignHandle;
 use super::types::{self, PresetName, Quaternion};
-use super::{core_error, parse, to_js};
+use super::{parse, to_js};
 use vertebra::orientation::from_quaternion;
-use vertebra::{Constraint, Design, Preset, TiltTorsion, YawPitchRoll};
+use vertebra::{Constraint, Design, Preset, YawPitchRoll};
 use wasm_bindgen::prelude::*;
 
 /// The names of the paper's designs, in the paper's order.
@@ -38,6 +39,15 @@ pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
     to_js(&types::Limits::from(vertebra::Limits::paper_prototype()))
 }
 
+/// Validated limits with every field filled in (a missing field takes its default); throws an
+/// `Error` naming the field when one is out of its range (`limits.coneLimit: …`).
+#[wasm_bindgen(js_name = validateLimits, unchecked_return_type = "Limits")]
+pub fn validate_limits(
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+) -> Result<JsValue, JsError> {
+    to_js(&types::Limits::from(super::limits(&limits)?))
+}
+
 /// The constraint names; the index of a name is the code used in typed arrays
 /// (`Constraint::code`).
 #[wasm_bindgen(js_name = constraintNames, unchecked_return_type = "ConstraintName[]")]
@@ -54,11 +64,7 @@ pub fn constraint_names() -> Vec<String> {
 pub fn validate_design(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
 ) -> Result<JsValue, JsError> {
-    spec_of(&super::design(&design)?)
-}
-
-pub(super) fn spec_of(d: &Design) -> Result<JsValue, JsError> {
-    to_js(&types::DesignSpec::from(d.spec()))
+    DesignHandle::new(design)?.spec()
 }
 
 /// The home orientation of a design.
@@ -66,11 +72,7 @@ pub(super) fn spec_of(d: &Design) -> Result<JsValue, JsError> {
 pub fn home_orientation(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
 ) -> Result<JsValue, JsError> {
-    home_of(&super::design(&design)?)
-}
-
-pub(super) fn home_of(d: &Design) -> Result<JsValue, JsError> {
-    to_js(&types::YawPitchRoll::from(d.home()))
+    DesignHandle::new(design)?.home_orientation()
 }
 
 /// Leg-3 angles to tilt-and-torsion relative to the design's home (the paper's Fig. 3).
@@ -79,15 +81,7 @@ pub fn ypr_to_tilt_torsion(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
 ) -> Result<JsValue, JsError> {
-    ypr_to_tt_of(&super::design(&design)?, &ypr)
-}
-
-pub(super) fn ypr_to_tt_of(d: &Design, ypr: &JsValue) -> Result<JsValue, JsError> {
-    let r = super::ypr(ypr, "ypr")?.to_rotation();
-    to_js(&types::TiltTorsion::from(TiltTorsion::from_rotation(
-        &r,
-        &d.home_rotation(),
-    )))
+    DesignHandle::new(design)?.ypr_to_tilt_torsion(ypr)
 }
 
 /// Tilt-and-torsion relative to the design's home to leg-3 angles.
@@ -96,16 +90,7 @@ pub fn tilt_torsion_to_ypr(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "TiltTorsion")] tt: JsValue,
 ) -> Result<JsValue, JsError> {
-    tt_to_ypr_of(&super::design(&design)?, &tt)
-}
-
-pub(super) fn tt_to_ypr_of(d: &Design, tt: &JsValue) -> Result<JsValue, JsError> {
-    let t: types::TiltTorsion = parse(tt, "tt")?;
-    let t = TiltTorsion::from(t)
-        .validate()
-        .map_err(|e| core_error(e, "tt"))?;
-    let r = t.to_rotation(&d.home_rotation());
-    to_js(&types::YawPitchRoll::from(YawPitchRoll::from_rotation(&r)))
+    DesignHandle::new(design)?.tilt_torsion_to_ypr(tt)
 }
 
 /// The unit quaternion of leg-3 angles.
@@ -147,18 +132,7 @@ pub fn inverse_kinematics(
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
 ) -> Result<JsValue, JsError> {
-    inverse_of(&super::design(&design)?, &limits, &ypr)
-}
-
-pub(super) fn inverse_of(d: &Design, limits: &JsValue, ypr: &JsValue) -> Result<JsValue, JsError> {
-    let l = super::limits(limits)?;
-    let r = super::ypr(ypr, "ypr")?.to_rotation();
-    let s = vertebra::inverse_kinematics(d, &l, &r).map_err(|e| core_error(e, "ypr"))?;
-    to_js(
-        &s.into_iter()
-            .map(types::InverseSolution::from)
-            .collect::<Vec<_>>(),
-    )
+    DesignHandle::new(design)?.inverse_kinematics(limits, ypr)
 }
 
 /// Every real direct solution of joint angles (up to 4; the paper's Fig. 13), valid home
@@ -169,18 +143,7 @@ pub fn direct_kinematics(
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    direct_of(&super::design(&design)?, &limits, &theta)
-}
-
-pub(super) fn direct_of(d: &Design, limits: &JsValue, theta: &JsValue) -> Result<JsValue, JsError> {
-    let l = super::limits(limits)?;
-    let t = super::theta(theta)?;
-    let s = vertebra::direct_kinematics(d, &l, t).map_err(|e| JsError::new(&e.to_string()))?;
-    to_js(
-        &s.into_iter()
-            .map(types::DirectSolution::from)
-            .collect::<Vec<_>>(),
-    )
+    DesignHandle::new(design)?.direct_kinematics(limits, theta)
 }
 
 /// A, B, J⁻¹ = B⁻¹A, their determinants and condition numbers, and the singularity the pose is
@@ -192,24 +155,7 @@ pub fn jacobians(
     #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    jacobians_of(&super::design(&design)?, &limits, &ypr, &theta)
-}
-
-pub(super) fn jacobians_of(
-    d: &Design,
-    limits: &JsValue,
-    ypr: &JsValue,
-    theta: &JsValue,
-) -> Result<JsValue, JsError> {
-    let l = super::limits(limits)?;
-    let r = super::ypr(ypr, "ypr")?.to_rotation();
-    let t = super::theta(theta)?;
-    to_js(&types::Jacobians::from(vertebra::jacobians(
-        d,
-        &r,
-        t,
-        l.singularity_margin,
-    )))
+    DesignHandle::new(design)?.jacobians(limits, ypr, theta)
 }
 
 /// Every constraint the pose (orientation with joints) breaks.
@@ -220,23 +166,7 @@ pub fn check_pose(
     #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    check_of(&super::design(&design)?, &limits, &ypr, &theta)
-}
-
-pub(super) fn check_of(
-    d: &Design,
-    limits: &JsValue,
-    ypr: &JsValue,
-    theta: &JsValue,
-) -> Result<JsValue, JsError> {
-    let l = super::limits(limits)?;
-    let r = super::ypr(ypr, "ypr")?.to_rotation();
-    let t = super::theta(theta)?;
-    let v = vertebra::check_pose(d, &l, &r, t);
-    to_js(&types::PoseCheck {
-        valid: v.is_empty(),
-        violations: super::convert::violations(v),
-    })
+    DesignHandle::new(design)?.check_pose(limits, ypr, theta)
 }
 
 /// The points and axes a renderer draws for one pose (A_i, axes, B_i, C_i, leg-3 axes, cone
@@ -247,15 +177,7 @@ pub fn pose_geometry(
     #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
 ) -> Result<JsValue, JsError> {
-    geometry_of(&super::design(&design)?, &ypr, &theta)
-}
-
-pub(super) fn geometry_of(d: &Design, ypr: &JsValue, theta: &JsValue) -> Result<JsValue, JsError> {
-    let r = super::ypr(ypr, "ypr")?.to_rotation();
-    let t = super::theta(theta)?;
-    to_js(&types::PoseGeometry::from(vertebra::pose_geometry(
-        d, &r, t,
-    )))
+    DesignHandle::new(design)?.pose_geometry(ypr, theta)
 }
 
 /// The size of the module's linear memory, bytes (diagnostics: wasm memory only grows, so this

@@ -1,9 +1,11 @@
-//! `Design`: a validated design held on the wasm side, for callers that make many calls on one
-//! design (the free functions re-validate their `DesignSpec` argument every time).
+//! `Design`: a validated design held on the wasm side, the binding's main entry. Every
+//! operation is a method (kinematics here; slices, maps, loci and workspace jobs in
+//! [`super::workspace`] and [`super::loci`]; eels in [`super::swim`]; MJCF in [`super::mjcf`]).
+//! The free functions that take a `DesignSpec` are one-liners over these methods.
 
-use super::api;
-use super::types::PresetName;
-use super::{design, parse};
+use super::types::{self, PresetName};
+use super::{core_error, parse, to_js};
+use vertebra::{TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
 
 /// A validated design. `new Design(spec)` throws like `validateDesign`; the methods are the free
@@ -11,7 +13,7 @@ use wasm_bindgen::prelude::*;
 /// `FinalizationRegistry`).
 #[wasm_bindgen(js_name = Design)]
 pub struct DesignHandle {
-    design: vertebra::Design,
+    pub(crate) design: vertebra::Design,
 }
 
 #[wasm_bindgen(js_class = Design)]
@@ -22,7 +24,7 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "DesignSpec")] spec: JsValue,
     ) -> Result<DesignHandle, JsError> {
         Ok(DesignHandle {
-            design: design(&spec)?,
+            design: super::design(&spec)?,
         })
     }
 
@@ -39,13 +41,22 @@ impl DesignHandle {
     /// The normalised spec.
     #[wasm_bindgen(unchecked_return_type = "DesignSpec")]
     pub fn spec(&self) -> Result<JsValue, JsError> {
-        api::spec_of(&self.design)
+        to_js(&types::DesignSpec::from(self.design.spec()))
+    }
+
+    /// See `validateLimits` (limits do not depend on the design; here for a handle-only caller).
+    #[wasm_bindgen(js_name = validateLimits, unchecked_return_type = "Limits")]
+    pub fn validate_limits(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+    ) -> Result<JsValue, JsError> {
+        super::api::validate_limits(limits)
     }
 
     /// See `homeOrientation`.
     #[wasm_bindgen(js_name = homeOrientation, unchecked_return_type = "YawPitchRoll")]
     pub fn home_orientation(&self) -> Result<JsValue, JsError> {
-        api::home_of(&self.design)
+        to_js(&types::YawPitchRoll::from(self.design.home()))
     }
 
     /// See `yprToTiltTorsion`.
@@ -54,7 +65,11 @@ impl DesignHandle {
         &self,
         #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::ypr_to_tt_of(&self.design, &ypr)
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let home = self.design.home_rotation();
+        to_js(&types::TiltTorsion::from(TiltTorsion::from_rotation(
+            &r, &home,
+        )))
     }
 
     /// See `tiltTorsionToYpr`.
@@ -63,7 +78,12 @@ impl DesignHandle {
         &self,
         #[wasm_bindgen(unchecked_param_type = "TiltTorsion")] tt: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::tt_to_ypr_of(&self.design, &tt)
+        let t: types::TiltTorsion = parse(&tt, "tt")?;
+        let t = TiltTorsion::from(t)
+            .validate()
+            .map_err(|e| core_error(e, "tt"))?;
+        let r = t.to_rotation(&self.design.home_rotation());
+        to_js(&types::YawPitchRoll::from(YawPitchRoll::from_rotation(&r)))
     }
 
     /// See `inverseKinematics`.
@@ -73,7 +93,15 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
         #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::inverse_of(&self.design, &limits, &ypr)
+        let l = super::limits(&limits)?;
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let s =
+            vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
+        to_js(
+            &s.into_iter()
+                .map(types::InverseSolution::from)
+                .collect::<Vec<_>>(),
+        )
     }
 
     /// See `directKinematics`.
@@ -83,7 +111,15 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::direct_of(&self.design, &limits, &theta)
+        let l = super::limits(&limits)?;
+        let t = super::theta(&theta)?;
+        let s = vertebra::direct_kinematics(&self.design, &l, t)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        to_js(
+            &s.into_iter()
+                .map(types::DirectSolution::from)
+                .collect::<Vec<_>>(),
+        )
     }
 
     /// See `jacobians`.
@@ -94,7 +130,11 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::jacobians_of(&self.design, &limits, &ypr, &theta)
+        let l = super::limits(&limits)?;
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let t = super::theta(&theta)?;
+        let j = vertebra::jacobians(&self.design, &r, t, l.singularity_margin);
+        to_js(&types::Jacobians::from(j))
     }
 
     /// See `checkPose`.
@@ -105,7 +145,14 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::check_of(&self.design, &limits, &ypr, &theta)
+        let l = super::limits(&limits)?;
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let t = super::theta(&theta)?;
+        let v = vertebra::check_pose(&self.design, &l, &r, t);
+        to_js(&types::PoseCheck {
+            valid: v.is_empty(),
+            violations: super::convert::violations(v),
+        })
     }
 
     /// See `poseGeometry`.
@@ -115,6 +162,32 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
     ) -> Result<JsValue, JsError> {
-        api::geometry_of(&self.design, &ypr, &theta)
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let t = super::theta(&theta)?;
+        to_js(&types::PoseGeometry::from(vertebra::pose_geometry(
+            &self.design,
+            &r,
+            t,
+        )))
+    }
+
+    /// See `nearestInverse` (the same for every design; here for a handle-only caller).
+    #[wasm_bindgen(js_name = nearestInverse, unchecked_return_type = "number | null")]
+    pub fn nearest_inverse(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "InverseSolution[]")] solutions: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Theta")] previous: JsValue,
+    ) -> Result<JsValue, JsError> {
+        super::nearest::nearest_inverse(solutions, previous)
+    }
+
+    /// See `nearestDirect` (the same for every design; here for a handle-only caller).
+    #[wasm_bindgen(js_name = nearestDirect, unchecked_return_type = "number | null")]
+    pub fn nearest_direct(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "DirectSolution[]")] solutions: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] previous: JsValue,
+    ) -> Result<JsValue, JsError> {
+        super::nearest::nearest_direct(solutions, previous)
     }
 }

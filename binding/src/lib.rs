@@ -17,9 +17,11 @@ mod api;
 mod budget;
 mod clock;
 mod convert;
+mod design_workspace;
 mod handle;
 mod loci;
 mod mjcf;
+mod nearest;
 mod plain;
 mod read;
 mod swim;
@@ -28,8 +30,11 @@ mod workspace;
 pub mod workspace_types;
 
 pub use api::*;
+pub use design_workspace::*;
 pub use handle::DesignHandle;
+pub use loci::*;
 pub use mjcf::*;
+pub use nearest::*;
 pub use swim::*;
 pub use workspace::*;
 
@@ -129,11 +134,16 @@ pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<vertebra::YawPitchRoll, 
 
 /// The `theta` argument, three finite numbers.
 pub(crate) fn theta(value: &JsValue) -> Result<[f64; 3], JsError> {
-    let types::Theta(t) = parse(value, "theta")?;
+    theta_named(value, "theta")
+}
+
+/// Argument `arg`, three finite numbers.
+pub(crate) fn theta_named(value: &JsValue, arg: &str) -> Result<[f64; 3], JsError> {
+    let types::Theta(t) = parse(value, arg)?;
     for (i, x) in t.iter().enumerate() {
         if !x.is_finite() {
             return Err(JsError::new(&format!(
-                "theta[{i}]: must be a finite number"
+                "{arg}[{i}]: must be a finite number"
             )));
         }
     }

@@ -1,8 +1,9 @@
 //! The MJCF exports (issue 15): one vertebra or the whole eel as a MuJoCo model, and the eel's
 //! actuator targets over a swim as CSV ([`vertebra::mjcf`]). Strings; radians, seconds, metres.
 
+use super::handle::DesignHandle;
 use super::swim::{body, gait, options};
-use super::{core_error, design, limits, number};
+use super::{core_error, limits, number};
 use vertebra::mjcf::{self as core, MjcfOptions};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -57,10 +58,7 @@ pub fn vertebra_mjcf(
     #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
 ) -> Result<String, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
-    let o = mjcf_options(&scale_arg, &note_arg, 1.0)?;
-    core::vertebra_mjcf(&d, &l, &o).map_err(|e| JsError::new(&e.to_string()))
+    DesignHandle::new(design_spec)?.vertebra_mjcf(limits_spec, scale_arg, note_arg)
 }
 
 /// The eel as MJCF: the vertebrae chained platform to base, a free head, a tail, water;
@@ -75,12 +73,7 @@ pub fn eel_mjcf(
     #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
 ) -> Result<String, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
-    let g = gait(&gait_spec)?;
-    let b = body(&body_spec)?;
-    let o = mjcf_options(&scale_arg, &note_arg, core::PROTOTYPE_SCALE)?;
-    core::eel_mjcf(&d, &l, Some(&g), &b, &o).map_err(|e| JsError::new(&e.to_string()))
+    DesignHandle::new(design_spec)?.eel_mjcf(limits_spec, gait_spec, body_spec, scale_arg, note_arg)
 }
 
 /// The eel model's actuator targets over a swim (`options` as for `swim`, same bounds), as CSV:
@@ -95,33 +88,85 @@ pub fn eel_ctrl_csv(
     #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
 ) -> Result<String, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
-    let g = gait(&gait_spec)?;
-    let b = body(&body_spec)?;
-    let o = options(&options_spec, &g, &b)?;
-    let text = note(&note_arg)?;
-    let run = vertebra::swim::swim(&d, &l, &g, &b, &o).map_err(|e| core_error(e, "swim"))?;
-    let mut comment = vec![
-        "vertebra actuator targets (ctrl) for the eel MJCF model: joints in the home working \
-         mode, radians; seconds"
-            .to_string(),
-    ];
-    if !text.is_empty() {
-        comment.push(text);
+    DesignHandle::new(design_spec)?.eel_ctrl_csv(
+        limits_spec,
+        gait_spec,
+        body_spec,
+        options_spec,
+        note_arg,
+    )
+}
+
+#[wasm_bindgen(js_class = Design)]
+impl DesignHandle {
+    /// See `vertebraMjcf`.
+    #[wasm_bindgen(js_name = vertebraMjcf)]
+    pub fn vertebra_mjcf(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
+    ) -> Result<String, JsError> {
+        let l = limits(&limits_spec)?;
+        let o = mjcf_options(&scale_arg, &note_arg, 1.0)?;
+        core::vertebra_mjcf(&self.design, &l, &o).map_err(|e| JsError::new(&e.to_string()))
     }
-    comment.push(format!(
-        "gait: frequency {} Hz, wavelength {}, tailAmplitude {} rad, envelopeGrowth {}, \
-         direction {:?}, divePitch {} rad, rollCompensation {}; duration {} s, rate {} Hz",
-        g.frequency,
-        g.wavelength,
-        g.tail_amplitude,
-        g.envelope_growth,
-        g.direction,
-        g.dive_pitch,
-        g.roll_compensation,
-        o.duration,
-        o.rate
-    ));
-    Ok(core::ctrl_series(&d, &run).to_csv(&comment))
+
+    /// See `eelMjcf`.
+    #[wasm_bindgen(js_name = eelMjcf)]
+    pub fn eel_mjcf(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
+    ) -> Result<String, JsError> {
+        let l = limits(&limits_spec)?;
+        let g = gait(&gait_spec)?;
+        let b = body(&body_spec)?;
+        let o = mjcf_options(&scale_arg, &note_arg, core::PROTOTYPE_SCALE)?;
+        core::eel_mjcf(&self.design, &l, Some(&g), &b, &o).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// See `eelCtrlCsv`.
+    #[wasm_bindgen(js_name = eelCtrlCsv)]
+    pub fn eel_ctrl_csv(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
+    ) -> Result<String, JsError> {
+        let l = limits(&limits_spec)?;
+        let g = gait(&gait_spec)?;
+        let b = body(&body_spec)?;
+        let o = options(&options_spec, &g, &b)?;
+        let text = note(&note_arg)?;
+        let run = vertebra::swim::swim(&self.design, &l, &g, &b, &o)
+            .map_err(|e| core_error(e, "swim"))?;
+        let mut comment = vec![
+            "vertebra actuator targets (ctrl) for the eel MJCF model: joints in the home working \
+             mode, radians; seconds"
+                .to_string(),
+        ];
+        if !text.is_empty() {
+            comment.push(text);
+        }
+        comment.push(format!(
+            "gait: frequency {} Hz, wavelength {}, tailAmplitude {} rad, envelopeGrowth {}, \
+             direction {:?}, divePitch {} rad, rollCompensation {}; duration {} s, rate {} Hz",
+            g.frequency,
+            g.wavelength,
+            g.tail_amplitude,
+            g.envelope_growth,
+            g.direction,
+            g.dive_pitch,
+            g.roll_compensation,
+            o.duration,
+            o.rate
+        ));
+        Ok(core::ctrl_series(&self.design, &run).to_csv(&comment))
+    }
 }

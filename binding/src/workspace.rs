@@ -1,11 +1,10 @@
-//! The workspace exports (the paper's last section, Figs. 18–21): one slice, an incremental
-//! `Workspace` a page or worker steps through (progress, cancel by dropping it), the joint
-//! space, closed meshes with STL/OBJ text, and torsion-plane maps. Bulk data is typed arrays.
+//! The workspace job (the paper's last section, Figs. 18–21): an incremental `Workspace` a page
+//! or worker steps through (progress, time slices, cancel by dropping it), the joint space,
+//! closed meshes with STL/OBJ text. Bulk data is typed arrays. Slices and maps of one plane are
+//! `Design` methods ([`super::design_workspace`]).
 
 use super::plain::Plain;
-use super::workspace_types::{
-    MapOptions, MeshData, Progress, SliceData, TorsionMapData, WorkspaceData, WorkspaceOptions,
-};
+use super::workspace_types::{MeshData, Progress, SliceData, WorkspaceData, WorkspaceOptions};
 use super::{budget, core_error, number, parse, to_js};
 use js_sys::Float64Array;
 use std::cell::{RefCell, RefMut};
@@ -30,37 +29,9 @@ pub fn default_workspace_options() -> Result<JsValue, JsError> {
     to_js(&WorkspaceOptions::from(ws::WorkspaceOptions::default()))
 }
 
-/// One torsion slice traced from `center` (polar plane (tilt cos azimuth, tilt sin azimuth)),
-/// cold: what a page recomputes while a torsion slider moves. `null` when the centre itself is
-/// not a valid pose.
-#[wasm_bindgen(js_name = workspaceSlice, unchecked_return_type = "SliceData | null")]
-pub fn workspace_slice(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] torsion: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "[number, number]")] center: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
-) -> Result<JsValue, JsError> {
-    let d = super::design(&design)?;
-    let l = super::limits(&limits)?;
-    let torsion = number(&torsion, "torsion")?;
-    let center = pair(&center, "center")?;
-    let given = options_or_default::<WorkspaceOptions>(&options)?;
-    let o = given.to_core()?;
-    budget::check(&o, &given, false)?;
-    let slice = ws::compute_slice(&d, &l, torsion, center, &o).map_err(|e| {
-        let field = e.field().to_string();
-        JsError::new(&e.within_arg(&field))
-    })?;
-    match slice {
-        Some(s) => to_js(&SliceData::from(&s)),
-        None => Ok(JsValue::NULL),
-    }
-}
-
 /// Errors of calls whose core fields are already argument names (`torsion`, `center[0]`,
 /// `limits.coneLimit`) or option names (`rays`): the latter get `options.` in front.
-trait WithinArg {
+pub(crate) trait WithinArg {
     fn within_arg(self, field: &str) -> String;
 }
 
@@ -77,7 +48,7 @@ impl WithinArg for vertebra::VertebraError {
     }
 }
 
-fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
+pub(crate) fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
     #[derive(serde::Deserialize)]
     struct Pair(#[serde(deserialize_with = "super::types::fixed")] [f64; 2]);
     let Pair(p) = parse(value, arg)?;
@@ -91,35 +62,6 @@ fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
     Ok(p)
 }
 
-/// One torsion plane on a grid: validity, first broken constraint, det A and dexterity per
-/// cell, as typed arrays (the paper's Figs. 19–20 planes with colour overlays).
-#[wasm_bindgen(js_name = torsionMap, unchecked_return_type = "TorsionMapData")]
-pub fn torsion_map(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] torsion: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "MapOptions")] options: JsValue,
-) -> Result<JsValue, JsError> {
-    let d = super::design(&design)?;
-    let l = super::limits(&limits)?;
-    let torsion = number(&torsion, "torsion")?;
-    let o = options_or_default::<MapOptions>(&options)?.to_core()?;
-    let map = ws::torsion_map(&d, &l, torsion, &o).map_err(|e| core_error(e, "options"))?;
-    to_js(&TorsionMapData::from(&map))
-}
-
-/// The whole workspace at once (`new Workspace(...).result()`).
-#[wasm_bindgen(js_name = computeWorkspace, unchecked_return_type = "WorkspaceData")]
-pub fn compute_workspace(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
-) -> Result<JsValue, JsError> {
-    let w = WorkspaceHandle::new(design, limits, options)?;
-    budget::check_sweep(&w.options, &w.given, w.max_slices as f64)?;
-    w.result()
-}
-
 /// The paper's workspace algorithm one slice at a time: `step()` computes the next slice
 /// (torsion 0, +step, … until the centre is invalid or the torsion limit, then −step, …) and
 /// returns it, `null` when the sweep is over; `progress()` says how far it is; `result()`,
@@ -129,10 +71,10 @@ pub struct WorkspaceHandle {
     /// Borrowed only while a method runs, after its arguments are read: a call made from
     /// inside another (from a getter of an argument) gets an error, not a wasm-bindgen panic.
     state: RefCell<State>,
-    max_slices: usize,
-    options: ws::WorkspaceOptions,
+    pub(crate) max_slices: usize,
+    pub(crate) options: ws::WorkspaceOptions,
     /// The options as given (to name the field the caller set in errors).
-    given: WorkspaceOptions,
+    pub(crate) given: WorkspaceOptions,
 }
 
 struct State {
@@ -153,21 +95,7 @@ impl WorkspaceHandle {
         #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "WorkspaceOptions")] options: JsValue,
     ) -> Result<WorkspaceHandle, JsError> {
-        let d = super::design(&design)?;
-        let l = super::limits(&limits)?;
-        let given = options_or_default::<WorkspaceOptions>(&options)?;
-        let o = given.to_core()?;
-        budget::check(&o, &given, true)?;
-        let b = WorkspaceBuilder::new(&d, &l, &o).map_err(|e| core_error(e, "options"))?;
-        Ok(WorkspaceHandle {
-            max_slices: b.progress().max_slices,
-            state: RefCell::new(State {
-                builder: Some(Box::new(b)),
-                done: None,
-            }),
-            options: o,
-            given,
-        })
+        Self::of(&super::design(&design)?, &limits, &options)
     }
 
     /// Computes the next slice and returns it; `null` once the sweep is over. One step traces
@@ -338,6 +266,28 @@ impl WorkspaceHandle {
 }
 
 impl WorkspaceHandle {
+    /// The job of a validated design (`new Workspace` and `Design.workspace`).
+    pub(crate) fn of(
+        d: &vertebra::Design,
+        limits: &JsValue,
+        options: &JsValue,
+    ) -> Result<WorkspaceHandle, JsError> {
+        let l = super::limits(limits)?;
+        let given = options_or_default::<WorkspaceOptions>(options)?;
+        let o = given.to_core()?;
+        budget::check(&o, &given, true)?;
+        let b = WorkspaceBuilder::new(d, &l, &o).map_err(|e| core_error(e, "options"))?;
+        Ok(WorkspaceHandle {
+            max_slices: b.progress().max_slices,
+            state: RefCell::new(State {
+                builder: Some(Box::new(b)),
+                done: None,
+            }),
+            options: o,
+            given,
+        })
+    }
+
     fn state(&self) -> Result<RefMut<'_, State>, JsError> {
         self.state.try_borrow_mut().map_err(|_| {
             JsError::new("this: the Workspace is busy (called again from inside one of its calls)")

@@ -36,6 +36,10 @@ const covered = new Set([
   // loci.test
   "singularLoci",
   "kneeConeAxes",
+  // handle-first.test, nearest.test
+  "validateLimits",
+  "nearestInverse",
+  "nearestDirect",
 ]);
 
 test("every export of the package is covered by a test", () => {
