@@ -18,6 +18,7 @@ mod budget;
 mod clock;
 mod convert;
 mod design_workspace;
+mod flat;
 mod handle;
 mod loci;
 mod mjcf;
@@ -31,6 +32,7 @@ pub mod workspace_types;
 
 pub use api::*;
 pub use design_workspace::*;
+pub use flat::*;
 pub use handle::DesignHandle;
 pub use loci::*;
 pub use mjcf::*;

@@ -154,6 +154,65 @@ fn frame_of(
     b: &core::Body,
     t: f64,
 ) -> Result<JsValue, JsError> {
+    let out = buffers_of(checker, g, b, t);
+    let n = b.vertebrae;
+    to_js(&SwimFrame {
+        vertebrae: n,
+        t,
+        bends: Float64Array::from(&out.bends[..]),
+        positions: Float64Array::from(&out.positions[..]),
+        rotations: Float64Array::from(&out.rotations[..]),
+        valid: Uint8Array::from(&out.valid[..]),
+        violations: Uint16Array::from(&out.violations[..]),
+        theta: Float64Array::from(&out.theta[..]),
+        theta_dot: Float64Array::from(&out.theta_dot[..]),
+        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
+        knees: Float64Array::from(&out.knees[..]),
+        tips: Float64Array::from(&out.tips[..]),
+        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
+    })
+}
+
+/// Numbers per vertebra of `Eel.frameInto` (`FlatLayouts.eelVertebra`).
+pub const EEL_STRIDE: usize = 47;
+
+/// The frame at `t` into `out`, vertebra after vertebra, `EEL_STRIDE` numbers each.
+fn frame_into(
+    checker: &PoseChecker,
+    g: &core::Gait,
+    b: &core::Body,
+    t: f64,
+    target: &Float64Array,
+) -> Result<u32, JsError> {
+    let n = b.vertebrae;
+    let f = buffers_of(checker, g, b, t);
+    let mut out = vec![0.0; n * EEL_STRIDE];
+    for (k, row) in out.chunks_exact_mut(EEL_STRIDE).take(n).enumerate() {
+        let parts: [&[f64]; 11] = [
+            &f.bends[3 * k..3 * k + 3],
+            &f.positions[3 * k..3 * k + 3],
+            &f.rotations[9 * k..9 * k + 9],
+            &[f64::from(f.valid[k])],
+            &[f64::from(f.violations[k])],
+            &f.theta[3 * k..3 * k + 3],
+            &f.theta_dot[3 * k..3 * k + 3],
+            &f.tilt_torsion[3 * k..3 * k + 3],
+            &f.knees[6 * k..6 * k + 6],
+            &f.tips[6 * k..6 * k + 6],
+            &f.fixed_from_mobile[9 * k..9 * k + 9],
+        ];
+        let mut at = 0;
+        for p in parts {
+            row[at..at + p.len()].copy_from_slice(p);
+            at += p.len();
+        }
+    }
+    target.copy_from(&out);
+    Ok(n as u32)
+}
+
+/// The frame's numbers at `t` of a validated gait and body.
+fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> FrameBuffers {
     let d = checker.design();
     let home = d.home_rotation();
     let n = b.vertebrae;
@@ -193,21 +252,7 @@ fn frame_of(
         out.fixed_from_mobile
             .extend(geometry.fixed_from_mobile.iter().flatten());
     }
-    to_js(&SwimFrame {
-        vertebrae: n,
-        t,
-        bends: Float64Array::from(&out.bends[..]),
-        positions: Float64Array::from(&out.positions[..]),
-        rotations: Float64Array::from(&out.rotations[..]),
-        valid: Uint8Array::from(&out.valid[..]),
-        violations: Uint16Array::from(&out.violations[..]),
-        theta: Float64Array::from(&out.theta[..]),
-        theta_dot: Float64Array::from(&out.theta_dot[..]),
-        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
-        knees: Float64Array::from(&out.knees[..]),
-        tips: Float64Array::from(&out.tips[..]),
-        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
-    })
+    out
 }
 
 #[derive(Default)]
@@ -283,6 +328,21 @@ impl EelHandle {
         #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
     ) -> Result<EelHandle, JsError> {
         EelHandle::of(&design(&design_spec)?, &limits_spec, &gait_spec, &body_spec)
+    }
+
+    /// The eel at time `t` (seconds) without objects: vertebra after vertebra, 47 numbers each
+    /// (`FlatLayouts`: bend 3, position 3, rotation 9, valid, violations, theta 3, thetaDot 3,
+    /// tiltTorsion 3, knees 6, tips 6, fixedFromMobile 9), into `out` (a Float64Array of exactly
+    /// 47 × vertebrae); returns the number of vertebrae.
+    #[wasm_bindgen(js_name = frameInto)]
+    pub fn frame_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<u32, JsError> {
+        let t = time(&t)?;
+        let target = super::flat::output(&out, self.body.vertebrae * EEL_STRIDE)?;
+        frame_into(&self.checker, &self.gait, &self.body, t, target)
     }
 
     /// The eel at time `t` (seconds), as `swimFrame`.

@@ -1,0 +1,264 @@
+//! The per-frame path without object traffic (issue 11 item 4): inverse and direct kinematics,
+//! the pose check and the pose geometry as `Design` methods reading flat `Float64Array`s and
+//! writing into a caller-owned `Float64Array` (the eel's frame is `Eel.frameInto`, in
+//! [`super::swim`]). Nothing is allocated on the JS side per call; no serde runs.
+//!
+//! Layouts (also in the package's `.d.ts`, `FlatLayouts`):
+//! - limits, 5: `coneLimit, baseClearance, rodClearance, singularityMargin, kneeConeRotation`
+//!   (`limitsToArray(limits)` writes them);
+//! - ypr, 3: `yaw, pitch, roll`; theta, 3: `θ1, θ2, θ3`; pose, 6: `yaw, pitch, roll, θ1, θ2, θ3`;
+//! - inverse solution, 7 each (up to 4, `out.length ≥ 28`): `θ1, θ2, θ3, workingMode1,
+//!   workingMode2, valid (1/0), violations` (bit k set = constraint code k broken); `out` is
+//!   a `Float64Array` of exactly 28 (the rows past the returned count are zeros);
+//! - direct solution, 7 each (up to 4): `yaw, pitch, roll, degenerate (1/0), assemblyMode,
+//!   valid (1/0), violations`;
+//! - pose geometry, 51: `pivots 2×3, axes 2×3, knees 2×3, tips 2×3, leg3Axes 3×3,
+//!   kneeConeAxes 2×3, platformNormal 3, fixedFromMobile 3×3 row-major`.
+
+use super::handle::DesignHandle;
+use super::{core_error, to_js};
+use js_sys::Float64Array;
+use vertebra::{Limits, Rotation, Vec3, Violations, YawPitchRoll};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// Numbers per inverse or direct solution.
+pub const SOLUTION_STRIDE: usize = 7;
+/// Numbers of a pose geometry.
+pub const GEOMETRY_LEN: usize = 51;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_FLAT: &'static str = r#"
+/**
+ * The flat layouts of the per-frame `Design` methods (`inverseKinematicsInto`,
+ * `directKinematicsInto`, `checkPoseFlat`, `poseGeometryInto`) and `Eel.frameInto`:
+ * - limits (5): coneLimit, baseClearance, rodClearance, singularityMargin, kneeConeRotation;
+ * - ypr (3): yaw, pitch, roll; theta (3): θ1, θ2, θ3; pose (6): yaw, pitch, roll, θ1, θ2, θ3;
+ * - inverse solution (7 each, up to 4): θ1, θ2, θ3, workingMode1, workingMode2, valid (1/0),
+ *   violations (bit k set: constraint code k of `constraintNames()` broken);
+ * - direct solution (7 each, up to 4): yaw, pitch, roll, degenerate (1/0), assemblyMode,
+ *   valid (1/0), violations;
+ * - pose geometry (51): pivots 2×3, axes 2×3, knees 2×3, tips 2×3, leg3Axes 3×3,
+ *   kneeConeAxes 2×3, platformNormal 3, fixedFromMobile 3×3 row-major;
+ * - eel frame (per vertebra, 47 each): bend yaw, pitch, roll (3), position (3), rotation 3×3,
+ *   valid (1/0), violations, theta (3, NaN if unreachable), thetaDot (3), tiltTorsion (3),
+ *   knees 2×3, tips 2×3, fixedFromMobile 3×3.
+ */
+export type FlatLayouts = {
+  limits: 5; ypr: 3; theta: 3; pose: 6; solution: 7; geometry: 51; eelVertebra: 47;
+};
+"#;
+
+/// Argument `arg`: a `Float64Array` of exactly `N` finite numbers, copied out.
+pub(crate) fn read<const N: usize>(value: &JsValue, arg: &str) -> Result<[f64; N], JsError> {
+    let a = value
+        .dyn_ref::<Float64Array>()
+        .filter(|a| a.length() as usize == N)
+        .ok_or_else(|| JsError::new(&format!("{arg}: must be a Float64Array of {N} numbers")))?;
+    let mut v = [0.0; N];
+    a.copy_to(&mut v);
+    if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+        return Err(JsError::new(&format!(
+            "{arg}[{k}]: must be a finite number"
+        )));
+    }
+    Ok(v)
+}
+
+/// The caller's output array: a `Float64Array` of exactly `n` numbers.
+pub(crate) fn output(value: &JsValue, n: usize) -> Result<&Float64Array, JsError> {
+    value
+        .dyn_ref::<Float64Array>()
+        .filter(|a| a.length() as usize == n)
+        .ok_or_else(|| JsError::new(&format!("out: must be a Float64Array of {n} numbers")))
+}
+
+/// Flat limits (5 numbers), validated.
+pub(crate) fn limits(value: &JsValue) -> Result<Limits, JsError> {
+    let l = read::<5>(value, "limits")?;
+    Limits {
+        cone_limit: l[0],
+        base_clearance: l[1],
+        rod_clearance: l[2],
+        singularity_margin: l[3],
+        knee_cone_rotation: l[4],
+    }
+    .validate()
+    .map_err(|e| core_error(e, "limits"))
+}
+
+fn rotation(value: &JsValue, arg: &str) -> Result<Rotation, JsError> {
+    let [yaw, pitch, roll] = read::<3>(value, arg)?;
+    Ok(YawPitchRoll::new(yaw, pitch, roll).to_rotation())
+}
+
+fn write(out: &mut [f64], at: &mut usize, values: &[f64]) {
+    out[*at..*at + values.len()].copy_from_slice(values);
+    *at += values.len();
+}
+
+fn vecs(out: &mut [f64], at: &mut usize, vs: &[Vec3]) {
+    for v in vs {
+        write(out, at, &[v.x, v.y, v.z]);
+    }
+}
+
+fn bits(v: Violations) -> f64 {
+    f64::from(v.bits())
+}
+
+/// `limits` (as `validateLimits` takes them) as the flat array of 5 the per-frame methods take.
+#[wasm_bindgen(js_name = limitsToArray)]
+pub fn limits_to_array(
+    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+) -> Result<Vec<f64>, JsError> {
+    let l = super::limits(&limits)?;
+    Ok(vec![
+        l.cone_limit,
+        l.base_clearance,
+        l.rod_clearance,
+        l.singularity_margin,
+        l.knee_cone_rotation,
+    ])
+}
+
+/// The flat layout sizes (`FlatLayouts` in the `.d.ts` documents each layout).
+#[wasm_bindgen(js_name = flatLayouts, unchecked_return_type = "FlatLayouts")]
+pub fn flat_layouts() -> Result<JsValue, JsError> {
+    #[derive(serde::Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Layouts {
+        limits: u8,
+        ypr: u8,
+        theta: u8,
+        pose: u8,
+        solution: u8,
+        geometry: u8,
+        eel_vertebra: u8,
+    }
+    to_js(&Layouts {
+        limits: 5,
+        ypr: 3,
+        theta: 3,
+        pose: 6,
+        solution: SOLUTION_STRIDE as u8,
+        geometry: GEOMETRY_LEN as u8,
+        eel_vertebra: super::swim::EEL_STRIDE as u8,
+    })
+}
+
+#[wasm_bindgen(js_class = Design)]
+impl DesignHandle {
+    /// `inverseKinematics` without objects: `limits` (5) and `ypr` (3) flat, the solutions
+    /// written into `out` (a Float64Array of 28: 7 numbers each, up to 4; `FlatLayouts`); returns
+    /// how many. Home working mode first, as `inverseKinematics`.
+    #[wasm_bindgen(js_name = inverseKinematicsInto)]
+    pub fn inverse_kinematics_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] ypr: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<u32, JsError> {
+        let l = self::limits(&limits)?;
+        let r = rotation(&ypr, "ypr")?;
+        let target = output(&out, 4 * SOLUTION_STRIDE)?;
+        let mut out = [0.0; 4 * SOLUTION_STRIDE];
+        let s =
+            vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
+        let mut at = 0;
+        for s in &s {
+            let [m1, m2] = s.working_mode;
+            let row = [
+                s.theta[0],
+                s.theta[1],
+                s.theta[2],
+                f64::from(m1),
+                f64::from(m2),
+                f64::from(u8::from(s.valid)),
+                bits(s.violations),
+            ];
+            write(&mut out, &mut at, &row);
+        }
+        target.copy_from(&out);
+        Ok(s.len() as u32)
+    }
+
+    /// `directKinematics` without objects: `limits` (5) and `theta` (3) flat, the solutions
+    /// written into `out` (a Float64Array of 28: 7 numbers each, up to 4; `FlatLayouts`); returns
+    /// how many, in `directKinematics`'s order.
+    #[wasm_bindgen(js_name = directKinematicsInto)]
+    pub fn direct_kinematics_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] theta: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<u32, JsError> {
+        let l = self::limits(&limits)?;
+        let t = read::<3>(&theta, "theta")?;
+        let target = output(&out, 4 * SOLUTION_STRIDE)?;
+        let mut out = [0.0; 4 * SOLUTION_STRIDE];
+        let s = vertebra::direct_kinematics(&self.design, &l, t)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        let mut at = 0;
+        for s in &s {
+            let o = s.orientation;
+            let row = [
+                o.yaw,
+                o.pitch,
+                o.roll,
+                f64::from(u8::from(s.degenerate)),
+                f64::from(s.assembly_mode),
+                f64::from(u8::from(s.valid)),
+                bits(s.violations),
+            ];
+            write(&mut out, &mut at, &row);
+        }
+        target.copy_from(&out);
+        Ok(s.len() as u32)
+    }
+
+    /// `checkPose` without objects: `limits` (5) and `pose` (6: yaw, pitch, roll, θ1, θ2, θ3)
+    /// flat; returns the broken constraints as bits (bit k: code k of `constraintNames()`), 0
+    /// when the pose is valid.
+    #[wasm_bindgen(js_name = checkPoseFlat)]
+    pub fn check_pose_flat(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] pose: JsValue,
+    ) -> Result<u32, JsError> {
+        let l = self::limits(&limits)?;
+        let p = read::<6>(&pose, "pose")?;
+        let r = YawPitchRoll::new(p[0], p[1], p[2]).to_rotation();
+        let v = vertebra::check_pose(&self.design, &l, &r, [p[3], p[4], p[5]]);
+        Ok(u32::from(v.bits()))
+    }
+
+    /// `poseGeometry` without objects: `pose` (6: yaw, pitch, roll, θ1, θ2, θ3) flat, the 51
+    /// numbers of `FlatLayouts.geometry` written into `out` (a Float64Array of 51).
+    #[wasm_bindgen(js_name = poseGeometryInto)]
+    pub fn pose_geometry_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] pose: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<(), JsError> {
+        let p = read::<6>(&pose, "pose")?;
+        let target = output(&out, GEOMETRY_LEN)?;
+        let mut out = [0.0; GEOMETRY_LEN];
+        let r = YawPitchRoll::new(p[0], p[1], p[2]).to_rotation();
+        let g = vertebra::pose_geometry(&self.design, &r, [p[3], p[4], p[5]]);
+        let mut at = 0;
+        vecs(&mut out, &mut at, &g.pivots);
+        vecs(&mut out, &mut at, &g.axes);
+        vecs(&mut out, &mut at, &g.knees);
+        vecs(&mut out, &mut at, &g.tips);
+        vecs(&mut out, &mut at, &g.leg3_axes);
+        vecs(&mut out, &mut at, &g.knee_cone_axes);
+        vecs(&mut out, &mut at, &[g.platform_normal]);
+        for row in g.fixed_from_mobile {
+            write(&mut out, &mut at, &row);
+        }
+        debug_assert_eq!(at, GEOMETRY_LEN);
+        target.copy_from(&out);
+        Ok(())
+    }
+}
