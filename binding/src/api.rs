@@ -5,7 +5,7 @@
 use super::handle::DesignHandle;
 use super::types::{self, PresetName, Quaternion};
 use super::{parse, to_js};
-use vertebra::orientation::from_quaternion;
+use vertebra::from_quaternion;
 use vertebra::{Constraint, Design, Preset, YawPitchRoll};
 use wasm_bindgen::prelude::*;
 
@@ -116,10 +116,7 @@ pub fn quaternion_to_ypr(
             "quaternion[3]" => "q.z",
             _ => "q",
         };
-        JsError::new(&format!(
-            "{field}: {}",
-            e.to_string().split_once(": ").map_or("", |(_, m)| m)
-        ))
+        JsError::new(&e.with_field(field).to_string())
     })?;
     to_js(&types::YawPitchRoll::from(YawPitchRoll::from_rotation(&r)))
 }

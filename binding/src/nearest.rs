@@ -4,7 +4,7 @@
 
 use super::types::{self, Theta};
 use super::{core_error, parse};
-use vertebra::kinematics::{self as core, DirectSolution, InverseSolution};
+use vertebra::{DirectSolution, InverseSolution};
 use vertebra::{Violations, YawPitchRoll};
 use wasm_bindgen::prelude::*;
 
@@ -49,7 +49,7 @@ pub fn nearest_inverse(
             violations: Violations::default(),
         });
     }
-    Ok(index(core::nearest_inverse(&all, previous)))
+    Ok(index(vertebra::nearest_inverse(&all, previous)))
 }
 
 /// The index in `solutions` (as `directKinematics` returns them) of the one nearest `previous`
@@ -75,7 +75,7 @@ pub fn nearest_direct(
             violations: Violations::default(),
         });
     }
-    Ok(index(core::nearest_direct(&all, &previous)))
+    Ok(index(vertebra::nearest_direct(&all, &previous)))
 }
 
 fn index(i: Option<usize>) -> JsValue {

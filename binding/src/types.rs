@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::marker::PhantomData;
 use tsify::Tsify;
-use vertebra::orientation::Vec3 as CoreVec3;
+use vertebra::Vec3 as CoreVec3;
 
 /// A 3-vector `[x, y, z]` in the fixed frame (z up).
 pub type Vec3 = [f64; 3];

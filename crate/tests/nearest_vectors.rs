@@ -8,8 +8,8 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use serde_json::{json, Value};
-use vertebra::kinematics::{nearest_direct, nearest_inverse};
 use vertebra::{direct_kinematics, inverse_kinematics, Design, Limits, Preset, YawPitchRoll};
+use vertebra::{nearest_direct, nearest_inverse};
 
 /// A small linear congruential sequence in [-1, 1).
 fn sequence(seed: u64) -> impl FnMut() -> f64 {

@@ -223,7 +223,7 @@ fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> 
         let r = core::orientation_of(bend, &home);
         let (theta, violations) = checker.inverse_home(&r);
         let theta_dot = theta.and_then(|th| {
-            vertebra::jacobian::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
+            vertebra::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
                 .map(|v| [v.x, v.y, v.z])
         });
         // The rod ends depend on the orientation only; the knees need the joints.
