@@ -118,7 +118,7 @@ pub fn quaternion_to_ypr(
         };
         JsError::new(&e.with_field(field).to_string())
     })?;
-    to_js(&types::YawPitchRoll::from(YawPitchRoll::from_rotation(&r)))
+    to_js(&YawPitchRoll::from_rotation(&r))
 }
 
 /// Every real inverse solution of an orientation (up to 4; the paper's Fig. 14), home working

@@ -56,7 +56,7 @@ impl DesignHandle {
     /// See `homeOrientation`.
     #[wasm_bindgen(js_name = homeOrientation, unchecked_return_type = "YawPitchRoll")]
     pub fn home_orientation(&self) -> Result<JsValue, JsError> {
-        to_js(&types::YawPitchRoll::from(self.design.home()))
+        to_js(&self.design.home())
     }
 
     /// See `yprToTiltTorsion`.
@@ -83,7 +83,7 @@ impl DesignHandle {
             .validate()
             .map_err(|e| core_error(e, "tt"))?;
         let r = t.to_rotation(&self.design.home_rotation());
-        to_js(&types::YawPitchRoll::from(YawPitchRoll::from_rotation(&r)))
+        to_js(&YawPitchRoll::from_rotation(&r))
     }
 
     /// See `inverseKinematics`.
@@ -97,11 +97,7 @@ impl DesignHandle {
         let r = super::ypr(&ypr, "ypr")?.to_rotation();
         let s =
             vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
-        to_js(
-            &s.into_iter()
-                .map(types::InverseSolution::from)
-                .collect::<Vec<_>>(),
-        )
+        to_js(&s)
     }
 
     /// See `directKinematics`.
@@ -115,11 +111,7 @@ impl DesignHandle {
         let t = super::theta(&theta)?;
         let s = vertebra::direct_kinematics(&self.design, &l, t)
             .map_err(|e| JsError::new(&e.to_string()))?;
-        to_js(
-            &s.into_iter()
-                .map(types::DirectSolution::from)
-                .collect::<Vec<_>>(),
-        )
+        to_js(&s)
     }
 
     /// See `jacobians`.
@@ -134,7 +126,7 @@ impl DesignHandle {
         let r = super::ypr(&ypr, "ypr")?.to_rotation();
         let t = super::theta(&theta)?;
         let j = vertebra::jacobians(&self.design, &r, t, l.singularity_margin);
-        to_js(&types::Jacobians::from(j))
+        to_js(&j)
     }
 
     /// See `checkPose`.
@@ -151,7 +143,7 @@ impl DesignHandle {
         let v = vertebra::check_pose(&self.design, &l, &r, t);
         to_js(&types::PoseCheck {
             valid: v.is_empty(),
-            violations: super::convert::violations(v),
+            violations: v,
         })
     }
 
@@ -164,11 +156,7 @@ impl DesignHandle {
     ) -> Result<JsValue, JsError> {
         let r = super::ypr(&ypr, "ypr")?.to_rotation();
         let t = super::theta(&theta)?;
-        to_js(&types::PoseGeometry::from(vertebra::pose_geometry(
-            &self.design,
-            &r,
-            t,
-        )))
+        to_js(&vertebra::pose_geometry(&self.design, &r, t))
     }
 
     /// See `nearestInverse` (the same for every design; here for a handle-only caller).

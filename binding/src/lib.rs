@@ -128,10 +128,8 @@ pub(crate) fn limits(value: &JsValue) -> Result<vertebra::Limits, JsError> {
 
 /// The `ypr` argument, finite.
 pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<vertebra::YawPitchRoll, JsError> {
-    let o: types::YawPitchRoll = parse(value, arg)?;
-    vertebra::YawPitchRoll::from(o)
-        .validate()
-        .map_err(|e| core_error(e, arg))
+    let o: vertebra::YawPitchRoll = parse(value, arg)?;
+    o.validate().map_err(|e| core_error(e, arg))
 }
 
 /// The `theta` argument, three finite numbers.

@@ -2,7 +2,7 @@
 //! nearest the previous one), the core's `nearest_inverse` / `nearest_direct`, for the lists
 //! `inverseKinematics` and `directKinematics` return.
 
-use super::types::{self, Theta};
+use super::types::Theta;
 use super::{core_error, parse};
 use vertebra::{DirectSolution, InverseSolution};
 use vertebra::{Violations, YawPitchRoll};
@@ -17,7 +17,7 @@ struct Joints {
 /// What `nearestDirect` reads of a solution: its orientation (other fields are ignored).
 #[derive(serde::Deserialize)]
 struct Orientation {
-    orientation: types::YawPitchRoll,
+    orientation: YawPitchRoll,
 }
 
 fn finite(field: String, x: f64) -> Result<(), JsError> {
@@ -64,7 +64,8 @@ pub fn nearest_direct(
     let previous = super::ypr(&previous, "previous")?.to_rotation();
     let mut all = Vec::with_capacity(list.len());
     for (i, s) in list.iter().enumerate() {
-        let o = YawPitchRoll::from(s.orientation)
+        let o = s
+            .orientation
             .validate()
             .map_err(|e| core_error(e, &format!("solutions[{i}].orientation")))?;
         all.push(DirectSolution {

@@ -24,6 +24,8 @@ const TS_ALIASES: &'static str = r#"
 export type Vec3 = [number, number, number];
 /** A 3×3 matrix, row-major: `m[row][column]`. */
 export type Mat3 = [Vec3, Vec3, Vec3];
+/** A constraint a pose can break; its index in `constraintNames()` is its code in typed arrays. */
+export type ConstraintName = Constraint;
 "#;
 
 pub(crate) fn vec3(v: &CoreVec3) -> Vec3 {
@@ -106,18 +108,6 @@ pub struct RusLeg {
     pub platform_radius: f64,
 }
 
-/// Leg 3's angles, radians: `R = Rz(yaw) Ry(pitch) Rx(roll)`; yaw is the actuated joint θ3.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
-#[serde(deny_unknown_fields)]
-pub struct YawPitchRoll {
-    /// About the fixed z axis (θ3).
-    pub yaw: f64,
-    /// About y', leg 3's second axis.
-    pub pitch: f64,
-    /// About x'', leg 3's third axis.
-    pub roll: f64,
-}
-
 /// A vertebra design: legs 1 and 2 and the home orientation (yaw = π/4, pitch = roll = 0 when
 /// absent). What `presetDesign` returns and every kinematics call takes.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
@@ -130,7 +120,7 @@ pub struct DesignSpec {
     /// The home orientation; T&T angles are measured from it.
     #[serde(default, deserialize_with = "present")]
     #[tsify(optional)]
-    pub home: Option<YawPitchRoll>,
+    pub home: Option<vertebra::YawPitchRoll>,
 }
 
 /// The mechanical limits a pose is checked against; a missing field takes its default
@@ -200,135 +190,14 @@ pub enum PresetName {
     OrthogonalAxes,
 }
 
-/// A constraint a pose can break (its index in `constraintNames()` is the code used in typed
-/// arrays).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Tsify)]
-#[serde(rename_all = "snake_case")]
-#[allow(missing_docs)]
-pub enum ConstraintName {
-    UnreachableLeg1,
-    UnreachableLeg2,
-    WorkingModeLeg1,
-    WorkingModeLeg2,
-    Leg3Singular,
-    DetASign,
-    ConeB1,
-    ConeC1,
-    ConeB2,
-    ConeC2,
-    BaseB1,
-    BaseB2,
-    RodRod,
-}
-
-/// The singularity a pose is at or near.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Tsify)]
-#[serde(rename_all = "snake_case")]
-#[allow(missing_docs)]
-pub enum Singularity {
-    Parallel,
-    Serial,
-    ParallelAndSerial,
-}
-
-/// One inverse-kinematics solution.
-#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
-#[serde(rename_all = "camelCase")]
-pub struct InverseSolution {
-    /// θ1, θ2 in (−π, π] and θ3 = yaw.
-    #[tsify(type = "Vec3")]
-    pub theta: [f64; 3],
-    /// Working modes of legs 1 and 2, ±1 (+1 is home's).
-    #[tsify(type = "[1 | -1, 1 | -1]")]
-    pub working_mode: [i8; 2],
-    /// No constraint broken.
-    pub valid: bool,
-    /// The broken constraints.
-    pub violations: Vec<ConstraintName>,
-}
-
-/// One direct-kinematics solution.
-#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
-#[serde(rename_all = "camelCase")]
-pub struct DirectSolution {
-    /// The orientation (yaw = θ3).
-    pub orientation: YawPitchRoll,
-    /// pitch = ±π/2: yaw and roll are not separable.
-    pub degenerate: bool,
-    /// +1 when det A has its home sign.
-    #[tsify(type = "1 | -1")]
-    pub assembly_mode: i8,
-    /// No constraint broken and not degenerate.
-    pub valid: bool,
-    /// The broken constraints.
-    pub violations: Vec<ConstraintName>,
-}
-
 /// The result of a pose check.
 #[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
 pub struct PoseCheck {
     /// No constraint broken.
     pub valid: bool,
     /// The broken constraints, in check order.
-    pub violations: Vec<ConstraintName>,
-}
-
-/// The Jacobians of one pose, `A ω = B θ̇`, and their measures. Condition numbers are `null`
-/// where infinite (singular).
-#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
-#[serde(rename_all = "camelCase")]
-pub struct Jacobians {
-    /// A, row-major.
-    #[tsify(type = "Mat3")]
-    pub a: Mat3,
-    /// B (diagonal), row-major.
-    #[tsify(type = "Mat3")]
-    pub b: Mat3,
-    /// J⁻¹ = B⁻¹A; null at a serial singularity.
-    #[tsify(type = "Mat3 | null")]
-    pub j_inv: Option<Mat3>,
-    /// det A.
-    pub det_a: f64,
-    /// det B.
-    pub det_b: f64,
-    /// κ(A) in the 2-norm.
-    pub cond_a: Option<f64>,
-    /// κ(B).
-    pub cond_b: Option<f64>,
-    /// κ(J⁻¹).
-    pub cond_j_inv: Option<f64>,
-    /// The singularity the pose is at or near.
-    pub singular: Option<Singularity>,
-}
-
-/// What a renderer draws for one pose, fixed frame, O at the origin.
-#[derive(Clone, Debug, PartialEq, Serialize, Tsify)]
-#[serde(rename_all = "camelCase")]
-pub struct PoseGeometry {
-    /// A_1, A_2.
-    #[tsify(type = "[Vec3, Vec3]")]
-    pub pivots: [Vec3; 2],
-    /// i_1, i_2.
-    #[tsify(type = "[Vec3, Vec3]")]
-    pub axes: [Vec3; 2],
-    /// B_1, B_2.
-    #[tsify(type = "[Vec3, Vec3]")]
-    pub knees: [Vec3; 2],
-    /// C_1, C_2.
-    #[tsify(type = "[Vec3, Vec3]")]
-    pub tips: [Vec3; 2],
-    /// Leg 3's axes z, y', x''.
-    #[tsify(type = "[Vec3, Vec3, Vec3]")]
-    pub leg3_axes: [Vec3; 3],
-    /// Cone axes at B_1, B_2.
-    #[tsify(type = "[Vec3, Vec3]")]
-    pub knee_cone_axes: [Vec3; 2],
-    /// z_m, the cone axis at C_1 and C_2.
-    #[tsify(type = "Vec3")]
-    pub platform_normal: Vec3,
-    /// fixed_from_mobile, row-major.
-    #[tsify(type = "Mat3")]
-    pub fixed_from_mobile: Mat3,
+    #[tsify(type = "ConstraintName[]")]
+    pub violations: vertebra::Violations,
 }
 
 /// The JS field names of each input type (the wasm tests check
@@ -348,7 +217,7 @@ impl Fields for RusLeg {
         "platformRadius",
     ];
 }
-impl Fields for YawPitchRoll {
+impl Fields for vertebra::YawPitchRoll {
     const FIELDS: &'static [&'static str] = &["yaw", "pitch", "roll"];
 }
 impl Fields for DesignSpec {

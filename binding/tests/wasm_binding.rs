@@ -117,9 +117,10 @@ fn js_types_serialise_like_the_core_types() {
             "TiltTorsion",
         );
         let o = YawPitchRoll::from_rotation(&r);
+        // The core's own types cross the boundary: what JS gets is what the CLI prints.
         same(
             serde_json::to_value(o).unwrap(),
-            serde_json::to_value(types::YawPitchRoll::from(o)).unwrap(),
+            rs(wasm::to_js(&o).map_err(JsValue::from).unwrap()),
             "YawPitchRoll",
         );
         let inverse = vertebra::inverse_kinematics(&d, &limits, &r).unwrap();
@@ -127,43 +128,44 @@ fn js_types_serialise_like_the_core_types() {
         for s in &inverse {
             same(
                 serde_json::to_value(s).unwrap(),
-                serde_json::to_value(types::InverseSolution::from(*s)).unwrap(),
+                rs(wasm::to_js(&s).map_err(JsValue::from).unwrap()),
                 "InverseSolution",
             );
             let j = vertebra::jacobians(&d, &r, s.theta, limits.singularity_margin);
             same(
                 serde_json::to_value(j).unwrap(),
-                serde_json::to_value(types::Jacobians::from(j)).unwrap(),
+                rs(wasm::to_js(&j).map_err(JsValue::from).unwrap()),
                 "Jacobians",
             );
             let g = vertebra::pose_geometry(&d, &r, s.theta);
             same(
                 serde_json::to_value(g).unwrap(),
-                serde_json::to_value(types::PoseGeometry::from(g)).unwrap(),
+                rs(wasm::to_js(&g).map_err(JsValue::from).unwrap()),
                 "PoseGeometry",
             );
             for s in vertebra::direct_kinematics(&d, &limits, s.theta).unwrap() {
                 same(
                     serde_json::to_value(s).unwrap(),
-                    serde_json::to_value(types::DirectSolution::from(s)).unwrap(),
+                    rs(wasm::to_js(&s).map_err(JsValue::from).unwrap()),
                     "DirectSolution",
                 );
             }
         }
     }
-    // At a singularity the core's infinite condition numbers serialise as null, like ours.
+    // At a singularity the core's infinite condition numbers are null, in JSON and in JS.
     let d = Design::default();
     let r = YawPitchRoll::new(0.3, std::f64::consts::FRAC_PI_2, 0.0).to_rotation();
     let j = vertebra::jacobians(&d, &r, [0.0, 0.0, 0.3], 0.05);
     same(
         serde_json::to_value(j).unwrap(),
-        serde_json::to_value(types::Jacobians::from(j)).unwrap(),
+        rs(wasm::to_js(&j).map_err(JsValue::from).unwrap()),
         "singular Jacobians",
     );
+    assert!(serde_json::to_value(j).unwrap()["condA"].is_null());
     for c in Constraint::ALL {
         same(
             serde_json::to_value(c).unwrap(),
-            serde_json::to_value(types::ConstraintName::from(c)).unwrap(),
+            json!(c.name()),
             "ConstraintName",
         );
     }

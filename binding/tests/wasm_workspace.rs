@@ -270,7 +270,7 @@ fn option_types_track_the_core() {
     );
     assert_eq!(
         keys(serde_json::to_value(d.home()).unwrap()),
-        sorted(types::YawPitchRoll::FIELDS)
+        sorted(<vertebra::YawPitchRoll as types::Fields>::FIELDS)
     );
     let tt = vertebra::TiltTorsion::new(0.0, 0.0, 0.0);
     assert_eq!(

@@ -9,22 +9,31 @@ use crate::orientation::{Rotation, Vec3};
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct PoseGeometry {
     /// A_1, A_2: the actuated joints.
+    #[cfg_attr(feature = "ts", tsify(type = "[Vec3, Vec3]"))]
     pub pivots: [Vec3; 2],
     /// i_1, i_2: the actuated joint axes.
+    #[cfg_attr(feature = "ts", tsify(type = "[Vec3, Vec3]"))]
     pub axes: [Vec3; 2],
     /// B_1, B_2: the knees (crank–rod joints).
+    #[cfg_attr(feature = "ts", tsify(type = "[Vec3, Vec3]"))]
     pub knees: [Vec3; 2],
     /// C_1, C_2: the rod ends on the platform.
+    #[cfg_attr(feature = "ts", tsify(type = "[Vec3, Vec3]"))]
     pub tips: [Vec3; 2],
     /// Leg 3's revolute axes through O: z, y' (after yaw), x'' (after pitch).
+    #[cfg_attr(feature = "ts", tsify(type = "[Vec3, Vec3, Vec3]"))]
     pub leg3_axes: [Vec3; 3],
     /// The joint-limit cone axes at B_1, B_2 ([`Design::knee_cone_axis`], Fig. 16).
+    #[cfg_attr(feature = "ts", tsify(type = "[Vec3, Vec3]"))]
     pub knee_cone_axes: [Vec3; 2],
     /// The platform normal z_m = R e_z: the cone axis at C_1 and C_2.
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
     pub platform_normal: Vec3,
     /// fixed_from_mobile, row-major.
+    #[cfg_attr(feature = "ts", tsify(type = "Mat3"))]
     pub fixed_from_mobile: [[f64; 3]; 3],
 }
 

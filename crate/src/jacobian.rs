@@ -15,6 +15,7 @@ use nalgebra::Matrix3;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub enum Singularity {
     /// det A ≈ 0: the platform can move with the actuators locked (Fig. 7).
     Parallel,
@@ -33,29 +34,49 @@ pub enum Singularity {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Jacobians {
     /// A (Eq. (8), corrected third row).
+    #[cfg_attr(feature = "ts", tsify(type = "Mat3"))]
     pub a: [[f64; 3]; 3],
     /// B (Eq. (9), corrected B_33), full matrix.
+    #[cfg_attr(feature = "ts", tsify(type = "Mat3"))]
     pub b: [[f64; 3]; 3],
     /// J⁻¹ = B⁻¹ A, mapping ω to θ̇; `None` at a serial singularity (B singular).
+    #[cfg_attr(feature = "ts", tsify(type = "Mat3 | null"))]
     pub j_inv: Option<[[f64; 3]; 3]>,
     /// det A.
     pub det_a: f64,
     /// det B.
     pub det_b: f64,
     /// κ(A) = σ_max / σ_min (2-norm); infinite when singular.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "finite_or_null"))]
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_a: f64,
     /// κ(B).
+    #[cfg_attr(feature = "serde", serde(serialize_with = "finite_or_null"))]
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_b: f64,
     /// κ(J⁻¹); infinite at either singularity.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "finite_or_null"))]
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_j_inv: f64,
-    /// The singularity the pose is at or near, if any.
+    /// The singularity the pose is at or near; `None` (null in JSON) away from both.
     pub singular: Option<Singularity>,
 }
 
 fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
     [0, 1, 2].map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
+}
+
+/// A number as JSON has it: infinite (a singular condition number) becomes `null`.
+#[cfg(feature = "serde")]
+fn finite_or_null<S: serde::Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if x.is_finite() {
+        s.serialize_f64(*x)
+    } else {
+        s.serialize_none()
+    }
 }
 
 /// κ = σ_max/σ_min of a 3×3 matrix in the 2-norm (infinite when σ_min = 0).

@@ -18,14 +18,18 @@ pub const DEGENERATE_EPS: f64 = 1e-9;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct InverseSolution {
     /// θ1, θ2 in (−π, π] and θ3 = yaw.
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
     pub theta: [f64; 3],
     /// Working modes of legs 1 and 2, ±1.
+    #[cfg_attr(feature = "ts", tsify(type = "[1 | -1, 1 | -1]"))]
     pub working_mode: [i8; 2],
     /// True when no constraint is broken.
     pub valid: bool,
     /// The broken constraints, by name.
+    #[cfg_attr(feature = "ts", tsify(type = "ConstraintName[]"))]
     pub violations: Violations,
 }
 
@@ -33,6 +37,7 @@ pub struct InverseSolution {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct DirectSolution {
     /// The orientation; yaw = θ3, pitch in (−π, π] (it may pass ±π/2 along a branch).
     pub orientation: YawPitchRoll,
@@ -40,10 +45,12 @@ pub struct DirectSolution {
     /// are not separable and leg 1 is serially singular.
     pub degenerate: bool,
     /// +1 when det A has its home sign, −1 otherwise (docs/design.md erratum).
+    #[cfg_attr(feature = "ts", tsify(type = "1 | -1"))]
     pub assembly_mode: i8,
     /// True when no constraint is broken (and not degenerate).
     pub valid: bool,
     /// The broken constraints, by name.
+    #[cfg_attr(feature = "ts", tsify(type = "ConstraintName[]"))]
     pub violations: Violations,
 }
 

@@ -27,6 +27,7 @@ pub const GIMBAL_EPS: f64 = 1e-12;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct YawPitchRoll {
     /// Rotation about the fixed z axis (θ3), radians.
     pub yaw: f64,

@@ -15,6 +15,13 @@ use std::fmt;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[repr(u8)]
+// The TypeScript type (the wasm binding's .d.ts) names the constraints as `name()` does; the
+// serde attributes below only shape that declaration (the Serialize impl writes `name()`).
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
+#[cfg_attr(
+    feature = "ts",
+    serde(rename = "ConstraintName", rename_all = "snake_case")
+)]
 pub enum Constraint {
     /// Leg 1 cannot close: the inverse kinematics has no real root.
     UnreachableLeg1,

@@ -40,6 +40,9 @@ const covered = new Set([
   "validateLimits",
   "nearestInverse",
   "nearestDirect",
+  // flat.test
+  "limitsToArray",
+  "flatLayouts",
 ]);
 
 test("every export of the package is covered by a test", () => {

@@ -1,8 +1,8 @@
 //! The JS-side shapes of the eel: gait, body and options in (every field optional, defaults from
 //! the core), the report, the series and the frame out (bulk data as typed arrays).
 
+use crate::core_error;
 use crate::types::{self, Fields};
-use crate::{convert, core_error};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
@@ -200,7 +200,8 @@ pub struct VertebraReport {
     /// Least signed distance to the boundary, radians (negative: how far out it went).
     pub worst_distance: Option<f64>,
     /// Every constraint broken at some sample.
-    pub broken: Vec<types::ConstraintName>,
+    #[tsify(type = "ConstraintName[]")]
+    pub broken: vertebra::Violations,
     /// [min, max] of θ1, θ2, θ3 over the samples where the legs reach.
     #[tsify(type = "[[number, number], [number, number], [number, number]] | null")]
     pub joint_ranges: Option<[[f64; 2]; 3]>,
@@ -213,7 +214,8 @@ pub struct EnvelopeFailure {
     #[tsify(type = "Vec3")]
     pub bend: [f64; 3],
     /// What it breaks.
-    pub violations: Vec<types::ConstraintName>,
+    #[tsify(type = "ConstraintName[]")]
+    pub violations: vertebra::Violations,
 }
 
 /// Whether the paper's ±30° yaw / ±15° pitch / ±4° roll box fits (a 13 × 7 × 5 grid).
@@ -238,7 +240,7 @@ pub struct EnvelopeReport {
     pub yaw_range: [f64; 2],
     /// What stops the eel yaw on each side, null when it reaches ±π/2.
     #[tsify(type = "[ConstraintName | null, ConstraintName | null]")]
-    pub yaw_bound_by: [Option<types::ConstraintName>; 2],
+    pub yaw_bound_by: [Option<vertebra::Constraint>; 2],
 }
 
 /// The feasibility of a gait on a design.
@@ -271,7 +273,7 @@ impl From<&core::FeasibilityReport> for FeasibilityReport {
                     invalid_intervals: v.invalid_intervals.clone(),
                     invalid_fraction: v.invalid_fraction,
                     worst_distance: v.worst_distance,
-                    broken: convert::violations(v.broken),
+                    broken: v.broken,
                     joint_ranges: v.joint_ranges,
                 })
                 .collect(),
@@ -282,15 +284,15 @@ impl From<&core::FeasibilityReport> for FeasibilityReport {
                 valid_fraction: e.valid_fraction,
                 first_invalid: e.first_invalid.map(|(bend, v)| EnvelopeFailure {
                     bend,
-                    violations: convert::violations(v),
+                    violations: v,
                 }),
                 scale: e.scale,
                 binding: e.binding.map(|(bend, v)| EnvelopeFailure {
                     bend,
-                    violations: convert::violations(v),
+                    violations: v,
                 }),
                 yaw_range: e.yaw_range,
-                yaw_bound_by: e.yaw_bound_by.map(|c| c.map(types::ConstraintName::from)),
+                yaw_bound_by: e.yaw_bound_by,
             },
         }
     }
