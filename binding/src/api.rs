@@ -3,7 +3,7 @@
 //! `Design` handle ([`super::handle`]), which re-validate the spec on every call.
 
 use super::handle::DesignHandle;
-use super::types::{self, PresetName, Quaternion};
+use super::types::{self, Quaternion};
 use super::{parse, to_js};
 use vertebra::from_quaternion;
 use vertebra::{Constraint, Design, Preset, YawPitchRoll};
@@ -20,15 +20,15 @@ pub fn preset_names() -> Vec<String> {
 pub fn preset_design(
     #[wasm_bindgen(unchecked_param_type = "PresetName")] name: JsValue,
 ) -> Result<JsValue, JsError> {
-    let p: PresetName = parse(&name, "name")?;
-    to_js(&types::DesignSpec::from(Design::preset(p.into()).spec()))
+    let p: Preset = parse(&name, "name")?;
+    to_js(&types::DesignSpec::from(Design::preset(p).spec()))
 }
 
 /// The default mechanical limits (45° cones, 0.2 base clearance, 0.1 rod clearance, 0.05
 /// singularity margin, knee cones not turned).
 #[wasm_bindgen(js_name = defaultLimits, unchecked_return_type = "Limits")]
 pub fn default_limits() -> Result<JsValue, JsError> {
-    to_js(&types::Limits::from(vertebra::Limits::default()))
+    to_js(&vertebra::Limits::default())
 }
 
 /// The limits that reproduce the paper's prototype ranges (θ1, θ2 ∈ [−17°, 38°],
@@ -36,7 +36,7 @@ pub fn default_limits() -> Result<JsValue, JsError> {
 /// `Limits::paper_prototype` in the core and docs/prototype.md).
 #[wasm_bindgen(js_name = paperPrototypeLimits, unchecked_return_type = "Limits")]
 pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
-    to_js(&types::Limits::from(vertebra::Limits::paper_prototype()))
+    to_js(&vertebra::Limits::paper_prototype())
 }
 
 /// Validated limits with every field filled in (a missing field takes its default); throws an
@@ -45,7 +45,7 @@ pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
 pub fn validate_limits(
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
 ) -> Result<JsValue, JsError> {
-    to_js(&types::Limits::from(super::limits(&limits)?))
+    to_js(&super::limits(&limits)?)
 }
 
 /// The constraint names; the index of a name is the code used in typed arrays

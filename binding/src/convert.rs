@@ -33,22 +33,6 @@ impl From<RusLeg> for vertebra::RusLeg {
     }
 }
 
-impl From<vertebra::TiltTorsion> for TiltTorsion {
-    fn from(t: vertebra::TiltTorsion) -> Self {
-        TiltTorsion {
-            azimuth: t.azimuth,
-            tilt: t.tilt,
-            torsion: t.torsion,
-        }
-    }
-}
-
-impl From<TiltTorsion> for vertebra::TiltTorsion {
-    fn from(t: TiltTorsion) -> Self {
-        vertebra::TiltTorsion::new(t.azimuth, t.tilt, t.torsion)
-    }
-}
-
 impl From<vertebra::DesignSpec> for DesignSpec {
     fn from(s: vertebra::DesignSpec) -> Self {
         DesignSpec {
@@ -67,41 +51,6 @@ impl DesignSpec {
         vertebra::DesignSpec {
             legs: self.legs.map(vertebra::RusLeg::from),
             home,
-        }
-    }
-}
-
-impl From<vertebra::Limits> for Limits {
-    fn from(l: vertebra::Limits) -> Self {
-        Limits {
-            cone_limit: Some(l.cone_limit),
-            base_clearance: Some(l.base_clearance),
-            rod_clearance: Some(l.rod_clearance),
-            singularity_margin: Some(l.singularity_margin),
-            knee_cone_rotation: Some(l.knee_cone_rotation),
-        }
-    }
-}
-
-impl From<Limits> for vertebra::Limits {
-    fn from(l: Limits) -> Self {
-        let d = vertebra::Limits::default();
-        vertebra::Limits {
-            cone_limit: l.cone_limit.unwrap_or(d.cone_limit),
-            base_clearance: l.base_clearance.unwrap_or(d.base_clearance),
-            rod_clearance: l.rod_clearance.unwrap_or(d.rod_clearance),
-            singularity_margin: l.singularity_margin.unwrap_or(d.singularity_margin),
-            knee_cone_rotation: l.knee_cone_rotation.unwrap_or(d.knee_cone_rotation),
-        }
-    }
-}
-
-impl From<PresetName> for vertebra::Preset {
-    fn from(p: PresetName) -> Self {
-        match p {
-            PresetName::ParallelActuators => vertebra::Preset::ParallelActuators,
-            PresetName::ParallelAxes => vertebra::Preset::ParallelAxes,
-            PresetName::OrthogonalAxes => vertebra::Preset::OrthogonalAxes,
         }
     }
 }

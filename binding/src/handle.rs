@@ -3,7 +3,7 @@
 //! [`super::workspace`] and [`super::loci`]; eels in [`super::swim`]; MJCF in [`super::mjcf`]).
 //! The free functions that take a `DesignSpec` are one-liners over these methods.
 
-use super::types::{self, PresetName};
+use super::types;
 use super::{core_error, parse, to_js};
 use vertebra::{TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
@@ -32,9 +32,9 @@ impl DesignHandle {
     pub fn preset(
         #[wasm_bindgen(unchecked_param_type = "PresetName")] name: JsValue,
     ) -> Result<DesignHandle, JsError> {
-        let p: PresetName = parse(&name, "name")?;
+        let p: vertebra::Preset = parse(&name, "name")?;
         Ok(DesignHandle {
-            design: vertebra::Design::preset(p.into()),
+            design: vertebra::Design::preset(p),
         })
     }
 
@@ -67,9 +67,7 @@ impl DesignHandle {
     ) -> Result<JsValue, JsError> {
         let r = super::ypr(&ypr, "ypr")?.to_rotation();
         let home = self.design.home_rotation();
-        to_js(&types::TiltTorsion::from(TiltTorsion::from_rotation(
-            &r, &home,
-        )))
+        to_js(&(TiltTorsion::from_rotation(&r, &home)))
     }
 
     /// See `tiltTorsionToYpr`.
@@ -78,10 +76,8 @@ impl DesignHandle {
         &self,
         #[wasm_bindgen(unchecked_param_type = "TiltTorsion")] tt: JsValue,
     ) -> Result<JsValue, JsError> {
-        let t: types::TiltTorsion = parse(&tt, "tt")?;
-        let t = TiltTorsion::from(t)
-            .validate()
-            .map_err(|e| core_error(e, "tt"))?;
+        let t: TiltTorsion = parse(&tt, "tt")?;
+        let t = t.validate().map_err(|e| core_error(e, "tt"))?;
         let r = t.to_rotation(&self.design.home_rotation());
         to_js(&YawPitchRoll::from_rotation(&r))
     }

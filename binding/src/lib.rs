@@ -120,10 +120,8 @@ pub(crate) fn design(value: &JsValue) -> Result<vertebra::Design, JsError> {
 
 /// The `limits` argument, validated (missing fields take the defaults).
 pub(crate) fn limits(value: &JsValue) -> Result<vertebra::Limits, JsError> {
-    let l: types::Limits = parse(value, "limits")?;
-    vertebra::Limits::from(l)
-        .validate()
-        .map_err(|e| core_error(e, "limits"))
+    let l: vertebra::Limits = parse(value, "limits")?;
+    l.validate().map_err(|e| core_error(e, "limits"))
 }
 
 /// The `ypr` argument, finite.

@@ -26,6 +26,8 @@ export type Vec3 = [number, number, number];
 export type Mat3 = [Vec3, Vec3, Vec3];
 /** A constraint a pose can break; its index in `constraintNames()` is its code in typed arrays. */
 export type ConstraintName = Constraint;
+/** The name of one of the paper's designs (`presetNames()`). */
+export type PresetName = Preset;
 "#;
 
 pub(crate) fn vec3(v: &CoreVec3) -> Vec3 {
@@ -123,47 +125,6 @@ pub struct DesignSpec {
     pub home: Option<vertebra::YawPitchRoll>,
 }
 
-/// The mechanical limits a pose is checked against; a missing field takes its default
-/// (`defaultLimits()`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct Limits {
-    /// Half-angle of the joint cones at B_i and C_i, radians, in (0, π].
-    #[tsify(optional)]
-    #[serde(default, deserialize_with = "present")]
-    pub cone_limit: Option<f64>,
-    /// How far B_i may go below A_i: L_i sin θ_i ≥ −baseClearance; every finite number.
-    #[tsify(optional)]
-    #[serde(default, deserialize_with = "present")]
-    pub base_clearance: Option<f64>,
-    /// Least distance between the rods, in [0, ∞).
-    #[tsify(optional)]
-    #[serde(default, deserialize_with = "present")]
-    pub rod_clearance: Option<f64>,
-    /// Distance kept from singularities, in [0, 1).
-    #[tsify(optional)]
-    #[serde(default, deserialize_with = "present")]
-    pub singularity_margin: Option<f64>,
-    /// Rotation of the knee cones' axes about A_iB_i, radians, in [−π, π]; positive turns
-    /// both towards the mid-plane x = 0.
-    #[tsify(optional)]
-    #[serde(default, deserialize_with = "present")]
-    pub knee_cone_rotation: Option<f64>,
-}
-
-/// Tilt-and-torsion angles relative to the design's home, radians:
-/// `R = Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) · R_home`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
-#[serde(deny_unknown_fields)]
-pub struct TiltTorsion {
-    /// Direction of the tilt axis.
-    pub azimuth: f64,
-    /// Angle between the platform normal and z, ≥ 0.
-    pub tilt: f64,
-    /// Rotation about the platform normal, relative to home.
-    pub torsion: f64,
-}
-
 /// A quaternion (normalised on input; unit on output).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
@@ -176,18 +137,6 @@ pub struct Quaternion {
     pub y: f64,
     /// k part.
     pub z: f64,
-}
-
-/// The name of one of the paper's designs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Tsify)]
-#[serde(rename_all = "kebab-case")]
-pub enum PresetName {
-    /// Fig. 11, the design the paper analyses.
-    ParallelActuators,
-    /// Fig. 5.
-    ParallelAxes,
-    /// Fig. 9.
-    OrthogonalAxes,
 }
 
 /// The result of a pose check.
@@ -223,7 +172,7 @@ impl Fields for vertebra::YawPitchRoll {
 impl Fields for DesignSpec {
     const FIELDS: &'static [&'static str] = &["legs", "home"];
 }
-impl Fields for Limits {
+impl Fields for vertebra::Limits {
     const FIELDS: &'static [&'static str] = &[
         "coneLimit",
         "baseClearance",
@@ -232,7 +181,7 @@ impl Fields for Limits {
         "kneeConeRotation",
     ];
 }
-impl Fields for TiltTorsion {
+impl Fields for vertebra::TiltTorsion {
     const FIELDS: &'static [&'static str] = &["azimuth", "tilt", "torsion"];
 }
 impl Fields for Quaternion {

@@ -93,11 +93,13 @@ fn shared_vectors_through_the_binding() {
 
 #[test]
 fn js_types_serialise_like_the_core_types() {
-    let same = |core: Value, js: Value, what: &str| assert_eq!(core, js, "{what}");
+    // Numbers compared as numbers (JS has one number type: 0.0 comes back as 0).
+    let same =
+        |core: Value, js: Value, what: &str| common::vectors::assert_close(&js, &core, 0.0, what);
     let limits = Limits::default();
     same(
         serde_json::to_value(limits).unwrap(),
-        serde_json::to_value(types::Limits::from(limits)).unwrap(),
+        rs(wasm::to_js(&limits).map_err(JsValue::from).unwrap()),
         "Limits",
     );
     for p in Preset::ALL {
@@ -107,13 +109,13 @@ fn js_types_serialise_like_the_core_types() {
             serde_json::to_value(types::DesignSpec::from(d.spec())).unwrap(),
             "DesignSpec",
         );
-        let name: types::PresetName = serde_json::from_value(json!(p.name())).unwrap();
-        assert_eq!(Preset::from(name), p);
+        let name: Preset = serde_json::from_value(json!(p.name())).unwrap();
+        assert_eq!(name, p);
         let tt = TiltTorsion::new(0.4, 0.3, -0.2);
         let r = tt.to_rotation(&d.home_rotation());
         same(
             serde_json::to_value(tt).unwrap(),
-            serde_json::to_value(types::TiltTorsion::from(tt)).unwrap(),
+            rs(wasm::to_js(&tt).map_err(JsValue::from).unwrap()),
             "TiltTorsion",
         );
         let o = YawPitchRoll::from_rotation(&r);
@@ -161,7 +163,13 @@ fn js_types_serialise_like_the_core_types() {
         rs(wasm::to_js(&j).map_err(JsValue::from).unwrap()),
         "singular Jacobians",
     );
-    assert!(serde_json::to_value(j).unwrap()["condA"].is_null());
+    let js_j = rs(wasm::to_js(&j).map_err(JsValue::from).unwrap());
+    assert!(
+        ["condA", "condB", "condJInv"]
+            .iter()
+            .any(|k| js_j[k].is_null()),
+        "an infinite condition number is null: {js_j}"
+    );
     for c in Constraint::ALL {
         same(
             serde_json::to_value(c).unwrap(),

@@ -266,7 +266,7 @@ fn option_types_track_the_core() {
     );
     assert_eq!(
         keys(serde_json::to_value(Limits::default()).unwrap()),
-        sorted(types::Limits::FIELDS)
+        sorted(<Limits as types::Fields>::FIELDS)
     );
     assert_eq!(
         keys(serde_json::to_value(d.home()).unwrap()),
@@ -275,7 +275,7 @@ fn option_types_track_the_core() {
     let tt = vertebra::TiltTorsion::new(0.0, 0.0, 0.0);
     assert_eq!(
         keys(serde_json::to_value(tt).unwrap()),
-        sorted(types::TiltTorsion::FIELDS)
+        sorted(<vertebra::TiltTorsion as types::Fields>::FIELDS)
     );
     // The defaults the JS side reports are the core's.
     let defaults: Value =

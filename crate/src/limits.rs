@@ -23,17 +23,22 @@ use crate::error::{finite, VertebraError};
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Limits {
     /// Half-angle of the joint-limit cones at B_i and C_i (the paper's "Lima"), radians, in
     /// (0, π].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub cone_limit: f64,
     /// How far B_i may go below A_i: L_i sin θ_i ≥ −base_clearance (the paper's
     /// sin(θ_i) L_i > lim d, Fig. 17). May be negative to keep the knee above the axis.
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub base_clearance: f64,
-    /// Least distance between the rods B_1C_1 and B_2C_2, ≥ 0.
+    /// Least distance between the rods B_1C_1 and B_2C_2, in [0, ∞).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub rod_clearance: f64,
     /// Distance kept from singularities, in [0, 1): det A / (p_1 ρ_1 p_2 ρ_2) must keep the
     /// home sign above it, and cos(pitch) must stay above it (leg 3).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub singularity_margin: f64,
     /// Rotation γ of the joint-limit cone's axis at B_i about the crank A_iB_i, radians, in
     /// [−π, π] (0: the rod's home direction, today's axis; the paper's Fig. 16 says only that
@@ -42,6 +47,7 @@ pub struct Limits {
     /// ([`crate::Design::knee_cone_turn_sign`]) so legs 1 and 2 stay mirror images for the
     /// symmetric presets. In the crank frame (l̂, i × l̂, i) the axis's coefficients (x, y, z)
     /// become (x, y cos s_iγ − z sin s_iγ, y sin s_iγ + z cos s_iγ).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub knee_cone_rotation: f64,
 }
 

@@ -128,6 +128,8 @@ impl YawPitchRoll {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct TiltTorsion {
     /// Direction of the tilt axis: the angle of the platform normal's projection from x, radians.
     pub azimuth: f64,

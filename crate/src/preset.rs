@@ -20,6 +20,7 @@ use std::str::FromStr;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub enum Preset {
     /// Fig. 11, the design the paper analyses: a = √2/2, b = 0, c = −1, actuator axes along x.
     ParallelActuators,
