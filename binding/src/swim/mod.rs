@@ -4,6 +4,7 @@
 //! entry `(i, k)` of an `[time × vertebra]` array is at `i·n + k`, of a `[time × vertebra × 3]`
 //! array at `(i·n + k)·3 + j`. Radians, seconds, metres.
 
+mod design;
 mod types;
 
 pub use types::*;
@@ -11,7 +12,7 @@ pub use types::*;
 use super::handle::DesignHandle;
 use super::{core_error, design, limits, number, parse, to_js};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
-use vertebra::swim::{self as core, VertebraSample};
+use vertebra::swim as core;
 use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use wasm_bindgen::prelude::*;
 
@@ -352,69 +353,5 @@ impl EelHandle {
         #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
     ) -> Result<JsValue, JsError> {
         frame_of(&self.checker, &self.gait, &self.body, time(&t)?)
-    }
-}
-
-#[wasm_bindgen(js_class = Design)]
-impl DesignHandle {
-    /// See `swim`.
-    #[wasm_bindgen(unchecked_return_type = "SwimData")]
-    pub fn swim(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let l = limits(&limits_spec)?;
-        let g = gait(&gait_spec)?;
-        let b = body(&body_spec)?;
-        let o = options(&options_spec, &g, &b)?;
-        let run =
-            core::swim(&self.design, &l, &g, &b, &o).map_err(|e| JsError::new(&e.to_string()))?;
-        let all = || run.samples.iter().flatten();
-        let column = |f: fn(&VertebraSample) -> f64| {
-            Float64Array::from(&all().map(f).collect::<Vec<_>>()[..])
-        };
-        let theta: Vec<f64> = all().flat_map(|s| triples(s.theta)).collect();
-        let theta_dot: Vec<f64> = all().flat_map(|s| triples(s.theta_dot)).collect();
-        let valid: Vec<u8> = all().map(|s| u8::from(s.valid)).collect();
-        let bits: Vec<u16> = all().map(|s| s.violations.bits()).collect();
-        to_js(&SwimData {
-            vertebrae: b.vertebrae,
-            times: Float64Array::from(&run.times[..]),
-            eel_yaw: column(|s| s.bend.yaw),
-            eel_pitch: column(|s| s.bend.pitch),
-            eel_roll: column(|s| s.bend.roll),
-            theta: Float64Array::from(&theta[..]),
-            theta_dot: Float64Array::from(&theta_dot[..]),
-            valid: Uint8Array::from(&valid[..]),
-            violations: Uint16Array::from(&bits[..]),
-            boundary_distance: column(|s| s.boundary_distance.unwrap_or(f64::NAN)),
-            report: FeasibilityReport::from(&run.report),
-        })
-    }
-
-    /// See `swimFrame`.
-    #[wasm_bindgen(js_name = swimFrame, unchecked_return_type = "SwimFrame")]
-    pub fn swim_frame(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Gait | null | undefined")] gait: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Body | null | undefined")] body: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let eel = EelHandle::of(&self.design, &limits, &gait, &body)?;
-        eel.frame(t)
-    }
-
-    /// The eel of this design (`new Eel(spec, limits, gait, body)` without the spec).
-    pub fn eel(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body: JsValue,
-    ) -> Result<EelHandle, JsError> {
-        EelHandle::of(&self.design, &limits, &gait, &body)
     }
 }
