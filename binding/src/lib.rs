@@ -3,8 +3,11 @@
 //! builds the package the page and node import (scripts/build-wasm.sh).
 //!
 //! Everything crosses as plain JSON-compatible objects (camelCase, no `Map`, no `undefined`,
-//! infinities as `null`) described by the generated TypeScript types of [`types`]; bulk data
-//! (workspace boundaries, meshes, maps) crosses as typed arrays. Angles are radians.
+//! infinities as `null`): the core's own input and result types, whose TypeScript declarations
+//! the core derives (its feature `ts`), plus the binding-only shapes of the `types` module
+//! (input guards: fixed-length arrays, null-rejecting optionals) and typed-array outputs (bulk
+//! data: workspace boundaries, meshes, maps, swims). The per-frame calls also have flat
+//! `Float64Array` forms (the `flat` module). Angles are radians.
 //!
 //! Every argument arrives as a `JsValue` and is checked here, so a wrong type, a missing field,
 //! a NaN or an invalid design throws a JS `Error` whose message starts with the field's path
