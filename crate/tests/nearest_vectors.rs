@@ -7,6 +7,9 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+#[allow(dead_code)]
+mod common;
+
 use serde_json::{json, Value};
 use vertebra::{direct_kinematics, inverse_kinematics, Design, Limits, Preset, YawPitchRoll};
 use vertebra::{nearest_direct, nearest_inverse};
@@ -80,16 +83,15 @@ fn cases() -> Value {
 
 #[test]
 fn nearest_solutions_equal_the_shared_vectors() {
-    // Compared as text: serde_json's default float parsing may differ from the printed value in
-    // the last bit, its printing does not.
-    let got = serde_json::to_string_pretty(&cases()).unwrap() + "\n";
+    let got = cases();
     #[cfg(not(target_arch = "wasm32"))]
     if std::env::var_os("VERTEBRA_WRITE_VECTORS").is_some() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/vectors/nearest.json");
-        std::fs::write(path, &got).unwrap();
+        std::fs::write(path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
     }
-    assert!(
-        got == include_str!("../../tests/vectors/nearest.json"),
-        "nearest.json differs"
-    );
+    let want: Value = serde_json::from_str(include_str!("../../tests/vectors/nearest.json"))
+        .expect("nearest.json");
+    // Indices exactly; the poses to 1e-12 (wasm's sin and cos may differ in the last bit, and
+    // serde_json's default float parsing too).
+    common::vectors::assert_close(&got, &want, 1e-12, "nearest");
 }
