@@ -4,7 +4,7 @@
 //! `Design` methods ([`super::design_workspace`]).
 
 use super::plain::Plain;
-use super::workspace_types::{MeshData, Progress, SliceData, WorkspaceData, WorkspaceOptions};
+use super::workspace_types::{MeshData, SliceData, WorkspaceData, WorkspaceOptions};
 use super::{budget, core_error, number, parse, to_js};
 use js_sys::Float64Array;
 use std::cell::{RefCell, RefMut};
@@ -152,8 +152,8 @@ impl WorkspaceHandle {
     pub fn progress(&self) -> Result<JsValue, JsError> {
         let state = self.state()?;
         let p = match (&state.builder, &state.done) {
-            (Some(b), _) => b.progress().into(),
-            (None, w) => Progress {
+            (Some(b), _) => b.progress(),
+            (None, w) => ws::Progress {
                 slices: w.as_ref().map_or(0, |w| w.slices.len()),
                 max_slices: self.max_slices,
                 torsion: w.as_ref().and_then(|w| w.torsion_range).map(|[lo, hi]| {

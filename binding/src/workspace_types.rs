@@ -213,31 +213,6 @@ impl From<&ws::Slice> for SliceData {
     }
 }
 
-/// How far an incremental computation has got.
-#[derive(Clone, Copy, Debug, Serialize, Tsify)]
-#[serde(rename_all = "camelCase")]
-pub struct Progress {
-    /// Slices computed so far.
-    pub slices: usize,
-    /// The most slices there can be.
-    pub max_slices: usize,
-    /// Torsion of the last slice computed.
-    pub torsion: Option<f64>,
-    /// The sweep is over.
-    pub done: bool,
-}
-
-impl From<ws::Progress> for Progress {
-    fn from(p: ws::Progress) -> Self {
-        Progress {
-            slices: p.slices,
-            max_slices: p.max_slices,
-            torsion: p.torsion,
-            done: p.done,
-        }
-    }
-}
-
 /// Why the sweep stopped going up (or down) in torsion.
 #[derive(Clone, Copy, Debug, Serialize, Tsify)]
 #[serde(rename_all = "snake_case")]

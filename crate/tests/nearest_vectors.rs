@@ -25,6 +25,13 @@ fn sequence(seed: u64) -> impl FnMut() -> f64 {
     }
 }
 
+/// True when the least distance is clearly the least (by 1e-6), or there is at most one.
+fn clear_winner(distances: impl Iterator<Item = f64>) -> bool {
+    let mut d: Vec<f64> = distances.collect();
+    d.sort_by(f64::total_cmp);
+    d.len() < 2 || d[1] - d[0] > 1e-6
+}
+
 fn cases() -> Value {
     let poses: Value =
         serde_json::from_str(include_str!("../../tests/vectors/poses.json")).expect("poses.json");
@@ -45,6 +52,15 @@ fn cases() -> Value {
             previous_theta.push(s.theta.map(|x| x + 0.2 * next()));
         }
         previous_theta.push([3.0 * next(), 3.0 * next(), 3.0 * next()]);
+        // Near-ties (two solutions as near, e.g. a double root) are left out: their index may
+        // turn on the last bit of a sine, which differs between native and wasm.
+        previous_theta.retain(|p| {
+            clear_winner(inverse.iter().map(|s| {
+                (0..3)
+                    .map(|k| vertebra::closed_form::angle_diff(p[k], s.theta[k]).abs())
+                    .fold(0.0, f64::max)
+            }))
+        });
         let inverse_nearest: Vec<Option<usize>> = previous_theta
             .iter()
             .map(|p| nearest_inverse(&inverse, *p))
@@ -61,6 +77,14 @@ fn cases() -> Value {
             ));
         }
         previous_ypr.push(YawPitchRoll::new(3.0 * next(), 1.5 * next(), 3.0 * next()));
+        previous_ypr.retain(|p| {
+            let r = p.to_rotation();
+            clear_winner(
+                direct
+                    .iter()
+                    .map(|s| (s.orientation.to_rotation().matrix() - r.matrix()).norm()),
+            )
+        });
         let direct_nearest: Vec<Option<usize>> = previous_ypr
             .iter()
             .map(|p| nearest_direct(&direct, &p.to_rotation()))
