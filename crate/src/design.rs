@@ -10,19 +10,22 @@ use crate::error::VertebraError;
 use crate::leg::{leg3_row, normalized_det, LegState, RusLeg};
 use crate::orientation::{Rotation, Vec3, YawPitchRoll};
 use crate::preset::Preset;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_4;
 
 /// The serialisable form of a [`Design`]: what a design file holds. Deserialising a [`Design`]
 /// goes through it and validates.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct DesignSpec {
     /// Legs 1 and 2.
     pub legs: [RusLeg; 2],
     /// The home orientation (T&T angles are measured from it); yaw = π/4, pitch = roll = 0 when
     /// absent.
-    #[serde(default = "default_home")]
+    #[cfg_attr(feature = "serde", serde(default = "default_home"))]
     pub home: YawPitchRoll,
 }
 
@@ -43,8 +46,9 @@ fn default_home() -> YawPitchRoll {
 /// assert!(t[0].abs() < 1e-12 && t[1].abs() < 1e-12);
 /// assert!((t[2] - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "DesignSpec", into = "DesignSpec")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "DesignSpec", into = "DesignSpec"))]
 pub struct Design {
     legs: [RusLeg; 2],
     normals: [Vec3; 2],

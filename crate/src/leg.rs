@@ -8,7 +8,6 @@
 use crate::error::{finite, positive, VertebraError};
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
-use serde::{Deserialize, Serialize};
 
 /// How far from 1 the norm of a given axis may be, and how far from 0 the dot product of an
 /// axis and its crank direction, before a design is rejected. Within it, directions are
@@ -23,8 +22,12 @@ pub const UNIT_TOLERANCE: f64 = 1e-4;
 /// let leg = vertebra::Design::preset(vertebra::Preset::ParallelActuators).legs()[0];
 /// assert_eq!(leg.crank_length, std::f64::consts::FRAC_1_SQRT_2);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct RusLeg {
     /// A_i, the actuated joint's centre, fixed frame.
     pub pivot: Vec3,

@@ -54,8 +54,6 @@ pub mod closed_form;
 pub mod explore;
 pub mod mjcf;
 pub mod swim;
-#[cfg(target_arch = "wasm32")]
-pub mod wasm;
 pub mod workspace;
 
 pub use constraints::{check_pose, Evaluation, HomeEvaluation, PoseChecker, WORKING_MODE_EPS};

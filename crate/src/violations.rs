@@ -1,5 +1,6 @@
 //! The names of the constraints a pose can break, and the set of those it breaks.
 
+#[cfg(feature = "serde")]
 use serde::{Serialize, Serializer};
 use std::fmt;
 
@@ -14,6 +15,13 @@ use std::fmt;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[repr(u8)]
+// The TypeScript type (the wasm binding's .d.ts) names the constraints as `name()` does; the
+// serde attributes below only shape that declaration (the Serialize impl writes `name()`).
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
+#[cfg_attr(
+    feature = "ts",
+    serde(rename = "ConstraintName", rename_all = "snake_case")
+)]
 pub enum Constraint {
     /// Leg 1 cannot close: the inverse kinematics has no real root.
     UnreachableLeg1,
@@ -126,6 +134,7 @@ impl fmt::Display for Constraint {
     }
 }
 
+#[cfg(feature = "serde")]
 impl Serialize for Constraint {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(self.name())
@@ -196,6 +205,7 @@ impl Violations {
     }
 }
 
+#[cfg(feature = "serde")]
 impl Serialize for Violations {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(self.iter())

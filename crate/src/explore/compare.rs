@@ -7,11 +7,14 @@ use super::{map, threads, ExploreOptions};
 use crate::error::VertebraError;
 use crate::limits::Limits;
 use crate::{Design, Preset};
-use serde::{Deserialize, Serialize};
 
 /// A design with the name a table shows.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct NamedDesign {
     /// The row's name (a preset's kebab-case name, a file name, "custom").
     pub name: String,
@@ -38,8 +41,9 @@ impl NamedDesign {
 }
 
 /// One row of a comparison.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct ComparisonRow {
     /// The design's name.
     pub name: String,
@@ -48,8 +52,9 @@ pub struct ComparisonRow {
 }
 
 /// Designs measured under the same limits and options.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Comparison {
     /// One row per design, in the order given.
     pub rows: Vec<ComparisonRow>,

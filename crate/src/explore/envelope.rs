@@ -5,7 +5,6 @@
 
 use crate::swim::{orientation_of, Bend};
 use crate::{Constraint, PoseChecker};
-use serde::Serialize;
 
 /// The envelope's half-widths: eel yaw, pitch, roll (radians of 30°, 15°, 4°).
 pub const ENVELOPE_HALF_WIDTHS: [f64; 3] = [
@@ -18,8 +17,9 @@ pub const ENVELOPE_HALF_WIDTHS: [f64; 3] = [
 pub const MAX_ENVELOPE_SCALE: f64 = 4.0;
 
 /// How the workspace holds the swimming envelope.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct EnvelopeMargin {
     /// The largest s in [0, [`MAX_ENVELOPE_SCALE`]] (to 1e-4) such that every pose of the
     /// 13 × 7 × 5 grid over the box s·(±30°, ±15°, ±4°) is valid; 0 when home is invalid.

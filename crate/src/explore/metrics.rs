@@ -10,11 +10,11 @@ use crate::error::VertebraError;
 use crate::limits::Limits;
 use crate::workspace::{compute_workspace, Workspace, WorkspaceOptions};
 use crate::{Constraint, PoseChecker};
-use serde::{Deserialize, Serialize};
 
 /// The share of the boundary one constraint bounds.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct BoundShare {
     /// The constraint that stops the rays (`None`: rays reaching tilt = π valid).
     pub constraint: Option<Constraint>,
@@ -37,8 +37,9 @@ pub struct BoundShare {
 /// assert!(m.min_dexterity.unwrap() <= m.mean_dexterity.unwrap());
 /// assert!((m.bound_by.iter().map(|b| b.share).sum::<f64>() - 1.0).abs() < 1e-12);
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct DesignMetrics {
     /// [min, max] torsion of the slices ([`Workspace::torsion_range`]).
     pub torsion_range: Option<[f64; 2]>,
@@ -82,8 +83,9 @@ pub struct DesignMetrics {
 /// assert_eq!(serde_json::to_string(&Metric::EnvelopeMargin).unwrap(), "\"envelopeMargin\"");
 /// assert_eq!("volume".parse::<Metric>().unwrap(), Metric::Volume);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Metric {
     /// [`DesignMetrics::torsion_span`].
     TorsionRange,

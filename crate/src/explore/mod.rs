@@ -46,7 +46,6 @@ pub use sweep::{sweep, sweep_with, Gap, Sweep, SweepPoint, SweepSpec};
 use crate::budget::{check_max_work, culprit, WorkEstimate, DEFAULT_MAX_WORK};
 use crate::error::VertebraError;
 use crate::workspace::WorkspaceOptions;
-use serde::{Deserialize, Serialize};
 
 /// How each design of an exploration is measured, and the whole job's budget.
 ///
@@ -63,8 +62,12 @@ use serde::{Deserialize, Serialize};
 /// let bad = ExploreOptions { radial_samples: 0, ..o };
 /// assert_eq!(bad.validate().unwrap_err().field(), "radialSamples");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields, default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields, default)
+)]
 pub struct ExploreOptions {
     /// The resolution of each design's workspace (missing fields take
     /// [`WorkspaceOptions::default`]'s values).

@@ -7,11 +7,14 @@ use super::sweep::Gap;
 use crate::design::DesignSpec;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
-use serde::{Deserialize, Serialize};
 
 /// The range one parameter may take.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct ParamBound {
     /// The parameter.
     pub param: Param,
@@ -29,22 +32,26 @@ pub struct ParamBound {
 /// assert_eq!((s.starts, s.max_evaluations), (5, 100));
 /// assert!(s.validate().is_ok());
 /// ```
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct OptimizeSpec {
     /// The parameters searched, 1 to 8, each at most once.
     pub bounds: Vec<ParamBound>,
     /// The metric maximised.
     pub goal: Metric,
     /// Start values per parameter, 1 to 101 [default 5].
-    #[serde(default = "default_starts")]
+    #[cfg_attr(feature = "serde", serde(default = "default_starts"))]
     pub starts: usize,
     /// The most designs measured, start points included, 1 to 10 000 [default 100].
-    #[serde(default = "default_max_evaluations")]
+    #[cfg_attr(feature = "serde", serde(default = "default_max_evaluations"))]
     pub max_evaluations: usize,
     /// The smallest step, as a fraction of each parameter's range, in [1e-6, 0.5]
     /// [default 1e-3].
-    #[serde(default = "default_tolerance")]
+    #[cfg_attr(feature = "serde", serde(default = "default_tolerance"))]
     pub tolerance: f64,
 }
 
@@ -138,8 +145,9 @@ impl OptimizeSpec {
 }
 
 /// One measured point of the search.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Evaluated {
     /// The parameters' values, in the order of the bounds.
     pub values: Vec<f64>,
@@ -150,8 +158,9 @@ pub struct Evaluated {
 }
 
 /// Where the search is after one iteration (or after the start points, iteration 0).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct OptimizeStep {
     /// 0 for the start points.
     pub iteration: usize,
@@ -166,8 +175,9 @@ pub struct OptimizeStep {
 }
 
 /// The result of [`super::optimize`].
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Optimum {
     /// The metric maximised.
     pub goal: Metric,

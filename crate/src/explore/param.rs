@@ -5,7 +5,6 @@
 use crate::design::{Design, DesignSpec};
 use crate::error::VertebraError;
 use crate::limits::Limits;
-use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 
@@ -25,8 +24,9 @@ use std::str::FromStr;
 /// assert_eq!("nope".parse::<Param>().unwrap_err().field(), "param");
 /// assert!(Param::ALL.iter().all(|p| p.to_string().parse::<Param>() == Ok(*p)));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(try_from = "String", into = "String")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "String", into = "String"))]
 pub enum Param {
     /// Pivot coordinate `axis` (0: a = x, 1: b = y, 2: c = z) of leg `leg` (0 or 1), or of both
     /// legs mirrored through x = 0 (`None`).

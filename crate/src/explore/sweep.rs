@@ -9,7 +9,6 @@ use super::{map, threads, ExploreOptions};
 use crate::design::{Design, DesignSpec};
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
-use serde::{Deserialize, Serialize};
 
 /// What to sweep: `steps` values of `param` evenly from `from` to `to` (both included; one
 /// step is `from` alone). Angles in radians.
@@ -20,8 +19,12 @@ use serde::{Deserialize, Serialize};
 /// assert_eq!(s.values().unwrap(), vec![0.5, 0.75, 1.0]);
 /// assert_eq!(SweepSpec { steps: 0, ..s }.values().unwrap_err().field(), "steps");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "camelCase", deny_unknown_fields)
+)]
 pub struct SweepSpec {
     /// The parameter.
     pub param: Param,
@@ -67,8 +70,9 @@ impl SweepSpec {
 }
 
 /// Why a step has no metrics: the error of its design or limits.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Gap {
     /// The field the error names (`legs[0]`, `limits.coneLimit`, …).
     pub field: String,
@@ -77,8 +81,9 @@ pub struct Gap {
 }
 
 /// One step of a sweep: its value, and either the design's metrics or a gap.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct SweepPoint {
     /// The parameter's value.
     pub value: f64,
@@ -94,8 +99,9 @@ pub struct SweepPoint {
 }
 
 /// A finished sweep.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Sweep {
     /// What was swept.
     pub spec: SweepSpec,

@@ -1,15 +1,16 @@
 //! The wasm binding, called as JavaScript calls it (JsValue in, JsValue out), under
-//! `wasm-pack test --node crate`: results equal the native shared vectors, the JS-side types
+//! `wasm-pack test --node binding`: results equal the native shared vectors, the JS-side types
 //! serialise exactly like their core twins, and bad input throws an `Error` naming the field.
 #![cfg(target_arch = "wasm32")]
 
 use serde_json::{json, Value};
-use vertebra::wasm::{self, types};
 use vertebra::{Constraint, Design, Limits, Preset, TiltTorsion, YawPitchRoll};
+use vertebra_wasm::{self as wasm, types};
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 #[allow(dead_code)]
+#[path = "../../crate/tests/common/mod.rs"]
 mod common;
 
 /// A JSON value as JS sees it (objects, not Maps).
@@ -92,11 +93,13 @@ fn shared_vectors_through_the_binding() {
 
 #[test]
 fn js_types_serialise_like_the_core_types() {
-    let same = |core: Value, js: Value, what: &str| assert_eq!(core, js, "{what}");
+    // Numbers compared as numbers (JS has one number type: 0.0 comes back as 0).
+    let same =
+        |core: Value, js: Value, what: &str| common::vectors::assert_close(&js, &core, 0.0, what);
     let limits = Limits::default();
     same(
         serde_json::to_value(limits).unwrap(),
-        serde_json::to_value(types::Limits::from(limits)).unwrap(),
+        rs(wasm::to_js(&limits).map_err(JsValue::from).unwrap()),
         "Limits",
     );
     for p in Preset::ALL {
@@ -106,19 +109,20 @@ fn js_types_serialise_like_the_core_types() {
             serde_json::to_value(types::DesignSpec::from(d.spec())).unwrap(),
             "DesignSpec",
         );
-        let name: types::PresetName = serde_json::from_value(json!(p.name())).unwrap();
-        assert_eq!(Preset::from(name), p);
+        let name: Preset = serde_json::from_value(json!(p.name())).unwrap();
+        assert_eq!(name, p);
         let tt = TiltTorsion::new(0.4, 0.3, -0.2);
         let r = tt.to_rotation(&d.home_rotation());
         same(
             serde_json::to_value(tt).unwrap(),
-            serde_json::to_value(types::TiltTorsion::from(tt)).unwrap(),
+            rs(wasm::to_js(&tt).map_err(JsValue::from).unwrap()),
             "TiltTorsion",
         );
         let o = YawPitchRoll::from_rotation(&r);
+        // The core's own types cross the boundary: what JS gets is what the CLI prints.
         same(
             serde_json::to_value(o).unwrap(),
-            serde_json::to_value(types::YawPitchRoll::from(o)).unwrap(),
+            rs(wasm::to_js(&o).map_err(JsValue::from).unwrap()),
             "YawPitchRoll",
         );
         let inverse = vertebra::inverse_kinematics(&d, &limits, &r).unwrap();
@@ -126,43 +130,50 @@ fn js_types_serialise_like_the_core_types() {
         for s in &inverse {
             same(
                 serde_json::to_value(s).unwrap(),
-                serde_json::to_value(types::InverseSolution::from(*s)).unwrap(),
+                rs(wasm::to_js(&s).map_err(JsValue::from).unwrap()),
                 "InverseSolution",
             );
             let j = vertebra::jacobians(&d, &r, s.theta, limits.singularity_margin);
             same(
                 serde_json::to_value(j).unwrap(),
-                serde_json::to_value(types::Jacobians::from(j)).unwrap(),
+                rs(wasm::to_js(&j).map_err(JsValue::from).unwrap()),
                 "Jacobians",
             );
             let g = vertebra::pose_geometry(&d, &r, s.theta);
             same(
                 serde_json::to_value(g).unwrap(),
-                serde_json::to_value(types::PoseGeometry::from(g)).unwrap(),
+                rs(wasm::to_js(&g).map_err(JsValue::from).unwrap()),
                 "PoseGeometry",
             );
             for s in vertebra::direct_kinematics(&d, &limits, s.theta).unwrap() {
                 same(
                     serde_json::to_value(s).unwrap(),
-                    serde_json::to_value(types::DirectSolution::from(s)).unwrap(),
+                    rs(wasm::to_js(&s).map_err(JsValue::from).unwrap()),
                     "DirectSolution",
                 );
             }
         }
     }
-    // At a singularity the core's infinite condition numbers serialise as null, like ours.
+    // At a singularity the core's infinite condition numbers are null, in JSON and in JS.
     let d = Design::default();
     let r = YawPitchRoll::new(0.3, std::f64::consts::FRAC_PI_2, 0.0).to_rotation();
     let j = vertebra::jacobians(&d, &r, [0.0, 0.0, 0.3], 0.05);
     same(
         serde_json::to_value(j).unwrap(),
-        serde_json::to_value(types::Jacobians::from(j)).unwrap(),
+        rs(wasm::to_js(&j).map_err(JsValue::from).unwrap()),
         "singular Jacobians",
+    );
+    let js_j = rs(wasm::to_js(&j).map_err(JsValue::from).unwrap());
+    assert!(
+        ["condA", "condB", "condJInv"]
+            .iter()
+            .any(|k| js_j[k].is_null()),
+        "an infinite condition number is null: {js_j}"
     );
     for c in Constraint::ALL {
         same(
             serde_json::to_value(c).unwrap(),
-            serde_json::to_value(types::ConstraintName::from(c)).unwrap(),
+            json!(c.name()),
             "ConstraintName",
         );
     }

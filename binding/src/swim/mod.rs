@@ -4,14 +4,16 @@
 //! entry `(i, k)` of an `[time × vertebra]` array is at `i·n + k`, of a `[time × vertebra × 3]`
 //! array at `(i·n + k)·3 + j`. Radians, seconds, metres.
 
+mod design;
 mod types;
 
 pub use types::*;
 
+use super::handle::DesignHandle;
 use super::{core_error, design, limits, number, parse, to_js};
-use crate::swim::{self as core, VertebraSample};
-use crate::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use js_sys::{Float64Array, Uint16Array, Uint8Array};
+use vertebra::swim as core;
+use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use wasm_bindgen::prelude::*;
 
 /// Argument `arg` as `T`, where `undefined` or `null` means every default.
@@ -116,32 +118,7 @@ pub fn swim(
     #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
-    let g = gait(&gait_spec)?;
-    let b = body(&body_spec)?;
-    let o = options(&options_spec, &g, &b)?;
-    let run = core::swim(&d, &l, &g, &b, &o).map_err(|e| JsError::new(&e.to_string()))?;
-    let all = || run.samples.iter().flatten();
-    let column =
-        |f: fn(&VertebraSample) -> f64| Float64Array::from(&all().map(f).collect::<Vec<_>>()[..]);
-    let theta: Vec<f64> = all().flat_map(|s| triples(s.theta)).collect();
-    let theta_dot: Vec<f64> = all().flat_map(|s| triples(s.theta_dot)).collect();
-    let valid: Vec<u8> = all().map(|s| u8::from(s.valid)).collect();
-    let bits: Vec<u16> = all().map(|s| s.violations.bits()).collect();
-    to_js(&SwimData {
-        vertebrae: b.vertebrae,
-        times: Float64Array::from(&run.times[..]),
-        eel_yaw: column(|s| s.bend.yaw),
-        eel_pitch: column(|s| s.bend.pitch),
-        eel_roll: column(|s| s.bend.roll),
-        theta: Float64Array::from(&theta[..]),
-        theta_dot: Float64Array::from(&theta_dot[..]),
-        valid: Uint8Array::from(&valid[..]),
-        violations: Uint16Array::from(&bits[..]),
-        boundary_distance: column(|s| s.boundary_distance.unwrap_or(f64::NAN)),
-        report: FeasibilityReport::from(&run.report),
-    })
+    DesignHandle::new(design_spec)?.swim(limits_spec, gait_spec, body_spec, options_spec)
 }
 
 /// The eel at one instant, for drawing: the chain of vertebrae in the world (metres, z along
@@ -158,12 +135,7 @@ pub fn swim_frame(
     #[wasm_bindgen(unchecked_param_type = "Body | null | undefined")] body_spec: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = design(&design_spec)?;
-    let l = limits(&limits_spec)?;
-    let g = gait(&gait_spec)?;
-    let b = body(&body_spec)?;
-    let t = time(&t)?;
-    frame_of(&PoseChecker::new(&d, &l), &g, &b, t)
+    DesignHandle::new(design_spec)?.swim_frame(limits_spec, gait_spec, body_spec, t)
 }
 
 fn time(t: &JsValue) -> Result<f64, JsError> {
@@ -183,6 +155,65 @@ fn frame_of(
     b: &core::Body,
     t: f64,
 ) -> Result<JsValue, JsError> {
+    let out = buffers_of(checker, g, b, t);
+    let n = b.vertebrae;
+    to_js(&SwimFrame {
+        vertebrae: n,
+        t,
+        bends: Float64Array::from(&out.bends[..]),
+        positions: Float64Array::from(&out.positions[..]),
+        rotations: Float64Array::from(&out.rotations[..]),
+        valid: Uint8Array::from(&out.valid[..]),
+        violations: Uint16Array::from(&out.violations[..]),
+        theta: Float64Array::from(&out.theta[..]),
+        theta_dot: Float64Array::from(&out.theta_dot[..]),
+        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
+        knees: Float64Array::from(&out.knees[..]),
+        tips: Float64Array::from(&out.tips[..]),
+        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
+    })
+}
+
+/// Numbers per vertebra of `Eel.frameInto` (`FlatLayouts.eelVertebra`).
+pub const EEL_STRIDE: usize = 47;
+
+/// The frame at `t` into `out`, vertebra after vertebra, `EEL_STRIDE` numbers each.
+fn frame_into(
+    checker: &PoseChecker,
+    g: &core::Gait,
+    b: &core::Body,
+    t: f64,
+    target: &Float64Array,
+) -> Result<u32, JsError> {
+    let n = b.vertebrae;
+    let f = buffers_of(checker, g, b, t);
+    let mut out = vec![0.0; n * EEL_STRIDE];
+    for (k, row) in out.chunks_exact_mut(EEL_STRIDE).take(n).enumerate() {
+        let parts: [&[f64]; 11] = [
+            &f.bends[3 * k..3 * k + 3],
+            &f.positions[3 * k..3 * k + 3],
+            &f.rotations[9 * k..9 * k + 9],
+            &[f64::from(f.valid[k])],
+            &[f64::from(f.violations[k])],
+            &f.theta[3 * k..3 * k + 3],
+            &f.theta_dot[3 * k..3 * k + 3],
+            &f.tilt_torsion[3 * k..3 * k + 3],
+            &f.knees[6 * k..6 * k + 6],
+            &f.tips[6 * k..6 * k + 6],
+            &f.fixed_from_mobile[9 * k..9 * k + 9],
+        ];
+        let mut at = 0;
+        for p in parts {
+            row[at..at + p.len()].copy_from_slice(p);
+            at += p.len();
+        }
+    }
+    target.copy_from(&out);
+    Ok(n as u32)
+}
+
+/// The frame's numbers at `t` of a validated gait and body.
+fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> FrameBuffers {
     let d = checker.design();
     let home = d.home_rotation();
     let n = b.vertebrae;
@@ -193,7 +224,7 @@ fn frame_of(
         let r = core::orientation_of(bend, &home);
         let (theta, violations) = checker.inverse_home(&r);
         let theta_dot = theta.and_then(|th| {
-            crate::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
+            vertebra::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
                 .map(|v| [v.x, v.y, v.z])
         });
         // The rod ends depend on the orientation only; the knees need the joints.
@@ -222,21 +253,7 @@ fn frame_of(
         out.fixed_from_mobile
             .extend(geometry.fixed_from_mobile.iter().flatten());
     }
-    to_js(&SwimFrame {
-        vertebrae: n,
-        t,
-        bends: Float64Array::from(&out.bends[..]),
-        positions: Float64Array::from(&out.positions[..]),
-        rotations: Float64Array::from(&out.rotations[..]),
-        valid: Uint8Array::from(&out.valid[..]),
-        violations: Uint16Array::from(&out.violations[..]),
-        theta: Float64Array::from(&out.theta[..]),
-        theta_dot: Float64Array::from(&out.theta_dot[..]),
-        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
-        knees: Float64Array::from(&out.knees[..]),
-        tips: Float64Array::from(&out.tips[..]),
-        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
-    })
+    out
 }
 
 #[derive(Default)]
@@ -284,6 +301,23 @@ pub struct EelHandle {
     body: core::Body,
 }
 
+impl EelHandle {
+    /// The eel of a validated design (`new Eel` and `Design.eel`).
+    fn of(
+        d: &vertebra::Design,
+        limits_spec: &JsValue,
+        gait_spec: &JsValue,
+        body_spec: &JsValue,
+    ) -> Result<EelHandle, JsError> {
+        let l = limits(limits_spec)?;
+        Ok(EelHandle {
+            checker: PoseChecker::new(d, &l),
+            gait: gait(gait_spec)?,
+            body: body(body_spec)?,
+        })
+    }
+}
+
 #[wasm_bindgen(js_class = Eel)]
 impl EelHandle {
     /// Validates everything like `swimFrame` (throws an `Error` naming the field).
@@ -294,13 +328,22 @@ impl EelHandle {
         #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
     ) -> Result<EelHandle, JsError> {
-        let d = design(&design_spec)?;
-        let l = limits(&limits_spec)?;
-        Ok(EelHandle {
-            checker: PoseChecker::new(&d, &l),
-            gait: gait(&gait_spec)?,
-            body: body(&body_spec)?,
-        })
+        EelHandle::of(&design(&design_spec)?, &limits_spec, &gait_spec, &body_spec)
+    }
+
+    /// The eel at time `t` (seconds) without objects: vertebra after vertebra, 47 numbers each
+    /// (`FlatLayouts`: bend 3, position 3, rotation 9, valid, violations, theta 3, thetaDot 3,
+    /// tiltTorsion 3, knees 6, tips 6, fixedFromMobile 9), into `out` (a Float64Array of exactly
+    /// 47 × vertebrae); returns the number of vertebrae.
+    #[wasm_bindgen(js_name = frameInto)]
+    pub fn frame_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<u32, JsError> {
+        let t = time(&t)?;
+        let target = super::flat::output(&out, self.body.vertebrae * EEL_STRIDE)?;
+        frame_into(&self.checker, &self.gait, &self.body, t, target)
     }
 
     /// The eel at time `t` (seconds), as `swimFrame`.

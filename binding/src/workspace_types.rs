@@ -1,11 +1,11 @@
 //! The JS-side shapes of the workspace: options in, slices, maps and meshes out, bulk data as
 //! typed arrays (`serde_wasm_bindgen::preserve` hands them through the serializer as they are).
 
-use crate::workspace as ws;
-use crate::Constraint;
 use js_sys::{Float64Array, Uint32Array, Uint8Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
+use vertebra::workspace as ws;
+use vertebra::Constraint;
 use wasm_bindgen::JsError;
 
 /// How finely the workspace is computed, radians; a missing field takes its default
@@ -209,31 +209,6 @@ impl From<&ws::Slice> for SliceData {
             joints: Float64Array::from(&joints[..]),
             area: s.area,
             centroid: s.centroid,
-        }
-    }
-}
-
-/// How far an incremental computation has got.
-#[derive(Clone, Copy, Debug, Serialize, Tsify)]
-#[serde(rename_all = "camelCase")]
-pub struct Progress {
-    /// Slices computed so far.
-    pub slices: usize,
-    /// The most slices there can be.
-    pub max_slices: usize,
-    /// Torsion of the last slice computed.
-    pub torsion: Option<f64>,
-    /// The sweep is over.
-    pub done: bool,
-}
-
-impl From<ws::Progress> for Progress {
-    fn from(p: ws::Progress) -> Self {
-        Progress {
-            slices: p.slices,
-            max_slices: p.max_slices,
-            torsion: p.torsion,
-            done: p.done,
         }
     }
 }

@@ -4,10 +4,11 @@
 //! between designs; the search runs whole, reporting each iteration to an optional callback.
 //! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
 
-use super::types::{DesignSpec, Limits};
+use super::types::DesignSpec;
 use super::{core_error, number, parse, to_js};
-use crate::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
 use serde::Serialize;
+use vertebra::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
+use vertebra::Limits;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
@@ -78,7 +79,7 @@ pub fn explore_catalog() -> Result<JsValue, JsError> {
     })
 }
 
-/// The measures of one design under `limits` at `options` (`crate::explore::design_metrics`,
+/// The measures of one design under `limits` at `options` (`vertebra::explore::design_metrics`,
 /// one row of `vertebra compare`): refused when over the work budget, naming the option.
 #[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
 pub fn design_metrics(
@@ -162,7 +163,7 @@ pub fn sweep_point(
         Ok((d2, l2)) => Point {
             value: v,
             design: Some(d2.spec().into()),
-            limits: Some(l2.into()),
+            limits: Some(l2),
             metrics: Some(ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?),
             gap: None,
         },
@@ -170,7 +171,7 @@ pub fn sweep_point(
     to_js(&point)
 }
 
-/// The search's result as the page receives it (`crate::explore::Optimum` with the design and
+/// The search's result as the page receives it (`vertebra::explore::Optimum` with the design and
 /// limits in the shapes the other exports take).
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -186,7 +187,7 @@ struct Found {
     method: String,
 }
 
-/// The design within `spec.bounds` that maximises `spec.goal` (`crate::explore::optimize`:
+/// The design within `spec.bounds` that maximises `spec.goal` (`vertebra::explore::optimize`:
 /// start points, then a compass search; `vertebra optimize`), refused when its
 /// `maxEvaluations` designs could exceed the work budget. `onStep`, when given, is called with
 /// the best point after the start points and after every iteration; returning `false` stops
@@ -263,7 +264,7 @@ pub fn optimize_design(
         values: r.values,
         metric: r.metric,
         design: r.design.map(DesignSpec::from),
-        limits: r.limits.map(Limits::from),
+        limits: r.limits,
         metrics: r.metrics,
         evaluations: r.evaluations,
         iterations: r.iterations,

@@ -1,21 +1,32 @@
-//! The WebAssembly binding: a thin layer over the pure core, compiled only for `wasm32`.
+//! The WebAssembly binding of the `vertebra` core: a thin layer over the pure core, compiled
+//! only for `wasm32` (on any other target this crate is empty). `wasm-pack build binding`
+//! builds the package the page and node import (scripts/build-wasm.sh).
 //!
 //! Everything crosses as plain JSON-compatible objects (camelCase, no `Map`, no `undefined`,
-//! infinities as `null`) described by the generated TypeScript types of [`types`]; bulk data
-//! (workspace boundaries, meshes, maps) crosses as typed arrays. Angles are radians.
+//! infinities as `null`): the core's own input and result types, whose TypeScript declarations
+//! the core derives (its feature `ts`), plus the binding-only shapes of the `types` module
+//! (input guards: fixed-length arrays, null-rejecting optionals) and typed-array outputs (bulk
+//! data: workspace boundaries, meshes, maps, swims). The per-frame calls also have flat
+//! `Float64Array` forms (the `flat` module). Angles are radians.
 //!
 //! Every argument arrives as a `JsValue` and is checked here, so a wrong type, a missing field,
 //! a NaN or an invalid design throws a JS `Error` whose message starts with the field's path
 //! (`design.legs[0].crankLength: must be positive, got -1`). Nothing in this module panics on
 //! input; a panic hook still reports to the console should one ever happen.
 
+#![cfg(target_arch = "wasm32")]
+
 mod api;
 mod budget;
+mod clock;
 mod convert;
+mod design_workspace;
 mod explore;
+mod flat;
 mod handle;
 mod loci;
 mod mjcf;
+mod nearest;
 mod plain;
 mod read;
 mod swim;
@@ -24,16 +35,20 @@ mod workspace;
 pub mod workspace_types;
 
 pub use api::*;
+pub use design_workspace::*;
 pub use explore::*;
+pub use flat::*;
 pub use handle::DesignHandle;
+pub use loci::*;
 pub use mjcf::*;
+pub use nearest::*;
 pub use swim::*;
 pub use workspace::*;
 
-use crate::VertebraError;
 use plain::Plain;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use vertebra::VertebraError;
 use wasm_bindgen::prelude::*;
 
 pub use read::{MAX_ARRAY, MAX_KEYS};
@@ -103,34 +118,35 @@ pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
 }
 
 /// The `design` argument, validated.
-pub(crate) fn design(value: &JsValue) -> Result<crate::Design, JsError> {
+pub(crate) fn design(value: &JsValue) -> Result<vertebra::Design, JsError> {
     let spec: types::DesignSpec = parse(value, "design")?;
-    crate::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
+    vertebra::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
 }
 
 /// The `limits` argument, validated (missing fields take the defaults).
-pub(crate) fn limits(value: &JsValue) -> Result<crate::Limits, JsError> {
-    let l: types::Limits = parse(value, "limits")?;
-    crate::Limits::from(l)
-        .validate()
-        .map_err(|e| core_error(e, "limits"))
+pub(crate) fn limits(value: &JsValue) -> Result<vertebra::Limits, JsError> {
+    let l: vertebra::Limits = parse(value, "limits")?;
+    l.validate().map_err(|e| core_error(e, "limits"))
 }
 
 /// The `ypr` argument, finite.
-pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<crate::YawPitchRoll, JsError> {
-    let o: types::YawPitchRoll = parse(value, arg)?;
-    crate::YawPitchRoll::from(o)
-        .validate()
-        .map_err(|e| core_error(e, arg))
+pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<vertebra::YawPitchRoll, JsError> {
+    let o: vertebra::YawPitchRoll = parse(value, arg)?;
+    o.validate().map_err(|e| core_error(e, arg))
 }
 
 /// The `theta` argument, three finite numbers.
 pub(crate) fn theta(value: &JsValue) -> Result<[f64; 3], JsError> {
-    let types::Theta(t) = parse(value, "theta")?;
+    theta_named(value, "theta")
+}
+
+/// Argument `arg`, three finite numbers.
+pub(crate) fn theta_named(value: &JsValue, arg: &str) -> Result<[f64; 3], JsError> {
+    let types::Theta(t) = parse(value, arg)?;
     for (i, x) in t.iter().enumerate() {
         if !x.is_finite() {
             return Err(JsError::new(&format!(
-                "theta[{i}]: must be a finite number"
+                "{arg}[{i}]: must be a finite number"
             )));
         }
     }
