@@ -208,6 +208,7 @@ impl Ray<'_> {
     /// not move last (so an accurate estimate closes the bracket in two evaluations), and a
     /// bisection whenever the same end moves three times in a row. Validity, not the margin,
     /// decides which end a trial replaces, so the result is a true bracket.
+    #[inline(always)]
     fn refine(
         &self,
         lo: (f64, f64, Point),
@@ -334,6 +335,7 @@ impl Ray<'_> {
         hit
     }
 
+    #[inline(always)]
     fn finish(&self, b: Bracket) -> RayHit {
         match b.hi {
             None => RayHit {
