@@ -64,6 +64,19 @@ pub(crate) struct Scan {
     pub ray_spacing: f64,
 }
 
+impl Scan {
+    /// Whether this ray is sampled at distance `t`: every m-th ray, m = ⌊step/(t·Δα)⌋ ≥ 1.
+    /// m ≤ 1/Δα < 2^32 (t ≥ step), so the remainder is a 32-bit one when the ray index fits.
+    #[inline]
+    fn sampled(&self, t: f64) -> bool {
+        let thin = ((self.step / (t * self.ray_spacing)) as usize).max(1);
+        match (u32::try_from(self.ray), u32::try_from(thin)) {
+            (Ok(k), Ok(m)) => k % m == 0,
+            _ => self.ray % thin == 0,
+        }
+    }
+}
+
 /// One ray of one slice: points centre + t·(dx, dy), 0 ≤ t ≤ t_max.
 pub(crate) struct Ray<'a> {
     pub ev: &'a Evaluator,
@@ -291,8 +304,7 @@ impl Ray<'_> {
             let mut prev = 0.0;
             let mut t = step;
             while t < hit.t {
-                let thin = ((step / (t * scan.ray_spacing)) as usize).max(1);
-                if scan.ray % thin == 0 {
+                if scan.sampled(t) {
                     if !self.valid_at(t) {
                         let p = if prev > 0.0 { self.at(prev) } else { center };
                         let q = self.at(t);
@@ -314,8 +326,7 @@ impl Ray<'_> {
                 let mut t = hit.t + self.tolerance + step;
                 while t < end + step {
                     let x = t.min(end);
-                    let thin = ((step / (x * scan.ray_spacing)) as usize).max(1);
-                    if scan.ray % thin == 0 {
+                    if scan.sampled(x) {
                         let p = self.ev.eval::<false>(
                             self.center[0] + x * self.dir[0],
                             self.center[1] + x * self.dir[1],

@@ -25,9 +25,13 @@ fn ray_polygon(c: [f64; 2], d: [f64; 2], poly: &[[f64; 2]], k: usize) -> Option<
             return None;
         }
         let w = [p[0] - c[0], p[1] - c[1]];
-        let t = cross(w, e) / denom;
+        // The edge parameter first: most edges tried miss, and need no ray distance.
         let s = cross(w, d) / denom;
-        ((0.0..=1.0).contains(&s) && t >= 0.0).then_some(t)
+        if !(0.0..=1.0).contains(&s) {
+            return None;
+        }
+        let t = cross(w, e) / denom;
+        (t >= 0.0).then_some(t)
     };
     (0..n.div_ceil(2)).find_map(|i| edge(k + i).or_else(|| edge(k + n - 1 - i)))
 }
