@@ -80,6 +80,8 @@ async function start() {
   setupDesignPanel(app, {
     // While a value is dragged: the pose, the current slice (≈ 1 ms) and the workspace follow.
     onLive(kind) {
+      // The vertebra is drawn into a reduced buffer until the value rests (render-loop.js).
+      view.loop.draft(true);
       if (kind === "design") {
         app.workspaceResult = null;
         view.setDesign(kin.geometry(kin.homeYpr(), [0, 0, kin.homeYpr().yaw]));
@@ -92,7 +94,10 @@ async function start() {
       workspace.compute({ live: true });
     },
     // When the change is finished: the full workspace, unless already requested for it.
-    onFinish: () => workspace.compute(),
+    onFinish: () => {
+      view.loop.draft(false);
+      workspace.compute();
+    },
   });
   workspace.compute();
   app.swim = setupSwim(app);

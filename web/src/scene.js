@@ -29,6 +29,7 @@ import {
   setBroken,
   shapeCone,
 } from "./parts.js";
+import { RenderLoop } from "./render-loop.js";
 import { poseToThree } from "./three-adapters.js";
 
 /** @typedef {import("vertebra-wasm").PoseGeometry} PoseGeometry */
@@ -139,6 +140,10 @@ export class VertebraView {
     this.scene = viewport.scene;
     this.camera = viewport.camera;
     this.controls = viewport.controls;
+    this.loop = new RenderLoop(this.renderer, canvas, () => {
+      this.renderer.render(this.scene, this.camera);
+      this.frames = (this.frames ?? 0) + 1;
+    });
     this.controls.target.set(0, 0, -0.4);
     this.controls.maxDistance = 30; // a link holds the camera within ±50 units
     this.controls.addEventListener("change", () => {
@@ -344,14 +349,9 @@ export class VertebraView {
     this.requestRender();
   }
 
+  /** One frame at the next display refresh, if the canvas is on screen (render-loop.js). */
   requestRender() {
-    if (this.pending) return;
-    this.pending = true;
-    requestAnimationFrame(() => {
-      this.pending = false;
-      this.renderer.render(this.scene, this.camera);
-      this.frames = (this.frames ?? 0) + 1;
-    });
+    this.loop.request();
   }
 
   hover(event) {

@@ -16,6 +16,7 @@ import {
   Vector3,
 } from "three";
 import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
+import { RenderLoop } from "./render-loop.js";
 import { createViewport, fitToBox } from "./scene.js";
 
 /** The axes of each surface (degrees), x red, y green, z blue as on the page's other views. */
@@ -65,6 +66,19 @@ export class SpaceView {
     this.scene = viewport.scene;
     this.camera = viewport.camera;
     this.controls = viewport.controls;
+    this.loop = new RenderLoop(
+      this.renderer,
+      canvas,
+      () => {
+        // A translucent two-sided surface is drawn in two passes (back faces, then front):
+        // one pass while a value is dragged (the vertices are the cost on a software WebGL).
+        this.material.forceSinglePass = this.loop.drafting;
+        this.renderer.render(this.scene, this.camera);
+        this.labels.render(this.scene, this.camera);
+        this.onRender?.();
+      },
+      () => this.visible,
+    );
     this.controls.addEventListener("change", () => this.requestRender());
     this.material = new MeshStandardMaterial({
       color: 0x56b4e9,
@@ -114,16 +128,11 @@ export class SpaceView {
       this.requestRender();
       return;
     }
-    const g = new BufferGeometry();
-    // The worker's arrays as they came (transferred, Float32 positions and normals): no copy.
-    const f32 = (a) => (a instanceof Float32Array ? a : Float32Array.from(a));
-    g.setAttribute("position", new BufferAttribute(f32(mesh.positions), 3));
-    g.setIndex(new BufferAttribute(mesh.indices, 1));
-    if (mesh.normals) g.setAttribute("normal", new BufferAttribute(f32(mesh.normals), 3));
-    else g.computeVertexNormals();
+    // While a value is dragged: a quarter of the pixels; the paper's resolution at full
+    // resolution (or after 1.5 s without a new mesh, if the final one never comes).
+    this.loop.draft(live, 1500);
+    const g = this.geometryFor(mesh);
     g.computeBoundingSphere();
-    this.surface.geometry.dispose();
-    this.surface.geometry = g;
     const { center, radius } = g.boundingSphere;
     this.marker.scale.setScalar(Math.max(radius * 0.045, 0.5));
     g.computeBoundingBox();
@@ -138,6 +147,44 @@ export class SpaceView {
       this.framed = radius;
     }
     this.requestRender();
+  }
+
+  /**
+   * The surface's geometry holding `mesh`: the one on screen, its buffers overwritten in place,
+   * when the sizes match (the same rays and slices, as while a value is dragged: no new GPU
+   * buffers), a new one otherwise.
+   */
+  geometryFor(mesh) {
+    // The worker's arrays as they came (transferred, Float32 positions and normals): no copy.
+    const f32 = (a) => (a instanceof Float32Array ? a : Float32Array.from(a));
+    const old = this.surface.geometry;
+    const pos = old.getAttribute("position");
+    const nor = old.getAttribute("normal");
+    const index = old.getIndex();
+    if (
+      mesh.normals &&
+      pos?.array.length === mesh.positions.length &&
+      nor?.array.length === mesh.normals.length &&
+      index?.array.length === mesh.indices.length
+    ) {
+      for (const [attr, data] of [
+        [pos, mesh.positions],
+        [nor, mesh.normals],
+        [index, mesh.indices],
+      ]) {
+        attr.array.set(data);
+        attr.needsUpdate = true;
+      }
+      return old;
+    }
+    const g = new BufferGeometry();
+    g.setAttribute("position", new BufferAttribute(f32(mesh.positions), 3));
+    g.setIndex(new BufferAttribute(mesh.indices, 1));
+    if (mesh.normals) g.setAttribute("normal", new BufferAttribute(f32(mesh.normals), 3));
+    else g.computeVertexNormals();
+    old.dispose();
+    this.surface.geometry = g;
+    return g;
   }
 
   /**
@@ -279,14 +326,8 @@ export class SpaceView {
     this.requestRender();
   }
 
+  /** One frame at the next display refresh, if the view is shown and on screen. */
   requestRender() {
-    if (this.pending || !this.visible) return;
-    this.pending = true;
-    requestAnimationFrame(() => {
-      this.pending = false;
-      this.renderer.render(this.scene, this.camera);
-      this.labels.render(this.scene, this.camera);
-      this.onRender?.();
-    });
+    this.loop.request();
   }
 }
