@@ -54,6 +54,17 @@ async function compute({ id, design, limits, stages, surfaces = SURFACES }) {
         batch = performance.now();
       }
     }
+    // The paper's resolution: the result, each mesh and its normals take tens of ms each;
+    // a newer request is looked at between them.
+    const cancelled = async () => {
+      if (quality !== "full") return false;
+      await yieldToMessages();
+      return current !== id;
+    };
+    if (await cancelled()) {
+      job.free();
+      return;
+    }
     const result = job.result();
     // The surface on screen first (`surfaces[0]`), the other one in its own message.
     const [first, ...rest] = surfaces;
@@ -62,6 +73,10 @@ async function compute({ id, design, limits, stages, surfaces = SURFACES }) {
       return { ...m, normals: vertexNormals(m.positions, m.indices) };
     };
     const meshBuffers = (m) => [m.positions.buffer, m.indices.buffer, m.normals.buffer];
+    if (await cancelled()) {
+      job.free();
+      return;
+    }
     const firstMesh = mesh(first);
     const ms = performance.now() - started;
     postMessage({ type: "done", id, quality, result, surfaces: { [first]: firstMesh }, ms }, [

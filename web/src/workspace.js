@@ -10,6 +10,8 @@ import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
+/** How long a dragged value must stay still (no input) to count as at rest (ms). */
+const REST_MS = 120;
 /** The progress bar (index.html). */
 const progressBar = () => /** @type {HTMLProgressElement} */ ($("workspace-progress"));
 
@@ -66,14 +68,21 @@ export class WorkspacePanel {
   }
 
   /**
-   * Computes the workspace of the current design and limits: a coarse preview, then the paper's
-   * resolution (live.js), in the worker; a running request is cancelled. `live` marks a change
-   * still being dragged; a finished change whose state is already requested is not recomputed.
+   * Computes the workspace of the current design and limits in the worker (live.js); a running
+   * request is cancelled. `live` marks a change still being dragged: only the coarse preview,
+   * so the worker does not compete with the drawing for the CPU, and the paper's resolution
+   * when the change is finished (onFinish) or the input rests for REST_MS. A finished change
+   * whose full workspace is already requested is not recomputed; one whose preview is already
+   * shown goes straight to the paper's resolution.
    */
   compute({ live = false } = {}) {
     const { kin } = this.app;
     const key = JSON.stringify([kin.design, kin.limits]);
-    if (!live && key === this.key) return;
+    clearTimeout(this.restTimer);
+    if (live) this.restTimer = setTimeout(() => this.compute(), REST_MS);
+    if (!live && key === this.key && this.fullRequested) return;
+    const stages = live ? [STAGES[0]] : key === this.key ? [STAGES[1]] : STAGES;
+    this.fullRequested = !live;
     this.key = key;
     this.request += 1;
     this.full = false;
@@ -93,7 +102,7 @@ export class WorkspacePanel {
       id: this.request,
       design: kin.design,
       limits: kin.limits,
-      stages: STAGES,
+      stages,
       surfaces: [this.surface, other],
     });
   }
