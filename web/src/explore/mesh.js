@@ -22,11 +22,16 @@ export function vertexNormals(positions, indices) {
     const x = uy * vz - uz * vy;
     const y = uz * vx - ux * vz;
     const z = ux * vy - uy * vx;
-    for (const k of [a, b, c]) {
-      n[k] += x;
-      n[k + 1] += y;
-      n[k + 2] += z;
-    }
+    // Unrolled (a loop over [a, b, c] allocates an array per triangle).
+    n[a] += x;
+    n[a + 1] += y;
+    n[a + 2] += z;
+    n[b] += x;
+    n[b + 1] += y;
+    n[b + 2] += z;
+    n[c] += x;
+    n[c + 1] += y;
+    n[c + 2] += z;
   }
   for (let k = 0; k < n.length; k += 3) {
     const l = Math.hypot(n[k], n[k + 1], n[k + 2]) || 1;

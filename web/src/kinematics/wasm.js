@@ -82,8 +82,20 @@ export const vec3Deg = (a) => /** @type {Vec3} */ (Array.from(a, toDeg));
 export const vec3Rad = (a) => /** @type {Vec3} */ (Array.from(a, toRad));
 /** @template {number[]} T @param {T} a @returns {T} */
 export const listDeg = (a) => /** @type {T} */ (a.map(toDeg));
+// Radians to degrees as plain loops, `a[i] / DEG` (the same numbers as toDeg): V8's
+// TypedArray.from with a map function costs about 80 times more (tens of ms per workspace).
 /** @param {ArrayLike<number>} a */
-export const float64Deg = (a) => Float64Array.from(a, toDeg);
+export const float64Deg = (a) => {
+  const out = new Float64Array(a.length);
+  for (let i = 0; i < a.length; i++) out[i] = a[i] / DEG;
+  return out;
+};
+/** @param {ArrayLike<number>} a */
+export const float32Deg = (a) => {
+  const out = new Float32Array(a.length);
+  for (let i = 0; i < a.length; i++) out[i] = a[i] / DEG;
+  return out;
+};
 /** [min, max] pairs in degrees; null stays null. @param {Ranges | null} r @returns {Ranges | null} */
 export const rangesDeg = (r) =>
   r ? /** @type {Ranges} */ (r.map((pair) => pair.map(toDeg))) : null;

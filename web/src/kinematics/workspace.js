@@ -5,6 +5,7 @@
 import {
   DEG_AREA,
   degOrNull,
+  float32Deg,
   float64Deg,
   listDeg,
   rangesDeg,
@@ -204,7 +205,7 @@ export class WorkspaceJob {
   mesh(surface) {
     const m = this.handle.mesh(surface);
     return {
-      positions: Float32Array.from(m.positions, toDeg),
+      positions: float32Deg(m.positions),
       indices: Uint32Array.from(m.indices),
     };
   }
