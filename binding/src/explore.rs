@@ -4,6 +4,7 @@
 //! between designs; the search runs whole, reporting each iteration to an optional callback.
 //! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
 
+use super::handle::DesignHandle;
 use super::types::DesignSpec;
 use super::{core_error, number, parse, to_js};
 use serde::Serialize;
@@ -87,11 +88,7 @@ pub fn design_metrics(
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = super::design(&design)?;
-    let l = super::limits(&limits)?;
-    let o = options(&options_arg)?;
-    let m = ex::design_metrics(&d, &l, &o).map_err(|e| core_error(e, "options"))?;
-    to_js(&m)
+    DesignHandle::new(design)?.design_metrics(limits, options_arg)
 }
 
 /// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
@@ -102,20 +99,7 @@ pub fn sweep_plan(
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
     #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
 ) -> Result<JsValue, JsError> {
-    #[derive(Serialize)]
-    #[serde(rename_all = "camelCase")]
-    struct Plan {
-        values: Vec<f64>,
-        base_value: f64,
-    }
-    let d = super::design(&design)?;
-    let l = super::limits(&limits)?;
-    let s: SweepSpec = parse(&spec, "spec")?;
-    let values = s.values().map_err(|e| core_error(e, "spec"))?;
-    to_js(&Plan {
-        values,
-        base_value: s.param.get(&d.spec(), &l),
-    })
+    DesignHandle::new(design)?.sweep_plan(limits, spec)
 }
 
 /// One step of a sweep as the page receives it: the design and limits in the shapes the
@@ -144,31 +128,7 @@ pub fn sweep_point(
     #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = super::design(&design)?;
-    let l = super::limits(&limits)?;
-    let p: Param = parse(&param, "param")?;
-    let v = number(&value, "value")?;
-    let o = options(&options_arg)?;
-    let point = match ex::candidate(&d, &l, &[(p, v)]) {
-        Err(e) => Point {
-            value: v,
-            design: None,
-            limits: None,
-            metrics: None,
-            gap: Some(ex::Gap {
-                field: e.field().to_string(),
-                reason: e.to_string(),
-            }),
-        },
-        Ok((d2, l2)) => Point {
-            value: v,
-            design: Some(d2.spec().into()),
-            limits: Some(l2),
-            metrics: Some(ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?),
-            gap: None,
-        },
-    };
-    to_js(&point)
+    DesignHandle::new(design)?.sweep_point(limits, param, value, options_arg)
 }
 
 /// The search's result as the page receives it (`vertebra::explore::Optimum` with the design and
@@ -201,74 +161,171 @@ pub fn optimize_design(
     #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
     on_step: JsValue,
 ) -> Result<JsValue, JsError> {
-    let d = super::design(&design)?;
-    let l = super::limits(&limits)?;
-    let s: OptimizeSpec = parse(&spec, "spec")?;
-    let o = options(&options_arg)?;
-    let callback = if on_step.is_undefined() || on_step.is_null() {
-        None
-    } else if let Some(f) = on_step.dyn_ref::<js_sys::Function>() {
-        Some(f.clone())
-    } else {
-        return Err(JsError::new("onStep: must be a function"));
-    };
-    let mut thrown: Option<String> = None;
-    let mut report = |step: &ex::OptimizeStep| -> bool {
-        let Some(f) = &callback else { return true };
-        let arg = match to_js(step) {
-            Ok(a) => a,
-            Err(_) => {
-                thrown = Some("onStep: the step could not be converted".into());
-                return false;
-            }
-        };
-        match f.call1(&JsValue::NULL, &arg) {
-            Ok(r) => r.as_bool() != Some(false),
-            Err(e) => {
-                let text = e
-                    .dyn_ref::<js_sys::Error>()
-                    .map(|e| String::from(e.message()))
-                    .or_else(|| e.as_string())
-                    .unwrap_or_else(|| "it threw".into());
-                thrown = Some(format!(
-                    "onStep: {}",
-                    text.chars().take(200).collect::<String>()
-                ));
-                false
-            }
-        }
-    };
-    let result = ex::optimize_with(&d, &l, &s, &o, &mut report).map_err(|e| {
-        let field = e.field().to_string();
-        // Errors of the spec name its fields; the rest are the options' or the limits'.
-        let arg = if field.starts_with("limits") {
-            ""
-        } else if field.starts_with("workspace") || field == "radialSamples" || field == "maxWork" {
-            "options"
-        } else {
-            "spec"
-        };
-        if arg.is_empty() {
-            JsError::new(&e.to_string())
-        } else {
-            core_error(e, arg)
-        }
-    })?;
-    if let Some(message) = thrown {
-        return Err(JsError::new(&message));
+    DesignHandle::new(design)?.optimize_design(limits, spec, options_arg, on_step)
+}
+
+#[wasm_bindgen(js_class = Design)]
+impl DesignHandle {
+    /// See `design_metrics`.
+    #[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
+    pub fn design_metrics(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let d = &self.design;
+        let l = super::limits(&limits)?;
+        let o = options(&options_arg)?;
+        let m = ex::design_metrics(d, &l, &o).map_err(|e| core_error(e, "options"))?;
+        to_js(&m)
     }
-    let Some(r) = result else {
-        return Ok(JsValue::NULL);
-    };
-    to_js(&Found {
-        values: r.values,
-        metric: r.metric,
-        design: r.design.map(DesignSpec::from),
-        limits: r.limits,
-        metrics: r.metrics,
-        evaluations: r.evaluations,
-        iterations: r.iterations,
-        stopped_by: r.stopped_by,
-        method: r.method,
-    })
+
+    /// See `sweep_plan`.
+    #[wasm_bindgen(js_name = sweepPlan, unchecked_return_type = "{ values: number[]; baseValue: number }")]
+    pub fn sweep_plan(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
+    ) -> Result<JsValue, JsError> {
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct Plan {
+            values: Vec<f64>,
+            base_value: f64,
+        }
+        let d = &self.design;
+        let l = super::limits(&limits)?;
+        let s: SweepSpec = parse(&spec, "spec")?;
+        let values = s.values().map_err(|e| core_error(e, "spec"))?;
+        to_js(&Plan {
+            values,
+            base_value: s.param.get(&d.spec(), &l),
+        })
+    }
+
+    /// See `sweep_point`.
+    #[wasm_bindgen(
+        js_name = sweepPoint,
+        unchecked_return_type = "{ value: number; design: DesignSpec | null; limits: Limits | null; metrics: DesignMetrics | null; gap: { field: string; reason: string } | null }"
+    )]
+    pub fn sweep_point(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] param: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let d = &self.design;
+        let l = super::limits(&limits)?;
+        let p: Param = parse(&param, "param")?;
+        let v = number(&value, "value")?;
+        let o = options(&options_arg)?;
+        let point = match ex::candidate(d, &l, &[(p, v)]) {
+            Err(e) => Point {
+                value: v,
+                design: None,
+                limits: None,
+                metrics: None,
+                gap: Some(ex::Gap {
+                    field: e.field().to_string(),
+                    reason: e.to_string(),
+                }),
+            },
+            Ok((d2, l2)) => Point {
+                value: v,
+                design: Some(d2.spec().into()),
+                limits: Some(l2),
+                metrics: Some(
+                    ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?,
+                ),
+                gap: None,
+            },
+        };
+        to_js(&point)
+    }
+
+    /// See `optimize_design`.
+    #[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimizeResult | null")]
+    pub fn optimize_design(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "OptimizeSpec")] spec: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
+        on_step: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let d = &self.design;
+        let l = super::limits(&limits)?;
+        let s: OptimizeSpec = parse(&spec, "spec")?;
+        let o = options(&options_arg)?;
+        let callback = if on_step.is_undefined() || on_step.is_null() {
+            None
+        } else if let Some(f) = on_step.dyn_ref::<js_sys::Function>() {
+            Some(f.clone())
+        } else {
+            return Err(JsError::new("onStep: must be a function"));
+        };
+        let mut thrown: Option<String> = None;
+        let mut report = |step: &ex::OptimizeStep| -> bool {
+            let Some(f) = &callback else { return true };
+            let arg = match to_js(step) {
+                Ok(a) => a,
+                Err(_) => {
+                    thrown = Some("onStep: the step could not be converted".into());
+                    return false;
+                }
+            };
+            match f.call1(&JsValue::NULL, &arg) {
+                Ok(r) => r.as_bool() != Some(false),
+                Err(e) => {
+                    let text = e
+                        .dyn_ref::<js_sys::Error>()
+                        .map(|e| String::from(e.message()))
+                        .or_else(|| e.as_string())
+                        .unwrap_or_else(|| "it threw".into());
+                    thrown = Some(format!(
+                        "onStep: {}",
+                        text.chars().take(200).collect::<String>()
+                    ));
+                    false
+                }
+            }
+        };
+        let result = ex::optimize_with(d, &l, &s, &o, &mut report).map_err(|e| {
+            let field = e.field().to_string();
+            // Errors of the spec name its fields; the rest are the options' or the limits'.
+            let arg = if field.starts_with("limits") {
+                ""
+            } else if field.starts_with("workspace")
+                || field == "radialSamples"
+                || field == "maxWork"
+            {
+                "options"
+            } else {
+                "spec"
+            };
+            if arg.is_empty() {
+                JsError::new(&e.to_string())
+            } else {
+                core_error(e, arg)
+            }
+        })?;
+        if let Some(message) = thrown {
+            return Err(JsError::new(&message));
+        }
+        let Some(r) = result else {
+            return Ok(JsValue::NULL);
+        };
+        to_js(&Found {
+            values: r.values,
+            metric: r.metric,
+            design: r.design.map(DesignSpec::from),
+            limits: r.limits,
+            metrics: r.metrics,
+            evaluations: r.evaluations,
+            iterations: r.iterations,
+            stopped_by: r.stopped_by,
+            method: r.method,
+        })
+    }
 }

@@ -91,11 +91,8 @@ export class Kinematics {
 
   /** Uses limits given as {coneLimitDeg, baseClearance, rodClearance, singularityMargin}. @param {LimitsUi} ui */
   useLimits(ui) {
-    const limits = limitsFromUi(ui);
-    // The core exports no limits check: checking the home pose validates the limits and throws
-    // an Error naming a bad field.
-    this.handle.checkPose(limits, this.handle.homeOrientation(), [0, 0, 0]);
-    this.limits = limits;
+    // The core validates them (an Error naming a bad field) and returns them complete.
+    this.limits = this.handle.validateLimits(limitsFromUi(ui));
   }
 
   limitsUi() {
@@ -235,56 +232,26 @@ export class Kinematics {
     return new WorkspaceJob(this, options);
   }
 
-  // ---- Continuity along a path: which solution follows the previous pose. ----
-  // JS copies of the core's nearest_direct / nearest_inverse (with other metrics: the
-  // quaternion angle with a degenerate penalty, the joints' Euclidean distance). The binding
-  // branch exports the core's functions; these two methods are the one place to switch to them.
+  // ---- Continuity along a path: which solution follows the previous pose (the core's rule,
+  // docs/design.md "Choosing a solution"). ----
 
   /**
-   * The index of the candidate nearest to a previous orientation (degrees), -1 for none.
+   * The index of the candidate nearest to a previous orientation (degrees), -1 for none: the
+   * core's nearest_direct (Frobenius distance of the rotations).
    * @param {DirectSolution[]} solutions @param {YawPitchRoll} previous
    */
   nearestDirect(solutions, previous) {
-    let best = -1;
-    let bestDistance = Number.POSITIVE_INFINITY;
-    solutions.forEach((s, k) => {
-      const d = orientationDistance(s.orientation, previous) + (s.degenerate ? 1e-3 : 0);
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = k;
-      }
-    });
-    return best;
+    const list = solutions.map((s) => ({ ...s, orientation: yprRad(s.orientation) }));
+    return this.handle.nearestDirect(list, yprRad(previous)) ?? -1;
   }
 
   /**
-   * The index of the inverse solution nearest to previous joints (degrees), -1 for none.
+   * The index of the inverse solution nearest to previous joints (degrees), -1 for none: the
+   * core's nearest_inverse (largest wrapped joint difference).
    * @param {InverseSolution[]} solutions @param {Vec3} previous
    */
   nearestInverse(solutions, previous) {
-    let best = -1;
-    let bestDistance = Number.POSITIVE_INFINITY;
-    solutions.forEach((s, k) => {
-      const d = jointDistance(s.theta, previous);
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = k;
-      }
-    });
-    return best;
+    const list = solutions.map((s) => ({ ...s, theta: vec3Rad(s.theta) }));
+    return this.handle.nearestInverse(list, vec3Rad(previous)) ?? -1;
   }
 }
-
-/**
- * Angular distance between two yaw/pitch/roll orientations (degrees in, radians out).
- * @param {YawPitchRoll} a @param {YawPitchRoll} b
- */
-function orientationDistance(a, b) {
-  const qa = wasm.yprToQuaternion(yprRad(a));
-  const qb = wasm.yprToQuaternion(yprRad(b));
-  const dot = Math.abs(qa.w * qb.w + qa.x * qb.x + qa.y * qb.y + qa.z * qb.z);
-  return 2 * Math.acos(Math.min(1, dot));
-}
-
-/** @param {Vec3} a @param {Vec3} b */
-const jointDistance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);

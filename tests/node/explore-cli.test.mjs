@@ -1,0 +1,76 @@
+// The page and the CLI agree (issue 14 item 2): `designMetrics` through wasm, on the `Design`
+// handle or free, gives every number `vertebra compare` prints for the same designs, limits and
+// resolution, to 1e-9 relative: wasm's sin/cos (Rust's libm) and the native ones may differ in
+// the last bit, which sums over thousands of samples amplify to ~1e-12 near a singularity
+// (orthogonal-axes), far below the 4-6 significant digits the Compare table shows.
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { existsSync } from "node:fs";
+import { test } from "node:test";
+import { vertebra as v } from "./helpers.mjs";
+
+const DEG = Math.PI / 180;
+const PRESETS = ["parallel-actuators", "parallel-axes", "orthogonal-axes"];
+
+function cli(args) {
+  const bin = process.env.VERTEBRA_CLI;
+  const cmd =
+    bin && existsSync(bin) ? [bin, []] : ["cargo", ["run", "-q", "-p", "vertebra-cli", "--"]];
+  const out = execFileSync(cmd[0], [...cmd[1], ...args], {
+    cwd: new URL("../../", import.meta.url).pathname,
+    maxBuffer: 1 << 26,
+    encoding: "utf8",
+  });
+  return JSON.parse(out);
+}
+
+const camel = (key) => key.replace(/_([a-z0-9])/g, (_, c) => c.toUpperCase());
+const renames = { volumeRad3: "volume" };
+
+/** Every leaf of the CLI's row equals the wasm's, numbers to 1e-9 relative. */
+function assertSame(cliValue, wasmValue, path) {
+  if (typeof cliValue === "number") {
+    assert.equal(typeof wasmValue, "number", path);
+    const scale = Math.max(1, Math.abs(cliValue));
+    assert.ok(
+      Math.abs(cliValue - wasmValue) <= 1e-9 * scale,
+      `${path}: ${cliValue} ≠ ${wasmValue}`,
+    );
+  } else if (Array.isArray(cliValue)) {
+    assert.equal(wasmValue.length, cliValue.length, path);
+    cliValue.forEach((x, k) => assertSame(x, wasmValue[k], `${path}[${k}]`));
+  } else if (cliValue && typeof cliValue === "object") {
+    for (const [key, x] of Object.entries(cliValue)) {
+      const name = renames[camel(key)] ?? camel(key);
+      assert.ok(name in wasmValue, `${path}.${name} missing in the wasm result`);
+      assertSame(x, wasmValue[name], `${path}.${name}`);
+    }
+  } else {
+    assert.equal(wasmValue, cliValue, path);
+  }
+}
+
+for (const limitsName of ["default", "paper-prototype"]) {
+  test(`vertebra compare --limits ${limitsName} equals designMetrics for the three presets`, () => {
+    const out = cli(["compare", "--limits", limitsName, "--rays", "24", "--torsion-step-deg", "5"]);
+    assert.equal(out.angle_unit, "rad");
+    const limits = limitsName === "paper-prototype" ? v.paperPrototypeLimits() : v.defaultLimits();
+    assertSame(out.limits, limits, "limits");
+    const options = structuredClone(v.exploreCatalog().options);
+    options.workspace.rays = 24;
+    options.workspace.torsionStep = 5 * DEG;
+    assert.deepEqual(
+      out.rows.map((r) => r.name),
+      PRESETS,
+    );
+    for (const row of out.rows) {
+      const handle = v.Design.preset(row.name);
+      const viaHandle = handle.designMetrics(limits, options);
+      const free = v.designMetrics(v.presetDesign(row.name), limits, options);
+      handle.free();
+      assert.deepEqual(viaHandle, free, `${row.name}: the handle and the free function`);
+      const { name, ...numbers } = row;
+      assertSame(numbers, free, row.name);
+    }
+  });
+}
