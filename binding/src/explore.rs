@@ -20,21 +20,10 @@ export interface ExploreOptions { workspace?: WorkspaceOptions; radialSamples?: 
 export interface SweepSpec { param: string; from: number; to: number; steps: number }
 /** The parameters searched within their bounds and the metric maximised. */
 export interface OptimizeSpec { bounds: { param: string; min: number; max: number }[]; goal: string; starts?: number; maxEvaluations?: number; tolerance?: number }
-/** The best point after the start points (iteration 0) or an iteration. */
-export interface OptimizeStep { iteration: number; values: number[]; metric: number | null; step: number; evaluations: number }
 /** What `optimizeDesign` found: the bounded parameters' values, the goal there, the design. */
 export interface OptimizeResult {
   values: number[]; metric: number | null; design: DesignSpec | null; limits: Limits | null;
   metrics: DesignMetrics | null; evaluations: number; iterations: number; stoppedBy: string; method: string;
-}
-/** One design's measures (radians; volumes in rad³ and deg³). */
-export interface DesignMetrics {
-  torsionRange: [number, number] | null; torsionSpan: number; volume: number; volumeDeg3: number;
-  so3Fraction: number; jointRanges: [number, number][] | null; jointRangesFromHome: [number, number][] | null;
-  meanDexterity: number | null; minDexterity: number | null; minAbsDetA: number | null;
-  boundBy: { constraint: ConstraintName | null; share: number }[];
-  envelope: { scale: number; margin: number; binding: ConstraintName | null };
-  slices: number; samples: number; invalidSamples: number; starShaped: boolean;
 }
 "#;
 

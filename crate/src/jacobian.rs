@@ -62,6 +62,7 @@ pub struct Jacobians {
     #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_j_inv: f64,
     /// The singularity the pose is at or near; `None` (null in JSON) away from both.
+    #[cfg_attr(feature = "ts", tsify(type = "Singularity | null"))]
     pub singular: Option<Singularity>,
 }
 

@@ -20,6 +20,7 @@ pub const MAX_ENVELOPE_SCALE: f64 = 4.0;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct EnvelopeMargin {
     /// The largest s in [0, [`MAX_ENVELOPE_SCALE`]] (to 1e-4) such that every pose of the
     /// 13 × 7 × 5 grid over the box s·(±30°, ±15°, ±4°) is valid; 0 when home is invalid.
@@ -28,6 +29,7 @@ pub struct EnvelopeMargin {
     /// every direction would still fit), negative when it does not.
     pub margin: f64,
     /// The constraint broken first just past `scale` (by 1e-4); `None` at the largest scale.
+    #[cfg_attr(feature = "ts", tsify(type = "Constraint | null"))]
     pub binding: Option<Constraint>,
 }
 

@@ -15,8 +15,10 @@ use crate::{Constraint, PoseChecker};
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct BoundShare {
     /// The constraint that stops the rays (`None`: rays reaching tilt = π valid).
+    #[cfg_attr(feature = "ts", tsify(type = "Constraint | null"))]
     pub constraint: Option<Constraint>,
     /// The fraction of every slice's boundary points it stops, in (0, 1].
     pub share: f64,
@@ -40,8 +42,10 @@ pub struct BoundShare {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct DesignMetrics {
     /// [min, max] torsion of the slices ([`Workspace::torsion_range`]).
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number] | null"))]
     pub torsion_range: Option<[f64; 2]>,
     /// max − min torsion, 0 without slices.
     pub torsion_span: f64,
@@ -53,14 +57,19 @@ pub struct DesignMetrics {
     /// The fraction of SO(3) it covers by the Haar measure, sin(tilt)/tilt dx dy dψ / (8π²).
     pub so3_fraction: f64,
     /// [min, max] of θ1, θ2, θ3 ([`Workspace::joint_ranges`]).
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number][] | null"))]
     pub joint_ranges: Option<[[f64; 2]; 3]>,
     /// The same relative to home ([`Workspace::joint_ranges_from_home`]).
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number][] | null"))]
     pub joint_ranges_from_home: Option<[[f64; 2]; 3]>,
     /// The weighted mean of 1/κ(J⁻¹) over the interior samples (1: isotropic).
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub mean_dexterity: Option<f64>,
     /// The least 1/κ(J⁻¹) over the samples, boundary points and centres.
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub min_dexterity: Option<f64>,
     /// The least |det A| over the same points.
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub min_abs_det_a: Option<f64>,
     /// The share of the boundary each constraint bounds, largest first.
     pub bound_by: Vec<BoundShare>,

@@ -161,12 +161,14 @@ pub struct Evaluated {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct OptimizeStep {
     /// 0 for the start points.
     pub iteration: usize,
     /// The best values so far.
     pub values: Vec<f64>,
     /// Their goal value.
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub metric: Option<f64>,
     /// The poll step h in the unit box.
     pub step: f64,
