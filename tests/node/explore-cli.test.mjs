@@ -38,7 +38,7 @@ function assertSame(cliValue, wasmValue, path) {
     );
   } else if (Array.isArray(cliValue)) {
     assert.equal(wasmValue.length, cliValue.length, path);
-    cliValue.forEach((x, k) => assertSame(x, wasmValue[k], `${path}[${k}]`));
+    for (const [k, x] of cliValue.entries()) assertSame(x, wasmValue[k], `${path}[${k}]`);
   } else if (cliValue && typeof cliValue === "object") {
     for (const [key, x] of Object.entries(cliValue)) {
       const name = renames[camel(key)] ?? camel(key);
