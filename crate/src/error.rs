@@ -246,6 +246,24 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64, VertebraError> {
     }
 }
 
+/// `Ok` when `ok`, else [`VertebraError::OutOfRange`] for `field` with its expected range.
+pub(crate) fn in_range(
+    field: &str,
+    ok: bool,
+    expected: &'static str,
+    got: f64,
+) -> Result<(), VertebraError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(VertebraError::OutOfRange {
+            field: field.into(),
+            expected,
+            got,
+        })
+    }
+}
+
 /// Checks that `value` is finite and strictly positive.
 pub(crate) fn positive(field: &str, value: f64) -> Result<f64, VertebraError> {
     finite(field, value)?;

@@ -137,17 +137,7 @@ impl Limits {
     /// assert_eq!(l.validate().unwrap_err().field(), "rodClearance");
     /// ```
     pub fn validate(self) -> Result<Self, VertebraError> {
-        let range = |field: &str, ok: bool, expected: &'static str, got: f64| {
-            if ok {
-                Ok(())
-            } else {
-                Err(VertebraError::OutOfRange {
-                    field: field.into(),
-                    expected,
-                    got,
-                })
-            }
-        };
+        let range = crate::error::in_range;
         let c = finite("coneLimit", self.cone_limit)?;
         range(
             "coneLimit",

@@ -81,17 +81,7 @@ impl OptimizeSpec {
     /// `bounds[i].max`, `bounds[i].param` for a repeat, `starts`, `maxEvaluations`,
     /// `tolerance`).
     pub fn validate(&self) -> Result<(), VertebraError> {
-        let range = |field: &str, ok: bool, expected: &'static str, got: f64| {
-            if ok {
-                Ok(())
-            } else {
-                Err(VertebraError::OutOfRange {
-                    field: field.into(),
-                    expected,
-                    got,
-                })
-            }
-        };
+        let range = crate::error::in_range;
         let n = self.bounds.len();
         range(
             "bounds",
