@@ -3,7 +3,7 @@
 //! and grid as the swim report's `paper_envelope` ([`crate::swim::EnvelopeReport`]), scaled
 //! past 1 as well as below.
 
-use crate::swim::{orientation_of, Bend};
+use crate::swim::{envelope_grid, orientation_of};
 use crate::{Constraint, PoseChecker};
 
 /// The envelope's half-widths: eel yaw, pitch, roll (radians of 30°, 15°, 4°).
@@ -34,33 +34,15 @@ pub struct EnvelopeMargin {
 }
 
 fn first_broken(checker: &PoseChecker, scale: f64) -> Option<Constraint> {
-    let counts = [13usize, 7, 5];
-    let h = ENVELOPE_HALF_WIDTHS.map(|x| x * scale);
     let home = checker.design().home_rotation();
-    let axis = |j: usize, i: usize| h[j] * (2.0 * i as f64 / (counts[j] - 1) as f64 - 1.0);
-    for a in 0..counts[0] {
-        for b in 0..counts[1] {
-            for c in 0..counts[2] {
-                let bend = Bend {
-                    yaw: axis(0, a),
-                    pitch: axis(1, b),
-                    roll: axis(2, c),
-                    yaw_rate: 0.0,
-                    pitch_rate: 0.0,
-                    roll_rate: 0.0,
-                };
-                let r = orientation_of(&bend, &home);
-                let v = checker
-                    .evaluate_home::<false>(r.matrix())
-                    .evaluation
-                    .violations;
-                if let Some(first) = v.first() {
-                    return Some(first);
-                }
-            }
-        }
-    }
-    None
+    envelope_grid(ENVELOPE_HALF_WIDTHS.map(|x| x * scale)).find_map(|bend| {
+        let r = orientation_of(&bend, &home);
+        checker
+            .evaluate_home::<false>(r.matrix())
+            .evaluation
+            .violations
+            .first()
+    })
 }
 
 /// The envelope margin of a design and its limits: bisection on the scale s of the box

@@ -8,6 +8,7 @@ mod report;
 
 pub use body::{angular_velocity_of, body_poses, orientation_of, Body, SegmentPose};
 pub use gait::{Bend, Gait, SwimDirection};
+pub(crate) use report::envelope_grid;
 pub use report::{feasibility, EnvelopeReport, FeasibilityReport, VertebraReport};
 
 use crate::budget::{check_max_work, culprit, in_table, Range, WorkEstimate, DEFAULT_MAX_WORK};

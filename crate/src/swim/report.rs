@@ -173,36 +173,42 @@ fn scan_box(
     half_widths: [f64; 3],
     stop: bool,
 ) -> (usize, Option<([f64; 3], Violations)>) {
-    let counts = [13usize, 7, 5];
-    let axis =
-        |j: usize, i: usize| half_widths[j] * (2.0 * i as f64 / (counts[j] - 1) as f64 - 1.0);
+    let home = checker.design().home_rotation();
     let mut good = 0;
     let mut first_invalid = None;
-    for a in 0..counts[0] {
-        for b in 0..counts[1] {
-            for c in 0..counts[2] {
-                let bend = Bend {
-                    yaw: axis(0, a),
-                    pitch: axis(1, b),
-                    roll: axis(2, c),
-                    yaw_rate: 0.0,
-                    pitch_rate: 0.0,
-                    roll_rate: 0.0,
-                };
-                let r = orientation_of(&bend, &checker.design().home_rotation());
-                let (_, v) = checker.inverse_home(&r);
-                if v.is_empty() {
-                    good += 1;
-                } else if first_invalid.is_none() {
-                    first_invalid = Some(([bend.yaw, bend.pitch, bend.roll], v));
-                    if stop {
-                        return (good, first_invalid);
-                    }
-                }
+    for bend in envelope_grid(half_widths) {
+        let (_, v) = checker.inverse_home(&orientation_of(&bend, &home));
+        if v.is_empty() {
+            good += 1;
+        } else if first_invalid.is_none() {
+            first_invalid = Some(([bend.yaw, bend.pitch, bend.roll], v));
+            if stop {
+                return (good, first_invalid);
             }
         }
     }
     (good, first_invalid)
+}
+
+/// The 13 × 7 × 5 grid of bends (yaw, then pitch, then roll, each from −half-width to
+/// +half-width, rates 0) over the box of `half_widths`: the envelope both the swim report and
+/// the exploration's margin check.
+pub(crate) fn envelope_grid(half_widths: [f64; 3]) -> impl Iterator<Item = Bend> {
+    const COUNTS: [usize; 3] = [13, 7, 5];
+    let axis =
+        move |j: usize, i: usize| half_widths[j] * (2.0 * i as f64 / (COUNTS[j] - 1) as f64 - 1.0);
+    (0..COUNTS[0]).flat_map(move |a| {
+        (0..COUNTS[1]).flat_map(move |b| {
+            (0..COUNTS[2]).map(move |c| Bend {
+                yaw: axis(0, a),
+                pitch: axis(1, b),
+                roll: axis(2, c),
+                yaw_rate: 0.0,
+                pitch_rate: 0.0,
+                roll_rate: 0.0,
+            })
+        })
+    })
 }
 
 fn bend_of(yaw: f64) -> Bend {
