@@ -3,8 +3,9 @@
 //! degrees), the metrics' JSON form, and a JSON document written piece by piece (so rows
 //! stream out as designs finish and Ctrl-C stops between designs).
 
+use super::workspace::{resolution_radians, RESOLUTION_FLAGS};
 use crate::error::CliError;
-use crate::options::{check_degrees, parse_count, parse_finite, Context, Units};
+use crate::options::{parse_count, parse_finite, Context, Units};
 use crate::output::render;
 use clap::Args;
 use serde::Serialize;
@@ -45,15 +46,6 @@ pub struct ExploreArgs {
     serial: bool,
 }
 
-/// The degree flags and their core fields.
-const DEGREE_FLAGS: [(&str, &str); 5] = [
-    ("--torsion-step-deg", "torsionStep"),
-    ("--tolerance-deg", "tolerance"),
-    ("--star-scan-step-deg", "starScanStep"),
-    ("--star-scan-extent-deg", "starScanExtent"),
-    ("--max-torsion-deg", "maxTorsion"),
-];
-
 /// The flag of a core field of `ExploreOptions` or of the job (`extra`: the command's own
 /// fields and flags).
 pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
@@ -62,7 +54,7 @@ pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
         "rays" => Some("--rays"),
         "radialSamples" => Some("--radial-samples"),
         "maxWork" => Some("--max-work"),
-        _ => DEGREE_FLAGS
+        _ => RESOLUTION_FLAGS
             .iter()
             .chain(extra)
             .find(|(_, core)| *core == f)
@@ -74,18 +66,13 @@ pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
 impl ExploreArgs {
     /// The core's options, each degree flag checked against its range in degrees.
     pub fn options(&self, ctx: &Context) -> Result<ExploreOptions, CliError> {
-        let given = [
+        let rad = resolution_radians([
             self.torsion_step_deg,
             self.tolerance_deg,
             self.star_scan_step_deg,
             self.star_scan_extent_deg,
             self.max_torsion_deg,
-        ];
-        let mut rad = [0.0; 5];
-        for (k, (flag, field)) in DEGREE_FLAGS.iter().enumerate() {
-            let range = WorkspaceOptions::range(field).expect("a field of the table");
-            rad[k] = check_degrees(flag, given[k], range)?;
-        }
+        ])?;
         let o = ExploreOptions {
             workspace: WorkspaceOptions {
                 torsion_step: rad[0],

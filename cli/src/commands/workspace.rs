@@ -48,6 +48,17 @@ pub const RESOLUTION_FLAGS: [(&str, &str); 5] = [
     ("--max-torsion-deg", "maxTorsion"),
 ];
 
+/// The values of the [`RESOLUTION_FLAGS`], in their order, each checked against its range in
+/// degrees (so a message's range is the one enforced, in the flag's unit), in radians.
+pub fn resolution_radians(degrees: [f64; 5]) -> Result<[f64; 5], CliError> {
+    let mut rad = [0.0; 5];
+    for (k, (flag, field)) in RESOLUTION_FLAGS.iter().enumerate() {
+        let range = WorkspaceOptions::range(field).expect("a field of the table");
+        rad[k] = check_degrees(flag, degrees[k], range)?;
+    }
+    Ok(rad)
+}
+
 /// The flag of a core field of `WorkspaceOptions`.
 fn flag_of(field: &str) -> &str {
     match field {
@@ -73,18 +84,13 @@ impl ResolutionArgs {
     /// The core's options: each degree flag checked against its range in degrees (so a
     /// message's range is the one enforced, in the flag's unit), then the core's checks.
     pub fn options(&self, ctx: &Context) -> Result<WorkspaceOptions, CliError> {
-        let given = [
+        let rad = resolution_radians([
             self.torsion_step_deg,
             self.tolerance_deg,
             self.star_scan_step_deg,
             self.star_scan_extent_deg,
             self.max_torsion_deg,
-        ];
-        let mut rad = [0.0; 5];
-        for (k, (flag, field)) in RESOLUTION_FLAGS.iter().enumerate() {
-            let range = WorkspaceOptions::range(field).expect("a field of the table");
-            rad[k] = check_degrees(flag, given[k], range)?;
-        }
+        ])?;
         let o = WorkspaceOptions {
             torsion_step: rad[0],
             rays: self.rays,
