@@ -4,25 +4,13 @@
 // the last bit, which sums over thousands of samples amplify to ~1e-12 near a singularity
 // (orthogonal-axes), far below the 4-6 significant digits the Compare table shows.
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
-import { existsSync } from "node:fs";
 import { test } from "node:test";
-import { vertebra as v } from "./helpers.mjs";
+import { cliJson, vertebra as v } from "./helpers.mjs";
 
 const DEG = Math.PI / 180;
 const PRESETS = ["parallel-actuators", "parallel-axes", "orthogonal-axes"];
 
-function cli(args) {
-  const bin = process.env.VERTEBRA_CLI;
-  const cmd =
-    bin && existsSync(bin) ? [bin, []] : ["cargo", ["run", "-q", "-p", "vertebra-cli", "--"]];
-  const out = execFileSync(cmd[0], [...cmd[1], ...args], {
-    cwd: new URL("../../", import.meta.url).pathname,
-    maxBuffer: 1 << 26,
-    encoding: "utf8",
-  });
-  return JSON.parse(out);
-}
+const cli = cliJson;
 
 const camel = (key) => key.replace(/_([a-z0-9])/g, (_, c) => c.toUpperCase());
 const renames = { volumeRad3: "volume" };

@@ -1,6 +1,7 @@
 // Shared helpers for the node suite: the package as a user loads it, the shared vectors, and a
 // JSON-tree comparison with the same rule as the Rust tests (numbers to tol, relative above 1).
-import { readFileSync } from "node:fs";
+import { execFileSync } from "node:child_process";
+import { existsSync, readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 
 const require = createRequire(import.meta.url);
@@ -8,6 +9,21 @@ const root = new URL("../../", import.meta.url);
 
 /** The nodejs-target package built by scripts/build-wasm.sh. */
 export const vertebra = require(new URL("binding/pkg-node/vertebra.js", root).pathname);
+
+/** The native CLI's standard output for `args`: $VERTEBRA_CLI if set, else `cargo run` of the workspace. */
+export function cliText(args) {
+  const bin = process.env.VERTEBRA_CLI;
+  const cmd =
+    bin && existsSync(bin) ? [bin, []] : ["cargo", ["run", "-q", "-p", "vertebra-cli", "--"]];
+  return execFileSync(cmd[0], [...cmd[1], ...args], {
+    cwd: new URL("../../", import.meta.url).pathname,
+    maxBuffer: 1 << 26,
+    encoding: "utf8",
+  });
+}
+
+/** The native CLI's JSON output for `args`, parsed. */
+export const cliJson = (args) => JSON.parse(cliText(args));
 
 /** A file of tests/vectors/, parsed. */
 export function vectors(name) {

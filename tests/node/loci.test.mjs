@@ -2,26 +2,14 @@
 // equals the native `vertebra map` loci point for point, `kneeConeAxes` turns the cones towards
 // the mid-plane as mirror images, and bad input throws naming the field.
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
-import { existsSync } from "node:fs";
 import { test } from "node:test";
-import { assertClose, thrown, vertebra as v } from "./helpers.mjs";
+import { assertClose, cliJson, thrown, vertebra as v } from "./helpers.mjs";
 
 const DEG = Math.PI / 180;
 const design = v.presetDesign("parallel-actuators");
 const limits = v.defaultLimits();
 
-function cli(args) {
-  const bin = process.env.VERTEBRA_CLI;
-  const cmd =
-    bin && existsSync(bin) ? [bin, []] : ["cargo", ["run", "-q", "-p", "vertebra-cli", "--"]];
-  const out = execFileSync(cmd[0], [...cmd[1], ...args], {
-    cwd: new URL("../../", import.meta.url).pathname,
-    maxBuffer: 1 << 26,
-    encoding: "utf8",
-  });
-  return JSON.parse(out);
-}
+const cli = cliJson;
 
 test("singularLoci equals vertebra map's loci", () => {
   const torsion = 10 * DEG;

@@ -3,25 +3,13 @@
 // comment, `eelCtrlCsv` the rows of `vertebra swim --format mjcf-ctrl`; bad input throws an
 // Error naming the argument.
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
-import { existsSync } from "node:fs";
 import { test } from "node:test";
-import { thrown, vertebra as v } from "./helpers.mjs";
+import { cliText, thrown, vertebra as v } from "./helpers.mjs";
 
 const design = v.presetDesign("parallel-axes");
 const limits = v.defaultLimits();
 
-/** The native CLI: $VERTEBRA_CLI if set, else `cargo run` of the workspace. */
-function cli(args) {
-  const bin = process.env.VERTEBRA_CLI;
-  const cmd =
-    bin && existsSync(bin) ? [bin, []] : ["cargo", ["run", "-q", "-p", "vertebra-cli", "--"]];
-  return execFileSync(cmd[0], [...cmd[1], ...args], {
-    cwd: new URL("../../", import.meta.url).pathname,
-    maxBuffer: 1 << 26,
-    encoding: "utf8",
-  });
-}
+const cli = cliText;
 
 const NUMBER = /-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/g;
 

@@ -3,28 +3,16 @@
 // the gait (the wave travels, zero amplitude is home, the chain closes), bad input throws an
 // Error naming the field, garbage never traps.
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
-import { existsSync } from "node:fs";
 import { test } from "node:test";
-import { assertClose, declarations, thrown, vertebra as v } from "./helpers.mjs";
+import { assertClose, cliJson, declarations, thrown, vertebra as v } from "./helpers.mjs";
 
 const design = v.presetDesign("parallel-actuators");
 const limits = v.defaultLimits();
 const names = v.constraintNames();
 const DEG = Math.PI / 180;
 
-/** `vertebra swim` (radians, JSON): $VERTEBRA_CLI if set, else `cargo run` of the workspace. */
-function cli(args) {
-  const bin = process.env.VERTEBRA_CLI;
-  const cmd =
-    bin && existsSync(bin) ? [bin, []] : ["cargo", ["run", "-q", "-p", "vertebra-cli", "--"]];
-  const out = execFileSync(cmd[0], [...cmd[1], "swim", "--format", "json", ...args], {
-    cwd: new URL("../../", import.meta.url).pathname,
-    maxBuffer: 1 << 26,
-    encoding: "utf8",
-  });
-  return JSON.parse(out);
-}
+/** `vertebra swim` (radians, JSON). */
+const cli = (args) => cliJson(["swim", "--format", "json", ...args]);
 
 const decode = (bits) => names.filter((_, c) => bits & (1 << c));
 const orNull = (x) => (Number.isNaN(x) ? null : x);
