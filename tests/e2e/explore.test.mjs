@@ -267,10 +267,13 @@ test("Compare: three preset rows whose torsion ranges are the 3D workspace's; a 
   assert.ok(Number(await page.getAttribute("#sweep-chart", "data-gaps")) >= 1);
   assert.match(await page.textContent("#sweep-gaps"), /gap at c = -3(\.00)?: legs\[0\]/);
   const curve = await page.getAttribute("#sweep-chart", "data-points");
-  // A long sweep stops at once when cancelled: no step arrives afterwards.
+  // A long sweep stops at once when cancelled: no step arrives afterwards. Run and Cancel are
+  // pressed in one task, so a fast machine cannot finish the sweep between the two clicks.
   await page.fill("#sweep-steps", "101");
-  await page.click("#sweep-run");
-  await page.click("#sweep-cancel");
+  await page.evaluate(() => {
+    document.getElementById("sweep-run").click();
+    document.getElementById("sweep-cancel").click();
+  });
   assert.equal(await page.textContent("#sweep-status"), "cancelled");
   const stopped = await page.getAttribute("#sweep-chart", "data-points");
   await page.waitForTimeout(600);
