@@ -63,6 +63,17 @@ export function setupDesignPanel(app, { onLive, onFinish }) {
       onFinish("design");
     });
 
+  // Keeps the design and limits as shown under a free name (listed in the Compare tab, which
+  // sets app.saveDesign: explore/saved.js); the button says what happened for a while.
+  const SAVE = "save this design and limits";
+  let saveShown = 0;
+  const save = () => {
+    saveCtl.name(app.saveDesign?.() ?? "not ready yet");
+    clearTimeout(saveShown);
+    saveShown = window.setTimeout(() => saveCtl.name(SAVE), 4000);
+  };
+  const saveCtl = gui.add({ save }, "save").name(SAVE);
+
   const lim = gui.addFolder("Limits");
   // The named limit sets (the CLI's --limits): the paper's prototype is one choice away.
   const preset = { limits: kin.limitsPresetName() };

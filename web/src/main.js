@@ -32,6 +32,8 @@ import "./layout.css";
  * @property {() => object} [shareState]
  * @property {(designSpec: import("vertebra-wasm").DesignSpec, coreLimits: import("vertebra-wasm").Limits) => void} [loadDesign]
  *   loads a design and limits from elsewhere (a sweep point, the search's result)
+ * @property {(name?: string) => string} [saveDesign]
+ *   saves the design and limits under `name` (a free one when none), returns the status line
  */
 
 const $ = (id) => document.getElementById(id);

@@ -28,6 +28,11 @@ export const SWEEP_OPTIONS = {};
 export const OPTIMIZE_OPTIONS = { maxWork: 1e10 };
 
 export const presetDesign = (name) => wasm.presetDesign(name);
+/** The core's validation of outside input (saved designs, design files): Errors name the field. */
+export const CHECK = {
+  design: (d) => wasm.validateDesign(d),
+  limits: (l) => wasm.validateLimits(l),
+};
 export const designMetrics = (design, limits, options) =>
   wasm.designMetrics(design, limits, options);
 export const sweepPlan = (design, limits, spec) => wasm.sweepPlan(design, limits, spec);

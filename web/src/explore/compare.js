@@ -1,12 +1,41 @@
 // @ts-check
-// The comparison (issue 14 item 2): the paper's three designs, and the current design when it
-// is a custom one, measured under the current limits in a worker (a row each as soon as it is
-// done), as a table; and their cross-sections at a chosen torsion drawn over each other.
+// The comparison (issue 14 item 2): the paper's three designs, the current design when it is
+// a custom one (both under the current limits) and the saved designs (each under its own
+// limits, saved.js), measured in two workers (a row each as soon as it is done), as a table;
+// and their cross-sections at a chosen torsion drawn over each other.
 
 import { SliderRow } from "../controls.js";
 import { constraintLabel } from "../palette.js";
 import * as api from "./api.js";
 import { num, SERIES, svgEl } from "./chart.js";
+import { SavedPanel, SavedStore } from "./saved.js";
+
+/**
+ * The k-th design's line: the series colours, solid and dashed in turn, and past the eighth
+ * design the same colours dotted and dash-dotted, so no two of the 16 rows look the same.
+ */
+export function seriesStyle(k) {
+  const round = Math.floor(k / SERIES.length) % 2;
+  const dash = [
+    ["none", "6 3"],
+    ["2 3", "10 3 2 3"],
+  ][round][k % 2];
+  return { color: SERIES[k % SERIES.length], dash };
+}
+
+/** A short line in the k-th design's style (the legend's and the table's key). */
+function swatch(k) {
+  const { color, dash } = seriesStyle(k);
+  const svg = svgEl("svg", { class: "series-line", viewBox: "0 0 24 10", "aria-hidden": "true" });
+  svgEl(
+    "line",
+    { x1: 0, y1: 5, x2: 24, y2: 5, stroke: color, "stroke-width": 3, "stroke-dasharray": dash },
+    svg,
+  );
+  return svg;
+}
+
+const sameLimits = (a, b) => Object.keys(a).every((k) => Math.abs(a[k] - b[k]) < 1e-12);
 
 const span = (r) => (r ? `[${num(r[0])}°, ${num(r[1])}°]` : "—");
 
@@ -66,14 +95,26 @@ export class ComparePanel {
           <thead><tr>${COLUMNS.map(([, t]) => `<th scope="col">${t}</th>`).join("")}</tr></thead>
           <tbody></tbody>
         </table></div>
-        <p class="explain">Each design under the limits set in Design &amp; limits, at the 3D
+        <p class="explain">The presets and the custom design under the limits set in Design
+          &amp; limits, each saved design under its own (marked when they differ); at the 3D
           workspace's resolution (360 rays, 1° between slices): torsion and joint ranges as the
           3D workspace and joint space show them; the volume of the workspace in the
           (tilt cos φ, tilt sin φ, ψ) space of Fig. 18 and its share of SO(3) (Haar measure);
           1/κ(J⁻¹) over the workspace (1: isotropic); the least |det A| (distance to a parallel
-          singularity); which constraints stop how much of the boundary.</p>
-      </section>
-      <section class="explore-block" aria-labelledby="overlay-title">
+          singularity); which constraints stop how much of the boundary. A saved design's name
+          loads it.</p>
+      </section>`,
+    );
+    this.store = new SavedStore();
+    this.saved = new SavedPanel(app, root, this.store);
+    app.saveDesign = (name) => this.saved.saveCurrent(name);
+    // A saved design added, renamed or deleted: the table follows when in sight.
+    this.store.onChange = () => {
+      if (root.closest("[hidden]") === null) this.refresh(true);
+    };
+    root.insertAdjacentHTML(
+      "beforeend",
+      `<section class="explore-block" aria-labelledby="overlay-title">
         <h3 id="overlay-title">Their cross-sections at one torsion</h3>
         <div class="explore-row" id="overlay-controls"></div>
         <svg id="compare-overlay" class="compare-overlay" viewBox="0 0 360 360" role="img"
@@ -98,12 +139,33 @@ export class ComparePanel {
     root.querySelector("#compare-run").addEventListener("click", () => this.run());
   }
 
-  /** The designs compared: the three presets, then the current design if it is custom. */
+  /**
+   * The designs compared: the three presets, the current design if it is custom, then the
+   * saved ones with their limits.
+   */
   designs() {
     const { kin } = this.app;
+    /** @type {{name: string, design: any, limits?: any, saved?: boolean}[]} */
     const list = kin.presetNames.map((name) => ({ name, design: presetSpec(name) }));
     if (kin.presetName === "custom") list.push({ name: "custom (current)", design: kin.design });
+    for (const e of this.store.entries)
+      list.push({ name: e.name, design: e.design, limits: e.limits, saved: true });
     return list;
+  }
+
+  /** Compares again if the designs or limits changed since the last run (or when `force`d). */
+  refresh(force = false) {
+    if (force || this.keyNow() !== this.key) this.run();
+  }
+
+  /** What the table depends on: the limits, the custom design, the saved designs. */
+  keyNow() {
+    const { kin } = this.app;
+    return JSON.stringify([
+      kin.limits,
+      kin.presetName === "custom" && kin.design,
+      this.store.entries,
+    ]);
   }
 
   run() {
@@ -116,6 +178,7 @@ export class ComparePanel {
     const progress = /** @type {HTMLProgressElement} */ (
       document.getElementById("compare-progress")
     );
+    this.key = this.keyNow();
     status.textContent = `measuring ${designs.length} designs…`;
     progress.value = 0;
     document.body.dataset.compare = "running";
@@ -126,7 +189,7 @@ export class ComparePanel {
       .filter((h) => h.length)
       .map((h) => ({
         type: "metrics",
-        designs: h,
+        designs: h.map(({ name, design, limits }) => ({ name, design, limits })),
         limits: kin.limits,
         options: api.COMPARE_OPTIONS,
       }));
@@ -156,6 +219,8 @@ export class ComparePanel {
       if (!m) return;
       const tr = document.createElement("tr");
       tr.dataset.design = d.name;
+      // Every number, for the tests that hold the page to the CLI (tests/e2e/saved.test.mjs).
+      tr.dataset.metrics = JSON.stringify(m);
       tr.dataset.torsion = JSON.stringify(api.rangeDeg(m.torsionRange));
       tr.dataset.joints = JSON.stringify(m.jointRanges?.map(api.rangeDeg) ?? null);
       const c = cells(d.name, m);
@@ -163,16 +228,39 @@ export class ComparePanel {
         const td = document.createElement(key === "design" ? "th" : "td");
         if (key === "design") {
           td.scope = "row";
-          const sw = document.createElement("span");
-          sw.className = "series-swatch";
-          sw.style.background = SERIES[k % SERIES.length];
-          td.append(sw);
+          td.append(swatch(k));
         }
-        td.append(c[key]);
+        if (key === "design" && d.saved) {
+          tr.dataset.saved = "true";
+          tr.classList.add("saved-row");
+          const b = document.createElement("button");
+          b.type = "button";
+          b.className = "link-button";
+          b.textContent = d.name;
+          b.title = "load this saved design and its limits";
+          b.addEventListener("click", () => this.loadSaved(d.name));
+          td.append(b);
+          if (!sameLimits(d.limits, this.app.kin.limits)) {
+            const own = document.createElement("span");
+            own.className = "own-limits";
+            own.textContent = " (own limits)";
+            td.append(own);
+          }
+        } else td.append(c[key]);
         tr.append(td);
       }
+      if (d.saved)
+        tr.addEventListener("click", (e) => {
+          if (!(/** @type {Element} */ (e.target).closest("button"))) this.loadSaved(d.name);
+        });
       this.table.append(tr);
     });
+  }
+
+  /** Loads a saved design (its row clicked), then compares again: it is the custom row now. */
+  loadSaved(name) {
+    this.saved.load(name);
+    this.refresh();
   }
 
   /** The compared designs' slices at the chosen torsion, over each other (≈ 1 ms each). */
@@ -183,7 +271,9 @@ export class ComparePanel {
     legend.replaceChildren();
     const designs = this.compared ?? this.designs();
     const torsion = this.torsionDeg;
-    const sections = designs.map((d) => api.section(d.design, this.app.kin.limits, torsion));
+    const sections = designs.map((d) =>
+      api.section(d.design, d.limits ?? this.app.kin.limits, torsion),
+    );
     const extent = Math.max(
       20,
       ...sections.flatMap((s) => (s ?? []).map(([x, y]) => Math.hypot(x, y))),
@@ -203,13 +293,10 @@ export class ComparePanel {
     label(344, 176, "end", `${r}°`);
     label(180, 4 + 12 * k, "middle", `torsion ψ = ${num(torsion)}°`);
     sections.forEach((points, k) => {
-      const color = SERIES[k % SERIES.length];
+      const { color, dash } = seriesStyle(k);
       const item = document.createElement("span");
       item.dataset.legend = designs[k].name;
-      const sw = document.createElement("span");
-      sw.className = "series-swatch";
-      sw.style.background = color;
-      item.append(sw, points ? designs[k].name : `${designs[k].name}: no valid orientation`);
+      item.append(swatch(k), points ? designs[k].name : `${designs[k].name}: no valid orientation`);
       legend.append(item);
       if (!points) return;
       svgEl(
@@ -219,7 +306,7 @@ export class ComparePanel {
           fill: "none",
           stroke: color,
           "stroke-width": 2,
-          "stroke-dasharray": k % 2 ? "6 3" : "none",
+          "stroke-dasharray": dash,
           "data-design": designs[k].name,
         },
         svg,

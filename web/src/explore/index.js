@@ -17,15 +17,11 @@ export async function setupExplore(app) {
   const compare = new ComparePanel(app, root, new Pool(2));
   const sweep = new SweepPanel(app, root, new Pool(2), catalog);
   new OptimizePanel(app, root, new Pool(1), catalog);
-  // Opening the tab compares the designs under the current limits (again when they changed).
-  let compared = null;
+  // Opening the tab compares the designs (again when the limits, the custom design or the
+  // saved designs changed).
   onTab((id) => {
     if (id !== "tab-compare") return;
-    const key = JSON.stringify([app.kin.limits, app.kin.presetName === "custom" && app.kin.design]);
-    if (key !== compared) {
-      compared = key;
-      compare.run();
-    }
+    compare.refresh();
     if (sweep.el.from.value === "") sweep.resetRange();
   });
   return { compare, sweep };

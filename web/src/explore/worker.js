@@ -2,8 +2,9 @@
 // The explorations' worker: one design per call (a row of the comparison, a step of a sweep),
 // each posted at once; the search whole, its progress posted after every iteration. The page
 // cancels a job by terminating the worker (pool.js). Messages in: {type: "metrics", id,
-// designs: [{name, design}], limits, options}, {type: "sweep", id, design, limits, param,
-// steps: [[index, value]], options}, {type: "optimize", id, design, limits, spec, options};
+// designs: [{name, design, limits?}], limits (for a design without its own), options},
+// {type: "sweep", id, design, limits, param, steps: [[index, value]], options},
+// {type: "optimize", id, design, limits, spec, options};
 // out: row, point, step, found, done, error.
 
 import * as api from "./api.js";
@@ -13,8 +14,8 @@ self.onmessage = async ({ data }) => {
   try {
     await api.load();
     if (data.type === "metrics") {
-      data.designs.forEach(({ name, design }, index) => {
-        const metrics = api.designMetrics(design, data.limits, data.options);
+      data.designs.forEach(({ name, design, limits }, index) => {
+        const metrics = api.designMetrics(design, limits ?? data.limits, data.options);
         postMessage({ type: "row", id, index, name, metrics });
       });
     } else if (data.type === "sweep") {

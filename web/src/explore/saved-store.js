@@ -1,0 +1,206 @@
+// @ts-check
+// Saved designs as data (issue 14 item 2), without the page: the stored text parsed like any
+// outside input (bounded, every entry validated by the core's design and limits validation,
+// the bad ones dropped with one message), its serialisation, and a design file (the JSON that
+// `vertebra compare --design-file` reads) written and read. The validators are passed in, so
+// the node tests run this module against the nodejs package (tests/node/saved-store.test.mjs).
+
+/** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
+/** @typedef {import("vertebra-wasm").Limits} Limits */
+/** @typedef {{ name: string, design: DesignSpec, limits: Limits }} Saved */
+/**
+ * The core's validation: each returns the validated, complete value or throws an Error
+ * naming the field (`validateDesign`, `validateLimits` of the wasm package).
+ * @typedef {{ design: (d: unknown) => DesignSpec, limits: (l: unknown) => Limits }} Validators
+ */
+
+/** The localStorage key of the saved designs. */
+export const STORAGE_KEY = "vertebra.savedDesigns";
+/** The most designs kept. */
+export const MAX_SAVED = 12;
+/** The longest stored text read or written (12 designs take about 10 000). */
+export const MAX_STORE_CHARS = 64 * 1024;
+/** The longest name, in characters. */
+export const MAX_NAME = 60;
+/** The largest design file read, as the CLI's `--design-file` (1 MiB). */
+export const MAX_FILE_BYTES = 1 << 20;
+/** The longest message about bad input. */
+const MAX_MESSAGE = 240;
+/** The Compare table's other rows' names, which a saved design may not take. */
+const RESERVED = ["parallel-actuators", "parallel-axes", "orthogonal-axes", "custom (current)"];
+
+/** One line of at most MAX_MESSAGE characters, control characters escaped. @param {unknown} text */
+export function oneLine(text) {
+  let s;
+  try {
+    s = String(text);
+  } catch {
+    s = "(unreadable)";
+  }
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: escaping them is the point.
+  s = s.replace(/[\u0000-\u001f\u007f-\u009f]/g, (c) =>
+    c === "\n" ? "\\n" : `\\u{${c.charCodeAt(0).toString(16)}}`,
+  );
+  return s.length > MAX_MESSAGE ? `${s.slice(0, MAX_MESSAGE - 1)}…` : s;
+}
+
+/**
+ * A name as kept: control characters and runs of blanks made one space, trimmed, at most
+ * MAX_NAME characters; an Error when nothing is left or it is a preset's or the custom row's.
+ * @param {unknown} raw
+ */
+export function cleanName(raw) {
+  if (typeof raw !== "string") throw new Error("name: must be text");
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: they are removed from names.
+  const name = raw.replace(/[\u0000-\u001f\u007f-\u009f\s]+/g, " ").trim();
+  if (!name) throw new Error("name: must not be empty");
+  if ([...name].length > MAX_NAME) throw new Error(`name: at most ${MAX_NAME} characters`);
+  if (RESERVED.includes(name.toLowerCase()))
+    throw new Error(`name: “${name}” is a row of the table already`);
+  return name;
+}
+
+/** An Error's message. @param {unknown} e */
+const why = (e) => oneLine(/** @type {any} */ (e)?.message ?? e);
+
+/**
+ * One stored entry, validated: a plain object with a name, a design and limits, the design
+ * and limits as the core validates them (its normalised copies). Throws an Error naming the
+ * field.
+ * @param {unknown} raw @param {Validators} check @returns {Saved}
+ */
+export function checkEntry(raw, check) {
+  if (!raw || typeof raw !== "object" || Array.isArray(raw))
+    throw new Error("must be an object {name, design, limits}");
+  const { name, design, limits, ...rest } = /** @type {Record<string, unknown>} */ (raw);
+  const extra = Object.keys(rest);
+  if (extra.length) throw new Error(`unknown key ${oneLine(extra[0].slice(0, 40))}`);
+  if (!design || typeof design !== "object") throw new Error("design: missing");
+  if (!limits || typeof limits !== "object") throw new Error("limits: missing");
+  return { name: cleanName(name), design: check.design(design), limits: check.limits(limits) };
+}
+
+/**
+ * The saved designs in the stored text (null: none stored). Outside input: too long, not
+ * JSON or not {version: 1, designs: [...]} gives no designs; entries that are not valid,
+ * repeat a name or come after MAX_SAVED are dropped. `problem` is one line saying what was
+ * ignored, or null.
+ * @param {unknown} text @param {Validators} check
+ * @returns {{ entries: Saved[], problem: string | null }}
+ */
+export function parseStore(text, check) {
+  const none = (what) => ({ entries: [], problem: `Saved designs ignored: ${what}.` });
+  if (text === null || text === undefined) return { entries: [], problem: null };
+  if (typeof text !== "string") return none("the stored value is not text");
+  if (text.length > MAX_STORE_CHARS)
+    return none(`the stored text has ${text.length} characters, over ${MAX_STORE_CHARS}`);
+  let doc;
+  try {
+    doc = JSON.parse(text);
+  } catch {
+    return none("the stored text is not JSON");
+  }
+  if (!doc || typeof doc !== "object" || doc.version !== 1 || !Array.isArray(doc.designs))
+    return none("the stored value is not {version: 1, designs: [...]}");
+  /** @type {Saved[]} */
+  const entries = [];
+  const bad = [];
+  for (const [k, raw] of doc.designs.entries()) {
+    if (entries.length === MAX_SAVED) {
+      bad.push(`entries after the ${MAX_SAVED}th`);
+      break;
+    }
+    try {
+      const e = checkEntry(raw, check);
+      if (entries.some((s) => s.name === e.name)) throw new Error(`name: “${e.name}” repeated`);
+      entries.push(e);
+    } catch (e) {
+      bad.push(`entry ${k + 1}: ${why(e)}`);
+    }
+  }
+  if (!bad.length) return { entries, problem: null };
+  const n = bad.length;
+  return {
+    entries,
+    problem: oneLine(
+      `Saved designs: ignored ${n} stored ${n === 1 ? "entry" : "entries"} (${bad[0]}).`,
+    ),
+  };
+}
+
+/** The stored text of the saved designs; an Error if over MAX_STORE_CHARS. @param {Saved[]} entries */
+export function storeText(entries) {
+  const text = JSON.stringify({ version: 1, designs: entries });
+  if (text.length > MAX_STORE_CHARS)
+    throw new Error(`saved designs: ${text.length} characters, over the ${MAX_STORE_CHARS} kept`);
+  return text;
+}
+
+/**
+ * A design file: the design alone as `vertebra --design-file` reads it (the JSON form of
+ * DesignSpec, docs in README "Design files"; the CLI refuses unknown keys, so the limits are
+ * not in it: they are the flags of `cliCommand`).
+ * @param {DesignSpec} design
+ */
+export const designFileText = (design) => `${JSON.stringify(design, null, 2)}\n`;
+
+/**
+ * The design in a design file's text, validated by the core (an Error naming the field).
+ * @param {unknown} text @param {Validators} check
+ */
+export function parseDesignFile(text, check) {
+  if (typeof text !== "string") throw new Error("design file: not text");
+  if (text.length > MAX_FILE_BYTES) throw new Error("design file: over 1 MiB");
+  let doc;
+  try {
+    doc = JSON.parse(text);
+  } catch (e) {
+    throw new Error(`design file: not valid JSON (${why(e)})`);
+  }
+  if (!doc || typeof doc !== "object" || Array.isArray(doc))
+    throw new Error("design file: must be a JSON object {legs, home}");
+  try {
+    return check.design(doc);
+  } catch (e) {
+    throw new Error(`design file ${why(e)}`);
+  }
+}
+
+/** A file name for a saved design's design file: its name, letters, digits, `.`, `-`, `_` kept. @param {string} name */
+export const fileName = (name) =>
+  `${name.replace(/[^\p{L}\p{N}._-]+/gu, "-").replace(/^[-.]+|-+$/g, "") || "design"}.json`;
+
+/** A file name's design name (the extension dropped). @param {string} file */
+export const nameOfFile = (file) => file.replace(/\.json$/i, "").slice(0, MAX_NAME);
+
+const deg = (rad) => String((rad * 180) / Math.PI);
+
+/**
+ * The `vertebra compare` command that measures a design file as the Compare table does: the
+ * saved limits as flags, the table's resolution (the core's workspace defaults: 360 rays, 1°
+ * slices, the star-shape scan at 2°; explore/api.js COMPARE_OPTIONS).
+ * @param {string} file @param {Limits} limits @returns {string[]}
+ */
+export function cliArgs(file, limits) {
+  // `--flag=value`: a negative value is never taken for a flag.
+  return [
+    "compare",
+    "--no-presets",
+    `--design-file=${file}`,
+    `--cone-limit-deg=${deg(limits.coneLimit)}`,
+    `--base-clearance=${limits.baseClearance}`,
+    `--rod-clearance=${limits.rodClearance}`,
+    `--singularity-margin=${limits.singularityMargin}`,
+    `--knee-cone-rotation-deg=${deg(limits.kneeConeRotation ?? 0)}`,
+    "--rays=360",
+    "--torsion-step-deg=1",
+    "--star-scan-step-deg=2",
+    "--max-work=1e9",
+  ];
+}
+
+/** cliArgs as one shell line (the file name quoted). @param {string} file @param {Limits} limits */
+export const cliCommand = (file, limits) =>
+  ["vertebra", ...cliArgs(file, limits)]
+    .map((a) => (/^[\w.=+-]+$/.test(a) ? a : `'${a.replaceAll("'", "'\\''")}'`))
+    .join(" ");
