@@ -312,6 +312,34 @@ test("screenshots: the Compare tab with saved rows at 1366×768, 390×844 touch 
     await page.screenshot({ path: join(screenshots, `saved-compare-${name}.png`), scale: "css" });
     await page.locator("#compare-overlay").scrollIntoViewIfNeeded();
     await page.screenshot({ path: join(screenshots, `saved-overlay-${name}.png`), scale: "css" });
+    // The saved block after an export (its command shown): text ≥ 12 px (11.5 as
+    // screens.test.mjs), targets ≥ 24 px, on touch ≥ 44 px.
+    await Promise.all([
+      page.waitForEvent("download"),
+      page.click("#saved-list li:first-child button[data-action='export']"),
+    ]);
+    await page.locator("#saved-list").scrollIntoViewIfNeeded();
+    await page.screenshot({ path: join(screenshots, `saved-list-${name}.png`), scale: "css" });
+    const least = options.hasTouch ? 43.5 : 23.5;
+    const measure = (selector) =>
+      page.$$eval(selector, (es) =>
+        es.map((e) => ({
+          what: e.id || e.getAttribute("aria-label") || e.textContent.trim().slice(0, 30),
+          height: e.getBoundingClientRect().height,
+          font: Number.parseFloat(getComputedStyle(e).fontSize),
+        })),
+      );
+    const targets = await measure(
+      ".saved-block button, .saved-block input[type='text'], .file-button, #compare-table .link-button",
+    );
+    const texts = await measure(".own-limits, #saved-status code, .saved-block .explain code");
+    // Save, the name box, Import; per saved design its name, Load, Export, Delete; 2 row names.
+    assert.equal(targets.length, 3 + 2 * 4 + 2, JSON.stringify(targets));
+    assert.equal(texts.length, 3, JSON.stringify(texts));
+    for (const { what, height } of targets)
+      assert.ok(height >= least, `${name}: ${what} is ${height} px high`);
+    for (const { what, font } of [...targets, ...texts])
+      assert.ok(font >= 11.5, `${name}: ${what} text is ${font} px`);
     assert.deepEqual(problems, []);
     await context.close();
   }
