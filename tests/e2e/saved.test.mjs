@@ -386,3 +386,21 @@ test("screenshots: the Compare tab with saved rows at 1366×768, 390×844 touch 
   assert.deepEqual(problems, []);
   await other.close();
 });
+
+test("a design saved in another tab of the page appears in this one's list and table", async () => {
+  const { page, problems, context } = await openSeeded(storeText([twoSaved()[0]]));
+  await compared(page);
+  const other = await context.newPage();
+  await other.goto(`${env.url}?play=0&tab=compare`);
+  await other.waitForSelector("body[data-compare='done']", { timeout: 120000 });
+  // The seed runs in every new document: the other tab starts from the same one entry.
+  await other.fill("#saved-name", "from the other tab");
+  await recompared(page, () => other.click("#saved-save"));
+  assert.deepEqual(await savedNames(page), ["long crank 0.85", "from the other tab"]);
+  assert.deepEqual(
+    (await rows(page)).map((r) => r.name),
+    [...PRESETS, "long crank 0.85", "from the other tab"],
+  );
+  assert.deepEqual(problems, []);
+  await context.close();
+});
