@@ -262,3 +262,73 @@ impl DesignHandle {
         Ok(())
     }
 }
+
+/// Numbers of `Design.poseReadoutsInto`: tilt-and-torsion 3, detA, detB, condA, condB,
+/// condJInv, singular, kneeConeAxes 2×3.
+pub const READOUTS_LEN: usize = 15;
+
+// The page's remaining per-frame calls in flat form (the readouts beside the check and the
+// geometry, and the tilt-and-torsion drive's conversion), so an animation frame makes no
+// object call.
+#[wasm_bindgen(js_class = Design)]
+impl DesignHandle {
+    /// What a pose's readouts need beside `checkPoseFlat` and `poseGeometryInto`, without
+    /// objects: `limits` (5) and `pose` (6: yaw, pitch, roll, θ1, θ2, θ3) flat; into `out` (a
+    /// Float64Array of 15): the orientation's tilt-and-torsion (azimuth, tilt, torsion; as
+    /// `yprToTiltTorsion`), the Jacobians' measures (Eqs. 7–9: detA, detB, condA, condB,
+    /// condJInv, Infinity at a singularity; as `jacobians`), the singularity (0 none, 1 parallel,
+    /// 2 serial, 3 both) and the knee-cone axes turned by the limits' knee-cone rotation (2×3,
+    /// Fig. 16; as `kneeConeAxes`).
+    #[wasm_bindgen(js_name = poseReadoutsInto)]
+    pub fn pose_readouts_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] limits: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] pose: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<(), JsError> {
+        let l = self::limits(&limits)?;
+        let p = read::<6>(&pose, "pose")?;
+        let target = output(&out, READOUTS_LEN)?;
+        let r = YawPitchRoll::new(p[0], p[1], p[2]).to_rotation();
+        let theta = [p[3], p[4], p[5]];
+        let tt = vertebra::TiltTorsion::from_rotation(&r, &self.design.home_rotation());
+        let j = vertebra::jacobians(&self.design, &r, theta, l.singularity_margin);
+        let g = vertebra::pose_geometry_with_limits(&self.design, &l, &r, theta);
+        let singular = match j.singular {
+            None => 0.0,
+            Some(vertebra::Singularity::Parallel) => 1.0,
+            Some(vertebra::Singularity::Serial) => 2.0,
+            Some(vertebra::Singularity::ParallelAndSerial) => 3.0,
+        };
+        let mut out = [0.0; READOUTS_LEN];
+        let mut at = 0;
+        write(&mut out, &mut at, &[tt.azimuth, tt.tilt, tt.torsion]);
+        write(
+            &mut out,
+            &mut at,
+            &[j.det_a, j.det_b, j.cond_a, j.cond_b, j.cond_j_inv, singular],
+        );
+        vecs(&mut out, &mut at, &g.knee_cone_axes);
+        debug_assert_eq!(at, READOUTS_LEN);
+        target.copy_from(&out);
+        Ok(())
+    }
+
+    /// `tiltTorsionToYpr` without objects: `tt` (3: azimuth, tilt, torsion, relative to the
+    /// home pose, Fig. 3) flat, the orientation's yaw, pitch, roll written into `out` (a
+    /// Float64Array of 3).
+    #[wasm_bindgen(js_name = tiltTorsionToYprInto)]
+    pub fn tilt_torsion_to_ypr_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] tt: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
+    ) -> Result<(), JsError> {
+        let [azimuth, tilt, torsion] = read::<3>(&tt, "tt")?;
+        let target = output(&out, 3)?;
+        let r = vertebra::TiltTorsion::new(azimuth, tilt, torsion)
+            .to_rotation(&self.design.home_rotation());
+        let o = YawPitchRoll::from_rotation(&r);
+        target.copy_from(&[o.yaw, o.pitch, o.roll]);
+        Ok(())
+    }
+}
