@@ -106,7 +106,7 @@ export class PoseController {
     this.inverseSolutions = solutions;
     this.directSolutions = null;
     this.ypr = ypr;
-    this.tt = tt ?? this.kin.yprToTt(ypr);
+    this.tt = tt; // null: publish takes it from the readouts
     if (k >= 0) this.theta = solutions[k].theta;
     else this.theta = this.theta ?? [0, 0, ypr.yaw];
     this.theta = [this.theta[0], this.theta[1], ypr.yaw];
@@ -127,7 +127,7 @@ export class PoseController {
     this.reachable = k >= 0;
     if (k >= 0) {
       this.ypr = solutions[k].orientation;
-      this.tt = this.kin.yprToTt(this.ypr);
+      this.tt = null;
     }
     this.publish(fromUser);
   }
@@ -137,7 +137,7 @@ export class PoseController {
       const s = this.directSolutions[k];
       this.chosen = k;
       this.ypr = s.orientation;
-      this.tt = this.kin.yprToTt(this.ypr);
+      this.tt = null;
     } else if (this.inverseSolutions) {
       const s = this.inverseSolutions[k];
       this.workingMode = s.workingMode;
@@ -155,9 +155,13 @@ export class PoseController {
 
   publish(fromUser) {
     const { kin } = this;
-    this.jac = kin.jacobians(this.ypr, this.theta);
-    this.check = kin.checkPose(this.ypr, this.theta);
-    const g = kin.geometry(this.ypr, this.theta);
+    // One pass of the flat path (no object calls): the check, the readouts (tilt-and-torsion,
+    // det A, det B, condition numbers) and the geometry to draw.
+    const frame = kin.poseFrame(this.ypr, this.theta);
+    this.jac = frame.readouts;
+    this.check = frame.check;
+    this.tt ??= frame.readouts.tt;
+    const g = frame.geometry;
     const broken = this.reachable
       ? this.check.violations
       : ["unreachable_leg1", "unreachable_leg2"];

@@ -3,14 +3,17 @@
 // inverse and direct kinematics (Figs. 13–14), Jacobians (Eqs. 7–9), pose checks (Figs. 15–17),
 // the geometry to draw, and which solution follows a path. Angles in degrees; the core's
 // arrays as the core returns them (three-adapters.js turns them into three.js objects).
+// Inverse and direct kinematics, the check, the geometry, the readouts and the tilt-and-torsion
+// drive go through the handle's flat path (flat.js: reused Float64Arrays, no serde objects), so
+// a frame of Play or of a dragged slider makes no object call; `jacobians` (the matrices) and
+// the conversions kept for occasional use stay on the object API.
 
+import { FlatPose } from "./flat.js";
 import {
   limitsFromUi,
   limitsToUi,
   loadWasm,
   ttDeg,
-  ttRad,
-  vec3Deg,
   vec3Rad,
   wasm,
   yprDeg,
@@ -60,9 +63,11 @@ export class Kinematics {
     /** @type {ConstraintName[]} */
     this.constraintNames = Array.from(wasm.constraintNames());
     /** @type {Limits} */
-    this.limits = wasm.defaultLimits();
+    this.coreLimits = wasm.defaultLimits();
     /** @type {import("vertebra-wasm").Design | undefined} */
     this.handle = undefined;
+    /** The handle's per-frame buffers (flat.js). @type {FlatPose | undefined} */
+    this.flat = undefined;
     /** @type {DesignSpec} */
     this.design = undefined;
     /** @type {string} */
@@ -85,6 +90,8 @@ export class Kinematics {
     this.handle?.free();
     // A validated design held by the wasm side: each call skips re-validation.
     this.handle = handle;
+    this.flat = new FlatPose(handle, this.constraintNames);
+    this.flat.setLimits(this.coreLimits);
     this.design = handle.spec();
     this.presetName = name;
   }
@@ -93,6 +100,17 @@ export class Kinematics {
   useLimits(ui) {
     // The core validates them (an Error naming a bad field) and returns them complete.
     this.limits = this.handle.validateLimits(limitsFromUi(ui));
+  }
+
+  /** The current limits (the core's, complete and validated). */
+  get limits() {
+    return this.coreLimits;
+  }
+
+  /** Sets limits already validated by the core; the flat path's buffer follows. @param {Limits} limits */
+  set limits(limits) {
+    this.coreLimits = limits;
+    this.flat?.setLimits(limits);
   }
 
   limitsUi() {
@@ -139,7 +157,7 @@ export class Kinematics {
 
   /** @param {TiltTorsion} tt degrees @returns {YawPitchRoll} degrees */
   ttToYpr(tt) {
-    return yprDeg(this.handle.tiltTorsionToYpr(ttRad(tt)));
+    return this.flat.ttToYpr(tt);
   }
 
   /**
@@ -148,9 +166,7 @@ export class Kinematics {
    * @returns {InverseSolution[]}
    */
   inverse(ypr) {
-    return this.handle
-      .inverseKinematics(this.limits, yprRad(ypr))
-      .map((s) => ({ ...s, theta: vec3Deg(s.theta) }));
+    return this.flat.inverse(ypr);
   }
 
   /**
@@ -159,9 +175,7 @@ export class Kinematics {
    * @returns {DirectSolution[]}
    */
   direct(theta) {
-    return this.handle
-      .directKinematics(this.limits, vec3Rad(theta))
-      .map((s) => ({ ...s, orientation: yprDeg(s.orientation) }));
+    return this.flat.direct(theta);
   }
 
   /**
@@ -188,7 +202,31 @@ export class Kinematics {
    * @returns {PoseCheck}
    */
   checkPose(ypr, theta) {
-    return this.handle.checkPose(this.limits, yprRad(ypr), vec3Rad(theta));
+    this.flat.setPose(ypr, theta);
+    return this.flat.check();
+  }
+
+  /**
+   * The readouts of a pose: its tilt-and-torsion (degrees) and the Jacobians' measures (det A,
+   * det B, the condition numbers, Infinity at a singularity, and the singular flag), without
+   * the matrices (`jacobians` has them).
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   * @returns {import("./flat.js").Readouts}
+   */
+  readouts(ypr, theta) {
+    this.flat.setPose(ypr, theta);
+    return this.flat.readouts();
+  }
+
+  /**
+   * One frame of a pose: its check, readouts and geometry in one pass (the per-frame call of
+   * the pose controller). The geometry's arrays are reused: they hold until the next call.
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   */
+  poseFrame(ypr, theta) {
+    return this.flat.frame(ypr, theta);
   }
 
   /**
@@ -199,11 +237,8 @@ export class Kinematics {
    * @returns {PoseGeometry}
    */
   geometry(ypr, theta) {
-    const g = this.handle.poseGeometry(yprRad(ypr), vec3Rad(theta));
-    if (this.limits.kneeConeRotation) {
-      g.kneeConeAxes = wasm.kneeConeAxes(this.design, this.limits, yprRad(ypr), vec3Rad(theta));
-    }
-    return g;
+    this.flat.setPose(ypr, theta);
+    return this.flat.geometry();
   }
 
   /**

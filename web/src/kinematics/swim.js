@@ -1,6 +1,8 @@
 // @ts-check
 // The swimming eel (issue 6): the core's `swim` and the validated `Eel`'s frames, the gait in
-// degrees (gaitToUi / gaitFromUi in wasm.js).
+// degrees (gaitToUi / gaitFromUi in wasm.js). Frames come through the flat path
+// (`Eel.frameInto`, 47 numbers per vertebra, FlatLayouts.eelVertebra) into buffers reused
+// frame after frame: no serde object and no new array per animation frame.
 
 import { degOrNull, float64Deg, gaitFromUi, gaitToUi, listDeg, rangesDeg, wasm } from "./wasm.js";
 
@@ -10,6 +12,66 @@ import { degOrNull, float64Deg, gaitFromUi, gaitToUi, listDeg, rangesDeg, wasm }
 /** @typedef {import("vertebra-wasm").EnvelopeFailure} EnvelopeFailure */
 /** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
+
+const DEG = Math.PI / 180;
+/** Numbers per vertebra of Eel.frameInto (FlatLayouts.eelVertebra). */
+const STRIDE = 47;
+
+/**
+ * One instant of the eel (Swimmer.frame): per-vertebra series laid out as the core's
+ * `SwimFrame` (3, 9 or 6 numbers per vertebra), angles in degrees.
+ * @typedef {{
+ *   n: number,
+ *   t: number,
+ *   bendsDeg: Float64Array,
+ *   positions: Float64Array,
+ *   rotations: Float64Array,
+ *   valid: Uint8Array,
+ *   violations: Uint16Array,
+ *   thetaDeg: Float64Array,
+ *   tiltTorsionDeg: Float64Array,
+ *   knees: Float64Array,
+ *   tips: Float64Array,
+ *   fixedFromMobile: Float64Array,
+ *   headLength: number,
+ *   tailLength: number,
+ *   spacing: number,
+ * }} EelFrame
+ */
+
+/** @param {number} n vertebrae @param {import("vertebra-wasm").Body} body @returns {EelFrame} */
+function emptyFrame(n, body) {
+  return {
+    n,
+    t: 0,
+    bendsDeg: new Float64Array(3 * n),
+    positions: new Float64Array(3 * n),
+    rotations: new Float64Array(9 * n),
+    valid: new Uint8Array(n),
+    violations: new Uint16Array(n),
+    thetaDeg: new Float64Array(3 * n),
+    tiltTorsionDeg: new Float64Array(3 * n),
+    knees: new Float64Array(6 * n),
+    tips: new Float64Array(6 * n),
+    fixedFromMobile: new Float64Array(9 * n),
+    headLength: body.headLength,
+    tailLength: body.tailLength,
+    spacing: body.spacing,
+  };
+}
+
+/**
+ * Copies `count` numbers per vertebra from offset `at` of each flat row into `to`, divided by
+ * `scale` (radians to degrees for angles; NaN stays NaN).
+ * @param {Float64Array} from @param {number} n @param {number} at @param {number} count
+ * @param {Float64Array} to @param {number} [scale]
+ */
+function gather(from, n, at, count, to, scale = 1) {
+  for (let k = 0; k < n; k++) {
+    const o = k * STRIDE + at;
+    for (let j = 0; j < count; j++) to[k * count + j] = from[o + j] / scale;
+  }
+}
 
 /** @param {EnvelopeFailure | null | undefined} f */
 const failureToUi = (f) => f && { bend: listDeg(f.bend), violations: Array.from(f.violations) };
@@ -44,7 +106,10 @@ export class Swimmer {
   constructor(kin) {
     this.kin = kin;
     this.body = wasm.defaultBody();
-    /** @type {{ handle: import("vertebra-wasm").Eel, design: DesignSpec, limits: Limits, key: string } | undefined} */
+    /**
+     * The validated eel, its flat buffer and the frame decoded from it.
+     * @type {{ handle: import("vertebra-wasm").Eel, design: DesignSpec, limits: Limits, key: string, flat: Float64Array, frame: EelFrame } | undefined}
+     */
     this.eel = undefined;
   }
 
@@ -96,8 +161,10 @@ export class Swimmer {
   /**
    * The eel at time t (seconds), for drawing: world poses of the wrists (metres, z along the
    * body at rest; rotations row-major), each vertebra's parts in its own frame (design units),
-   * validity, joints and tilt-and-torsion in degrees.
+   * validity, joints and tilt-and-torsion in degrees. The frame's arrays are reused: they hold
+   * until the next call.
    * @param {GaitUi} gaitUi @param {number} t
+   * @returns {EelFrame}
    */
   frame(gaitUi, t) {
     const gait = gaitFromUi(gaitUi);
@@ -111,25 +178,33 @@ export class Swimmer {
     ) {
       const handle = new wasm.Eel(this.kin.design, this.kin.limits, gait, this.body);
       this.eel?.handle.free();
-      this.eel = { handle, design: this.kin.design, limits: this.kin.limits, key };
+      const n = this.body.vertebrae;
+      this.eel = {
+        handle,
+        design: this.kin.design,
+        limits: this.kin.limits,
+        key,
+        flat: new Float64Array(n * STRIDE),
+        frame: emptyFrame(n, this.body),
+      };
     }
-    const f = this.eel.handle.frame(t);
-    return {
-      n: f.vertebrae,
-      t,
-      bendsDeg: float64Deg(f.bends),
-      positions: f.positions,
-      rotations: f.rotations,
-      valid: f.valid,
-      violations: f.violations,
-      thetaDeg: float64Deg(f.theta),
-      tiltTorsionDeg: float64Deg(f.tiltTorsion),
-      knees: f.knees,
-      tips: f.tips,
-      fixedFromMobile: f.fixedFromMobile,
-      headLength: this.body.headLength,
-      tailLength: this.body.tailLength,
-      spacing: this.body.spacing,
-    };
+    const { flat, frame: f } = this.eel;
+    const n = this.eel.handle.frameInto(t, flat);
+    f.t = t;
+    // FlatLayouts.eelVertebra: bend 3, position 3, rotation 9, valid, violations, theta 3,
+    // thetaDot 3, tiltTorsion 3, knees 6, tips 6, fixedFromMobile 9.
+    gather(flat, n, 0, 3, f.bendsDeg, DEG);
+    gather(flat, n, 3, 3, f.positions);
+    gather(flat, n, 6, 9, f.rotations);
+    for (let k = 0; k < n; k++) {
+      f.valid[k] = flat[k * STRIDE + 15];
+      f.violations[k] = flat[k * STRIDE + 16];
+    }
+    gather(flat, n, 17, 3, f.thetaDeg, DEG);
+    gather(flat, n, 23, 3, f.tiltTorsionDeg, DEG);
+    gather(flat, n, 26, 6, f.knees);
+    gather(flat, n, 32, 6, f.tips);
+    gather(flat, n, 38, 9, f.fixedFromMobile);
+    return f;
   }
 }

@@ -45,8 +45,41 @@ let ready = null;
 
 /** Loads and instantiates the wasm module once. */
 export function loadWasm() {
-  ready ??= init();
+  ready ??= init().then((module) => {
+    const scope = /** @type {any} */ (globalThis);
+    if (scope.__vertebraCountCalls === true) scope.__vertebraCalls = countCalls();
+    return module;
+  });
   return ready;
+}
+
+/**
+ * Test hook (set `globalThis.__vertebraCountCalls = true` before the page loads, as the browser
+ * tests' init script does): counts every method call on the `Design` and `Eel` handles by name,
+ * so a test can see which wasm calls a frame makes (the flat ones, not the object API).
+ * @returns {Record<string, number>}
+ */
+function countCalls() {
+  /** @type {Record<string, number>} */
+  const calls = {};
+  for (const [name, cls] of [
+    ["Design", wasm.Design],
+    ["Eel", wasm.Eel],
+  ]) {
+    const proto = /** @type {any} */ (cls).prototype;
+    for (const key of Object.getOwnPropertyNames(proto)) {
+      const d = Object.getOwnPropertyDescriptor(proto, key);
+      if (key === "constructor" || key === "free" || typeof d?.value !== "function") continue;
+      const method = d.value;
+      const label = `${name}.${key}`;
+      calls[label] = 0;
+      proto[key] = function (...args) {
+        calls[label]++;
+        return method.apply(this, args);
+      };
+    }
+  }
+  return calls;
 }
 
 const DEG = Math.PI / 180;
