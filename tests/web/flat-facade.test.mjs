@@ -1,0 +1,206 @@
+// The page's facade on the flat per-frame path (web/src/kinematics/{poses,flat,swim}.js over
+// the Design handle's *Into methods and Eel.frameInto) gives exactly what the object API gives
+// at the shared vectors' poses, in the facade's degrees: inverse and direct kinematics, the pose
+// check, the geometry (with the knee cones turned by the paper-prototype limits), the readouts
+// (tilt-and-torsion, det A, det B, condition numbers, singular flag), the tilt-and-torsion
+// drive's conversion and the eel's frames. The wasm binary is the page's (binding/pkg-web),
+// resolved for "vertebra-wasm" as Vite does.
+import assert from "node:assert/strict";
+import { existsSync, readFileSync } from "node:fs";
+import { register } from "node:module";
+import { test } from "node:test";
+
+const repo = new URL("../../", import.meta.url);
+const pkg = new URL("binding/pkg-web/vertebra.js", repo);
+if (!existsSync(pkg)) throw new Error(`${pkg.pathname} is missing: run scripts/build-wasm.sh`);
+// "vertebra-wasm" → the page's package (web/vite.config.js aliases it the same way).
+register(
+  `data:text/javascript,${encodeURIComponent(`
+    export async function resolve(specifier, context, next) {
+      if (specifier === "vertebra-wasm") return { url: ${JSON.stringify(pkg.href)}, shortCircuit: true };
+      return next(specifier, context);
+    }`)}`,
+);
+const v = await import(pkg.href);
+v.initSync({ module: readFileSync(new URL("binding/pkg-web/vertebra_bg.wasm", repo)) });
+const { loadKinematics } = await import("../../web/src/kinematics/poses.js");
+const { Swimmer } = await import("../../web/src/kinematics/swim.js");
+const { gaitFromUi, limitsToUi } = await import("../../web/src/kinematics/wasm.js");
+
+const { cases } = JSON.parse(readFileSync(new URL("tests/vectors/poses.json", repo), "utf8"));
+const DEG = Math.PI / 180;
+const deg = (x) => x / DEG;
+const yprDeg = (o) => ({ yaw: deg(o.yaw), pitch: deg(o.pitch), roll: deg(o.roll) });
+const rad = (o) => ({ yaw: o.yaw * DEG, pitch: o.pitch * DEG, roll: o.roll * DEG });
+const kin = await loadKinematics();
+
+/** Every shared pose, under both named limit sets (paper-prototype turns the knee cones). */
+function* poses() {
+  for (const limitsName of ["default", "paper-prototype"]) {
+    kin.useLimits(kin.limitsPresetUi(limitsName));
+    for (const [k, c] of cases.entries()) {
+      if (kin.presetName !== c.design) kin.usePreset(c.design);
+      yield { label: `${limitsName} case ${k} (${c.design})`, c, d: kin.handle, l: kin.limits };
+    }
+  }
+}
+
+test("inverse and direct kinematics equal the object API, in degrees", () => {
+  let inverse = 0;
+  let direct = 0;
+  for (const { label, c, d, l } of poses()) {
+    // The facade takes degrees: the object API at the very radians it passes, deg·(π/180).
+    const ypr = yprDeg(c.orientation);
+    const want = d.inverseKinematics(l, rad(ypr)).map((s) => ({ ...s, theta: s.theta.map(deg) }));
+    const got = kin.inverse(ypr);
+    assert.deepStrictEqual(got, want, label);
+    inverse += got.length;
+    for (const s of want) {
+      const wantDirect = d
+        .directKinematics(
+          l,
+          s.theta.map((x) => x * DEG),
+        )
+        .map((o) => ({ ...o, orientation: yprDeg(o.orientation) }));
+      const gotDirect = kin.direct(s.theta);
+      assert.deepStrictEqual(gotDirect, wantDirect, `${label} direct of ${s.workingMode}`);
+      direct += gotDirect.length;
+    }
+  }
+  // Real work was compared (the vectors have reachable poses with four solutions).
+  assert.ok(inverse > 400 && direct > 1000, `${inverse} inverse, ${direct} direct solutions`);
+});
+
+test("the inverse solutions match the native vectors (default limits)", () => {
+  kin.useLimits(kin.defaultLimitsUi());
+  for (const [k, c] of cases.entries()) {
+    kin.usePreset(c.design);
+    const got = kin.inverse(yprDeg(c.orientation));
+    assert.equal(got.length, c.inverse.length, `case ${k}`);
+    got.forEach((s, i) => {
+      const w = c.inverse[i];
+      for (let j = 0; j < 3; j++) assert.ok(Math.abs(s.theta[j] * DEG - w.theta[j]) < 1e-12);
+      assert.deepEqual(s.workingMode, w.workingMode);
+      assert.equal(s.valid, w.valid);
+      assert.deepEqual(s.violations, w.violations);
+    });
+  }
+});
+
+test("pose check, geometry, readouts and one frame equal the object API", () => {
+  let poseCount = 0;
+  let turned = 0;
+  for (const { label, c, d, l } of poses()) {
+    const o = c.orientation;
+    for (const s of d.inverseKinematics(l, o)) {
+      const ypr = yprDeg(o);
+      const theta = s.theta.map(deg);
+      // The facade's radians are deg·(π/180) of its degrees: compare at those very numbers.
+      const r = rad(ypr);
+      const t = theta.map((x) => x * DEG);
+      const check = d.checkPose(l, r, t);
+      const geometry = d.poseGeometry(r, t);
+      geometry.kneeConeAxes = d.kneeConeAxes(l, r, t);
+      const j = d.jacobians(l, r, t);
+      const readouts = {
+        tt: (({ azimuth, tilt, torsion }) => ({
+          azimuth: deg(azimuth),
+          tilt: deg(tilt),
+          torsion: deg(torsion),
+        }))(d.yprToTiltTorsion(r)),
+        detA: j.detA,
+        detB: j.detB,
+        condA: j.condA ?? Number.POSITIVE_INFINITY,
+        condB: j.condB ?? Number.POSITIVE_INFINITY,
+        condJInv: j.condJInv ?? Number.POSITIVE_INFINITY,
+        singular: j.singular,
+      };
+      assert.deepStrictEqual(kin.checkPose(ypr, theta), check, label);
+      assert.deepStrictEqual(kin.geometry(ypr, theta), geometry, label);
+      assert.deepStrictEqual(kin.readouts(ypr, theta), readouts, label);
+      const frame = kin.poseFrame(ypr, theta);
+      assert.deepStrictEqual(frame, { check, readouts, geometry }, label);
+      poseCount++;
+      if (l.kneeConeRotation !== 0) turned++;
+    }
+  }
+  assert.ok(poseCount > 400 && turned > 200, `${poseCount} poses, ${turned} with turned cones`);
+});
+
+test("the tilt-and-torsion drive's conversion equals the object API", () => {
+  kin.usePreset("parallel-actuators");
+  for (const [k, c] of cases.entries()) {
+    const tt = c.tiltTorsion;
+    const ttDeg = { azimuth: deg(tt.azimuth), tilt: deg(tt.tilt), torsion: deg(tt.torsion) };
+    const want = yprDeg(
+      kin.handle.tiltTorsionToYpr({
+        azimuth: ttDeg.azimuth * DEG,
+        tilt: ttDeg.tilt * DEG,
+        torsion: ttDeg.torsion * DEG,
+      }),
+    );
+    assert.deepStrictEqual(kin.ttToYpr(ttDeg), want, `case ${k}`);
+  }
+  assert.throws(() => kin.ttToYpr({ azimuth: 0, tilt: Number.NaN, torsion: 0 }), /tt\[1\]/);
+});
+
+test("the eel's frames equal Eel.frame, in the facade's units", () => {
+  for (const [preset, limitsName, tail] of [
+    ["parallel-actuators", "default", 20],
+    ["orthogonal-axes", "paper-prototype", 55],
+  ]) {
+    kin.usePreset(preset);
+    kin.useLimits(kin.limitsPresetUi(limitsName));
+    const swimmer = new Swimmer(kin);
+    const gaitUi = { ...swimmer.defaultGaitUi(), tailAmplitudeDeg: tail };
+    const eel = new v.Eel(kin.design, kin.limits, gaitFromUi(gaitUi), swimmer.body);
+    let invalid = 0;
+    for (const t of [0, 0.13, 0.5, 0.77, 2.25]) {
+      const f = eel.frame(t);
+      const got = swimmer.frame(gaitUi, t);
+      const want = {
+        n: f.vertebrae,
+        t,
+        bendsDeg: Float64Array.from(f.bends, deg),
+        positions: f.positions,
+        rotations: f.rotations,
+        valid: f.valid,
+        violations: f.violations,
+        thetaDeg: Float64Array.from(f.theta, deg),
+        tiltTorsionDeg: Float64Array.from(f.tiltTorsion, deg),
+        knees: f.knees,
+        tips: f.tips,
+        fixedFromMobile: f.fixedFromMobile,
+        headLength: swimmer.body.headLength,
+        tailLength: swimmer.body.tailLength,
+        spacing: swimmer.body.spacing,
+      };
+      assert.deepStrictEqual({ ...got }, want, `${preset} t = ${t}`);
+      invalid += f.valid.filter((x) => x === 0).length;
+    }
+    // The 55° tail leaves the workspace: the NaN joints and the invalid flags were compared.
+    if (tail > 50) assert.ok(invalid > 0, "no invalid vertebra at 55°");
+    eel.free();
+  }
+});
+
+test("limits set directly (as the worker does) reach the flat path", () => {
+  kin.usePreset("parallel-actuators");
+  kin.useLimits(kin.defaultLimitsUi());
+  const ypr = yprDeg(cases[0].orientation);
+  const [s] = kin.inverse(ypr);
+  const before = kin.geometry(ypr, s.theta).kneeConeAxes;
+  kin.limits = v.paperPrototypeLimits();
+  assert.deepEqual(limitsToUi(kin.limits), kin.limitsPresetUi("paper-prototype"));
+  const after = kin.geometry(ypr, s.theta).kneeConeAxes;
+  assert.notDeepEqual(after, before);
+  const r = rad(ypr);
+  assert.deepStrictEqual(
+    after,
+    kin.handle.kneeConeAxes(
+      kin.limits,
+      r,
+      s.theta.map((x) => x * DEG),
+    ),
+  );
+});
