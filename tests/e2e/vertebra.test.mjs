@@ -235,3 +235,171 @@ test("Play animates at display rate inside the workspace", async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// ---- The per-frame path (issue 11 item 4): Play and a dragged slider go through the flat
+// Design methods only, and what they show is still the object API's numbers. ----
+
+/** The wasm calls made so far, by name (the facade's test hook, kinematics/wasm.js). */
+const calls = (page) => page.evaluate(() => ({ ...globalThis.__vertebraCalls }));
+const delta = (a, b) =>
+  Object.fromEntries(
+    Object.keys(b)
+      .filter((k) => b[k] !== a[k])
+      .map((k) => [k, b[k] - a[k]]),
+  );
+/** The object-returning kinematics, free and on the Design handle (the API kept for people). */
+const KINEMATICS = [
+  "inverseKinematics",
+  "directKinematics",
+  "jacobians",
+  "checkPose",
+  "poseGeometry",
+  "kneeConeAxes",
+  "yprToTiltTorsion",
+  "tiltTorsionToYpr",
+  "nearestInverse",
+  "nearestDirect",
+  "homeOrientation",
+];
+const OBJECT_KINEMATICS = KINEMATICS.flatMap((m) => [`Design.${m}`, `wasm.${m}`]);
+const objectCalls = (d) => OBJECT_KINEMATICS.filter((k) => d[k]);
+
+/** Opens the page with the call counter on (set before the page's scripts run). */
+async function openCounted(query = "") {
+  const opened = await openPage(env, { query });
+  await opened.context.addInitScript(() => {
+    globalThis.__vertebraCountCalls = true;
+  });
+  // The same address again (the first visit may have written its pose into the address bar).
+  await opened.page.goto(env.url + query);
+  await opened.page.waitForSelector("body[data-ready='true']", { timeout: 15000 });
+  assert.ok(await calls(opened.page), "the call counter is on");
+  return opened;
+}
+
+/** Everything the pose view shows, read in one task (no frame in between). */
+const shown = (page) =>
+  page.evaluate(() => {
+    const r = document.getElementById("readouts").dataset;
+    const numbers = (s) => s.split(",").map(Number);
+    return {
+      theta: numbers(r.theta),
+      ypr: numbers(r.ypr),
+      tt: numbers(r.tt),
+      detA: Number(r.detA),
+      detB: Number(r.detB),
+      cond: numbers(r.cond),
+      broken: document.getElementById("violations").dataset.names,
+      pose: JSON.parse(document.getElementById("vertebra-canvas").dataset.pose),
+    };
+  });
+
+/** The object API's numbers (the page's wasm binary in node) for a shown pose. */
+async function expected(s, { fromTt }) {
+  const ref = await reference();
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = ref.defaultLimits();
+  const rad = (x) => x * (Math.PI / 180);
+  const deg = (x) => x / (Math.PI / 180);
+  let ypr = s.ypr;
+  if (fromTt) {
+    const o = ref.tiltTorsionToYpr(design, {
+      azimuth: rad(s.tt[0]),
+      tilt: rad(s.tt[1]),
+      torsion: rad(s.tt[2]),
+    });
+    ypr = [o.yaw, o.pitch, o.roll].map(deg);
+  }
+  const o = { yaw: rad(ypr[0]), pitch: rad(ypr[1]), roll: rad(ypr[2]) };
+  const home = ref
+    .inverseKinematics(design, limits, o)
+    .find((x) => x.workingMode[0] === 1 && x.workingMode[1] === 1);
+  const theta = [deg(home.theta[0]), deg(home.theta[1]), ypr[0]];
+  const t = theta.map(rad);
+  const j = ref.jacobians(design, limits, o, t);
+  const tt = ref.yprToTiltTorsion(design, o);
+  return {
+    theta,
+    ypr,
+    tt: fromTt ? s.tt : [tt.azimuth, tt.tilt, tt.torsion].map(deg),
+    detA: j.detA,
+    detB: j.detB,
+    cond: [j.condA, j.condB, j.condJInv].map((x) => x ?? Number.POSITIVE_INFINITY),
+    broken: ref.checkPose(design, limits, o, t).violations.join(","),
+  };
+}
+
+test("Play makes no object-API kinematics call per frame, and shows the object API's numbers", async () => {
+  const { page, problems, context } = await openCounted();
+  assert.equal(await page.getAttribute("#play", "aria-pressed"), "true");
+  await page.waitForTimeout(500);
+  const before = await calls(page);
+  const frames = await page.evaluate(
+    () =>
+      new Promise((ok) => {
+        let n = 0;
+        const step = () => (++n < 40 ? requestAnimationFrame(step) : ok(n));
+        requestAnimationFrame(step);
+      }),
+  );
+  const d = delta(before, await calls(page));
+  console.log(`# Play, ${frames} frames: wasm calls ${JSON.stringify(d)}`);
+  assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
+  // Each frame: the tilt-and-torsion path point, the inverse kinematics, one check, one
+  // geometry and one readouts call, all flat.
+  for (const m of [
+    "tiltTorsionToYprInto",
+    "inverseKinematicsInto",
+    "checkPoseFlat",
+    "poseGeometryInto",
+    "poseReadoutsInto",
+  ]) {
+    assert.ok(d[`Design.${m}`] >= frames / 2, `${m}: ${d[`Design.${m}`]} in ${frames} frames`);
+  }
+  // What five frames of the animation show is what the object API computes for them.
+  for (let k = 0; k < 5; k++) {
+    const s = await shown(page);
+    const want = await expected(s, { fromTt: true });
+    for (const key of Object.keys(want)) assert.deepEqual(s[key], want[key], `frame ${k}: ${key}`);
+    assert.deepEqual(s.pose.theta, want.theta);
+    await page.waitForTimeout(120);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("dragging a pose slider makes no object-API kinematics call per input", async () => {
+  const { page, problems, context } = await openCounted();
+  await pause(page);
+  for (const [drive, slider, fromTt] of [
+    ["ypr", "pitch", false],
+    ["tt", "tilt", true],
+  ]) {
+    await page.check(`input[name="drive"][value="${drive}"]`);
+    const inputs = await page.evaluate((id) => {
+      const range = document.getElementById(`${id}-range`);
+      let n = 0;
+      range.addEventListener("input", () => n++);
+      globalThis.__inputs = () => n;
+      return n;
+    }, slider);
+    const box = await page.locator(`#${slider}-range`).boundingBox();
+    const y = box.y + box.height / 2;
+    const before = await calls(page);
+    await page.mouse.move(box.x + box.width * 0.5, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; i++) await page.mouse.move(box.x + box.width * (0.5 + i / 60), y);
+    await page.mouse.up();
+    const n = (await page.evaluate(() => globalThis.__inputs())) - inputs;
+    const d = delta(before, await calls(page));
+    console.log(`# ${drive} drive, ${n} slider inputs: wasm calls ${JSON.stringify(d)}`);
+    assert.ok(n >= 6, `only ${n} input events`);
+    assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
+    assert.ok(d["Design.inverseKinematicsInto"] >= n, JSON.stringify(d));
+    const s = await shown(page);
+    const want = await expected(s, { fromTt });
+    for (const key of Object.keys(want)) assert.deepEqual(s[key], want[key], `${drive}: ${key}`);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});

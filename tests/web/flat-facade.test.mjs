@@ -127,7 +127,7 @@ test("pose check, geometry, readouts and one frame equal the object API", () => 
   assert.ok(poseCount > 400 && turned > 200, `${poseCount} poses, ${turned} with turned cones`);
 });
 
-test("the tilt-and-torsion drive's conversion equals the object API", () => {
+test("the tilt-and-torsion conversions equal the object API", () => {
   kin.usePreset("parallel-actuators");
   for (const [k, c] of cases.entries()) {
     const tt = c.tiltTorsion;
@@ -140,6 +140,12 @@ test("the tilt-and-torsion drive's conversion equals the object API", () => {
       }),
     );
     assert.deepStrictEqual(kin.ttToYpr(ttDeg), want, `case ${k}`);
+    const back = kin.handle.yprToTiltTorsion(rad(want));
+    assert.deepStrictEqual(
+      kin.yprToTt(want),
+      { azimuth: deg(back.azimuth), tilt: deg(back.tilt), torsion: deg(back.torsion) },
+      `case ${k} back`,
+    );
   }
   assert.throws(() => kin.ttToYpr({ azimuth: 0, tilt: Number.NaN, torsion: 0 }), /tt\[1\]/);
 });

@@ -9,16 +9,7 @@
 // the conversions kept for occasional use stay on the object API.
 
 import { FlatPose } from "./flat.js";
-import {
-  limitsFromUi,
-  limitsToUi,
-  loadWasm,
-  ttDeg,
-  vec3Rad,
-  wasm,
-  yprDeg,
-  yprRad,
-} from "./wasm.js";
+import { limitsFromUi, limitsToUi, loadWasm, vec3Rad, wasm, yprDeg, yprRad } from "./wasm.js";
 import { LIVE_SLICE_OPTIONS, singularLoci, slice, torsionMap, WorkspaceJob } from "./workspace.js";
 
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
@@ -152,7 +143,9 @@ export class Kinematics {
 
   /** @param {YawPitchRoll} ypr degrees @returns {TiltTorsion} degrees */
   yprToTt(ypr) {
-    return ttDeg(this.handle.yprToTiltTorsion(yprRad(ypr)));
+    // The readouts' tilt-and-torsion (flat path; the joints do not enter it).
+    this.flat.setPose(ypr, [0, 0, 0]);
+    return this.flat.readouts().tt;
   }
 
   /** @param {TiltTorsion} tt degrees @returns {YawPitchRoll} degrees */

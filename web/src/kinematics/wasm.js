@@ -4,7 +4,7 @@
 // frame (z up, O at the wrist centre); the three.js side (three-adapters.js, beside scene.js)
 // takes the core's arrays as they are.
 
-import init, * as wasm from "vertebra-wasm";
+import init, * as wasmModule from "vertebra-wasm";
 
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
 /** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
@@ -38,7 +38,8 @@ import init, * as wasm from "vertebra-wasm";
  * }} GaitUi
  */
 
-export { wasm };
+/** The package's exports (a plain object, so the call-counting test hook can wrap them). */
+export const wasm = { ...wasmModule };
 
 /** @type {Promise<unknown> | null} */
 let ready = null;
@@ -55,13 +56,25 @@ export function loadWasm() {
 
 /**
  * Test hook (set `globalThis.__vertebraCountCalls = true` before the page loads, as the browser
- * tests' init script does): counts every method call on the `Design` and `Eel` handles by name,
- * so a test can see which wasm calls a frame makes (the flat ones, not the object API).
+ * tests' init script does): counts every call of the package's free functions (`wasm.name`) and
+ * of the `Design` and `Eel` handles' methods (`Design.name`) by name, so a test can see which
+ * wasm calls a frame makes (the flat ones, not the object API).
  * @returns {Record<string, number>}
  */
 function countCalls() {
   /** @type {Record<string, number>} */
   const calls = {};
+  const table = /** @type {Record<string, unknown>} */ (wasm);
+  for (const [key, f] of /** @type {[string, any][]} */ (Object.entries(wasmModule))) {
+    // Functions only: the classes (a prototype with free) are counted method by method below.
+    if (typeof f !== "function" || key === "default" || f.prototype?.free) continue;
+    const label = `wasm.${key}`;
+    calls[label] = 0;
+    table[key] = (...args) => {
+      calls[label]++;
+      return f(...args);
+    };
+  }
   for (const [name, cls] of [
     ["Design", wasm.Design],
     ["Eel", wasm.Eel],
