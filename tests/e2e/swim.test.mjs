@@ -4,6 +4,7 @@
 import assert from "node:assert/strict";
 import { after, before, test } from "node:test";
 import { openPage, setNumber, setup, shoot, thumbDistance } from "./harness.mjs";
+import { reference } from "./reference.mjs";
 
 let env;
 before(async () => {
@@ -113,6 +114,84 @@ test("a gait set before the tab is first opened (a shared link) is used, without
     () => Number(document.querySelector("#swim-canvas").dataset.frames) > 3,
   );
   assert.match(await page.textContent("#swim-report"), /the current 45\.0° is too much/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+// ---- The per-frame path (issue 11 item 4): the eel's frames come from Eel.frameInto, never
+// from the object-returning Eel.frame / swimFrame, and what is drawn is their numbers. ----
+
+test("the swimming eel makes no object-API frame call, and draws the object API's frames", async () => {
+  const { page, problems, context } = await openPage(env);
+  await context.addInitScript(() => {
+    globalThis.__vertebraCountCalls = true;
+  });
+  await page.goto(env.url);
+  await page.waitForSelector("body[data-ready='true']", { timeout: 15000 });
+  await page.click("#tab-swim");
+  await page.waitForFunction(
+    () => Number(document.querySelector("#swim-canvas").dataset.frames) > 10,
+  );
+  const ref = await reference();
+  const DEG = Math.PI / 180;
+  const deg = (x) => x / DEG;
+  // The page's gait: the default one through the sliders' degrees (gaitToUi / gaitFromUi).
+  const gait0 = ref.defaultGait();
+  const pageGait = (tailDeg) => ({
+    ...gait0,
+    tailAmplitude: (tailDeg ?? deg(gait0.tailAmplitude)) * DEG,
+    divePitch: deg(gait0.divePitch) * DEG,
+  });
+  for (const tail of [null, 55]) {
+    if (tail !== null) {
+      await setNumber(page, "swim-tailAmplitudeDeg", tail);
+      await page.waitForSelector("#swim-report[data-feasible='false']", { timeout: 5000 });
+    }
+    // The calls and the frame count read together (no frame in between).
+    const counts = () =>
+      page.evaluate(() => ({
+        calls: { ...globalThis.__vertebraCalls },
+        frames: Number(document.getElementById("swim-canvas").dataset.frames),
+      }));
+    const { calls: before, frames: f0 } = await counts();
+    await page.waitForTimeout(800);
+    const { calls: after, frames: f1 } = await counts();
+    const n = f1 - f0;
+    const d = Object.fromEntries(
+      Object.keys(after)
+        .filter((k) => after[k] !== before[k])
+        .map((k) => [k, after[k] - before[k]]),
+    );
+    console.log(`# swim (tail ${tail ?? "default"}), ${n} frames: wasm calls ${JSON.stringify(d)}`);
+    assert.ok(n >= 5, `${n} frames`);
+    assert.equal(d["Eel.frame"] ?? 0, 0, JSON.stringify(d));
+    assert.equal(d["wasm.swimFrame"] ?? 0, 0, JSON.stringify(d));
+    for (const k of ["Design.inverseKinematics", "Design.poseGeometry", "wasm.inverseKinematics"])
+      assert.equal(d[k] ?? 0, 0, `${k}: ${JSON.stringify(d)}`);
+    assert.ok(d["Eel.frameInto"] >= n, JSON.stringify(d));
+    // Three drawn frames against the object API at their exact times: every vertebra's
+    // validity (red or not) and the chosen vertebra's tilt on its cross-section.
+    const eel = new ref.Eel(
+      ref.presetDesign("parallel-actuators"),
+      ref.defaultLimits(),
+      pageGait(tail),
+      ref.defaultBody(),
+    );
+    for (let k = 0; k < 3; k++) {
+      const s = await page.evaluate(() => ({
+        time: Number(document.getElementById("swim-canvas").dataset.time),
+        valid: document.getElementById("swim-canvas").dataset.valid,
+        tilt: document.getElementById("swim-section").dataset.tilt,
+        chosen: Number(document.getElementById("swim-vertebra").value),
+      }));
+      const f = eel.frame(s.time);
+      assert.equal(s.valid, Array.from(f.valid).join(""), `t = ${s.time}`);
+      assert.equal(s.tilt, deg(f.tiltTorsion[3 * s.chosen + 1]).toFixed(3), `t = ${s.time}`);
+      if (tail !== null) assert.match(s.valid, /0/);
+      await page.waitForTimeout(150);
+    }
+    eel.free();
+  }
   assert.deepEqual(problems, []);
   await context.close();
 });

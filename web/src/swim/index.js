@@ -250,6 +250,9 @@ export function setupSwim(app) {
     state.updateMs += a * (t2 - t0 - state.updateMs);
     canvas.dataset.frames = String(state.frames);
     canvas.dataset.t = state.t.toFixed(3);
+    // The frame drawn, exactly (for tests): its time and each vertebra's validity.
+    canvas.dataset.time = String(state.t);
+    canvas.dataset.valid = f.valid.join("");
     canvas.dataset.invalid = String(f.valid.reduce((s, v) => s + (v === 0 ? 1 : 0), 0));
     canvas.dataset.swimFrameUs = state.frameUs.toFixed(1);
     canvas.dataset.frameMs = state.updateMs.toFixed(2);
