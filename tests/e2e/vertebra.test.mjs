@@ -329,6 +329,32 @@ async function expected(s, { fromTt }) {
   };
 }
 
+/** The object API's numbers for a pose shown by the joints drive (one of its direct solutions). */
+async function expectedJoints(s) {
+  const ref = await reference();
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = ref.defaultLimits();
+  const rad = (x) => x * (Math.PI / 180);
+  const deg = (x) => x / (Math.PI / 180);
+  const t = s.theta.map(rad);
+  const solutions = ref
+    .directKinematics(design, limits, t)
+    .map((x) => [x.orientation.yaw, x.orientation.pitch, x.orientation.roll].map(deg));
+  const ypr = solutions.find((y) => y.every((v, k) => v === s.ypr[k]));
+  assert.ok(ypr, `${s.ypr} is none of the direct solutions ${JSON.stringify(solutions)}`);
+  const o = { yaw: rad(ypr[0]), pitch: rad(ypr[1]), roll: rad(ypr[2]) };
+  const j = ref.jacobians(design, limits, o, t);
+  const tt = ref.yprToTiltTorsion(design, o);
+  return {
+    ypr,
+    tt: [tt.azimuth, tt.tilt, tt.torsion].map(deg),
+    detA: j.detA,
+    detB: j.detB,
+    cond: [j.condA, j.condB, j.condJInv].map((x) => x ?? Number.POSITIVE_INFINITY),
+    broken: ref.checkPose(design, limits, o, t).violations.join(","),
+  };
+}
+
 test("Play makes no object-API kinematics call per frame, and shows the object API's numbers", async () => {
   const { page, problems, context } = await openCounted();
   assert.equal(await page.getAttribute("#play", "aria-pressed"), "true");
@@ -374,6 +400,7 @@ test("dragging a pose slider makes no object-API kinematics call per input", asy
   for (const [drive, slider, fromTt] of [
     ["ypr", "pitch", false],
     ["tt", "tilt", true],
+    ["joints", "theta1", false],
   ]) {
     await page.check(`input[name="drive"][value="${drive}"]`);
     const inputs = await page.evaluate((id) => {
@@ -394,12 +421,72 @@ test("dragging a pose slider makes no object-API kinematics call per input", asy
     const d = delta(before, await calls(page));
     console.log(`# ${drive} drive, ${n} slider inputs: wasm calls ${JSON.stringify(d)}`);
     assert.ok(n >= 6, `only ${n} input events`);
-    assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
-    assert.ok(d["Design.inverseKinematicsInto"] >= n, JSON.stringify(d));
+    // The joints drive still picks its direct solution with the object API's nearestDirect
+    // (the binding has no flat form of it): one call per input, and nothing else.
+    const allowed = drive === "joints" ? ["Design.nearestDirect"] : [];
+    assert.deepEqual(
+      objectCalls(d).filter((k) => !allowed.includes(k)),
+      [],
+      JSON.stringify(d),
+    );
+    const solver = drive === "joints" ? "directKinematicsInto" : "inverseKinematicsInto";
+    assert.ok(d[`Design.${solver}`] >= n, JSON.stringify(d));
     const s = await shown(page);
-    const want = await expected(s, { fromTt });
+    const want = await (drive === "joints" ? expectedJoints(s) : expected(s, { fromTt }));
     for (const key of Object.keys(want)) assert.deepEqual(s[key], want[key], `${drive}: ${key}`);
   }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("dragging a limits slider: the pose follows through the flat path", async () => {
+  const { page, problems, context } = await openCounted("?play=0&tab=design");
+  const s = page
+    .locator(".lil-gui .lil-controller", {
+      has: page.locator(".lil-name", { hasText: "cone half-angle" }),
+    })
+    .locator(".lil-slider");
+  await s.scrollIntoViewIfNeeded();
+  const box = await s.boundingBox();
+  const y = box.y + box.height / 2;
+  const before = await calls(page);
+  await page.mouse.move(box.x + box.width * 0.6, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + box.width * (0.6 - i / 50), y);
+  await page.mouse.up();
+  const d = delta(before, await calls(page));
+  console.log(`# cone half-angle dragged (10 moves): wasm calls ${JSON.stringify(d)}`);
+  // Each input validates the limits once (the object API: that is the check of the input),
+  // then the pose is redrawn on the flat path.
+  const inputs = d["Design.validateLimits"];
+  assert.ok(inputs >= 5, JSON.stringify(d));
+  assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
+  assert.ok(d["Design.inverseKinematicsInto"] >= inputs, JSON.stringify(d));
+  assert.ok(d["Design.poseReadoutsInto"] >= inputs, JSON.stringify(d));
+  for (const k of ["wasm.defaultLimits", "wasm.paperPrototypeLimits", "wasm.limitsToArray"])
+    assert.equal(d[k] ?? 0, 0, `${k}: ${JSON.stringify(d)}`);
+  // The readouts are the object API's at the new limits (the cone half-angle shown in the panel).
+  const ref = await reference();
+  const coneDeg = Number(
+    await page
+      .locator(".lil-gui .lil-controller", {
+        has: page.locator(".lil-name", { hasText: "cone half-angle" }),
+      })
+      .locator("input")
+      .first()
+      .inputValue(),
+  );
+  const shownPose = await shown(page);
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = { ...ref.defaultLimits(), coneLimit: coneDeg * (Math.PI / 180) };
+  const rad = (x) => x * (Math.PI / 180);
+  const o = {
+    yaw: rad(shownPose.ypr[0]),
+    pitch: rad(shownPose.ypr[1]),
+    roll: rad(shownPose.ypr[2]),
+  };
+  const broken = ref.checkPose(design, limits, o, shownPose.theta.map(rad)).violations.join(",");
+  assert.equal(shownPose.broken, broken);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -198,6 +198,8 @@ test("limits set directly (as the worker does) reach the flat path", () => {
   const before = kin.geometry(ypr, s.theta).kneeConeAxes;
   kin.limits = v.paperPrototypeLimits();
   assert.deepEqual(limitsToUi(kin.limits), kin.limitsPresetUi("paper-prototype"));
+  // The facade's flat limits are the binding's layout (limitsToArray).
+  assert.deepStrictEqual(kin.flat.limits, v.limitsToArray(kin.limits));
   const after = kin.geometry(ypr, s.theta).kneeConeAxes;
   assert.notDeepEqual(after, before);
   const r = rad(ypr);

@@ -6,8 +6,6 @@
 // without serde objects. Degrees in and out, as the rest of the facade; the decoded shapes are
 // the object API's (InverseSolution, DirectSolution, PoseCheck, PoseGeometry).
 
-import { wasm } from "./wasm.js";
-
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
 /** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
@@ -97,10 +95,19 @@ export class FlatPose {
     this.namesOf = new Map();
   }
 
-  /** The limits every call uses (the core's, already validated). @param {Limits} limits */
+  /**
+   * The limits every call uses (the core's, already validated), in FlatLayouts.limits' order
+   * (as `limitsToArray` writes them; tests/web/flat-facade checks the two agree).
+   * @param {Limits} limits
+   */
   setLimits(limits) {
-    this.limits.set(wasm.limitsToArray(limits));
-    this.kneeConeRotation = limits.kneeConeRotation ?? 0;
+    const l = this.limits;
+    l[0] = limits.coneLimit;
+    l[1] = limits.baseClearance;
+    l[2] = limits.rodClearance;
+    l[3] = limits.singularityMargin;
+    l[4] = limits.kneeConeRotation ?? 0;
+    this.kneeConeRotation = l[4];
   }
 
   /** The names of a violations code (shared arrays: do not modify). @param {number} bits */

@@ -53,8 +53,13 @@ export class Kinematics {
     this.presetNames = Array.from(wasm.presetNames());
     /** @type {ConstraintName[]} */
     this.constraintNames = Array.from(wasm.constraintNames());
+    /** The named limit sets, read once (the design panel compares with them on every input). */
+    this.presetLimits = {
+      default: wasm.defaultLimits(),
+      "paper-prototype": wasm.paperPrototypeLimits(),
+    };
     /** @type {Limits} */
-    this.coreLimits = wasm.defaultLimits();
+    this.coreLimits = this.presetLimits.default;
     /** @type {import("vertebra-wasm").Design | undefined} */
     this.handle = undefined;
     /** The handle's per-frame buffers (flat.js). @type {FlatPose | undefined} */
@@ -109,7 +114,7 @@ export class Kinematics {
   }
 
   defaultLimitsUi() {
-    return limitsToUi(wasm.defaultLimits());
+    return limitsToUi(this.presetLimits.default);
   }
 
   /** This vertebra as a MuJoCo model (MJCF text, issue 15); `note` goes in its leading comment. @param {string} note */
@@ -120,9 +125,7 @@ export class Kinematics {
   /** The limits of a named preset ("default" or "paper-prototype", the CLI's `--limits`). @param {string} name */
   limitsPresetUi(name) {
     if (!LIMITS_PRESETS.includes(name)) throw new Error(`limits: unknown preset ${name}`);
-    return limitsToUi(
-      name === "paper-prototype" ? wasm.paperPrototypeLimits() : wasm.defaultLimits(),
-    );
+    return limitsToUi(this.presetLimits[name]);
   }
 
   /** The preset the current limits are exactly, or "custom". */
