@@ -5,8 +5,9 @@
 // arrays as the core returns them (three-adapters.js turns them into three.js objects).
 // Inverse and direct kinematics, the check, the geometry, the readouts and the tilt-and-torsion
 // drive go through the handle's flat path (flat.js: reused Float64Arrays, no serde objects), so
-// a frame of Play or of a dragged slider makes no object call; `jacobians` (the matrices) and
-// the conversions kept for occasional use stay on the object API.
+// a frame of Play or of a dragged slider makes no object call; `jacobians` (the matrices), the
+// home orientation, the limits' validation and the nearest-solution choice (no flat form in the
+// binding) stay on the object API.
 
 import { FlatPose } from "./flat.js";
 import { limitsFromUi, limitsToUi, loadWasm, vec3Rad, wasm, yprDeg, yprRad } from "./wasm.js";
