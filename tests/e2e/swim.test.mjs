@@ -169,15 +169,17 @@ test("the swimming eel makes no object-API frame call, and draws the object API'
     for (const k of ["Design.inverseKinematics", "Design.poseGeometry", "wasm.inverseKinematics"])
       assert.equal(d[k] ?? 0, 0, `${k}: ${JSON.stringify(d)}`);
     assert.ok(d["Eel.frameInto"] >= n, JSON.stringify(d));
-    // Three drawn frames against the object API at their exact times: every vertebra's
-    // validity (red or not) and the chosen vertebra's tilt on its cross-section.
+    // Drawn frames against the object API at their exact times: every vertebra's validity (red
+    // or not) and the chosen vertebra's tilt on its cross-section; at 55° until one frame has a
+    // red vertebra (the tail leaves its workspace part of the cycle).
     const eel = new ref.Eel(
       ref.presetDesign("parallel-actuators"),
       ref.defaultLimits(),
       pageGait(tail),
       ref.defaultBody(),
     );
-    for (let k = 0; k < 3; k++) {
+    let red = 0;
+    for (let k = 0; k < 3 || (tail !== null && red === 0 && k < 40); k++) {
       const s = await page.evaluate(() => ({
         time: Number(document.getElementById("swim-canvas").dataset.time),
         valid: document.getElementById("swim-canvas").dataset.valid,
@@ -187,9 +189,10 @@ test("the swimming eel makes no object-API frame call, and draws the object API'
       const f = eel.frame(s.time);
       assert.equal(s.valid, Array.from(f.valid).join(""), `t = ${s.time}`);
       assert.equal(s.tilt, deg(f.tiltTorsion[3 * s.chosen + 1]).toFixed(3), `t = ${s.time}`);
-      if (tail !== null) assert.match(s.valid, /0/);
+      if (s.valid.includes("0")) red++;
       await page.waitForTimeout(150);
     }
+    if (tail !== null) assert.ok(red > 0, "no red vertebra drawn at 55°");
     eel.free();
   }
   assert.deepEqual(problems, []);
