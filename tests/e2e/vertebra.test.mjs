@@ -235,3 +235,258 @@ test("Play animates at display rate inside the workspace", async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// ---- The per-frame path (issue 11 item 4): Play and a dragged slider go through the flat
+// Design methods only, and what they show is still the object API's numbers. ----
+
+/** The wasm calls made so far, by name (the facade's test hook, kinematics/wasm.js). */
+const calls = (page) => page.evaluate(() => ({ ...globalThis.__vertebraCalls }));
+const delta = (a, b) =>
+  Object.fromEntries(
+    Object.keys(b)
+      .filter((k) => b[k] !== a[k])
+      .map((k) => [k, b[k] - a[k]]),
+  );
+/** The object-returning kinematics, free and on the Design handle (the API kept for people). */
+const KINEMATICS = [
+  "inverseKinematics",
+  "directKinematics",
+  "jacobians",
+  "checkPose",
+  "poseGeometry",
+  "kneeConeAxes",
+  "yprToTiltTorsion",
+  "tiltTorsionToYpr",
+  "nearestInverse",
+  "nearestDirect",
+  "homeOrientation",
+];
+const OBJECT_KINEMATICS = KINEMATICS.flatMap((m) => [`Design.${m}`, `wasm.${m}`]);
+const objectCalls = (d) => OBJECT_KINEMATICS.filter((k) => d[k]);
+
+/** Opens the page with the call counter on (set before the page's scripts run). */
+async function openCounted(query = "") {
+  const opened = await openPage(env, { query });
+  await opened.context.addInitScript(() => {
+    globalThis.__vertebraCountCalls = true;
+  });
+  // The same address again (the first visit may have written its pose into the address bar).
+  await opened.page.goto(env.url + query);
+  await opened.page.waitForSelector("body[data-ready='true']", { timeout: 15000 });
+  assert.ok(await calls(opened.page), "the call counter is on");
+  return opened;
+}
+
+/** Everything the pose view shows, read in one task (no frame in between). */
+const shown = (page) =>
+  page.evaluate(() => {
+    const r = document.getElementById("readouts").dataset;
+    const numbers = (s) => s.split(",").map(Number);
+    return {
+      theta: numbers(r.theta),
+      ypr: numbers(r.ypr),
+      tt: numbers(r.tt),
+      detA: Number(r.detA),
+      detB: Number(r.detB),
+      cond: numbers(r.cond),
+      broken: document.getElementById("violations").dataset.names,
+      pose: JSON.parse(document.getElementById("vertebra-canvas").dataset.pose),
+    };
+  });
+
+/** The object API's numbers (the page's wasm binary in node) for a shown pose. */
+async function expected(s, { fromTt }) {
+  const ref = await reference();
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = ref.defaultLimits();
+  const rad = (x) => x * (Math.PI / 180);
+  const deg = (x) => x / (Math.PI / 180);
+  let ypr = s.ypr;
+  if (fromTt) {
+    const o = ref.tiltTorsionToYpr(design, {
+      azimuth: rad(s.tt[0]),
+      tilt: rad(s.tt[1]),
+      torsion: rad(s.tt[2]),
+    });
+    ypr = [o.yaw, o.pitch, o.roll].map(deg);
+  }
+  const o = { yaw: rad(ypr[0]), pitch: rad(ypr[1]), roll: rad(ypr[2]) };
+  const home = ref
+    .inverseKinematics(design, limits, o)
+    .find((x) => x.workingMode[0] === 1 && x.workingMode[1] === 1);
+  const theta = [deg(home.theta[0]), deg(home.theta[1]), ypr[0]];
+  const t = theta.map(rad);
+  const j = ref.jacobians(design, limits, o, t);
+  const tt = ref.yprToTiltTorsion(design, o);
+  return {
+    theta,
+    ypr,
+    tt: fromTt ? s.tt : [tt.azimuth, tt.tilt, tt.torsion].map(deg),
+    detA: j.detA,
+    detB: j.detB,
+    cond: [j.condA, j.condB, j.condJInv].map((x) => x ?? Number.POSITIVE_INFINITY),
+    broken: ref.checkPose(design, limits, o, t).violations.join(","),
+  };
+}
+
+/** The object API's numbers for a pose shown by the joints drive (one of its direct solutions). */
+async function expectedJoints(s) {
+  const ref = await reference();
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = ref.defaultLimits();
+  const rad = (x) => x * (Math.PI / 180);
+  const deg = (x) => x / (Math.PI / 180);
+  const t = s.theta.map(rad);
+  const solutions = ref
+    .directKinematics(design, limits, t)
+    .map((x) => [x.orientation.yaw, x.orientation.pitch, x.orientation.roll].map(deg));
+  const ypr = solutions.find((y) => y.every((v, k) => v === s.ypr[k]));
+  assert.ok(ypr, `${s.ypr} is none of the direct solutions ${JSON.stringify(solutions)}`);
+  const o = { yaw: rad(ypr[0]), pitch: rad(ypr[1]), roll: rad(ypr[2]) };
+  const j = ref.jacobians(design, limits, o, t);
+  const tt = ref.yprToTiltTorsion(design, o);
+  return {
+    ypr,
+    tt: [tt.azimuth, tt.tilt, tt.torsion].map(deg),
+    detA: j.detA,
+    detB: j.detB,
+    cond: [j.condA, j.condB, j.condJInv].map((x) => x ?? Number.POSITIVE_INFINITY),
+    broken: ref.checkPose(design, limits, o, t).violations.join(","),
+  };
+}
+
+test("Play makes no object-API kinematics call per frame, and shows the object API's numbers", async () => {
+  const { page, problems, context } = await openCounted();
+  assert.equal(await page.getAttribute("#play", "aria-pressed"), "true");
+  await page.waitForTimeout(500);
+  const before = await calls(page);
+  const frames = await page.evaluate(
+    () =>
+      new Promise((ok) => {
+        let n = 0;
+        const step = () => (++n < 40 ? requestAnimationFrame(step) : ok(n));
+        requestAnimationFrame(step);
+      }),
+  );
+  const d = delta(before, await calls(page));
+  console.log(`# Play, ${frames} frames: wasm calls ${JSON.stringify(d)}`);
+  assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
+  // Each frame: the tilt-and-torsion path point, the inverse kinematics, one check, one
+  // geometry and one readouts call, all flat.
+  for (const m of [
+    "tiltTorsionToYprInto",
+    "inverseKinematicsInto",
+    "checkPoseFlat",
+    "poseGeometryInto",
+    "poseReadoutsInto",
+  ]) {
+    assert.ok(d[`Design.${m}`] >= frames / 2, `${m}: ${d[`Design.${m}`]} in ${frames} frames`);
+  }
+  // What five frames of the animation show is what the object API computes for them.
+  for (let k = 0; k < 5; k++) {
+    const s = await shown(page);
+    const want = await expected(s, { fromTt: true });
+    for (const key of Object.keys(want)) assert.deepEqual(s[key], want[key], `frame ${k}: ${key}`);
+    assert.deepEqual(s.pose.theta, want.theta);
+    await page.waitForTimeout(120);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("dragging a pose slider makes no object-API kinematics call per input", async () => {
+  const { page, problems, context } = await openCounted();
+  await pause(page);
+  for (const [drive, slider, fromTt] of [
+    ["ypr", "pitch", false],
+    ["tt", "tilt", true],
+    ["joints", "theta1", false],
+  ]) {
+    await page.check(`input[name="drive"][value="${drive}"]`);
+    const inputs = await page.evaluate((id) => {
+      const range = document.getElementById(`${id}-range`);
+      let n = 0;
+      range.addEventListener("input", () => n++);
+      globalThis.__inputs = () => n;
+      return n;
+    }, slider);
+    const box = await page.locator(`#${slider}-range`).boundingBox();
+    const y = box.y + box.height / 2;
+    const before = await calls(page);
+    await page.mouse.move(box.x + box.width * 0.5, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; i++) await page.mouse.move(box.x + box.width * (0.5 + i / 60), y);
+    await page.mouse.up();
+    const n = (await page.evaluate(() => globalThis.__inputs())) - inputs;
+    const d = delta(before, await calls(page));
+    console.log(`# ${drive} drive, ${n} slider inputs: wasm calls ${JSON.stringify(d)}`);
+    assert.ok(n >= 6, `only ${n} input events`);
+    // The joints drive still picks its direct solution with the object API's nearestDirect
+    // (the binding has no flat form of it): one call per input, and nothing else.
+    const allowed = drive === "joints" ? ["Design.nearestDirect"] : [];
+    assert.deepEqual(
+      objectCalls(d).filter((k) => !allowed.includes(k)),
+      [],
+      JSON.stringify(d),
+    );
+    const solver = drive === "joints" ? "directKinematicsInto" : "inverseKinematicsInto";
+    assert.ok(d[`Design.${solver}`] >= n, JSON.stringify(d));
+    const s = await shown(page);
+    const want = await (drive === "joints" ? expectedJoints(s) : expected(s, { fromTt }));
+    for (const key of Object.keys(want)) assert.deepEqual(s[key], want[key], `${drive}: ${key}`);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("dragging a limits slider: the pose follows through the flat path", async () => {
+  const { page, problems, context } = await openCounted("?play=0&tab=design");
+  const s = page
+    .locator(".lil-gui .lil-controller", {
+      has: page.locator(".lil-name", { hasText: "cone half-angle" }),
+    })
+    .locator(".lil-slider");
+  await s.scrollIntoViewIfNeeded();
+  const box = await s.boundingBox();
+  const y = box.y + box.height / 2;
+  const before = await calls(page);
+  await page.mouse.move(box.x + box.width * 0.6, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + box.width * (0.6 - i / 50), y);
+  await page.mouse.up();
+  const d = delta(before, await calls(page));
+  console.log(`# cone half-angle dragged (10 moves): wasm calls ${JSON.stringify(d)}`);
+  // Each input validates the limits once (the object API: that is the check of the input),
+  // then the pose is redrawn on the flat path.
+  const inputs = d["Design.validateLimits"];
+  assert.ok(inputs >= 5, JSON.stringify(d));
+  assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
+  assert.ok(d["Design.inverseKinematicsInto"] >= inputs, JSON.stringify(d));
+  assert.ok(d["Design.poseReadoutsInto"] >= inputs, JSON.stringify(d));
+  for (const k of ["wasm.defaultLimits", "wasm.paperPrototypeLimits", "wasm.limitsToArray"])
+    assert.equal(d[k] ?? 0, 0, `${k}: ${JSON.stringify(d)}`);
+  // The readouts are the object API's at the new limits (the cone half-angle shown in the panel).
+  const ref = await reference();
+  const coneDeg = Number(
+    await page
+      .locator(".lil-gui .lil-controller", {
+        has: page.locator(".lil-name", { hasText: "cone half-angle" }),
+      })
+      .locator("input")
+      .first()
+      .inputValue(),
+  );
+  const shownPose = await shown(page);
+  const design = ref.presetDesign("parallel-actuators");
+  const limits = { ...ref.defaultLimits(), coneLimit: coneDeg * (Math.PI / 180) };
+  const rad = (x) => x * (Math.PI / 180);
+  const o = {
+    yaw: rad(shownPose.ypr[0]),
+    pitch: rad(shownPose.ypr[1]),
+    roll: rad(shownPose.ypr[2]),
+  };
+  const broken = ref.checkPose(design, limits, o, shownPose.theta.map(rad)).violations.join(",");
+  assert.equal(shownPose.broken, broken);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

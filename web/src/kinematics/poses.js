@@ -3,19 +3,14 @@
 // inverse and direct kinematics (Figs. 13–14), Jacobians (Eqs. 7–9), pose checks (Figs. 15–17),
 // the geometry to draw, and which solution follows a path. Angles in degrees; the core's
 // arrays as the core returns them (three-adapters.js turns them into three.js objects).
+// Inverse and direct kinematics, the check, the geometry, the readouts and the tilt-and-torsion
+// drive go through the handle's flat path (flat.js: reused Float64Arrays, no serde objects), so
+// a frame of Play or of a dragged slider makes no object call; `jacobians` (the matrices), the
+// home orientation, the limits' validation and the nearest-solution choice (no flat form in the
+// binding) stay on the object API.
 
-import {
-  limitsFromUi,
-  limitsToUi,
-  loadWasm,
-  ttDeg,
-  ttRad,
-  vec3Deg,
-  vec3Rad,
-  wasm,
-  yprDeg,
-  yprRad,
-} from "./wasm.js";
+import { FlatPose } from "./flat.js";
+import { limitsFromUi, limitsToUi, loadWasm, vec3Rad, wasm, yprDeg, yprRad } from "./wasm.js";
 import { LIVE_SLICE_OPTIONS, singularLoci, slice, torsionMap, WorkspaceJob } from "./workspace.js";
 
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
@@ -59,10 +54,17 @@ export class Kinematics {
     this.presetNames = Array.from(wasm.presetNames());
     /** @type {ConstraintName[]} */
     this.constraintNames = Array.from(wasm.constraintNames());
+    /** The named limit sets, read once (the design panel compares with them on every input). */
+    this.presetLimits = {
+      default: wasm.defaultLimits(),
+      "paper-prototype": wasm.paperPrototypeLimits(),
+    };
     /** @type {Limits} */
-    this.limits = wasm.defaultLimits();
+    this.coreLimits = this.presetLimits.default;
     /** @type {import("vertebra-wasm").Design | undefined} */
     this.handle = undefined;
+    /** The handle's per-frame buffers (flat.js). @type {FlatPose | undefined} */
+    this.flat = undefined;
     /** @type {DesignSpec} */
     this.design = undefined;
     /** @type {string} */
@@ -85,6 +87,8 @@ export class Kinematics {
     this.handle?.free();
     // A validated design held by the wasm side: each call skips re-validation.
     this.handle = handle;
+    this.flat = new FlatPose(handle, this.constraintNames);
+    this.flat.setLimits(this.coreLimits);
     this.design = handle.spec();
     this.presetName = name;
   }
@@ -95,12 +99,23 @@ export class Kinematics {
     this.limits = this.handle.validateLimits(limitsFromUi(ui));
   }
 
+  /** The current limits (the core's, complete and validated). */
+  get limits() {
+    return this.coreLimits;
+  }
+
+  /** Sets limits already validated by the core; the flat path's buffer follows. @param {Limits} limits */
+  set limits(limits) {
+    this.coreLimits = limits;
+    this.flat?.setLimits(limits);
+  }
+
   limitsUi() {
     return limitsToUi(this.limits);
   }
 
   defaultLimitsUi() {
-    return limitsToUi(wasm.defaultLimits());
+    return limitsToUi(this.presetLimits.default);
   }
 
   /** This vertebra as a MuJoCo model (MJCF text, issue 15); `note` goes in its leading comment. @param {string} note */
@@ -111,9 +126,7 @@ export class Kinematics {
   /** The limits of a named preset ("default" or "paper-prototype", the CLI's `--limits`). @param {string} name */
   limitsPresetUi(name) {
     if (!LIMITS_PRESETS.includes(name)) throw new Error(`limits: unknown preset ${name}`);
-    return limitsToUi(
-      name === "paper-prototype" ? wasm.paperPrototypeLimits() : wasm.defaultLimits(),
-    );
+    return limitsToUi(this.presetLimits[name]);
   }
 
   /** The preset the current limits are exactly, or "custom". */
@@ -134,12 +147,14 @@ export class Kinematics {
 
   /** @param {YawPitchRoll} ypr degrees @returns {TiltTorsion} degrees */
   yprToTt(ypr) {
-    return ttDeg(this.handle.yprToTiltTorsion(yprRad(ypr)));
+    // The readouts' tilt-and-torsion (flat path; the joints do not enter it).
+    this.flat.setPose(ypr, [0, 0, 0]);
+    return this.flat.readouts().tt;
   }
 
   /** @param {TiltTorsion} tt degrees @returns {YawPitchRoll} degrees */
   ttToYpr(tt) {
-    return yprDeg(this.handle.tiltTorsionToYpr(ttRad(tt)));
+    return this.flat.ttToYpr(tt);
   }
 
   /**
@@ -148,9 +163,7 @@ export class Kinematics {
    * @returns {InverseSolution[]}
    */
   inverse(ypr) {
-    return this.handle
-      .inverseKinematics(this.limits, yprRad(ypr))
-      .map((s) => ({ ...s, theta: vec3Deg(s.theta) }));
+    return this.flat.inverse(ypr);
   }
 
   /**
@@ -159,9 +172,7 @@ export class Kinematics {
    * @returns {DirectSolution[]}
    */
   direct(theta) {
-    return this.handle
-      .directKinematics(this.limits, vec3Rad(theta))
-      .map((s) => ({ ...s, orientation: yprDeg(s.orientation) }));
+    return this.flat.direct(theta);
   }
 
   /**
@@ -188,7 +199,31 @@ export class Kinematics {
    * @returns {PoseCheck}
    */
   checkPose(ypr, theta) {
-    return this.handle.checkPose(this.limits, yprRad(ypr), vec3Rad(theta));
+    this.flat.setPose(ypr, theta);
+    return this.flat.check();
+  }
+
+  /**
+   * The readouts of a pose: its tilt-and-torsion (degrees) and the Jacobians' measures (det A,
+   * det B, the condition numbers, Infinity at a singularity, and the singular flag), without
+   * the matrices (`jacobians` has them).
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   * @returns {import("./flat.js").Readouts}
+   */
+  readouts(ypr, theta) {
+    this.flat.setPose(ypr, theta);
+    return this.flat.readouts();
+  }
+
+  /**
+   * One frame of a pose: its check, readouts and geometry in one pass (the per-frame call of
+   * the pose controller). The geometry's arrays are reused: they hold until the next call.
+   * @param {YawPitchRoll} ypr degrees
+   * @param {Vec3} theta degrees
+   */
+  poseFrame(ypr, theta) {
+    return this.flat.frame(ypr, theta);
   }
 
   /**
@@ -199,11 +234,8 @@ export class Kinematics {
    * @returns {PoseGeometry}
    */
   geometry(ypr, theta) {
-    const g = this.handle.poseGeometry(yprRad(ypr), vec3Rad(theta));
-    if (this.limits.kneeConeRotation) {
-      g.kneeConeAxes = wasm.kneeConeAxes(this.design, this.limits, yprRad(ypr), vec3Rad(theta));
-    }
-    return g;
+    this.flat.setPose(ypr, theta);
+    return this.flat.geometry();
   }
 
   /**

@@ -4,7 +4,7 @@
 // frame (z up, O at the wrist centre); the three.js side (three-adapters.js, beside scene.js)
 // takes the core's arrays as they are.
 
-import init, * as wasm from "vertebra-wasm";
+import init, * as wasmModule from "vertebra-wasm";
 
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
 /** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
@@ -38,15 +38,61 @@ import init, * as wasm from "vertebra-wasm";
  * }} GaitUi
  */
 
-export { wasm };
+/** The package's exports (a plain object, so the call-counting test hook can wrap them). */
+export const wasm = { ...wasmModule };
 
 /** @type {Promise<unknown> | null} */
 let ready = null;
 
 /** Loads and instantiates the wasm module once. */
 export function loadWasm() {
-  ready ??= init();
+  ready ??= init().then((module) => {
+    const scope = /** @type {any} */ (globalThis);
+    if (scope.__vertebraCountCalls === true) scope.__vertebraCalls = countCalls();
+    return module;
+  });
   return ready;
+}
+
+/**
+ * Test hook (set `globalThis.__vertebraCountCalls = true` before the page loads, as the browser
+ * tests' init script does): counts every call of the package's free functions (`wasm.name`) and
+ * of the `Design` and `Eel` handles' methods (`Design.name`) by name, so a test can see which
+ * wasm calls a frame makes (the flat ones, not the object API).
+ * @returns {Record<string, number>}
+ */
+function countCalls() {
+  /** @type {Record<string, number>} */
+  const calls = {};
+  const table = /** @type {Record<string, unknown>} */ (wasm);
+  for (const [key, f] of /** @type {[string, any][]} */ (Object.entries(wasmModule))) {
+    // Functions only: the classes (a prototype with free) are counted method by method below.
+    if (typeof f !== "function" || key === "default" || f.prototype?.free) continue;
+    const label = `wasm.${key}`;
+    calls[label] = 0;
+    table[key] = (...args) => {
+      calls[label]++;
+      return f(...args);
+    };
+  }
+  for (const [name, cls] of [
+    ["Design", wasm.Design],
+    ["Eel", wasm.Eel],
+  ]) {
+    const proto = /** @type {any} */ (cls).prototype;
+    for (const key of Object.getOwnPropertyNames(proto)) {
+      const d = Object.getOwnPropertyDescriptor(proto, key);
+      if (key === "constructor" || key === "free" || typeof d?.value !== "function") continue;
+      const method = d.value;
+      const label = `${name}.${key}`;
+      calls[label] = 0;
+      proto[key] = function (...args) {
+        calls[label]++;
+        return method.apply(this, args);
+      };
+    }
+  }
+  return calls;
 }
 
 const DEG = Math.PI / 180;
