@@ -3,7 +3,7 @@
 //! `Design` handle ([`super::handle`]), which re-validate the spec on every call.
 
 use super::handle::DesignHandle;
-use super::types::{self, Quaternion};
+use super::types::Quaternion;
 use super::{parse, to_js};
 use vertebra::from_quaternion;
 use vertebra::{Constraint, Design, Preset, YawPitchRoll};
@@ -21,7 +21,7 @@ pub fn preset_design(
     #[wasm_bindgen(unchecked_param_type = "PresetName")] name: JsValue,
 ) -> Result<JsValue, JsError> {
     let p: Preset = parse(&name, "name")?;
-    to_js(&types::DesignSpec::from(Design::preset(p).spec()))
+    to_js(&Design::preset(p).spec())
 }
 
 /// The default mechanical limits (45° cones, 0.2 base clearance, 0.1 rod clearance, 0.05

@@ -7,7 +7,6 @@
 //! bounds stay as the per-step cap of the stepped `Workspace` (a step never runs unbounded, as
 //! the issue asks) and as a memory guard.
 
-use super::workspace_types::WorkspaceOptions as JsOptions;
 use std::f64::consts::PI;
 use vertebra::workspace as ws;
 use wasm_bindgen::JsError;
@@ -52,27 +51,18 @@ pub fn max_slices(o: &ws::WorkspaceOptions) -> f64 {
 }
 
 /// The field to blame: the first of `candidates` the caller gave, else the first.
-fn blame(given: &JsOptions, candidates: &[&'static str]) -> &'static str {
-    let is_given = |f: &str| match f {
-        "rays" => given.rays.is_some(),
-        "tolerance" => given.tolerance.is_some(),
-        "starScanStep" => given.star_scan_step.is_some(),
-        "starScanExtent" => given.star_scan_extent.is_some(),
-        "torsionStep" => given.torsion_step.is_some(),
-        "maxTorsion" => given.max_torsion.is_some(),
-        _ => false,
-    };
+fn blame(given: &[String], candidates: &[&'static str]) -> &'static str {
     candidates
         .iter()
         .copied()
-        .find(|f| is_given(f))
+        .find(|f| given.iter().any(|g| g == f))
         .unwrap_or(candidates[0])
 }
 
 /// Refuses options whose one slice could exceed [`MAX_STEP_CHECKS`] (naming the given field
 /// that drives the cost), and, when `sweep`, whose whole sweep could store more than
 /// [`MAX_POINTS`] points.
-pub fn check(o: &ws::WorkspaceOptions, given: &JsOptions, sweep: bool) -> Result<(), JsError> {
+pub fn check(o: &ws::WorkspaceOptions, given: &[String], sweep: bool) -> Result<(), JsError> {
     let per_slice = slice_checks(o);
     if per_slice > MAX_STEP_CHECKS {
         let scan = scan_checks(o);
@@ -100,7 +90,7 @@ pub fn check(o: &ws::WorkspaceOptions, given: &JsOptions, sweep: bool) -> Result
 /// Refuses to run the rest of a sweep in one call when it could exceed [`MAX_SWEEP_CHECKS`].
 pub fn check_sweep(
     o: &ws::WorkspaceOptions,
-    given: &JsOptions,
+    given: &[String],
     slices_left: f64,
 ) -> Result<(), JsError> {
     let per_slice = slice_checks(o);

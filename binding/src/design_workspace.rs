@@ -3,12 +3,17 @@
 //! free functions taking a `DesignSpec` as one-liners over them.
 
 use super::handle::DesignHandle;
-use super::loci::SingularLociData;
-use super::workspace::{options_or_default, pair, WithinArg, WorkspaceHandle};
-use super::workspace_types::{MapOptions, SliceData, TorsionMapData, WorkspaceOptions};
-use super::{budget, core_error, number, to_js};
+use super::workspace::{workspace_options, WithinArg, WorkspaceHandle};
+use super::workspace_types::{SliceData, TorsionMapData};
+use super::{budget, core_error, finite_array, number, parse_or_default, to_js};
 use vertebra::workspace as ws;
 use wasm_bindgen::prelude::*;
+
+/// The `options` of a map (`undefined` or `null`: every default), validated.
+fn map_options(value: &JsValue) -> Result<ws::MapOptions, JsError> {
+    let (o, _) = parse_or_default::<ws::MapOptions>(value, "options")?;
+    o.validate().map_err(|e| core_error(e, "options"))
+}
 
 #[wasm_bindgen(js_class = Design)]
 impl DesignHandle {
@@ -23,9 +28,8 @@ impl DesignHandle {
     ) -> Result<JsValue, JsError> {
         let l = super::limits(&limits)?;
         let torsion = number(&torsion, "torsion")?;
-        let center = pair(&center, "center")?;
-        let given = options_or_default::<WorkspaceOptions>(&options)?;
-        let o = given.to_core()?;
+        let center = finite_array::<2>(&center, "center")?;
+        let (o, given) = workspace_options(&options)?;
         budget::check(&o, &given, false)?;
         let slice = ws::compute_slice(&self.design, &l, torsion, center, &o).map_err(|e| {
             let field = e.field().to_string();
@@ -47,14 +51,14 @@ impl DesignHandle {
     ) -> Result<JsValue, JsError> {
         let l = super::limits(&limits)?;
         let torsion = number(&torsion, "torsion")?;
-        let o = options_or_default::<MapOptions>(&options)?.to_core()?;
+        let o = map_options(&options)?;
         let map =
             ws::torsion_map(&self.design, &l, torsion, &o).map_err(|e| core_error(e, "options"))?;
         to_js(&TorsionMapData::from(&map))
     }
 
     /// See `singularLoci`.
-    #[wasm_bindgen(js_name = singularLoci, unchecked_return_type = "SingularLociData")]
+    #[wasm_bindgen(js_name = singularLoci, unchecked_return_type = "SingularLoci")]
     pub fn singular_loci(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
@@ -63,15 +67,10 @@ impl DesignHandle {
     ) -> Result<JsValue, JsError> {
         let l = super::limits(&limits)?;
         let torsion = number(&torsion, "torsion")?;
-        let o = options_or_default::<MapOptions>(&options)?.to_core()?;
+        let o = map_options(&options)?;
         let loci = ws::singular_loci(&self.design, &l, torsion, &o)
             .map_err(|e| core_error(e, "options"))?;
-        to_js(&SingularLociData {
-            torsion: loci.torsion,
-            det_a: loci.det_a,
-            det_b: loci.det_b,
-            cos_pitch: loci.cos_pitch,
-        })
+        to_js(&loci)
     }
 
     /// See `kneeConeAxes`.
@@ -139,7 +138,7 @@ pub fn torsion_map(
 
 /// det A = 0 and det B = 0 in the plane `torsion` over the grid `options` (as `torsionMap`'s),
 /// each grid-edge crossing refined by bisection (the paper's Figs. 7 and 8).
-#[wasm_bindgen(js_name = singularLoci, unchecked_return_type = "SingularLociData")]
+#[wasm_bindgen(js_name = singularLoci, unchecked_return_type = "SingularLoci")]
 pub fn singular_loci(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,

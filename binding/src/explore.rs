@@ -5,32 +5,15 @@
 //! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
 
 use super::handle::DesignHandle;
-use super::types::DesignSpec;
-use super::{core_error, number, parse, to_js};
+use super::{core_error, number, parse, parse_or_default, to_js};
 use serde::Serialize;
 use vertebra::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
-use vertebra::Limits;
 use wasm_bindgen::prelude::*;
-
-#[wasm_bindgen(typescript_custom_section)]
-const EXPLORE_TS: &str = r#"
-/** How each design of an exploration is measured (missing fields: the defaults). */
-export interface ExploreOptions { workspace?: WorkspaceOptions; radialSamples?: number; parallel?: boolean; maxWork?: number }
-/** `steps` values of `param` from `from` to `to` (angles in radians). */
-export interface SweepSpec { param: string; from: number; to: number; steps: number }
-/** The parameters searched within their bounds and the metric maximised. */
-export interface OptimizeSpec { bounds: { param: string; min: number; max: number }[]; goal: string; starts?: number; maxEvaluations?: number; tolerance?: number }
-/** What `optimizeDesign` found: the bounded parameters' values, the goal there, the design. */
-export interface OptimizeResult {
-  values: number[]; metric: number | null; design: DesignSpec | null; limits: Limits | null;
-  metrics: DesignMetrics | null; evaluations: number; iterations: number; stoppedBy: string; method: string;
-}
-"#;
 
 /// The options of an exploration (`undefined` or `null`: the defaults, 90 rays, 2° slices,
 /// 4 samples per ray), validated; errors name `options.<field>`.
 fn options(value: &JsValue) -> Result<ExploreOptions, JsError> {
-    let o: ExploreOptions = super::workspace::options_or_default(value)?;
+    let (o, _) = parse_or_default::<ExploreOptions>(value, "options")?;
     o.validate().map_err(|e| core_error(e, "options"))
 }
 
@@ -91,25 +74,11 @@ pub fn sweep_plan(
     DesignHandle::new(design)?.sweep_plan(limits, spec)
 }
 
-/// One step of a sweep as the page receives it: the design and limits in the shapes the
-/// other exports take.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Point {
-    value: f64,
-    design: Option<DesignSpec>,
-    limits: Option<Limits>,
-    metrics: Option<ex::DesignMetrics>,
-    gap: Option<ex::Gap>,
-}
-
 /// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
 /// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
 /// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
 #[wasm_bindgen(
-    js_name = sweepPoint,
-    unchecked_return_type = "{ value: number; design: DesignSpec | null; limits: Limits | null; metrics: DesignMetrics | null; gap: { field: string; reason: string } | null }"
-)]
+    js_name = sweepPoint, unchecked_return_type = "SweepPoint")]
 pub fn sweep_point(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
@@ -120,28 +89,12 @@ pub fn sweep_point(
     DesignHandle::new(design)?.sweep_point(limits, param, value, options_arg)
 }
 
-/// The search's result as the page receives it (`vertebra::explore::Optimum` with the design and
-/// limits in the shapes the other exports take).
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Found {
-    values: Vec<f64>,
-    metric: Option<f64>,
-    design: Option<DesignSpec>,
-    limits: Option<Limits>,
-    metrics: Option<ex::DesignMetrics>,
-    evaluations: usize,
-    iterations: usize,
-    stopped_by: &'static str,
-    method: String,
-}
-
 /// The design within `spec.bounds` that maximises `spec.goal` (`vertebra::explore::optimize`:
 /// start points, then a compass search; `vertebra optimize`), refused when its
 /// `maxEvaluations` designs could exceed the work budget. `onStep`, when given, is called with
 /// the best point after the start points and after every iteration; returning `false` stops
 /// the search (the result is then `null`), and an error it throws stops it and is rethrown.
-#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimizeResult | null")]
+#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "Optimum | null")]
 pub fn optimize_design(
     #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
@@ -194,9 +147,7 @@ impl DesignHandle {
 
     /// See `sweep_point`.
     #[wasm_bindgen(
-        js_name = sweepPoint,
-        unchecked_return_type = "{ value: number; design: DesignSpec | null; limits: Limits | null; metrics: DesignMetrics | null; gap: { field: string; reason: string } | null }"
-    )]
+        js_name = sweepPoint, unchecked_return_type = "SweepPoint")]
     pub fn sweep_point(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
@@ -210,7 +161,7 @@ impl DesignHandle {
         let v = number(&value, "value")?;
         let o = options(&options_arg)?;
         let point = match ex::candidate(d, &l, &[(p, v)]) {
-            Err(e) => Point {
+            Err(e) => ex::SweepPoint {
                 value: v,
                 design: None,
                 limits: None,
@@ -220,9 +171,9 @@ impl DesignHandle {
                     reason: e.to_string(),
                 }),
             },
-            Ok((d2, l2)) => Point {
+            Ok((d2, l2)) => ex::SweepPoint {
                 value: v,
-                design: Some(d2.spec().into()),
+                design: Some(d2.spec()),
                 limits: Some(l2),
                 metrics: Some(
                     ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?,
@@ -234,7 +185,7 @@ impl DesignHandle {
     }
 
     /// See `optimize_design`.
-    #[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimizeResult | null")]
+    #[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "Optimum | null")]
     pub fn optimize_design(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
@@ -302,19 +253,9 @@ impl DesignHandle {
         if let Some(message) = thrown {
             return Err(JsError::new(&message));
         }
-        let Some(r) = result else {
-            return Ok(JsValue::NULL);
-        };
-        to_js(&Found {
-            values: r.values,
-            metric: r.metric,
-            design: r.design.map(DesignSpec::from),
-            limits: r.limits,
-            metrics: r.metrics,
-            evaluations: r.evaluations,
-            iterations: r.iterations,
-            stopped_by: r.stopped_by,
-            method: r.method,
-        })
+        match result {
+            Some(r) => to_js(&r),
+            None => Ok(JsValue::NULL),
+        }
     }
 }

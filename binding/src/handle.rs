@@ -41,7 +41,7 @@ impl DesignHandle {
     /// The normalised spec.
     #[wasm_bindgen(unchecked_return_type = "DesignSpec")]
     pub fn spec(&self) -> Result<JsValue, JsError> {
-        to_js(&types::DesignSpec::from(self.design.spec()))
+        to_js(&self.design.spec())
     }
 
     /// See `validateLimits` (limits do not depend on the design; here for a handle-only caller).

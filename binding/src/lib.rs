@@ -4,9 +4,10 @@
 //!
 //! Everything crosses as plain JSON-compatible objects (camelCase, no `Map`, no `undefined`,
 //! infinities as `null`): the core's own input and result types, whose TypeScript declarations
-//! the core derives (its feature `ts`), plus the binding-only shapes of the `types` module
-//! (input guards: fixed-length arrays, null-rejecting optionals) and typed-array outputs (bulk
-//! data: workspace boundaries, meshes, maps, swims). The per-frame calls also have flat
+//! the core derives (its feature `ts`), plus what is binding-only: the input guards (every
+//! argument read into bounded plain data, [`read`] and [`plain`], which also reject unknown
+//! keys, nulls, fractional counts and arrays of the wrong length) and typed-array outputs
+//! (bulk data: workspace boundaries, meshes, maps, swims). The per-frame calls also have flat
 //! `Float64Array` forms (the `flat` module). Angles are radians.
 //!
 //! Every argument arrives as a `JsValue` and is checked here, so a wrong type, a missing field,
@@ -19,12 +20,10 @@
 mod api;
 mod budget;
 mod clock;
-mod convert;
 mod design_workspace;
 mod explore;
 mod flat;
 mod handle;
-mod loci;
 mod mjcf;
 mod nearest;
 mod plain;
@@ -39,13 +38,11 @@ pub use design_workspace::*;
 pub use explore::*;
 pub use flat::*;
 pub use handle::DesignHandle;
-pub use loci::*;
 pub use mjcf::*;
 pub use nearest::*;
 pub use swim::*;
 pub use workspace::*;
 
-use plain::Plain;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use vertebra::VertebraError;
@@ -77,16 +74,33 @@ pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
 /// first copied into plain data ([`read`]: bounded, and nothing a getter or Proxy trap throws
 /// reaches Rust), then deserialised from that copy without calling JS again.
 pub(crate) fn parse<T: DeserializeOwned>(value: &JsValue, arg: &str) -> Result<T, JsError> {
-    let plain = read::read(value, arg).map_err(|m| JsError::new(&m))?;
-    from_plain(&plain, arg)
+    Ok(parse_given(value, arg)?.0)
 }
 
-/// Deserialises plain data read from argument `arg`.
-pub(crate) fn from_plain<T: DeserializeOwned>(plain: &Plain, arg: &str) -> Result<T, JsError> {
-    serde_path_to_error::deserialize(plain).map_err(|e| {
+/// [`parse`], with the keys the caller gave (an object's own keys; none for anything else):
+/// messages about a field's cost name only fields the caller set.
+pub(crate) fn parse_given<T: DeserializeOwned>(
+    value: &JsValue,
+    arg: &str,
+) -> Result<(T, Vec<String>), JsError> {
+    let plain = read::read(value, arg).map_err(|m| JsError::new(&m))?;
+    let t = serde_path_to_error::deserialize(&plain).map_err(|e| {
         let path = join(arg, &e.path().to_string());
         JsError::new(&format!("{path}: {}", e.into_inner()))
-    })
+    })?;
+    Ok((t, plain.keys()))
+}
+
+/// Argument `arg` as `T`, where `undefined` or `null` means every default.
+pub(crate) fn parse_or_default<T: DeserializeOwned + Default>(
+    value: &JsValue,
+    arg: &str,
+) -> Result<(T, Vec<String>), JsError> {
+    if value.is_undefined() || value.is_null() {
+        Ok((T::default(), Vec::new()))
+    } else {
+        parse_given(value, arg)
+    }
 }
 
 /// A finite number argument.
@@ -117,10 +131,10 @@ pub fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&format!("result: {e}")))
 }
 
-/// The `design` argument, validated.
+/// The `design` argument (a `DesignSpec`), validated.
 pub(crate) fn design(value: &JsValue) -> Result<vertebra::Design, JsError> {
-    let spec: types::DesignSpec = parse(value, "design")?;
-    vertebra::Design::new(spec.to_core()).map_err(|e| core_error(e, "design"))
+    let spec: vertebra::DesignSpec = parse(value, "design")?;
+    vertebra::Design::new(spec).map_err(|e| core_error(e, "design"))
 }
 
 /// The `limits` argument, validated (missing fields take the defaults).
@@ -137,18 +151,19 @@ pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<vertebra::YawPitchRoll, 
 
 /// The `theta` argument, three finite numbers.
 pub(crate) fn theta(value: &JsValue) -> Result<[f64; 3], JsError> {
-    theta_named(value, "theta")
+    finite_array(value, "theta")
 }
 
-/// Argument `arg`, three finite numbers.
-pub(crate) fn theta_named(value: &JsValue, arg: &str) -> Result<[f64; 3], JsError> {
-    let types::Theta(t) = parse(value, arg)?;
-    for (i, x) in t.iter().enumerate() {
-        if !x.is_finite() {
-            return Err(JsError::new(&format!(
-                "{arg}[{i}]: must be a finite number"
-            )));
-        }
+/// Argument `arg`, an array of `N` finite numbers.
+pub(crate) fn finite_array<const N: usize>(value: &JsValue, arg: &str) -> Result<[f64; N], JsError>
+where
+    [f64; N]: DeserializeOwned,
+{
+    let t: [f64; N] = parse(value, arg)?;
+    match t.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(JsError::new(&format!(
+            "{arg}[{i}]: must be a finite number"
+        ))),
+        None => Ok(t),
     }
-    Ok(t)
 }

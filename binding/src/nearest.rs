@@ -2,7 +2,6 @@
 //! nearest the previous one), the core's `nearest_inverse` / `nearest_direct`, for the lists
 //! `inverseKinematics` and `directKinematics` return.
 
-use super::types::Theta;
 use super::{core_error, parse};
 use vertebra::{DirectSolution, InverseSolution};
 use vertebra::{Violations, YawPitchRoll};
@@ -11,7 +10,7 @@ use wasm_bindgen::prelude::*;
 /// What `nearestInverse` reads of a solution: its joints (other fields are ignored).
 #[derive(serde::Deserialize)]
 struct Joints {
-    theta: Theta,
+    theta: [f64; 3],
 }
 
 /// What `nearestDirect` reads of a solution: its orientation (other fields are ignored).
@@ -36,14 +35,14 @@ pub fn nearest_inverse(
     #[wasm_bindgen(unchecked_param_type = "Theta")] previous: JsValue,
 ) -> Result<JsValue, JsError> {
     let list: Vec<Joints> = parse(&solutions, "solutions")?;
-    let previous = super::theta_named(&previous, "previous")?;
+    let previous = super::finite_array(&previous, "previous")?;
     let mut all = Vec::with_capacity(list.len());
     for (i, s) in list.iter().enumerate() {
-        for (k, x) in s.theta.0.iter().enumerate() {
+        for (k, x) in s.theta.iter().enumerate() {
             finite(format!("solutions[{i}].theta[{k}]"), *x)?;
         }
         all.push(InverseSolution {
-            theta: s.theta.0,
+            theta: s.theta,
             working_mode: [1, 1],
             valid: true,
             violations: Violations::default(),

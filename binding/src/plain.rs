@@ -25,6 +25,14 @@ pub(crate) enum Plain {
 }
 
 impl Plain {
+    /// The keys of an object (none for anything else): which fields the caller gave.
+    pub(crate) fn keys(&self) -> Vec<String> {
+        match self {
+            Plain::Object(o) => o.iter().map(|(k, _)| k.clone()).collect(),
+            _ => Vec::new(),
+        }
+    }
+
     fn unexpected(&self) -> Unexpected<'_> {
         match self {
             Plain::Undefined | Plain::Null => Unexpected::Unit,
@@ -74,7 +82,11 @@ impl de::Error for PlainError {
             Unexpected::Bool(b) => format!("boolean {b}"),
             other => other.to_string(),
         };
-        let exp = exp.to_string().replace("f64", "a number");
+        let exp = match exp.to_string().as_str() {
+            "f64" => "a number".to_string(),
+            "usize" | "u8" | "u16" | "u32" | "u64" => "a whole number".to_string(),
+            other => other.to_string(),
+        };
         PlainError(format!("invalid type: {got}, expected {exp}"))
     }
 }
@@ -128,15 +140,19 @@ impl<'de> MapAccess<'de> for Map<'de> {
     }
 }
 
+// An integer field takes a whole number in `[lo, hi]`; any other number is refused with that
+// reason (what is not a number is refused as the wrong type).
 macro_rules! integer {
-    ($($name:ident => $visit:ident: $t:ty),*) => {$(
+    ($($name:ident => $visit:ident: $t:ty, $lo:expr, $hi:expr);*) => {$(
         fn $name<V: Visitor<'de>>(self, v: V) -> Result<V::Value, PlainError> {
             match *self {
-                Plain::Number(x)
-                    if x.fract() == 0.0 && x >= <$t>::MIN as f64 && x <= <$t>::MAX as f64 =>
-                {
+                Plain::Number(x) if x.fract() == 0.0 && x >= $lo as f64 && x <= $hi as f64 => {
                     v.$visit(x as $t)
                 }
+                Plain::Number(x) => Err(PlainError(format!(
+                    "must be a whole number in [{}, {}], got {x}",
+                    $lo, $hi
+                ))),
                 _ => self.deserialize_any(v),
             }
         }
@@ -196,8 +212,19 @@ impl<'de> Deserializer<'de> for &'de Plain {
         }
     }
 
-    fn deserialize_tuple<V: Visitor<'de>>(self, _len: usize, v: V) -> Result<V::Value, PlainError> {
-        self.deserialize_seq(v)
+    // A fixed-length array (`[f64; 3]`, a `Vec3`): exactly `len` entries (serde would ignore
+    // a surplus).
+    fn deserialize_tuple<V: Visitor<'de>>(self, len: usize, v: V) -> Result<V::Value, PlainError> {
+        match self {
+            Plain::Array(a) if a.len() < len => Err(de::Error::invalid_length(
+                a.len(),
+                &format!("an array of {len} entries").as_str(),
+            )),
+            Plain::Array(a) if a.len() > len => {
+                Err(PlainError(format!("needs {len} entries, got {}", a.len())))
+            }
+            _ => self.deserialize_seq(v),
+        }
     }
 
     fn deserialize_enum<V: Visitor<'de>>(
@@ -212,15 +239,16 @@ impl<'de> Deserializer<'de> for &'de Plain {
         }
     }
 
+    // usize fields are read as u64: bounded by usize (32 bits on wasm32).
     integer!(
-        deserialize_u8 => visit_u8: u8,
-        deserialize_u16 => visit_u16: u16,
-        deserialize_u32 => visit_u32: u32,
-        deserialize_u64 => visit_u64: u64,
-        deserialize_i8 => visit_i8: i8,
-        deserialize_i16 => visit_i16: i16,
-        deserialize_i32 => visit_i32: i32,
-        deserialize_i64 => visit_i64: i64
+        deserialize_u8 => visit_u8: u8, 0, u8::MAX;
+        deserialize_u16 => visit_u16: u16, 0, u16::MAX;
+        deserialize_u32 => visit_u32: u32, 0, u32::MAX;
+        deserialize_u64 => visit_u64: u64, 0, usize::MAX;
+        deserialize_i8 => visit_i8: i8, i8::MIN, i8::MAX;
+        deserialize_i16 => visit_i16: i16, i16::MIN, i16::MAX;
+        deserialize_i32 => visit_i32: i32, i32::MIN, i32::MAX;
+        deserialize_i64 => visit_i64: i64, i64::MIN, i64::MAX
     );
 
     serde::forward_to_deserialize_any! {

@@ -4,29 +4,32 @@
 //! `Design` methods ([`super::design_workspace`]).
 
 use super::plain::Plain;
-use super::workspace_types::{MeshData, SliceData, WorkspaceData, WorkspaceOptions};
-use super::{budget, core_error, number, parse, to_js};
-use js_sys::Float64Array;
+use super::workspace_types::{JointSpace, MeshData, SliceData, Surface, WorkspaceData};
+use super::{budget, core_error, number, parse, parse_or_default, to_js};
 use std::cell::{RefCell, RefMut};
 use vertebra::workspace::{self as ws, WorkspaceBuilder};
 use wasm_bindgen::prelude::*;
 
-/// `options`, where `undefined` or `null` means every default.
-pub(super) fn options_or_default<T: serde::de::DeserializeOwned + Default>(
+/// The `options` of a workspace job (`undefined` or `null`: every default), validated, with
+/// the keys the caller gave (the budget's messages name only those). An absent `starScanStep`
+/// follows a coarse tolerance (it may not be finer), so that `{tolerance: 0.1}` alone is
+/// accepted and an error names only fields given.
+pub(crate) fn workspace_options(
     value: &JsValue,
-) -> Result<T, JsError> {
-    if value.is_undefined() || value.is_null() {
-        Ok(T::default())
-    } else {
-        parse(value, "options")
+) -> Result<(ws::WorkspaceOptions, Vec<String>), JsError> {
+    let (mut o, given) = parse_or_default::<ws::WorkspaceOptions>(value, "options")?;
+    if !given.iter().any(|k| k == "starScanStep") {
+        o.star_scan_step = o.star_scan_step.max(o.tolerance).min(1.0);
     }
+    let o = o.validate().map_err(|e| core_error(e, "options"))?;
+    Ok((o, given))
 }
 
 /// The default workspace options: the paper's resolution made finer (1° torsion step, 360
 /// rays, 0.01° tolerance, 2° star-shape scan, torsion up to π).
 #[wasm_bindgen(js_name = defaultWorkspaceOptions, unchecked_return_type = "WorkspaceOptions")]
 pub fn default_workspace_options() -> Result<JsValue, JsError> {
-    to_js(&WorkspaceOptions::from(ws::WorkspaceOptions::default()))
+    to_js(&ws::WorkspaceOptions::default())
 }
 
 /// Errors of calls whose core fields are already argument names (`torsion`, `center[0]`,
@@ -48,20 +51,6 @@ impl WithinArg for vertebra::VertebraError {
     }
 }
 
-pub(crate) fn pair(value: &JsValue, arg: &str) -> Result<[f64; 2], JsError> {
-    #[derive(serde::Deserialize)]
-    struct Pair(#[serde(deserialize_with = "super::types::fixed")] [f64; 2]);
-    let Pair(p) = parse(value, arg)?;
-    for (i, x) in p.iter().enumerate() {
-        if !x.is_finite() {
-            return Err(JsError::new(&format!(
-                "{arg}[{i}]: must be a finite number"
-            )));
-        }
-    }
-    Ok(p)
-}
-
 /// The paper's workspace algorithm one slice at a time: `step()` computes the next slice
 /// (torsion 0, +step, … until the centre is invalid or the torsion limit, then −step, …) and
 /// returns it, `null` when the sweep is over; `progress()` says how far it is; `result()`,
@@ -73,8 +62,8 @@ pub struct WorkspaceHandle {
     state: RefCell<State>,
     pub(crate) max_slices: usize,
     pub(crate) options: ws::WorkspaceOptions,
-    /// The options as given (to name the field the caller set in errors).
-    pub(crate) given: WorkspaceOptions,
+    /// The keys of the options given (to name a field the caller set in errors).
+    pub(crate) given: Vec<String>,
 }
 
 struct State {
@@ -205,9 +194,9 @@ impl WorkspaceHandle {
             .iter()
             .flat_map(|s| std::iter::repeat(s.torsion).take(s.joints.len()))
             .collect();
-        to_js(&super::workspace_types::JointSpace {
-            joints: Float64Array::from(&joints[..]),
-            torsion: Float64Array::from(&torsion[..]),
+        to_js(&JointSpace {
+            joints: joints.into(),
+            torsion: torsion.into(),
             ranges: w.joint_ranges,
             ranges_from_home: w.joint_ranges_from_home,
             home_joints: w.home_joints,
@@ -273,8 +262,7 @@ impl WorkspaceHandle {
         options: &JsValue,
     ) -> Result<WorkspaceHandle, JsError> {
         let l = super::limits(limits)?;
-        let given = options_or_default::<WorkspaceOptions>(options)?;
-        let o = given.to_core()?;
+        let (o, given) = workspace_options(options)?;
         budget::check(&o, &given, true)?;
         let b = WorkspaceBuilder::new(d, &l, &o).map_err(|e| core_error(e, "options"))?;
         Ok(WorkspaceHandle {
@@ -315,12 +303,12 @@ impl WorkspaceHandle {
 
     fn surface(&self, surface: &JsValue) -> Result<ws::Mesh, JsError> {
         // The argument is read before the state is borrowed.
-        let s: super::workspace_types::Surface = parse(surface, "surface")?;
+        let s: Surface = parse(surface, "surface")?;
         let mut state = self.state()?;
         let w = self.finish(&mut state)?;
         Ok(match s {
-            super::workspace_types::Surface::Workspace => ws::workspace_surface(w),
-            super::workspace_types::Surface::Joints => ws::joint_surface(w),
+            Surface::Workspace => ws::workspace_surface(w),
+            Surface::Joints => ws::joint_surface(w),
         })
     }
 }

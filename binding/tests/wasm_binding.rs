@@ -5,7 +5,7 @@
 
 use serde_json::{json, Value};
 use vertebra::{Constraint, Design, Limits, Preset, TiltTorsion, YawPitchRoll};
-use vertebra_wasm::{self as wasm, types};
+use vertebra_wasm as wasm;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -106,7 +106,7 @@ fn js_types_serialise_like_the_core_types() {
         let d = Design::preset(p);
         same(
             serde_json::to_value(d.spec()).unwrap(),
-            serde_json::to_value(types::DesignSpec::from(d.spec())).unwrap(),
+            rs(wasm::to_js(&d.spec()).map_err(JsValue::from).unwrap()),
             "DesignSpec",
         );
         let name: Preset = serde_json::from_value(json!(p.name())).unwrap();

@@ -7,7 +7,7 @@ use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
 use serde_json::{json, Value};
 use vertebra::workspace::{self as ws, WorkspaceOptions};
 use vertebra::{Design, Limits};
-use vertebra_wasm::{self as wasm, types::Fields, workspace_types as wt};
+use vertebra_wasm as wasm;
 use wasm_bindgen::{JsCast, JsError, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -222,62 +222,9 @@ fn a_torsion_map_crosses_as_the_cores_numbers() {
 }
 
 #[test]
-fn option_types_track_the_core() {
-    let keys = |v: Value| {
-        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
-        k.sort();
-        k
-    };
-    let sorted = |f: &[&str]| {
-        let mut k: Vec<String> = f.iter().map(|s| s.to_string()).collect();
-        k.sort();
-        k
-    };
-    // Same keys, same numbers (`rays` is an integer in the core, a number on the JS side).
-    let same_numbers = |a: Value, b: Value| {
-        assert_eq!(keys(a.clone()), keys(b.clone()));
-        for (k, x) in a.as_object().unwrap() {
-            assert_eq!(x.as_f64(), b[k].as_f64(), "{k}");
-        }
-    };
+fn the_option_defaults_are_the_core_s() {
+    // The option types are the core's own: the defaults the JS side reports are the core's.
     let core = WorkspaceOptions::default();
-    same_numbers(
-        serde_json::to_value(core).unwrap(),
-        serde_json::to_value(wt::WorkspaceOptions::from(core)).unwrap(),
-    );
-    assert_eq!(
-        keys(serde_json::to_value(core).unwrap()),
-        sorted(wt::WorkspaceOptions::FIELDS)
-    );
-    let map = ws::MapOptions::default();
-    assert_eq!(
-        keys(serde_json::to_value(map).unwrap()),
-        sorted(wt::MapOptions::FIELDS)
-    );
-    use vertebra_wasm::types;
-    let d = Design::default();
-    assert_eq!(
-        keys(serde_json::to_value(d.spec()).unwrap()),
-        sorted(types::DesignSpec::FIELDS)
-    );
-    assert_eq!(
-        keys(serde_json::to_value(d.spec().legs[0]).unwrap()),
-        sorted(types::RusLeg::FIELDS)
-    );
-    assert_eq!(
-        keys(serde_json::to_value(Limits::default()).unwrap()),
-        sorted(<Limits as types::Fields>::FIELDS)
-    );
-    assert_eq!(
-        keys(serde_json::to_value(d.home()).unwrap()),
-        sorted(<vertebra::YawPitchRoll as types::Fields>::FIELDS)
-    );
-    let tt = vertebra::TiltTorsion::new(0.0, 0.0, 0.0);
-    assert_eq!(
-        keys(serde_json::to_value(tt).unwrap()),
-        sorted(<vertebra::TiltTorsion as types::Fields>::FIELDS)
-    );
-    // The defaults the JS side reports are the core's.
     let defaults: Value =
         serde_wasm_bindgen::from_value(ok(wasm::default_workspace_options())).unwrap();
     // Compared as numbers: JS has one number type, so 1e8 comes back as an integer.

@@ -19,7 +19,7 @@ fn main() {
             r.max_tail_amplitude.map(f64::to_degrees),
             r.paper_envelope.fits,
             100.0 * r.paper_envelope.valid_fraction,
-            r.paper_envelope.first_invalid.map(|(b, v)| (b.map(f64::to_degrees), v.names()))
+            r.paper_envelope.first_invalid.map(|f| (f.bend.map(f64::to_degrees), f.violations.names()))
         );
         for v in &r.vertebrae {
             println!(

@@ -20,12 +20,15 @@ use std::f64::consts::FRAC_PI_4;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct DesignSpec {
     /// Legs 1 and 2.
+    #[cfg_attr(feature = "ts", tsify(type = "[RusLeg, RusLeg]"))]
     pub legs: [RusLeg; 2],
     /// The home orientation (T&T angles are measured from it); yaw = π/4, pitch = roll = 0 when
     /// absent.
     #[cfg_attr(feature = "serde", serde(default = "default_home"))]
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub home: YawPitchRoll,
 }
 

@@ -28,18 +28,22 @@ pub const UNIT_TOLERANCE: f64 = 1e-4;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct RusLeg {
     /// A_i, the actuated joint's centre, fixed frame.
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
     pub pivot: Vec3,
     /// i_i, unit axis of the actuated joint.
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
     pub axis: Vec3,
     /// u_i, unit crank direction at θ_i = 0, perpendicular to `axis`.
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
     pub crank: Vec3,
-    /// L_i = |A_i B_i|.
+    /// L_i = |A_i B_i| > 0.
     pub crank_length: f64,
-    /// ρ_i = |B_i C_i|.
+    /// ρ_i = |B_i C_i| > 0.
     pub rod_length: f64,
-    /// p_i = |O C_i|.
+    /// p_i = |O C_i| > 0.
     pub platform_radius: f64,
 }
 

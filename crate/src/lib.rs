@@ -56,6 +56,10 @@ pub mod mjcf;
 pub mod swim;
 pub mod workspace;
 
+// The TypeScript aliases the derived declarations name (`Vec3`, `Mat3`, `Theta`, ...).
+#[cfg(feature = "ts")]
+mod ts;
+
 pub use constraints::{check_pose, Evaluation, HomeEvaluation, PoseChecker, WORKING_MODE_EPS};
 pub use design::{Design, DesignSpec};
 pub use error::VertebraError;

@@ -99,7 +99,10 @@ fn envelope_figures_per_design() {
             e.scale
         );
         // What binds: leg 2's knee clearance at the (−, −, −) corner of the scaled box.
-        let (bend, broken) = e
+        let vertebra::swim::EnvelopeFailure {
+            bend,
+            violations: broken,
+        } = e
             .binding
             .expect("a binding constraint when it does not fit");
         assert_eq!(broken.first(), Some(Constraint::BaseB2), "{name}");

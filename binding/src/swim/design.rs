@@ -1,10 +1,9 @@
 //! The `Design` handle's eel operations: swims, frames and `Eel` handles of this design (the
 //! free functions `swim` and `swimFrame` are one-liners over them).
 
-use super::{body, gait, options, triples, EelHandle, FeasibilityReport, SwimData};
+use super::{body, gait, options, triples, EelHandle, SwimData};
 use crate::handle::DesignHandle;
 use crate::{limits, to_js};
-use js_sys::{Float64Array, Uint16Array, Uint8Array};
 use vertebra::swim::{self as core, VertebraSample};
 use wasm_bindgen::prelude::*;
 
@@ -26,25 +25,23 @@ impl DesignHandle {
         let run =
             core::swim(&self.design, &l, &g, &b, &o).map_err(|e| JsError::new(&e.to_string()))?;
         let all = || run.samples.iter().flatten();
-        let column = |f: fn(&VertebraSample) -> f64| {
-            Float64Array::from(&all().map(f).collect::<Vec<_>>()[..])
-        };
+        let column = |f: fn(&VertebraSample) -> f64| all().map(f).collect::<Vec<_>>().into();
         let theta: Vec<f64> = all().flat_map(|s| triples(s.theta)).collect();
         let theta_dot: Vec<f64> = all().flat_map(|s| triples(s.theta_dot)).collect();
         let valid: Vec<u8> = all().map(|s| u8::from(s.valid)).collect();
         let bits: Vec<u16> = all().map(|s| s.violations.bits()).collect();
         to_js(&SwimData {
             vertebrae: b.vertebrae,
-            times: Float64Array::from(&run.times[..]),
+            times: run.times[..].into(),
             eel_yaw: column(|s| s.bend.yaw),
             eel_pitch: column(|s| s.bend.pitch),
             eel_roll: column(|s| s.bend.roll),
-            theta: Float64Array::from(&theta[..]),
-            theta_dot: Float64Array::from(&theta_dot[..]),
-            valid: Uint8Array::from(&valid[..]),
-            violations: Uint16Array::from(&bits[..]),
+            theta: theta.into(),
+            theta_dot: theta_dot.into(),
+            valid: valid.into(),
+            violations: bits.into(),
             boundary_distance: column(|s| s.boundary_distance.unwrap_or(f64::NAN)),
-            report: FeasibilityReport::from(&run.report),
+            report: run.report,
         })
     }
 

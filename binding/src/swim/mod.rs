@@ -10,23 +10,10 @@ mod types;
 pub use types::*;
 
 use super::handle::DesignHandle;
-use super::{core_error, design, limits, number, parse, to_js};
-use js_sys::{Float64Array, Uint16Array, Uint8Array};
+use super::{core_error, design, limits, number, parse_or_default, to_js};
 use vertebra::swim as core;
 use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use wasm_bindgen::prelude::*;
-
-/// Argument `arg` as `T`, where `undefined` or `null` means every default.
-fn or_default<T: serde::de::DeserializeOwned + Default>(
-    value: &JsValue,
-    arg: &str,
-) -> Result<T, JsError> {
-    if value.is_undefined() || value.is_null() {
-        Ok(T::default())
-    } else {
-        parse(value, arg)
-    }
-}
 
 /// `x` within `[lo, hi]`, naming `field` otherwise.
 fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
@@ -42,13 +29,13 @@ fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
 // The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
 // physical bounds keep every bend finite, so that the boundary search of `swim` always ends.
 pub(crate) fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
-    core::Gait::from(or_default::<Gait>(value, "gait")?)
-        .validate()
-        .map_err(|e| core_error(e, "gait"))
+    let (g, _) = parse_or_default::<core::Gait>(value, "gait")?;
+    g.validate().map_err(|e| core_error(e, "gait"))
 }
 
 pub(crate) fn body(value: &JsValue) -> Result<core::Body, JsError> {
-    or_default::<Body>(value, "body")?.to_core()
+    let (b, _) = parse_or_default::<core::Body>(value, "body")?;
+    b.validate().map_err(|e| core_error(e, "body"))
 }
 
 /// Largest |t| `swimFrame` accepts, seconds (f·t stays far from overflow).
@@ -64,15 +51,8 @@ pub(crate) fn options(
     g: &core::Gait,
     b: &core::Body,
 ) -> Result<core::SwimOptions, JsError> {
-    let o = or_default::<SwimOptions>(value, "options")?;
-    let d = core::SwimOptions::default();
-    let o = core::SwimOptions {
-        duration: o.duration.unwrap_or(d.duration),
-        rate: o.rate.unwrap_or(d.rate),
-        max_work: o.max_work.unwrap_or(d.max_work),
-    }
-    .validate()
-    .map_err(|e| core_error(e, "options"))?;
+    let (o, _) = parse_or_default::<core::SwimOptions>(value, "options")?;
+    let o = o.validate().map_err(|e| core_error(e, "options"))?;
     if o.samples() * b.vertebrae > MAX_SWIM_SAMPLES {
         return Err(JsError::new(&format!(
             "options.duration: at most {MAX_SWIM_SAMPLES} vertebra samples (vertebrae × (duration × rate + 1)), got {}",
@@ -93,13 +73,13 @@ pub(crate) fn options(
 /// forward, no dive, roll compensation on.
 #[wasm_bindgen(js_name = defaultGait, unchecked_return_type = "Gait")]
 pub fn default_gait() -> Result<JsValue, JsError> {
-    to_js(&Gait::from(core::Gait::default()))
+    to_js(&core::Gait::default())
 }
 
 /// The default body: the prototype's 10 vertebrae 0.1 m apart, 0.25 m head, 0.35 m tail.
 #[wasm_bindgen(js_name = defaultBody, unchecked_return_type = "Body")]
 pub fn default_body() -> Result<JsValue, JsError> {
-    to_js(&Body::from(core::Body::default()))
+    to_js(&core::Body::default())
 }
 
 /// One vertebra over a swim.
@@ -160,17 +140,17 @@ fn frame_of(
     to_js(&SwimFrame {
         vertebrae: n,
         t,
-        bends: Float64Array::from(&out.bends[..]),
-        positions: Float64Array::from(&out.positions[..]),
-        rotations: Float64Array::from(&out.rotations[..]),
-        valid: Uint8Array::from(&out.valid[..]),
-        violations: Uint16Array::from(&out.violations[..]),
-        theta: Float64Array::from(&out.theta[..]),
-        theta_dot: Float64Array::from(&out.theta_dot[..]),
-        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
-        knees: Float64Array::from(&out.knees[..]),
-        tips: Float64Array::from(&out.tips[..]),
-        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
+        bends: out.bends.into(),
+        positions: out.positions.into(),
+        rotations: out.rotations.into(),
+        valid: out.valid.into(),
+        violations: out.violations.into(),
+        theta: out.theta.into(),
+        theta_dot: out.theta_dot.into(),
+        tilt_torsion: out.tilt_torsion.into(),
+        knees: out.knees.into(),
+        tips: out.tips.into(),
+        fixed_from_mobile: out.fixed_from_mobile.into(),
     })
 }
 
@@ -183,7 +163,7 @@ fn frame_into(
     g: &core::Gait,
     b: &core::Body,
     t: f64,
-    target: &Float64Array,
+    target: &js_sys::Float64Array,
 ) -> Result<u32, JsError> {
     let n = b.vertebrae;
     let f = buffers_of(checker, g, b, t);

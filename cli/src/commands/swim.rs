@@ -248,12 +248,12 @@ impl ReportOut {
                 first_invalid: r
                     .paper_envelope
                     .first_invalid
-                    .map(|(b, v)| (u.output3(b), v.names())),
+                    .map(|f| (u.output3(f.bend), f.violations.names())),
                 scale: r.paper_envelope.scale,
                 binding: r
                     .paper_envelope
                     .binding
-                    .map(|(b, v)| (u.output3(b), v.names())),
+                    .map(|f| (u.output3(f.bend), f.violations.names())),
                 yaw_range: r.paper_envelope.yaw_range.map(|a| u.output(a)),
                 yaw_bound_by: r.paper_envelope.yaw_bound_by.map(|c| c.map(|c| c.name())),
             },

@@ -95,6 +95,7 @@ pub struct DesignMetrics {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub enum Metric {
     /// [`DesignMetrics::torsion_span`].
     TorsionRange,

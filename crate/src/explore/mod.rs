@@ -68,16 +68,21 @@ use crate::workspace::WorkspaceOptions;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct ExploreOptions {
     /// The resolution of each design's workspace (missing fields take
     /// [`WorkspaceOptions::default`]'s values).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub workspace: WorkspaceOptions,
     /// Interior samples per ray of each slice for the dexterity and det A measures, 1 to 64
     /// (docs/design.md, "Exploring designs").
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub radial_samples: usize,
     /// Evaluate the designs on every core (native only; the results do not depend on it).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub parallel: bool,
     /// The work budget of the whole job (every design), in [1, 1e12].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub max_work: f64,
 }
 

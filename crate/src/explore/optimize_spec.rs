@@ -15,8 +15,10 @@ use crate::limits::Limits;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct ParamBound {
-    /// The parameter.
+    /// The parameter (its name, `Param::ALL`).
+    #[cfg_attr(feature = "ts", tsify(type = "string"))]
     pub param: Param,
     /// Its least value.
     pub min: f64,
@@ -38,6 +40,7 @@ pub struct ParamBound {
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct OptimizeSpec {
     /// The parameters searched, 1 to 8, each at most once.
     pub bounds: Vec<ParamBound>,
@@ -45,13 +48,16 @@ pub struct OptimizeSpec {
     pub goal: Metric,
     /// Start values per parameter, 1 to 101 [default 5].
     #[cfg_attr(feature = "serde", serde(default = "default_starts"))]
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub starts: usize,
     /// The most designs measured, start points included, 1 to 10 000 [default 100].
     #[cfg_attr(feature = "serde", serde(default = "default_max_evaluations"))]
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub max_evaluations: usize,
     /// The smallest step, as a fraction of each parameter's range, in [1e-6, 0.5]
     /// [default 1e-3].
     #[cfg_attr(feature = "serde", serde(default = "default_tolerance"))]
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub tolerance: f64,
 }
 
@@ -138,12 +144,15 @@ impl OptimizeSpec {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Evaluated {
     /// The parameters' values, in the order of the bounds.
     pub values: Vec<f64>,
     /// The goal's value; `None` for a design that cannot be built or an undefined goal.
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub metric: Option<f64>,
     /// Why the design could not be built.
+    #[cfg_attr(feature = "ts", tsify(type = "Gap | null"))]
     pub gap: Option<Gap>,
 }
 
@@ -170,6 +179,7 @@ pub struct OptimizeStep {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Optimum {
     /// The metric maximised.
     pub goal: Metric,
@@ -178,12 +188,16 @@ pub struct Optimum {
     /// The best values found, in the order of the bounds.
     pub values: Vec<f64>,
     /// The goal's value there (`None` when no design in the search could be measured).
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub metric: Option<f64>,
     /// The best design.
+    #[cfg_attr(feature = "ts", tsify(type = "DesignSpec | null"))]
     pub design: Option<DesignSpec>,
     /// Its limits.
+    #[cfg_attr(feature = "ts", tsify(type = "Limits | null"))]
     pub limits: Option<Limits>,
     /// Its measures.
+    #[cfg_attr(feature = "ts", tsify(type = "DesignMetrics | null"))]
     pub metrics: Option<DesignMetrics>,
     /// The start points, in order: the base, then each parameter's sweep.
     pub start_points: Vec<Evaluated>,

@@ -25,8 +25,10 @@ use crate::limits::Limits;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct SweepSpec {
-    /// The parameter.
+    /// The parameter (its name, `Param::ALL`).
+    #[cfg_attr(feature = "ts", tsify(type = "string"))]
     pub param: Param,
     /// The first value.
     pub from: f64,
@@ -73,6 +75,7 @@ impl SweepSpec {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Gap {
     /// The field the error names (`legs[0]`, `limits.coneLimit`, …).
     pub field: String,
@@ -84,17 +87,22 @@ pub struct Gap {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct SweepPoint {
     /// The parameter's value.
     pub value: f64,
     /// The design at this step (what a page loads when the point is clicked); `None` in a
     /// gap.
+    #[cfg_attr(feature = "ts", tsify(type = "DesignSpec | null"))]
     pub design: Option<DesignSpec>,
     /// The limits at this step; `None` in a gap.
+    #[cfg_attr(feature = "ts", tsify(type = "Limits | null"))]
     pub limits: Option<Limits>,
     /// Its measures; `None` in a gap.
+    #[cfg_attr(feature = "ts", tsify(type = "DesignMetrics | null"))]
     pub metrics: Option<DesignMetrics>,
     /// Why there are no metrics.
+    #[cfg_attr(feature = "ts", tsify(type = "Gap | null"))]
     pub gap: Option<Gap>,
 }
 

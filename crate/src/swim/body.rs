@@ -22,15 +22,19 @@ use nalgebra::Matrix3;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Body {
-    /// Number of vertebrae (wrists), ≥ 1.
+    /// Number of vertebrae (wrists), a whole number from 1 to 1000.
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub vertebrae: usize,
-    /// Distance between successive wrist centres, metres (this and the lengths below are
-    /// in (0, 1000]).
+    /// Distance between successive wrist centres, metres, in [1e-6, 1000].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub spacing: f64,
-    /// Head length, from the snout to the first wrist centre, metres.
+    /// Head length, from the snout to the first wrist centre, metres, in [1e-6, 1000].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub head_length: f64,
-    /// Tail length, from the last wrist centre to the tail tip, metres.
+    /// Tail length, from the last wrist centre to the tail tip, metres, in [1e-6, 1000].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub tail_length: f64,
 }
 

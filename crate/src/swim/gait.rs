@@ -9,6 +9,7 @@ use std::f64::consts::{PI, TAU};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub enum SwimDirection {
     /// The wave runs from head to tail: the eel swims forward (Fig. 2, forward swimming).
     Forward,
@@ -41,20 +42,28 @@ pub enum SwimDirection {
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct Gait {
     /// Tail-beat frequency f, Hz, in [0, 1000] (eels cruise at about 1 Hz).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub frequency: f64,
     /// Wavelength λ of the bending wave, in body lengths, in [0.001, 1000] (about 0.6 for eels).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub wavelength: f64,
     /// Yaw amplitude of the last vertebra's bend, radians, in [−π, π].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub tail_amplitude: f64,
     /// Exponential growth rate of the amplitude from head to tail, in [0, 100] (0: uniform).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub envelope_growth: f64,
     /// Forward or backward swimming.
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub direction: SwimDirection,
     /// Constant pitch bend of every vertebra (diving), radians, in [−π, π].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub dive_pitch: f64,
-    /// Add the roll that cancels the torsion of yaw-then-pitch bending.
+    /// Add the roll −yaw·pitch/2 that cancels the torsion of yaw-then-pitch bending.
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub roll_compensation: bool,
 }
 

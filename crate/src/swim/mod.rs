@@ -9,7 +9,7 @@ mod report;
 pub use body::{angular_velocity_of, body_poses, orientation_of, Body, SegmentPose};
 pub use gait::{Bend, Gait, SwimDirection};
 pub(crate) use report::envelope_grid;
-pub use report::{feasibility, EnvelopeReport, FeasibilityReport, VertebraReport};
+pub use report::{feasibility, EnvelopeFailure, EnvelopeReport, FeasibilityReport, VertebraReport};
 
 use crate::budget::{check_max_work, culprit, in_table, Range, WorkEstimate, DEFAULT_MAX_WORK};
 use crate::constraints::PoseChecker;
@@ -32,13 +32,18 @@ use crate::violations::Violations;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct SwimOptions {
-    /// Seconds simulated, from t = 0.
+    /// Seconds simulated, from t = 0, in (0, ∞); at most 10⁶ samples (duration × rate) (the
+    /// wasm binding: and 200 000 vertebra samples, × vertebrae, per call).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub duration: f64,
-    /// Samples per second.
+    /// Samples per second, in (0, ∞).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub rate: f64,
     /// The work budget ([`crate::budget`]): the job is refused when its estimate
     /// ([`SwimOptions::estimate`]) is over it; in [1, 1e12].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub max_work: f64,
 }
 

@@ -10,6 +10,7 @@ use crate::violations::{Constraint, Violations};
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct VertebraReport {
     /// 0 for the vertebra next to the head.
     pub index: usize,
@@ -18,15 +19,34 @@ pub struct VertebraReport {
     /// True when some sample is invalid.
     pub leaves_workspace: bool,
     /// Time intervals [start, end] (seconds, sample times) during which it is invalid.
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number][]"))]
     pub invalid_intervals: Vec<[f64; 2]>,
     /// Fraction of the samples that are invalid.
     pub invalid_fraction: f64,
     /// The smallest signed distance to the boundary (radians; negative: how far out it went).
     pub worst_distance: Option<f64>,
     /// Every constraint broken at some sample.
+    #[cfg_attr(feature = "ts", tsify(type = "ConstraintName[]"))]
     pub broken: Violations,
     /// Range [min, max] of θ1, θ2, θ3 over the samples where the legs reach.
+    #[cfg_attr(
+        feature = "ts",
+        tsify(type = "[[number, number], [number, number], [number, number]] | null")
+    )]
     pub joint_ranges: Option<[[f64; 2]; 3]>,
+}
+
+/// A pose of the envelope's grid that is invalid: the bend and what it breaks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
+pub struct EnvelopeFailure {
+    /// Eel yaw, pitch, roll of the pose, radians.
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
+    pub bend: [f64; 3],
+    /// What it breaks.
+    #[cfg_attr(feature = "ts", tsify(type = "ConstraintName[]"))]
+    pub violations: Violations,
 }
 
 /// Whether the paper's per-vertebra design envelope fits inside the workspace, checked on a
@@ -34,27 +54,34 @@ pub struct VertebraReport {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct EnvelopeReport {
     /// Half-widths of the box: eel yaw, pitch, roll, radians (30°, 15°, 4°).
+    #[cfg_attr(feature = "ts", tsify(type = "Vec3"))]
     pub half_widths: [f64; 3],
     /// True when every grid pose is valid.
     pub fits: bool,
     /// Fraction of the grid poses that are valid.
     pub valid_fraction: f64,
     /// The first invalid grid pose (eel yaw, pitch, roll) and what it breaks.
-    pub first_invalid: Option<([f64; 3], Violations)>,
+    pub first_invalid: Option<EnvelopeFailure>,
     /// The largest fraction s ∈ [0, 1] of the envelope that fits (to 1e-4): every pose of the
     /// same grid over the box scaled by s is valid. 1 when it fits, 0 when home is invalid.
     pub scale: f64,
     /// The binding constraint: the first invalid grid pose of the box scaled just past
     /// `scale` (by 1e-4) and what it breaks; `None` when the whole envelope fits.
-    pub binding: Option<([f64; 3], Violations)>,
+    pub binding: Option<EnvelopeFailure>,
     /// The eel yaw allowed on each side with pitch = roll = 0, [negative side, positive side]
     /// (radians, to 0.01°, searched to ±π/2 in 0.1° steps from 0): where the knee clearance
     /// caps one side, the two differ.
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number]"))]
     pub yaw_range: [f64; 2],
     /// What stops the eel yaw on each side (the first broken constraint just beyond), `None`
     /// when the side reaches ±π/2.
+    #[cfg_attr(
+        feature = "ts",
+        tsify(type = "[ConstraintName | null, ConstraintName | null]")
+    )]
     pub yaw_bound_by: [Option<Constraint>; 2],
 }
 
@@ -62,6 +89,7 @@ pub struct EnvelopeReport {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct FeasibilityReport {
     /// True when no vertebra leaves its workspace.
     pub feasible: bool,
@@ -172,7 +200,7 @@ fn scan_box(
     checker: &PoseChecker,
     half_widths: [f64; 3],
     stop: bool,
-) -> (usize, Option<([f64; 3], Violations)>) {
+) -> (usize, Option<EnvelopeFailure>) {
     let home = checker.design().home_rotation();
     let mut good = 0;
     let mut first_invalid = None;
@@ -181,7 +209,10 @@ fn scan_box(
         if v.is_empty() {
             good += 1;
         } else if first_invalid.is_none() {
-            first_invalid = Some(([bend.yaw, bend.pitch, bend.roll], v));
+            first_invalid = Some(EnvelopeFailure {
+                bend: [bend.yaw, bend.pitch, bend.roll],
+                violations: v,
+            });
             if stop {
                 return (good, first_invalid);
             }

@@ -29,17 +29,25 @@ pub type Polyline = Vec<[f64; 2]>;
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct SingularLoci {
     /// The plane's torsion.
     pub torsion: f64,
     /// The grid searched.
     pub options: MapOptions,
-    /// det A = 0 (parallel singularity, Fig. 7) in the home working mode.
+    /// det A = 0 (parallel singularity, Fig. 7) in the home working mode: polylines of
+    /// [x, y].
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number][][]"))]
     pub det_a: Vec<Polyline>,
     /// B_11 = 0 and B_22 = 0 (serial singularity of leg 1, leg 2, Fig. 8): the edge of each
-    /// leg's reach.
+    /// leg's reach, polylines per leg.
+    #[cfg_attr(
+        feature = "ts",
+        tsify(type = "[[number, number][][], [number, number][][]]")
+    )]
     pub det_b: [Vec<Polyline>; 2],
     /// cos pitch = 0 (leg 3's serial singularity): points inside the grid's square.
+    #[cfg_attr(feature = "ts", tsify(type = "[number, number][]"))]
     pub cos_pitch: Vec<[f64; 2]>,
 }
 

@@ -25,15 +25,20 @@ use crate::violations::Constraint;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct MapOptions {
-    /// Cells per side, 1 to 2000.
+    /// Cells per side, a whole number from 1 to 2000.
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub resolution: usize,
     /// Half-width of the square, in (0, π] (default 60°, past the presets' workspaces).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub extent: f64,
-    /// Centre of the square.
+    /// Centre of the square in the polar plane (default home, [0, 0]).
+    #[cfg_attr(feature = "ts", tsify(optional, type = "[number, number]"))]
     pub center: [f64; 2],
     /// The work budget ([`crate::budget`]): the map is refused when its estimate
     /// ([`MapOptions::estimate`]) is over it; in [1, 1e12].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub max_work: f64,
 }
 

@@ -64,25 +64,35 @@ use std::f64::consts::PI;
     feature = "serde",
     serde(rename_all = "camelCase", deny_unknown_fields, default)
 )]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct WorkspaceOptions {
     /// Distance between torsion slices (the paper's 360°/n_ψ), in [1e-4, π].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub torsion_step: f64,
-    /// Rays per slice (the paper's n_φ), ray k at angle 2πk/rays from the centre, 3 to 100 000.
+    /// Rays per slice (the paper's n_φ), a whole number from 3 to 100000; ray k at angle
+    /// 2πk/rays from the centre.
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub rays: usize,
     /// Each boundary point is valid and the point `tolerance` farther along its ray is past
     /// the first exit: the width of the final bracket, in [1e-9, 0.1].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub tolerance: f64,
     /// Step of the coarse scan of each whole ray (centre to tilt = π) that detects slices not
-    /// star-shaped from their centre, ≥ 0; 0 turns the scan off (faster, and then a ray's
-    /// boundary is the exit nearest its warm start rather than the first from the centre).
+    /// star-shaped from their centre, 0 (off) or in [tolerance, 1]; off is faster, and then a
+    /// ray's boundary is the exit nearest its warm start rather than the first from the centre.
+    /// (The wasm binding: when absent, the larger of 2° and `tolerance`.)
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub star_scan_step: f64,
-    /// How far beyond each ray's boundary the scan looks for valid points, ≥ 0 (π reaches the
-    /// tilt cap on every ray).
+    /// How far beyond each ray's boundary the scan looks for valid points, in [0, 2π] (π
+    /// reaches the tilt cap on every ray).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub star_scan_extent: f64,
     /// The largest |torsion| computed, in (0, π] (the paper goes to 180°).
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub max_torsion: f64,
     /// The work budget ([`crate::budget`]): the job is refused when its estimate
     /// ([`WorkspaceOptions::estimate`]) is over it; in [1, 1e12].
+    #[cfg_attr(feature = "ts", tsify(optional))]
     pub max_work: f64,
 }
 
@@ -309,6 +319,7 @@ impl Slice {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub enum StopReason {
     /// The next slice's centre (this slice's centroid) is not a valid pose.
     CenterInvalid,
