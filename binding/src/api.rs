@@ -1,6 +1,6 @@
-//! The free functions: the ones without a design (presets, defaults, names, conversions that do
-//! not depend on it) and, for callers that hold a `DesignSpec` object, one-liners over the
-//! `Design` handle ([`super::handle`]), which re-validate the spec on every call.
+//! The free functions without a design: presets, defaults, names, validation and the
+//! conversions that do not depend on one (those that take a `DesignSpec` are exported with
+//! their `Design` method, [`design_exports!`]).
 
 use super::handle::DesignHandle;
 use super::types::Quaternion;
@@ -67,32 +67,6 @@ pub fn validate_design(
     DesignHandle::new(design)?.spec()
 }
 
-/// The home orientation of a design.
-#[wasm_bindgen(js_name = homeOrientation, unchecked_return_type = "YawPitchRoll")]
-pub fn home_orientation(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.home_orientation()
-}
-
-/// Leg-3 angles to tilt-and-torsion relative to the design's home (the paper's Fig. 3).
-#[wasm_bindgen(js_name = yprToTiltTorsion, unchecked_return_type = "TiltTorsion")]
-pub fn ypr_to_tilt_torsion(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.ypr_to_tilt_torsion(ypr)
-}
-
-/// Tilt-and-torsion relative to the design's home to leg-3 angles.
-#[wasm_bindgen(js_name = tiltTorsionToYpr, unchecked_return_type = "YawPitchRoll")]
-pub fn tilt_torsion_to_ypr(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "TiltTorsion")] tt: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.tilt_torsion_to_ypr(tt)
-}
-
 /// The unit quaternion of leg-3 angles.
 #[wasm_bindgen(js_name = yprToQuaternion, unchecked_return_type = "Quaternion")]
 pub fn ypr_to_quaternion(
@@ -119,62 +93,6 @@ pub fn quaternion_to_ypr(
         JsError::new(&e.with_field(field).to_string())
     })?;
     to_js(&YawPitchRoll::from_rotation(&r))
-}
-
-/// Every real inverse solution of an orientation (up to 4; the paper's Fig. 14), home working
-/// mode first, each checked against the limits. Empty when unreachable.
-#[wasm_bindgen(js_name = inverseKinematics, unchecked_return_type = "InverseSolution[]")]
-pub fn inverse_kinematics(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.inverse_kinematics(limits, ypr)
-}
-
-/// Every real direct solution of joint angles (up to 4; the paper's Fig. 13), valid home
-/// assembly mode first.
-#[wasm_bindgen(js_name = directKinematics, unchecked_return_type = "DirectSolution[]")]
-pub fn direct_kinematics(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.direct_kinematics(limits, theta)
-}
-
-/// A, B, J⁻¹ = B⁻¹A, their determinants and condition numbers, and the singularity the pose is
-/// at or near (within `limits.singularityMargin`) (the paper's Eqs. (7)–(9)).
-#[wasm_bindgen(unchecked_return_type = "Jacobians")]
-pub fn jacobians(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.jacobians(limits, ypr, theta)
-}
-
-/// Every constraint the pose (orientation with joints) breaks.
-#[wasm_bindgen(js_name = checkPose, unchecked_return_type = "PoseCheck")]
-pub fn check_pose(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.check_pose(limits, ypr, theta)
-}
-
-/// The points and axes a renderer draws for one pose (A_i, axes, B_i, C_i, leg-3 axes, cone
-/// axes, platform normal, rotation), fixed frame, O at the origin.
-#[wasm_bindgen(js_name = poseGeometry, unchecked_return_type = "PoseGeometry")]
-pub fn pose_geometry(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.pose_geometry(ypr, theta)
 }
 
 /// The size of the module's linear memory, bytes (diagnostics: wasm memory only grows, so this

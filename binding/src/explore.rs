@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::*;
 
 /// The options of an exploration (`undefined` or `null`: the defaults, 90 rays, 2° slices,
 /// 4 samples per ray), validated; errors name `options.<field>`.
-fn options(value: &JsValue) -> Result<ExploreOptions, JsError> {
+fn explore_options(value: &JsValue) -> Result<ExploreOptions, JsError> {
     let (o, _) = parse_or_default::<ExploreOptions>(value, "options")?;
     o.validate().map_err(|e| core_error(e, "options"))
 }
@@ -52,114 +52,50 @@ pub fn explore_catalog() -> Result<JsValue, JsError> {
     })
 }
 
-/// The measures of one design under `limits` at `options` (`vertebra::explore::design_metrics`,
-/// one row of `vertebra compare`): refused when over the work budget, naming the option.
-#[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
-pub fn design_metrics(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.design_metrics(limits, options_arg)
-}
-
-/// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
-/// 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's mark).
-#[wasm_bindgen(js_name = sweepPlan, unchecked_return_type = "{ values: number[]; baseValue: number }")]
-pub fn sweep_plan(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.sweep_plan(limits, spec)
-}
-
-/// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
-/// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
-/// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
-#[wasm_bindgen(
-    js_name = sweepPoint, unchecked_return_type = "SweepPoint")]
-pub fn sweep_point(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "string")] param: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.sweep_point(limits, param, value, options_arg)
-}
-
-/// The design within `spec.bounds` that maximises `spec.goal` (`vertebra::explore::optimize`:
-/// start points, then a compass search; `vertebra optimize`), refused when its
-/// `maxEvaluations` designs could exceed the work budget. `onStep`, when given, is called with
-/// the best point after the start points and after every iteration; returning `false` stops
-/// the search (the result is then `null`), and an error it throws stops it and is rethrown.
-#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "Optimum | null")]
-pub fn optimize_design(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "OptimizeSpec")] spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
-    on_step: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.optimize_design(limits, spec, options_arg, on_step)
-}
-
-#[wasm_bindgen(js_class = Design)]
-impl DesignHandle {
-    /// See `design_metrics`.
-    #[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
-    pub fn design_metrics(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-    ) -> Result<JsValue, JsError> {
+design_exports! {
+    /// The measures of one design under `limits` at `options`
+    /// (`vertebra::explore::design_metrics`, one row of `vertebra compare`): refused when over
+    /// the work budget, naming the option.
+    fn design_metrics as designMetrics(
+        &self, limits: "Limits"; options: "ExploreOptions"
+    ) -> "DesignMetrics" {
         let d = &self.design;
         let l = super::limits(&limits)?;
-        let o = options(&options_arg)?;
+        let o = explore_options(&options)?;
         let m = ex::design_metrics(d, &l, &o).map_err(|e| core_error(e, "options"))?;
         to_js(&m)
     }
 
-    /// See `sweep_plan`.
-    #[wasm_bindgen(js_name = sweepPlan, unchecked_return_type = "{ values: number[]; baseValue: number }")]
-    pub fn sweep_plan(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
-    ) -> Result<JsValue, JsError> {
+    /// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
+    /// 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's
+    /// mark).
+    fn sweep_plan as sweepPlan(
+        &self, limits: "Limits", spec: "SweepSpec"
+    ) -> "{ values: number[]; baseValue: number }" {
         #[derive(Serialize)]
         #[serde(rename_all = "camelCase")]
         struct Plan {
             values: Vec<f64>,
             base_value: f64,
         }
-        let d = &self.design;
         let l = super::limits(&limits)?;
         let s: SweepSpec = parse(&spec, "spec")?;
         let values = s.values().map_err(|e| core_error(e, "spec"))?;
-        to_js(&Plan {
-            values,
-            base_value: s.param.get(&d.spec(), &l),
-        })
+        let base_value = s.param.get(&self.design.spec(), &l);
+        to_js(&Plan { values, base_value })
     }
 
-    /// See `sweep_point`.
-    #[wasm_bindgen(
-        js_name = sweepPoint, unchecked_return_type = "SweepPoint")]
-    pub fn sweep_point(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "string")] param: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-    ) -> Result<JsValue, JsError> {
+    /// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
+    /// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
+    /// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
+    fn sweep_point as sweepPoint(
+        &self, limits: "Limits", param: "string", value: "number"; options: "ExploreOptions"
+    ) -> "SweepPoint" {
         let d = &self.design;
         let l = super::limits(&limits)?;
         let p: Param = parse(&param, "param")?;
         let v = number(&value, "value")?;
-        let o = options(&options_arg)?;
+        let o = explore_options(&options)?;
         let point = match ex::candidate(d, &l, &[(p, v)]) {
             Err(e) => ex::SweepPoint {
                 value: v,
@@ -184,20 +120,20 @@ impl DesignHandle {
         to_js(&point)
     }
 
-    /// See `optimize_design`.
-    #[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "Optimum | null")]
-    pub fn optimize_design(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "OptimizeSpec")] spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
-        on_step: JsValue,
-    ) -> Result<JsValue, JsError> {
+    /// The design within `spec.bounds` that maximises `spec.goal`
+    /// (`vertebra::explore::optimize`: start points, then a compass search; `vertebra
+    /// optimize`), refused when its `maxEvaluations` designs could exceed the work budget.
+    /// `onStep`, when given, is called with the best point after the start points and after
+    /// every iteration; returning `false` stops the search (the result is then `null`), and an
+    /// error it throws stops it and is rethrown.
+    fn optimize_design as optimizeDesign(
+        &self, limits: "Limits", spec: "OptimizeSpec";
+        options: "ExploreOptions", on_step: "(step: OptimizeStep) => boolean | void"
+    ) -> "Optimum | null" {
         let d = &self.design;
         let l = super::limits(&limits)?;
         let s: OptimizeSpec = parse(&spec, "spec")?;
-        let o = options(&options_arg)?;
+        let o = explore_options(&options)?;
         let callback = if on_step.is_undefined() || on_step.is_null() {
             None
         } else if let Some(f) = on_step.dyn_ref::<js_sys::Function>() {

@@ -1,9 +1,9 @@
 //! `Design`: a validated design held on the wasm side, the binding's main entry. Every
 //! operation is a method (kinematics here; slices, maps, loci and workspace jobs in
-//! [`super::workspace`] and [`super::loci`]; eels in [`super::swim`]; MJCF in [`super::mjcf`]).
-//! The free functions that take a `DesignSpec` are one-liners over these methods.
+//! [`super::design_workspace`]; eels in [`super::swim`]; MJCF in [`super::mjcf`]; explorations
+//! in [`super::explore`]), exported with its free function ([`design_exports!`]).
 
-use super::types;
+use super::types::PoseCheck;
 use super::{core_error, parse, to_js};
 use vertebra::{TiltTorsion, YawPitchRoll};
 use wasm_bindgen::prelude::*;
@@ -53,108 +53,6 @@ impl DesignHandle {
         super::api::validate_limits(limits)
     }
 
-    /// See `homeOrientation`.
-    #[wasm_bindgen(js_name = homeOrientation, unchecked_return_type = "YawPitchRoll")]
-    pub fn home_orientation(&self) -> Result<JsValue, JsError> {
-        to_js(&self.design.home())
-    }
-
-    /// See `yprToTiltTorsion`.
-    #[wasm_bindgen(js_name = yprToTiltTorsion, unchecked_return_type = "TiltTorsion")]
-    pub fn ypr_to_tilt_torsion(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let r = super::ypr(&ypr, "ypr")?.to_rotation();
-        let home = self.design.home_rotation();
-        to_js(&(TiltTorsion::from_rotation(&r, &home)))
-    }
-
-    /// See `tiltTorsionToYpr`.
-    #[wasm_bindgen(js_name = tiltTorsionToYpr, unchecked_return_type = "YawPitchRoll")]
-    pub fn tilt_torsion_to_ypr(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "TiltTorsion")] tt: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let t: TiltTorsion = parse(&tt, "tt")?;
-        let t = t.validate().map_err(|e| core_error(e, "tt"))?;
-        let r = t.to_rotation(&self.design.home_rotation());
-        to_js(&YawPitchRoll::from_rotation(&r))
-    }
-
-    /// See `inverseKinematics`.
-    #[wasm_bindgen(js_name = inverseKinematics, unchecked_return_type = "InverseSolution[]")]
-    pub fn inverse_kinematics(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let l = super::limits(&limits)?;
-        let r = super::ypr(&ypr, "ypr")?.to_rotation();
-        let s =
-            vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
-        to_js(&s)
-    }
-
-    /// See `directKinematics`.
-    #[wasm_bindgen(js_name = directKinematics, unchecked_return_type = "DirectSolution[]")]
-    pub fn direct_kinematics(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let l = super::limits(&limits)?;
-        let t = super::theta(&theta)?;
-        let s = vertebra::direct_kinematics(&self.design, &l, t)
-            .map_err(|e| JsError::new(&e.to_string()))?;
-        to_js(&s)
-    }
-
-    /// See `jacobians`.
-    #[wasm_bindgen(unchecked_return_type = "Jacobians")]
-    pub fn jacobians(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let l = super::limits(&limits)?;
-        let r = super::ypr(&ypr, "ypr")?.to_rotation();
-        let t = super::theta(&theta)?;
-        let j = vertebra::jacobians(&self.design, &r, t, l.singularity_margin);
-        to_js(&j)
-    }
-
-    /// See `checkPose`.
-    #[wasm_bindgen(js_name = checkPose, unchecked_return_type = "PoseCheck")]
-    pub fn check_pose(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let l = super::limits(&limits)?;
-        let r = super::ypr(&ypr, "ypr")?.to_rotation();
-        let t = super::theta(&theta)?;
-        let v = vertebra::check_pose(&self.design, &l, &r, t);
-        to_js(&types::PoseCheck {
-            valid: v.is_empty(),
-            violations: v,
-        })
-    }
-
-    /// See `poseGeometry`.
-    #[wasm_bindgen(js_name = poseGeometry, unchecked_return_type = "PoseGeometry")]
-    pub fn pose_geometry(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] ypr: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Theta")] theta: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let r = super::ypr(&ypr, "ypr")?.to_rotation();
-        let t = super::theta(&theta)?;
-        to_js(&vertebra::pose_geometry(&self.design, &r, t))
-    }
-
     /// See `nearestInverse` (the same for every design; here for a handle-only caller).
     #[wasm_bindgen(js_name = nearestInverse, unchecked_return_type = "number | null")]
     pub fn nearest_inverse(
@@ -173,5 +71,81 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] previous: JsValue,
     ) -> Result<JsValue, JsError> {
         super::nearest::nearest_direct(solutions, previous)
+    }
+}
+
+design_exports! {
+    /// The home orientation of a design.
+    fn home_orientation as homeOrientation(&self) -> "YawPitchRoll" {
+        to_js(&self.design.home())
+    }
+
+    /// Leg-3 angles to tilt-and-torsion relative to the design's home (the paper's Fig. 3).
+    fn ypr_to_tilt_torsion as yprToTiltTorsion(&self, ypr: "YawPitchRoll") -> "TiltTorsion" {
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        to_js(&TiltTorsion::from_rotation(&r, &self.design.home_rotation()))
+    }
+
+    /// Tilt-and-torsion relative to the design's home to leg-3 angles.
+    fn tilt_torsion_to_ypr as tiltTorsionToYpr(&self, tt: "TiltTorsion") -> "YawPitchRoll" {
+        let t: TiltTorsion = parse(&tt, "tt")?;
+        let t = t.validate().map_err(|e| core_error(e, "tt"))?;
+        let r = t.to_rotation(&self.design.home_rotation());
+        to_js(&YawPitchRoll::from_rotation(&r))
+    }
+
+    /// Every real inverse solution of an orientation (up to 4; the paper's Fig. 14), home working
+    /// mode first, each checked against the limits. Empty when unreachable.
+    fn inverse_kinematics as inverseKinematics(
+        &self, limits: "Limits", ypr: "YawPitchRoll"
+    ) -> "InverseSolution[]" {
+        let l = super::limits(&limits)?;
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let s =
+            vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
+        to_js(&s)
+    }
+
+    /// Every real direct solution of joint angles (up to 4; the paper's Fig. 13), valid home
+    /// assembly mode first.
+    fn direct_kinematics as directKinematics(&self, limits: "Limits", theta: "Theta") -> "DirectSolution[]" {
+        let l = super::limits(&limits)?;
+        let t = super::theta(&theta)?;
+        let s = vertebra::direct_kinematics(&self.design, &l, t)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        to_js(&s)
+    }
+
+    /// A, B, J⁻¹ = B⁻¹A, their determinants and condition numbers, and the singularity the pose is
+    /// at or near (within `limits.singularityMargin`) (the paper's Eqs. (7)–(9)).
+    fn jacobians as jacobians(
+        &self, limits: "Limits", ypr: "YawPitchRoll", theta: "Theta"
+    ) -> "Jacobians" {
+        let l = super::limits(&limits)?;
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let t = super::theta(&theta)?;
+        to_js(&vertebra::jacobians(&self.design, &r, t, l.singularity_margin))
+    }
+
+    /// Every constraint the pose (orientation with joints) breaks.
+    fn check_pose as checkPose(
+        &self, limits: "Limits", ypr: "YawPitchRoll", theta: "Theta"
+    ) -> "PoseCheck" {
+        let l = super::limits(&limits)?;
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let t = super::theta(&theta)?;
+        let v = vertebra::check_pose(&self.design, &l, &r, t);
+        to_js(&PoseCheck {
+            valid: v.is_empty(),
+            violations: v,
+        })
+    }
+
+    /// The points and axes a renderer draws for one pose (A_i, axes, B_i, C_i, leg-3 axes, cone
+    /// axes, platform normal, rotation), fixed frame, O at the origin.
+    fn pose_geometry as poseGeometry(&self, ypr: "YawPitchRoll", theta: "Theta") -> "PoseGeometry" {
+        let r = super::ypr(&ypr, "ypr")?.to_rotation();
+        let t = super::theta(&theta)?;
+        to_js(&vertebra::pose_geometry(&self.design, &r, t))
     }
 }

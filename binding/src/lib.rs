@@ -17,6 +17,9 @@
 
 #![cfg(target_arch = "wasm32")]
 
+#[macro_use]
+mod export;
+
 mod api;
 mod budget;
 mod clock;
@@ -37,7 +40,7 @@ pub use api::*;
 pub use design_workspace::*;
 pub use explore::*;
 pub use flat::*;
-pub use handle::DesignHandle;
+pub use handle::*;
 pub use mjcf::*;
 pub use nearest::*;
 pub use swim::*;

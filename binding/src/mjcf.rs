@@ -2,8 +2,7 @@
 //! actuator targets over a swim as CSV ([`vertebra::mjcf`]). Strings; radians, seconds, metres.
 
 use super::handle::DesignHandle;
-use super::swim::{body, gait, options};
-use super::{core_error, limits, number};
+use super::{core_error, number};
 use vertebra::mjcf::{self as core, MjcfOptions};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -48,102 +47,43 @@ fn mjcf_options(
     Ok(o)
 }
 
-/// One vertebra as MJCF: closed loops by `connect` equalities, position actuators `theta1..3`
-/// (qpos = θ), home as qpos0. `scale` (default 1) multiplies every length; `note` goes in the
-/// leading comment.
-#[wasm_bindgen(js_name = vertebraMjcf)]
-pub fn vertebra_mjcf(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
-) -> Result<String, JsError> {
-    DesignHandle::new(design_spec)?.vertebra_mjcf(limits_spec, scale_arg, note_arg)
-}
-
-/// The eel as MJCF: the vertebrae chained platform to base, a free head, a tail, water;
-/// actuators `v{k}_theta{i}`. `gait` (recorded in the comment) and `body` may be omitted;
-/// `scale` defaults to the prototype's 0.05 m per design unit.
-#[wasm_bindgen(js_name = eelMjcf)]
-pub fn eel_mjcf(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
-) -> Result<String, JsError> {
-    DesignHandle::new(design_spec)?.eel_mjcf(limits_spec, gait_spec, body_spec, scale_arg, note_arg)
-}
-
-/// The eel model's actuator targets over a swim (`options` as for `swim`, same bounds), as CSV:
-/// `# ` lines (the `note`, then the parameters), a header `time,v1_theta1,…`, one row per
-/// sample, radians.
-#[wasm_bindgen(js_name = eelCtrlCsv)]
-pub fn eel_ctrl_csv(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
-) -> Result<String, JsError> {
-    DesignHandle::new(design_spec)?.eel_ctrl_csv(
-        limits_spec,
-        gait_spec,
-        body_spec,
-        options_spec,
-        note_arg,
-    )
-}
-
-#[wasm_bindgen(js_class = Design)]
-impl DesignHandle {
-    /// See `vertebraMjcf`.
-    #[wasm_bindgen(js_name = vertebraMjcf)]
-    pub fn vertebra_mjcf(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
-    ) -> Result<String, JsError> {
-        let l = limits(&limits_spec)?;
-        let o = mjcf_options(&scale_arg, &note_arg, 1.0)?;
-        core::vertebra_mjcf(&self.design, &l, &o).map_err(|e| JsError::new(&e.to_string()))
+design_exports! {
+    /// One vertebra as MJCF: closed loops by `connect` equalities, position actuators
+    /// `theta1..3` (qpos = θ), home as qpos0. `scale` (default 1) multiplies every length;
+    /// `note` goes in the leading comment.
+    fn vertebra_mjcf as vertebraMjcf(
+        &self, limits: "Limits"; scale: "number", note: "string"
+    ) -> "string" {
+        let l = super::limits(&limits)?;
+        let o = mjcf_options(&scale, &note, 1.0)?;
+        let xml = core::vertebra_mjcf(&self.design, &l, &o).map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(xml.into())
     }
 
-    /// See `eelMjcf`.
-    #[wasm_bindgen(js_name = eelMjcf)]
-    pub fn eel_mjcf(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "number")] scale_arg: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
-    ) -> Result<String, JsError> {
-        let l = limits(&limits_spec)?;
-        let g = gait(&gait_spec)?;
-        let b = body(&body_spec)?;
-        let o = mjcf_options(&scale_arg, &note_arg, core::PROTOTYPE_SCALE)?;
-        core::eel_mjcf(&self.design, &l, Some(&g), &b, &o).map_err(|e| JsError::new(&e.to_string()))
+    /// The eel as MJCF: the vertebrae chained platform to base, a free head, a tail, water;
+    /// actuators `v{k}_theta{i}`. `gait` (recorded in the comment) and `body` may be omitted;
+    /// `scale` defaults to the prototype's 0.05 m per design unit.
+    fn eel_mjcf as eelMjcf(
+        &self, limits: "Limits"; gait: "Gait", body: "Body", scale: "number", note: "string"
+    ) -> "string" {
+        let l = super::limits(&limits)?;
+        let (g, b) = (super::swim::gait(&gait)?, super::swim::body(&body)?);
+        let o = mjcf_options(&scale, &note, core::PROTOTYPE_SCALE)?;
+        let xml = core::eel_mjcf(&self.design, &l, Some(&g), &b, &o)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(xml.into())
     }
 
-    /// See `eelCtrlCsv`.
-    #[wasm_bindgen(js_name = eelCtrlCsv)]
-    pub fn eel_ctrl_csv(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "string")] note_arg: JsValue,
-    ) -> Result<String, JsError> {
-        let l = limits(&limits_spec)?;
-        let g = gait(&gait_spec)?;
-        let b = body(&body_spec)?;
-        let o = options(&options_spec, &g, &b)?;
-        let text = note(&note_arg)?;
+    /// The eel model's actuator targets over a swim (`options` as for `swim`, same bounds), as
+    /// CSV: `# ` lines (the `note`, then the parameters), a header `time,v1_theta1,…`, one row
+    /// per sample, radians.
+    fn eel_ctrl_csv as eelCtrlCsv(
+        &self, limits: "Limits"; gait: "Gait", body: "Body", options: "SwimOptions", note: "string"
+    ) -> "string" {
+        let l = super::limits(&limits)?;
+        let (g, b) = (super::swim::gait(&gait)?, super::swim::body(&body)?);
+        let o = super::swim::options(&options, &g, &b)?;
+        let text = self::note(&note)?;
         let run = vertebra::swim::swim(&self.design, &l, &g, &b, &o)
             .map_err(|e| core_error(e, "swim"))?;
         let mut comment = vec![
@@ -167,6 +107,6 @@ impl DesignHandle {
             o.duration,
             o.rate
         ));
-        Ok(core::ctrl_series(&self.design, &run).to_csv(&comment))
+        Ok(core::ctrl_series(&self.design, &run).to_csv(&comment).into())
     }
 }

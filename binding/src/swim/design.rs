@@ -1,27 +1,22 @@
-//! The `Design` handle's eel operations: swims, frames and `Eel` handles of this design (the
-//! free functions `swim` and `swimFrame` are one-liners over them).
+//! The `Design` handle's eel operations: swims, frames and `Eel` handles of this design, each
+//! swim and frame with its free function ([`design_exports!`]).
 
-use super::{body, gait, options, triples, EelHandle, SwimData};
+use super::{triples, EelHandle, SwimData};
 use crate::handle::DesignHandle;
-use crate::{limits, to_js};
+use crate::to_js;
 use vertebra::swim::{self as core, VertebraSample};
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(js_class = Design)]
-impl DesignHandle {
-    /// See `swim`.
-    #[wasm_bindgen(unchecked_return_type = "SwimData")]
-    pub fn swim(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let l = limits(&limits_spec)?;
-        let g = gait(&gait_spec)?;
-        let b = body(&body_spec)?;
-        let o = options(&options_spec, &g, &b)?;
+design_exports! {
+    /// Simulates the gait on the body (every vertebra every 1/rate s for `duration` s) and
+    /// reports its feasibility. `gait`, `body` and `options` may be omitted for the defaults.
+    /// At most 200 000 vertebra samples per call.
+    fn swim as swim(
+        &self, limits: "Limits"; gait: "Gait", body: "Body", options: "SwimOptions"
+    ) -> "SwimData" {
+        let l = crate::limits(&limits)?;
+        let (g, b) = (super::gait(&gait)?, super::body(&body)?);
+        let o = super::options(&options, &g, &b)?;
         let run =
             core::swim(&self.design, &l, &g, &b, &o).map_err(|e| JsError::new(&e.to_string()))?;
         let all = || run.samples.iter().flatten();
@@ -41,23 +36,24 @@ impl DesignHandle {
             valid: valid.into(),
             violations: bits.into(),
             boundary_distance: column(|s| s.boundary_distance.unwrap_or(f64::NAN)),
-            report: run.report,
+            report: run.report.clone(),
         })
     }
 
-    /// See `swimFrame`.
-    #[wasm_bindgen(js_name = swimFrame, unchecked_return_type = "SwimFrame")]
-    pub fn swim_frame(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Gait | null | undefined")] gait: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Body | null | undefined")] body: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let eel = EelHandle::of(&self.design, &limits, &gait, &body)?;
-        eel.frame(t)
+    /// The eel at time `t` (seconds): each wrist's bend, inverse kinematics, validity and parts,
+    /// and the body's chain of poses (about 0.1 ms for 10 vertebrae, most of it checking the
+    /// arguments: `Eel` checks them once). `gait` and `body` may be `null` or `undefined` for
+    /// the defaults.
+    fn swim_frame as swimFrame(
+        &self, limits: "Limits", gait: "Gait | null | undefined", body: "Body | null | undefined",
+        t: "number"
+    ) -> "SwimFrame" {
+        EelHandle::of(&self.design, &limits, &gait, &body)?.frame(t)
     }
+}
 
+#[wasm_bindgen(js_class = Design)]
+impl DesignHandle {
     /// The eel of this design (`new Eel(spec, limits, gait, body)` without the spec).
     pub fn eel(
         &self,

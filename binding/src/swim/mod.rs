@@ -7,9 +7,9 @@
 mod design;
 mod types;
 
+pub use design::*;
 pub use types::*;
 
-use super::handle::DesignHandle;
 use super::{core_error, design, limits, number, parse_or_default, to_js};
 use vertebra::swim as core;
 use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
@@ -85,37 +85,6 @@ pub fn default_body() -> Result<JsValue, JsError> {
 /// One vertebra over a swim.
 fn triples(v: Option<[f64; 3]>) -> [f64; 3] {
     v.unwrap_or([f64::NAN; 3])
-}
-
-/// Simulates the gait on the body (every vertebra every 1/rate s for `duration` s) and reports
-/// its feasibility. `gait`, `body` and `options` may be omitted for the defaults. At most
-/// 200 000 vertebra samples per call.
-#[wasm_bindgen(unchecked_return_type = "SwimData")]
-pub fn swim(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design_spec)?.swim(limits_spec, gait_spec, body_spec, options_spec)
-}
-
-/// The eel at one instant, for drawing: the chain of vertebrae in the world (metres, z along
-/// the body at rest, the head's frame is the world) and, per vertebra in its own fixed frame
-/// (design units), what the wrist's parts need.
-/// The eel at time `t` (seconds): each wrist's bend, inverse kinematics, validity and parts,
-/// and the body's chain of poses (about 0.1 ms for 10 vertebrae, most of it checking the arguments: `Eel` checks them once). `gait` and `body` may be
-/// `null` or `undefined` for the defaults.
-#[wasm_bindgen(js_name = swimFrame, unchecked_return_type = "SwimFrame")]
-pub fn swim_frame(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Gait | null | undefined")] gait_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Body | null | undefined")] body_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design_spec)?.swim_frame(limits_spec, gait_spec, body_spec, t)
 }
 
 fn time(t: &JsValue) -> Result<f64, JsError> {
