@@ -3,9 +3,9 @@
 //! with its free function ([`design_exports!`]).
 
 use super::handle::DesignHandle;
-use super::workspace::{workspace_options, WithinArg, WorkspaceHandle};
+use super::workspace::{workspace_options, WorkspaceHandle};
 use super::workspace_types::{SliceData, TorsionMapData};
-use super::{budget, core_error, finite_array, number, parse_or_default, to_js};
+use super::{budget, core_error, field_error, finite_array, number, parse_or_default, to_js};
 use vertebra::workspace as ws;
 use wasm_bindgen::prelude::*;
 
@@ -41,10 +41,8 @@ design_exports! {
         let center = finite_array::<2>(&center, "center")?;
         let (o, given) = workspace_options(&options)?;
         budget::check(&o, &given, false)?;
-        let slice = ws::compute_slice(&self.design, &l, torsion, center, &o).map_err(|e| {
-            let field = e.field().to_string();
-            JsError::new(&e.within_arg(&field))
-        })?;
+        let slice = ws::compute_slice(&self.design, &l, torsion, center, &o)
+            .map_err(|e| field_error(e, &["torsion", "center", "limits"], "options"))?;
         match slice {
             Some(s) => to_js(&SliceData::from(&s)),
             None => Ok(JsValue::NULL),

@@ -5,7 +5,7 @@
 //! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
 
 use super::handle::DesignHandle;
-use super::{core_error, number, parse, parse_or_default, to_js};
+use super::{core_error, field_error, number, parse, parse_or_default, to_js};
 use serde::Serialize;
 use vertebra::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
 use wasm_bindgen::prelude::*;
@@ -168,23 +168,10 @@ design_exports! {
             }
         };
         let result = ex::optimize_with(d, &l, &s, &o, &mut report).map_err(|e| {
-            let field = e.field().to_string();
             // Errors of the spec name its fields; the rest are the options' or the limits'.
-            let arg = if field.starts_with("limits") {
-                ""
-            } else if field.starts_with("workspace")
-                || field == "radialSamples"
-                || field == "maxWork"
-            {
-                "options"
-            } else {
-                "spec"
-            };
-            if arg.is_empty() {
-                JsError::new(&e.to_string())
-            } else {
-                core_error(e, arg)
-            }
+            let f = e.field();
+            let options = f.starts_with("workspace") || f == "radialSamples" || f == "maxWork";
+            field_error(e, &["limits"], if options { "options" } else { "spec" })
         })?;
         if let Some(message) = thrown {
             return Err(JsError::new(&message));

@@ -3,17 +3,7 @@
 //! writing into a caller-owned `Float64Array` (the eel's frame is `Eel.frameInto`, in
 //! [`super::swim`]). Nothing is allocated on the JS side per call; no serde runs.
 //!
-//! Layouts (also in the package's `.d.ts`, `FlatLayouts`):
-//! - limits, 5: `coneLimit, baseClearance, rodClearance, singularityMargin, kneeConeRotation`
-//!   (`limitsToArray(limits)` writes them);
-//! - ypr, 3: `yaw, pitch, roll`; theta, 3: `θ1, θ2, θ3`; pose, 6: `yaw, pitch, roll, θ1, θ2, θ3`;
-//! - inverse solution, 7 each (up to 4, `out.length ≥ 28`): `θ1, θ2, θ3, workingMode1,
-//!   workingMode2, valid (1/0), violations` (bit k set = constraint code k broken); `out` is
-//!   a `Float64Array` of exactly 28 (the rows past the returned count are zeros);
-//! - direct solution, 7 each (up to 4): `yaw, pitch, roll, degenerate (1/0), assemblyMode,
-//!   valid (1/0), violations`;
-//! - pose geometry, 51: `pivots 2×3, axes 2×3, knees 2×3, tips 2×3, leg3Axes 3×3,
-//!   kneeConeAxes 2×3, platformNormal 3, fixedFromMobile 3×3 row-major`.
+//! The layouts are `FlatLayouts` in the package's `.d.ts` (the TypeScript section below).
 
 use super::handle::DesignHandle;
 use super::{core_error, to_js};
@@ -107,6 +97,26 @@ fn bits(v: Violations) -> f64 {
     f64::from(v.bits())
 }
 
+fn flag(b: bool) -> f64 {
+    f64::from(u8::from(b))
+}
+
+/// Up to 4 solutions written into the caller's array, 7 numbers each (the rows after them
+/// zeros); returns how many.
+fn solutions_into(
+    target: &Float64Array,
+    rows: impl Iterator<Item = [f64; SOLUTION_STRIDE]>,
+) -> u32 {
+    let mut out = [0.0; 4 * SOLUTION_STRIDE];
+    let mut n = 0;
+    for (slot, row) in out.chunks_exact_mut(SOLUTION_STRIDE).zip(rows) {
+        slot.copy_from_slice(&row);
+        n += 1;
+    }
+    target.copy_from(&out);
+    n
+}
+
 /// `limits` (as `validateLimits` takes them) as the flat array of 5 the per-frame methods take.
 #[wasm_bindgen(js_name = limitsToArray)]
 pub fn limits_to_array(
@@ -162,25 +172,16 @@ impl DesignHandle {
         let l = self::limits(&limits)?;
         let r = rotation(&ypr, "ypr")?;
         let target = output(&out, 4 * SOLUTION_STRIDE)?;
-        let mut out = [0.0; 4 * SOLUTION_STRIDE];
         let s =
             vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
-        let mut at = 0;
-        for s in &s {
-            let [m1, m2] = s.working_mode;
-            let row = [
-                s.theta[0],
-                s.theta[1],
-                s.theta[2],
-                f64::from(m1),
-                f64::from(m2),
-                f64::from(u8::from(s.valid)),
-                bits(s.violations),
-            ];
-            write(&mut out, &mut at, &row);
-        }
-        target.copy_from(&out);
-        Ok(s.len() as u32)
+        Ok(solutions_into(
+            target,
+            s.iter().map(|s| {
+                let [t1, t2, t3] = s.theta;
+                let [m1, m2] = s.working_mode.map(f64::from);
+                [t1, t2, t3, m1, m2, flag(s.valid), bits(s.violations)]
+            }),
+        ))
     }
 
     /// `directKinematics` without objects: `limits` (5) and `theta` (3) flat, the solutions
@@ -196,25 +197,24 @@ impl DesignHandle {
         let l = self::limits(&limits)?;
         let t = read::<3>(&theta, "theta")?;
         let target = output(&out, 4 * SOLUTION_STRIDE)?;
-        let mut out = [0.0; 4 * SOLUTION_STRIDE];
         let s = vertebra::direct_kinematics(&self.design, &l, t)
             .map_err(|e| JsError::new(&e.to_string()))?;
-        let mut at = 0;
-        for s in &s {
-            let o = s.orientation;
-            let row = [
-                o.yaw,
-                o.pitch,
-                o.roll,
-                f64::from(u8::from(s.degenerate)),
-                f64::from(s.assembly_mode),
-                f64::from(u8::from(s.valid)),
-                bits(s.violations),
-            ];
-            write(&mut out, &mut at, &row);
-        }
-        target.copy_from(&out);
-        Ok(s.len() as u32)
+        Ok(solutions_into(
+            target,
+            s.iter().map(|s| {
+                let YawPitchRoll { yaw, pitch, roll } = s.orientation;
+                let mode = f64::from(s.assembly_mode);
+                [
+                    yaw,
+                    pitch,
+                    roll,
+                    flag(s.degenerate),
+                    mode,
+                    flag(s.valid),
+                    bits(s.violations),
+                ]
+            }),
+        ))
     }
 
     /// `checkPose` without objects: `limits` (5) and `pose` (6: yaw, pitch, roll, θ1, θ2, θ3)

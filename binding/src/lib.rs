@@ -73,6 +73,16 @@ pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
     JsError::new(&e.within(arg).to_string())
 }
 
+/// A core error as a JS `Error` whose field may already name an argument (one of `args`:
+/// `torsion`, `limits.coneLimit`): that one stays, any other field gets `arg.` in front.
+pub(crate) fn field_error(e: VertebraError, args: &[&str], arg: &str) -> JsError {
+    if args.iter().any(|a| e.field().starts_with(a)) {
+        JsError::new(&e.to_string())
+    } else {
+        core_error(e, arg)
+    }
+}
+
 /// Deserialises argument `arg` into `T`, naming the offending field on failure. The argument is
 /// first copied into plain data ([`read`]: bounded, and nothing a getter or Proxy trap throws
 /// reaches Rust), then deserialised from that copy without calling JS again.

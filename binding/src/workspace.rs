@@ -32,25 +32,6 @@ pub fn default_workspace_options() -> Result<JsValue, JsError> {
     to_js(&ws::WorkspaceOptions::default())
 }
 
-/// Errors of calls whose core fields are already argument names (`torsion`, `center[0]`,
-/// `limits.coneLimit`) or option names (`rays`): the latter get `options.` in front.
-pub(crate) trait WithinArg {
-    fn within_arg(self, field: &str) -> String;
-}
-
-impl WithinArg for vertebra::VertebraError {
-    fn within_arg(self, field: &str) -> String {
-        let is_arg = ["torsion", "center", "limits"]
-            .iter()
-            .any(|a| field.starts_with(a));
-        if is_arg {
-            self.to_string()
-        } else {
-            self.within("options").to_string()
-        }
-    }
-}
-
 /// The paper's workspace algorithm one slice at a time: `step()` computes the next slice
 /// (torsion 0, +step, … until the centre is invalid or the torsion limit, then −step, …) and
 /// returns it, `null` when the sweep is over; `progress()` says how far it is; `result()`,

@@ -97,78 +97,24 @@ fn time(t: &JsValue) -> Result<f64, JsError> {
     Ok(t)
 }
 
-/// The frame at `t` of a validated gait and body.
-fn frame_of(
-    checker: &PoseChecker,
-    g: &core::Gait,
-    b: &core::Body,
-    t: f64,
-) -> Result<JsValue, JsError> {
-    let out = buffers_of(checker, g, b, t);
-    let n = b.vertebrae;
-    to_js(&SwimFrame {
-        vertebrae: n,
-        t,
-        bends: out.bends.into(),
-        positions: out.positions.into(),
-        rotations: out.rotations.into(),
-        valid: out.valid.into(),
-        violations: out.violations.into(),
-        theta: out.theta.into(),
-        theta_dot: out.theta_dot.into(),
-        tilt_torsion: out.tilt_torsion.into(),
-        knees: out.knees.into(),
-        tips: out.tips.into(),
-        fixed_from_mobile: out.fixed_from_mobile.into(),
-    })
-}
-
+/// Numbers per vertebra of each field of a frame (`Eel.frameInto`'s row, `FlatLayouts`): bend 3,
+/// position 3, rotation 9, valid, violations, theta 3, thetaDot 3, tiltTorsion 3, knees 6,
+/// tips 6, fixedFromMobile 9.
+const EEL_FIELDS: [usize; 11] = [3, 3, 9, 1, 1, 3, 3, 3, 6, 6, 9];
 /// Numbers per vertebra of `Eel.frameInto` (`FlatLayouts.eelVertebra`).
 pub const EEL_STRIDE: usize = 47;
+const _: () = assert!(3 + 3 + 9 + 1 + 1 + 3 + 3 + 3 + 6 + 6 + 9 == EEL_STRIDE);
 
-/// The frame at `t` into `out`, vertebra after vertebra, `EEL_STRIDE` numbers each.
-fn frame_into(
-    checker: &PoseChecker,
-    g: &core::Gait,
-    b: &core::Body,
-    t: f64,
-    target: &js_sys::Float64Array,
-) -> Result<u32, JsError> {
-    let n = b.vertebrae;
-    let f = buffers_of(checker, g, b, t);
-    let mut out = vec![0.0; n * EEL_STRIDE];
-    for (k, row) in out.chunks_exact_mut(EEL_STRIDE).take(n).enumerate() {
-        let parts: [&[f64]; 11] = [
-            &f.bends[3 * k..3 * k + 3],
-            &f.positions[3 * k..3 * k + 3],
-            &f.rotations[9 * k..9 * k + 9],
-            &[f64::from(f.valid[k])],
-            &[f64::from(f.violations[k])],
-            &f.theta[3 * k..3 * k + 3],
-            &f.theta_dot[3 * k..3 * k + 3],
-            &f.tilt_torsion[3 * k..3 * k + 3],
-            &f.knees[6 * k..6 * k + 6],
-            &f.tips[6 * k..6 * k + 6],
-            &f.fixed_from_mobile[9 * k..9 * k + 9],
-        ];
-        let mut at = 0;
-        for p in parts {
-            row[at..at + p.len()].copy_from_slice(p);
-            at += p.len();
-        }
-    }
-    target.copy_from(&out);
-    Ok(n as u32)
-}
-
-/// The frame's numbers at `t` of a validated gait and body.
-fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> FrameBuffers {
+/// The frame at `t` of a validated gait and body: vertebra after vertebra, `EEL_STRIDE`
+/// numbers each, in the order of [`EEL_FIELDS`].
+fn rows(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> Vec<f64> {
     let d = checker.design();
     let home = d.home_rotation();
-    let n = b.vertebrae;
-    let bends: Vec<core::Bend> = (0..n).map(|k| g.bend(b.joint_position(k), t)).collect();
+    let bends: Vec<core::Bend> = (0..b.vertebrae)
+        .map(|k| g.bend(b.joint_position(k), t))
+        .collect();
     let poses = core::body_poses(b, &bends);
-    let mut out = FrameBuffers::with_capacity(n);
+    let mut out = Vec::with_capacity(b.vertebrae * EEL_STRIDE);
     for (bend, pose) in bends.iter().zip(&poses) {
         let r = core::orientation_of(bend, &home);
         let (theta, violations) = checker.inverse_home(&r);
@@ -179,63 +125,59 @@ fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> 
         // The rod ends depend on the orientation only; the knees need the joints.
         let geometry = pose_geometry(d, &r, theta.unwrap_or([0.0, 0.0, 0.0]));
         let tt = TiltTorsion::from_rotation(&r, &home);
-        out.bends.extend([bend.yaw, bend.pitch, bend.roll]);
-        out.positions
-            .extend([pose.position.x, pose.position.y, pose.position.z]);
-        out.rotations.extend(pose.rotation.iter().flatten());
-        out.valid.push(u8::from(violations.is_empty()));
-        out.violations.push(violations.bits());
-        out.theta.extend(triples(theta));
-        out.theta_dot.extend(triples(theta_dot));
-        out.tilt_torsion.extend([tt.azimuth, tt.tilt, tt.torsion]);
+        out.extend([bend.yaw, bend.pitch, bend.roll]);
+        out.extend(pose.position.iter());
+        out.extend(pose.rotation.iter().flatten());
+        out.push(f64::from(u8::from(violations.is_empty())));
+        out.push(f64::from(violations.bits()));
+        out.extend(triples(theta));
+        out.extend(triples(theta_dot));
+        out.extend([tt.azimuth, tt.tilt, tt.torsion]);
         for knee in geometry.knees {
-            let k = if theta.is_some() {
-                [knee.x, knee.y, knee.z]
-            } else {
-                [f64::NAN; 3]
-            };
-            out.knees.extend(k);
+            out.extend(triples(theta.map(|_| [knee.x, knee.y, knee.z])));
         }
         for tip in geometry.tips {
-            out.tips.extend([tip.x, tip.y, tip.z]);
+            out.extend([tip.x, tip.y, tip.z]);
         }
-        out.fixed_from_mobile
-            .extend(geometry.fixed_from_mobile.iter().flatten());
+        out.extend(geometry.fixed_from_mobile.iter().flatten());
     }
     out
 }
 
-#[derive(Default)]
-struct FrameBuffers {
-    bends: Vec<f64>,
-    positions: Vec<f64>,
-    rotations: Vec<f64>,
-    valid: Vec<u8>,
-    violations: Vec<u16>,
-    theta: Vec<f64>,
-    theta_dot: Vec<f64>,
-    tilt_torsion: Vec<f64>,
-    knees: Vec<f64>,
-    tips: Vec<f64>,
-    fixed_from_mobile: Vec<f64>,
-}
-
-impl FrameBuffers {
-    fn with_capacity(n: usize) -> Self {
-        FrameBuffers {
-            bends: Vec::with_capacity(3 * n),
-            positions: Vec::with_capacity(3 * n),
-            rotations: Vec::with_capacity(9 * n),
-            valid: Vec::with_capacity(n),
-            violations: Vec::with_capacity(n),
-            theta: Vec::with_capacity(3 * n),
-            theta_dot: Vec::with_capacity(3 * n),
-            tilt_torsion: Vec::with_capacity(3 * n),
-            knees: Vec::with_capacity(6 * n),
-            tips: Vec::with_capacity(6 * n),
-            fixed_from_mobile: Vec::with_capacity(9 * n),
-        }
-    }
+/// The frame at `t` of a validated gait and body, field by field.
+fn frame_of(
+    checker: &PoseChecker,
+    g: &core::Gait,
+    b: &core::Body,
+    t: f64,
+) -> Result<JsValue, JsError> {
+    let rows = rows(checker, g, b, t);
+    // Field `j` of every vertebra, flat.
+    let field = |j: usize| -> Vec<f64> {
+        let at: usize = EEL_FIELDS[..j].iter().sum();
+        rows.chunks_exact(EEL_STRIDE)
+            .flat_map(|r| r[at..at + EEL_FIELDS[j]].iter().copied())
+            .collect()
+    };
+    to_js(&SwimFrame {
+        vertebrae: b.vertebrae,
+        t,
+        bends: field(0).into(),
+        positions: field(1).into(),
+        rotations: field(2).into(),
+        valid: field(3).iter().map(|&x| x as u8).collect::<Vec<_>>().into(),
+        violations: field(4)
+            .iter()
+            .map(|&x| x as u16)
+            .collect::<Vec<_>>()
+            .into(),
+        theta: field(5).into(),
+        theta_dot: field(6).into(),
+        tilt_torsion: field(7).into(),
+        knees: field(8).into(),
+        tips: field(9).into(),
+        fixed_from_mobile: field(10).into(),
+    })
 }
 
 // The bit of a constraint in `violations` is its code: the page decodes with `constraintNames()`.
@@ -292,7 +234,8 @@ impl EelHandle {
     ) -> Result<u32, JsError> {
         let t = time(&t)?;
         let target = super::flat::output(&out, self.body.vertebrae * EEL_STRIDE)?;
-        frame_into(&self.checker, &self.gait, &self.body, t, target)
+        target.copy_from(&rows(&self.checker, &self.gait, &self.body, t));
+        Ok(self.body.vertebrae as u32)
     }
 
     /// The eel at time `t` (seconds), as `swimFrame`.
