@@ -5,7 +5,7 @@
 //! Everything crosses as plain JSON-compatible objects (camelCase, no `Map`, no `undefined`,
 //! infinities as `null`): the core's own input and result types, whose TypeScript declarations
 //! the core derives (its feature `ts`), plus what is binding-only: the input guards (every
-//! argument read into bounded plain data, [`read`] and [`plain`], which also reject unknown
+//! argument read into bounded plain data by the `read` and `plain` modules, which also reject unknown
 //! keys, nulls, fractional counts and arrays of the wrong length) and typed-array outputs
 //! (bulk data: workspace boundaries, meshes, maps, swims). The per-frame calls also have flat
 //! `Float64Array` forms (the `flat` module). Angles are radians.
