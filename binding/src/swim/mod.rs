@@ -15,17 +15,6 @@ use vertebra::swim as core;
 use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use wasm_bindgen::prelude::*;
 
-/// `x` within `[lo, hi]`, naming `field` otherwise.
-fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
-    if (lo..=hi).contains(&x) {
-        Ok(())
-    } else {
-        Err(JsError::new(&format!(
-            "{field}: must be in [{lo}, {hi}], got {x}"
-        )))
-    }
-}
-
 // The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
 // physical bounds keep every bend finite, so that the boundary search of `swim` always ends.
 pub(crate) fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
@@ -89,11 +78,11 @@ fn triples(v: Option<[f64; 3]>) -> [f64; 3] {
 
 fn time(t: &JsValue) -> Result<f64, JsError> {
     let t = number(t, "t")?;
-    within("t", t.abs(), 0.0, MAX_TIME).map_err(|_| {
-        JsError::new(&format!(
+    if t.abs() > MAX_TIME {
+        return Err(JsError::new(&format!(
             "t: must be in [-{MAX_TIME}, {MAX_TIME}] s, got {t}"
-        ))
-    })?;
+        )));
+    }
     Ok(t)
 }
 
