@@ -5,32 +5,15 @@
 //! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
 
 use super::handle::DesignHandle;
-use super::types::DesignSpec;
-use super::{core_error, number, parse, to_js};
+use super::{core_error, field_error, number, parse, parse_or_default, to_js};
 use serde::Serialize;
 use vertebra::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
-use vertebra::Limits;
 use wasm_bindgen::prelude::*;
-
-#[wasm_bindgen(typescript_custom_section)]
-const EXPLORE_TS: &str = r#"
-/** How each design of an exploration is measured (missing fields: the defaults). */
-export interface ExploreOptions { workspace?: WorkspaceOptions; radialSamples?: number; parallel?: boolean; maxWork?: number }
-/** `steps` values of `param` from `from` to `to` (angles in radians). */
-export interface SweepSpec { param: string; from: number; to: number; steps: number }
-/** The parameters searched within their bounds and the metric maximised. */
-export interface OptimizeSpec { bounds: { param: string; min: number; max: number }[]; goal: string; starts?: number; maxEvaluations?: number; tolerance?: number }
-/** What `optimizeDesign` found: the bounded parameters' values, the goal there, the design. */
-export interface OptimizeResult {
-  values: number[]; metric: number | null; design: DesignSpec | null; limits: Limits | null;
-  metrics: DesignMetrics | null; evaluations: number; iterations: number; stoppedBy: string; method: string;
-}
-"#;
 
 /// The options of an exploration (`undefined` or `null`: the defaults, 90 rays, 2° slices,
 /// 4 samples per ray), validated; errors name `options.<field>`.
-fn options(value: &JsValue) -> Result<ExploreOptions, JsError> {
-    let o: ExploreOptions = super::workspace::options_or_default(value)?;
+fn explore_options(value: &JsValue) -> Result<ExploreOptions, JsError> {
+    let (o, _) = parse_or_default::<ExploreOptions>(value, "options")?;
     o.validate().map_err(|e| core_error(e, "options"))
 }
 
@@ -69,148 +52,52 @@ pub fn explore_catalog() -> Result<JsValue, JsError> {
     })
 }
 
-/// The measures of one design under `limits` at `options` (`vertebra::explore::design_metrics`,
-/// one row of `vertebra compare`): refused when over the work budget, naming the option.
-#[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
-pub fn design_metrics(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.design_metrics(limits, options_arg)
-}
-
-/// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
-/// 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's mark).
-#[wasm_bindgen(js_name = sweepPlan, unchecked_return_type = "{ values: number[]; baseValue: number }")]
-pub fn sweep_plan(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.sweep_plan(limits, spec)
-}
-
-/// One step of a sweep as the page receives it: the design and limits in the shapes the
-/// other exports take.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Point {
-    value: f64,
-    design: Option<DesignSpec>,
-    limits: Option<Limits>,
-    metrics: Option<ex::DesignMetrics>,
-    gap: Option<ex::Gap>,
-}
-
-/// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
-/// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
-/// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
-#[wasm_bindgen(
-    js_name = sweepPoint,
-    unchecked_return_type = "{ value: number; design: DesignSpec | null; limits: Limits | null; metrics: DesignMetrics | null; gap: { field: string; reason: string } | null }"
-)]
-pub fn sweep_point(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "string")] param: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.sweep_point(limits, param, value, options_arg)
-}
-
-/// The search's result as the page receives it (`vertebra::explore::Optimum` with the design and
-/// limits in the shapes the other exports take).
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct Found {
-    values: Vec<f64>,
-    metric: Option<f64>,
-    design: Option<DesignSpec>,
-    limits: Option<Limits>,
-    metrics: Option<ex::DesignMetrics>,
-    evaluations: usize,
-    iterations: usize,
-    stopped_by: &'static str,
-    method: String,
-}
-
-/// The design within `spec.bounds` that maximises `spec.goal` (`vertebra::explore::optimize`:
-/// start points, then a compass search; `vertebra optimize`), refused when its
-/// `maxEvaluations` designs could exceed the work budget. `onStep`, when given, is called with
-/// the best point after the start points and after every iteration; returning `false` stops
-/// the search (the result is then `null`), and an error it throws stops it and is rethrown.
-#[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimizeResult | null")]
-pub fn optimize_design(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "OptimizeSpec")] spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
-    on_step: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design)?.optimize_design(limits, spec, options_arg, on_step)
-}
-
-#[wasm_bindgen(js_class = Design)]
-impl DesignHandle {
-    /// See `design_metrics`.
-    #[wasm_bindgen(js_name = designMetrics, unchecked_return_type = "DesignMetrics")]
-    pub fn design_metrics(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-    ) -> Result<JsValue, JsError> {
+design_exports! {
+    /// The measures of one design under `limits` at `options`
+    /// (`vertebra::explore::design_metrics`, one row of `vertebra compare`): refused when over
+    /// the work budget, naming the option.
+    fn design_metrics as designMetrics(
+        &self, limits: "Limits"; options: "ExploreOptions"
+    ) -> "DesignMetrics" {
         let d = &self.design;
         let l = super::limits(&limits)?;
-        let o = options(&options_arg)?;
+        let o = explore_options(&options)?;
         let m = ex::design_metrics(d, &l, &o).map_err(|e| core_error(e, "options"))?;
         to_js(&m)
     }
 
-    /// See `sweep_plan`.
-    #[wasm_bindgen(js_name = sweepPlan, unchecked_return_type = "{ values: number[]; baseValue: number }")]
-    pub fn sweep_plan(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "SweepSpec")] spec: JsValue,
-    ) -> Result<JsValue, JsError> {
+    /// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
+    /// 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's
+    /// mark).
+    fn sweep_plan as sweepPlan(
+        &self, limits: "Limits", spec: "SweepSpec"
+    ) -> "{ values: number[]; baseValue: number }" {
         #[derive(Serialize)]
         #[serde(rename_all = "camelCase")]
         struct Plan {
             values: Vec<f64>,
             base_value: f64,
         }
-        let d = &self.design;
         let l = super::limits(&limits)?;
         let s: SweepSpec = parse(&spec, "spec")?;
         let values = s.values().map_err(|e| core_error(e, "spec"))?;
-        to_js(&Plan {
-            values,
-            base_value: s.param.get(&d.spec(), &l),
-        })
+        let base_value = s.param.get(&self.design.spec(), &l);
+        to_js(&Plan { values, base_value })
     }
 
-    /// See `sweep_point`.
-    #[wasm_bindgen(
-        js_name = sweepPoint,
-        unchecked_return_type = "{ value: number; design: DesignSpec | null; limits: Limits | null; metrics: DesignMetrics | null; gap: { field: string; reason: string } | null }"
-    )]
-    pub fn sweep_point(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "string")] param: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "number")] value: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-    ) -> Result<JsValue, JsError> {
+    /// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
+    /// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
+    /// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
+    fn sweep_point as sweepPoint(
+        &self, limits: "Limits", param: "string", value: "number"; options: "ExploreOptions"
+    ) -> "SweepPoint" {
         let d = &self.design;
         let l = super::limits(&limits)?;
         let p: Param = parse(&param, "param")?;
         let v = number(&value, "value")?;
-        let o = options(&options_arg)?;
+        let o = explore_options(&options)?;
         let point = match ex::candidate(d, &l, &[(p, v)]) {
-            Err(e) => Point {
+            Err(e) => ex::SweepPoint {
                 value: v,
                 design: None,
                 limits: None,
@@ -220,9 +107,9 @@ impl DesignHandle {
                     reason: e.to_string(),
                 }),
             },
-            Ok((d2, l2)) => Point {
+            Ok((d2, l2)) => ex::SweepPoint {
                 value: v,
-                design: Some(d2.spec().into()),
+                design: Some(d2.spec()),
                 limits: Some(l2),
                 metrics: Some(
                     ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?,
@@ -233,20 +120,20 @@ impl DesignHandle {
         to_js(&point)
     }
 
-    /// See `optimize_design`.
-    #[wasm_bindgen(js_name = optimizeDesign, unchecked_return_type = "OptimizeResult | null")]
-    pub fn optimize_design(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "OptimizeSpec")] spec: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ExploreOptions")] options_arg: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "(step: OptimizeStep) => boolean | void")]
-        on_step: JsValue,
-    ) -> Result<JsValue, JsError> {
+    /// The design within `spec.bounds` that maximises `spec.goal`
+    /// (`vertebra::explore::optimize`: start points, then a compass search; `vertebra
+    /// optimize`), refused when its `maxEvaluations` designs could exceed the work budget.
+    /// `onStep`, when given, is called with the best point after the start points and after
+    /// every iteration; returning `false` stops the search (the result is then `null`), and an
+    /// error it throws stops it and is rethrown.
+    fn optimize_design as optimizeDesign(
+        &self, limits: "Limits", spec: "OptimizeSpec";
+        options: "ExploreOptions", on_step: "(step: OptimizeStep) => boolean | void"
+    ) -> "Optimum | null" {
         let d = &self.design;
         let l = super::limits(&limits)?;
         let s: OptimizeSpec = parse(&spec, "spec")?;
-        let o = options(&options_arg)?;
+        let o = explore_options(&options)?;
         let callback = if on_step.is_undefined() || on_step.is_null() {
             None
         } else if let Some(f) = on_step.dyn_ref::<js_sys::Function>() {
@@ -281,40 +168,17 @@ impl DesignHandle {
             }
         };
         let result = ex::optimize_with(d, &l, &s, &o, &mut report).map_err(|e| {
-            let field = e.field().to_string();
             // Errors of the spec name its fields; the rest are the options' or the limits'.
-            let arg = if field.starts_with("limits") {
-                ""
-            } else if field.starts_with("workspace")
-                || field == "radialSamples"
-                || field == "maxWork"
-            {
-                "options"
-            } else {
-                "spec"
-            };
-            if arg.is_empty() {
-                JsError::new(&e.to_string())
-            } else {
-                core_error(e, arg)
-            }
+            let f = e.field();
+            let options = f.starts_with("workspace") || f == "radialSamples" || f == "maxWork";
+            field_error(e, &["limits"], if options { "options" } else { "spec" })
         })?;
         if let Some(message) = thrown {
             return Err(JsError::new(&message));
         }
-        let Some(r) = result else {
-            return Ok(JsValue::NULL);
-        };
-        to_js(&Found {
-            values: r.values,
-            metric: r.metric,
-            design: r.design.map(DesignSpec::from),
-            limits: r.limits,
-            metrics: r.metrics,
-            evaluations: r.evaluations,
-            iterations: r.iterations,
-            stopped_by: r.stopped_by,
-            method: r.method,
-        })
+        match result {
+            Some(r) => to_js(&r),
+            None => Ok(JsValue::NULL),
+        }
     }
 }

@@ -7,48 +7,24 @@
 mod design;
 mod types;
 
+pub use design::*;
 pub use types::*;
 
-use super::handle::DesignHandle;
-use super::{core_error, design, limits, number, parse, to_js};
-use js_sys::{Float64Array, Uint16Array, Uint8Array};
+use super::{core_error, design, limits, number, parse_or_default, to_js};
 use vertebra::swim as core;
 use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
 use wasm_bindgen::prelude::*;
 
-/// Argument `arg` as `T`, where `undefined` or `null` means every default.
-fn or_default<T: serde::de::DeserializeOwned + Default>(
-    value: &JsValue,
-    arg: &str,
-) -> Result<T, JsError> {
-    if value.is_undefined() || value.is_null() {
-        Ok(T::default())
-    } else {
-        parse(value, arg)
-    }
-}
-
-/// `x` within `[lo, hi]`, naming `field` otherwise.
-fn within(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), JsError> {
-    if (lo..=hi).contains(&x) {
-        Ok(())
-    } else {
-        Err(JsError::new(&format!(
-            "{field}: must be in [{lo}, {hi}], got {x}"
-        )))
-    }
-}
-
 // The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
 // physical bounds keep every bend finite, so that the boundary search of `swim` always ends.
 pub(crate) fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
-    core::Gait::from(or_default::<Gait>(value, "gait")?)
-        .validate()
-        .map_err(|e| core_error(e, "gait"))
+    let (g, _) = parse_or_default::<core::Gait>(value, "gait")?;
+    g.validate().map_err(|e| core_error(e, "gait"))
 }
 
 pub(crate) fn body(value: &JsValue) -> Result<core::Body, JsError> {
-    or_default::<Body>(value, "body")?.to_core()
+    let (b, _) = parse_or_default::<core::Body>(value, "body")?;
+    b.validate().map_err(|e| core_error(e, "body"))
 }
 
 /// Largest |t| `swimFrame` accepts, seconds (f·t stays far from overflow).
@@ -64,15 +40,8 @@ pub(crate) fn options(
     g: &core::Gait,
     b: &core::Body,
 ) -> Result<core::SwimOptions, JsError> {
-    let o = or_default::<SwimOptions>(value, "options")?;
-    let d = core::SwimOptions::default();
-    let o = core::SwimOptions {
-        duration: o.duration.unwrap_or(d.duration),
-        rate: o.rate.unwrap_or(d.rate),
-        max_work: o.max_work.unwrap_or(d.max_work),
-    }
-    .validate()
-    .map_err(|e| core_error(e, "options"))?;
+    let (o, _) = parse_or_default::<core::SwimOptions>(value, "options")?;
+    let o = o.validate().map_err(|e| core_error(e, "options"))?;
     if o.samples() * b.vertebrae > MAX_SWIM_SAMPLES {
         return Err(JsError::new(&format!(
             "options.duration: at most {MAX_SWIM_SAMPLES} vertebra samples (vertebrae × (duration × rate + 1)), got {}",
@@ -93,13 +62,13 @@ pub(crate) fn options(
 /// forward, no dive, roll compensation on.
 #[wasm_bindgen(js_name = defaultGait, unchecked_return_type = "Gait")]
 pub fn default_gait() -> Result<JsValue, JsError> {
-    to_js(&Gait::from(core::Gait::default()))
+    to_js(&core::Gait::default())
 }
 
 /// The default body: the prototype's 10 vertebrae 0.1 m apart, 0.25 m head, 0.35 m tail.
 #[wasm_bindgen(js_name = defaultBody, unchecked_return_type = "Body")]
 pub fn default_body() -> Result<JsValue, JsError> {
-    to_js(&Body::from(core::Body::default()))
+    to_js(&core::Body::default())
 }
 
 /// One vertebra over a swim.
@@ -107,119 +76,34 @@ fn triples(v: Option<[f64; 3]>) -> [f64; 3] {
     v.unwrap_or([f64::NAN; 3])
 }
 
-/// Simulates the gait on the body (every vertebra every 1/rate s for `duration` s) and reports
-/// its feasibility. `gait`, `body` and `options` may be omitted for the defaults. At most
-/// 200 000 vertebra samples per call.
-#[wasm_bindgen(unchecked_return_type = "SwimData")]
-pub fn swim(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Gait")] gait_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Body")] body_spec: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "SwimOptions")] options_spec: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design_spec)?.swim(limits_spec, gait_spec, body_spec, options_spec)
-}
-
-/// The eel at one instant, for drawing: the chain of vertebrae in the world (metres, z along
-/// the body at rest, the head's frame is the world) and, per vertebra in its own fixed frame
-/// (design units), what the wrist's parts need.
-/// The eel at time `t` (seconds): each wrist's bend, inverse kinematics, validity and parts,
-/// and the body's chain of poses (about 0.1 ms for 10 vertebrae, most of it checking the arguments: `Eel` checks them once). `gait` and `body` may be
-/// `null` or `undefined` for the defaults.
-#[wasm_bindgen(js_name = swimFrame, unchecked_return_type = "SwimFrame")]
-pub fn swim_frame(
-    #[wasm_bindgen(unchecked_param_type = "DesignSpec")] design_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Gait | null | undefined")] gait_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Body | null | undefined")] body_spec: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue,
-) -> Result<JsValue, JsError> {
-    DesignHandle::new(design_spec)?.swim_frame(limits_spec, gait_spec, body_spec, t)
-}
-
 fn time(t: &JsValue) -> Result<f64, JsError> {
     let t = number(t, "t")?;
-    within("t", t.abs(), 0.0, MAX_TIME).map_err(|_| {
-        JsError::new(&format!(
+    if t.abs() > MAX_TIME {
+        return Err(JsError::new(&format!(
             "t: must be in [-{MAX_TIME}, {MAX_TIME}] s, got {t}"
-        ))
-    })?;
+        )));
+    }
     Ok(t)
 }
 
-/// The frame at `t` of a validated gait and body.
-fn frame_of(
-    checker: &PoseChecker,
-    g: &core::Gait,
-    b: &core::Body,
-    t: f64,
-) -> Result<JsValue, JsError> {
-    let out = buffers_of(checker, g, b, t);
-    let n = b.vertebrae;
-    to_js(&SwimFrame {
-        vertebrae: n,
-        t,
-        bends: Float64Array::from(&out.bends[..]),
-        positions: Float64Array::from(&out.positions[..]),
-        rotations: Float64Array::from(&out.rotations[..]),
-        valid: Uint8Array::from(&out.valid[..]),
-        violations: Uint16Array::from(&out.violations[..]),
-        theta: Float64Array::from(&out.theta[..]),
-        theta_dot: Float64Array::from(&out.theta_dot[..]),
-        tilt_torsion: Float64Array::from(&out.tilt_torsion[..]),
-        knees: Float64Array::from(&out.knees[..]),
-        tips: Float64Array::from(&out.tips[..]),
-        fixed_from_mobile: Float64Array::from(&out.fixed_from_mobile[..]),
-    })
-}
-
+/// Numbers per vertebra of each field of a frame (`Eel.frameInto`'s row, `FlatLayouts`): bend 3,
+/// position 3, rotation 9, valid, violations, theta 3, thetaDot 3, tiltTorsion 3, knees 6,
+/// tips 6, fixedFromMobile 9.
+const EEL_FIELDS: [usize; 11] = [3, 3, 9, 1, 1, 3, 3, 3, 6, 6, 9];
 /// Numbers per vertebra of `Eel.frameInto` (`FlatLayouts.eelVertebra`).
 pub const EEL_STRIDE: usize = 47;
+const _: () = assert!(3 + 3 + 9 + 1 + 1 + 3 + 3 + 3 + 6 + 6 + 9 == EEL_STRIDE);
 
-/// The frame at `t` into `out`, vertebra after vertebra, `EEL_STRIDE` numbers each.
-fn frame_into(
-    checker: &PoseChecker,
-    g: &core::Gait,
-    b: &core::Body,
-    t: f64,
-    target: &Float64Array,
-) -> Result<u32, JsError> {
-    let n = b.vertebrae;
-    let f = buffers_of(checker, g, b, t);
-    let mut out = vec![0.0; n * EEL_STRIDE];
-    for (k, row) in out.chunks_exact_mut(EEL_STRIDE).take(n).enumerate() {
-        let parts: [&[f64]; 11] = [
-            &f.bends[3 * k..3 * k + 3],
-            &f.positions[3 * k..3 * k + 3],
-            &f.rotations[9 * k..9 * k + 9],
-            &[f64::from(f.valid[k])],
-            &[f64::from(f.violations[k])],
-            &f.theta[3 * k..3 * k + 3],
-            &f.theta_dot[3 * k..3 * k + 3],
-            &f.tilt_torsion[3 * k..3 * k + 3],
-            &f.knees[6 * k..6 * k + 6],
-            &f.tips[6 * k..6 * k + 6],
-            &f.fixed_from_mobile[9 * k..9 * k + 9],
-        ];
-        let mut at = 0;
-        for p in parts {
-            row[at..at + p.len()].copy_from_slice(p);
-            at += p.len();
-        }
-    }
-    target.copy_from(&out);
-    Ok(n as u32)
-}
-
-/// The frame's numbers at `t` of a validated gait and body.
-fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> FrameBuffers {
+/// The frame at `t` of a validated gait and body: vertebra after vertebra, `EEL_STRIDE`
+/// numbers each, in the order of [`EEL_FIELDS`].
+fn rows(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> Vec<f64> {
     let d = checker.design();
     let home = d.home_rotation();
-    let n = b.vertebrae;
-    let bends: Vec<core::Bend> = (0..n).map(|k| g.bend(b.joint_position(k), t)).collect();
+    let bends: Vec<core::Bend> = (0..b.vertebrae)
+        .map(|k| g.bend(b.joint_position(k), t))
+        .collect();
     let poses = core::body_poses(b, &bends);
-    let mut out = FrameBuffers::with_capacity(n);
+    let mut out = Vec::with_capacity(b.vertebrae * EEL_STRIDE);
     for (bend, pose) in bends.iter().zip(&poses) {
         let r = core::orientation_of(bend, &home);
         let (theta, violations) = checker.inverse_home(&r);
@@ -230,63 +114,59 @@ fn buffers_of(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> 
         // The rod ends depend on the orientation only; the knees need the joints.
         let geometry = pose_geometry(d, &r, theta.unwrap_or([0.0, 0.0, 0.0]));
         let tt = TiltTorsion::from_rotation(&r, &home);
-        out.bends.extend([bend.yaw, bend.pitch, bend.roll]);
-        out.positions
-            .extend([pose.position.x, pose.position.y, pose.position.z]);
-        out.rotations.extend(pose.rotation.iter().flatten());
-        out.valid.push(u8::from(violations.is_empty()));
-        out.violations.push(violations.bits());
-        out.theta.extend(triples(theta));
-        out.theta_dot.extend(triples(theta_dot));
-        out.tilt_torsion.extend([tt.azimuth, tt.tilt, tt.torsion]);
+        out.extend([bend.yaw, bend.pitch, bend.roll]);
+        out.extend(pose.position.iter());
+        out.extend(pose.rotation.iter().flatten());
+        out.push(f64::from(u8::from(violations.is_empty())));
+        out.push(f64::from(violations.bits()));
+        out.extend(triples(theta));
+        out.extend(triples(theta_dot));
+        out.extend([tt.azimuth, tt.tilt, tt.torsion]);
         for knee in geometry.knees {
-            let k = if theta.is_some() {
-                [knee.x, knee.y, knee.z]
-            } else {
-                [f64::NAN; 3]
-            };
-            out.knees.extend(k);
+            out.extend(triples(theta.map(|_| [knee.x, knee.y, knee.z])));
         }
         for tip in geometry.tips {
-            out.tips.extend([tip.x, tip.y, tip.z]);
+            out.extend([tip.x, tip.y, tip.z]);
         }
-        out.fixed_from_mobile
-            .extend(geometry.fixed_from_mobile.iter().flatten());
+        out.extend(geometry.fixed_from_mobile.iter().flatten());
     }
     out
 }
 
-#[derive(Default)]
-struct FrameBuffers {
-    bends: Vec<f64>,
-    positions: Vec<f64>,
-    rotations: Vec<f64>,
-    valid: Vec<u8>,
-    violations: Vec<u16>,
-    theta: Vec<f64>,
-    theta_dot: Vec<f64>,
-    tilt_torsion: Vec<f64>,
-    knees: Vec<f64>,
-    tips: Vec<f64>,
-    fixed_from_mobile: Vec<f64>,
-}
-
-impl FrameBuffers {
-    fn with_capacity(n: usize) -> Self {
-        FrameBuffers {
-            bends: Vec::with_capacity(3 * n),
-            positions: Vec::with_capacity(3 * n),
-            rotations: Vec::with_capacity(9 * n),
-            valid: Vec::with_capacity(n),
-            violations: Vec::with_capacity(n),
-            theta: Vec::with_capacity(3 * n),
-            theta_dot: Vec::with_capacity(3 * n),
-            tilt_torsion: Vec::with_capacity(3 * n),
-            knees: Vec::with_capacity(6 * n),
-            tips: Vec::with_capacity(6 * n),
-            fixed_from_mobile: Vec::with_capacity(9 * n),
-        }
-    }
+/// The frame at `t` of a validated gait and body, field by field.
+fn frame_of(
+    checker: &PoseChecker,
+    g: &core::Gait,
+    b: &core::Body,
+    t: f64,
+) -> Result<JsValue, JsError> {
+    let rows = rows(checker, g, b, t);
+    // Field `j` of every vertebra, flat.
+    let field = |j: usize| -> Vec<f64> {
+        let at: usize = EEL_FIELDS[..j].iter().sum();
+        rows.chunks_exact(EEL_STRIDE)
+            .flat_map(|r| r[at..at + EEL_FIELDS[j]].iter().copied())
+            .collect()
+    };
+    to_js(&SwimFrame {
+        vertebrae: b.vertebrae,
+        t,
+        bends: field(0).into(),
+        positions: field(1).into(),
+        rotations: field(2).into(),
+        valid: field(3).iter().map(|&x| x as u8).collect::<Vec<_>>().into(),
+        violations: field(4)
+            .iter()
+            .map(|&x| x as u16)
+            .collect::<Vec<_>>()
+            .into(),
+        theta: field(5).into(),
+        theta_dot: field(6).into(),
+        tilt_torsion: field(7).into(),
+        knees: field(8).into(),
+        tips: field(9).into(),
+        fixed_from_mobile: field(10).into(),
+    })
 }
 
 // The bit of a constraint in `violations` is its code: the page decodes with `constraintNames()`.
@@ -343,7 +223,8 @@ impl EelHandle {
     ) -> Result<u32, JsError> {
         let t = time(&t)?;
         let target = super::flat::output(&out, self.body.vertebrae * EEL_STRIDE)?;
-        frame_into(&self.checker, &self.gait, &self.body, t, target)
+        target.copy_from(&rows(&self.checker, &self.gait, &self.body, t));
+        Ok(self.body.vertebrae as u32)
     }
 
     /// The eel at time `t` (seconds), as `swimFrame`.
