@@ -62,6 +62,7 @@ async function drag(page, label, from, to, moves = 16) {
     r.meshes.length = 0;
     r.long.length = 0;
     performance.clearMarks("vertebra:space-render");
+    performance.clearMarks("vertebra:space-set");
   });
   await page.mouse.move(x(from), y);
   await page.mouse.down();
@@ -109,6 +110,7 @@ async function drag(page, label, from, to, moves = 16) {
         .map((m) => m.detail.workerMs),
       workerFull: fullSet?.detail.workerMs ?? null,
       longest: Math.max(0, ...long),
+      over50: long.filter((ms) => ms > 50).length,
     };
   });
 }
@@ -159,19 +161,24 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
   const final = await mesh(page);
   const ranges = await page.getAttribute("#joint-ranges", "data-ranges");
 
-  const all = runs.flatMap((r) => r.latency);
-  const set = runs.flatMap((r) => r.setLatency);
+  // The three numbers of issue 14 item 1, each as a median over every input (or every drag)
+  // with its range: "on screen" is the frame callback that drew the mesh, "handed over" the
+  // moment three.js got it.
+  const stat = (xs) => {
+    const v = xs.filter((x) => x !== null);
+    return `median ${median(v).toFixed(0)} ms (${Math.min(...v).toFixed(0)}–${Math.max(...v).toFixed(0)}, n = ${v.length})`;
+  };
   const ms = (xs) => xs.map((x) => x.toFixed(0)).join(", ");
-  // "On screen" is the frame callback that drew the mesh; "handed over" is when three.js got it.
   console.log(
-    `# live exploration at 1366×768, ${runs.length} drags of ${runs[0].inputs} moves: ` +
-      `input → mesh on screen median ${median(all).toFixed(0)} ms (max ${Math.max(...all).toFixed(0)}), ` +
-      `handed to three.js median ${median(set).toFixed(0)} ms; ` +
-      `rest → paper-resolution mesh on screen median ${median(runs.map((r) => r.restToFull)).toFixed(0)} ms ` +
-      `(${ms(runs.map((r) => r.restToFull))}), handed over median ${median(runs.map((r) => r.restToFullSet)).toFixed(0)} ms; ` +
-      `longest main-thread task per drag ${ms(runs.map((r) => r.longest))} ms; ` +
-      `in the worker: preview median ${median(runs.flatMap((r) => r.workerPreview)).toFixed(1)} ms, ` +
-      `paper resolution (with the first mesh) median ${median(runs.map((r) => r.workerFull)).toFixed(0)} ms`,
+    `# live exploration at 1366×768, ${runs.length} drags of ${runs[0].inputs} moves:\n` +
+      `#   input → preview on screen ${stat(runs.flatMap((r) => r.latency))}, ` +
+      `handed to three.js ${stat(runs.flatMap((r) => r.setLatency))}\n` +
+      `#   rest → paper resolution on screen ${stat(runs.map((r) => r.restToFull))} [${ms(runs.map((r) => r.restToFull))}], ` +
+      `handed over ${stat(runs.map((r) => r.restToFullSet))}\n` +
+      `#   longest main-thread task per drag ${stat(runs.map((r) => r.longest))} [${ms(runs.map((r) => r.longest))}], ` +
+      `tasks over 50 ms per drag [${runs.map((r) => r.over50).join(", ")}]\n` +
+      `#   in the worker: preview ${stat(runs.flatMap((r) => r.workerPreview))}, ` +
+      `paper resolution with its meshes ${stat(runs.map((r) => r.workerFull))}`,
   );
 
   // The same design and limits opened fresh from the page's link: the same surface and ranges.
