@@ -77,6 +77,8 @@ async function drag(page, label, from, to, moves = 16) {
     return m.quality === "full" && last?.detail.quality === "full";
   });
   await done(page);
+  // The frames right after (the view back at full resolution) count for the long tasks too.
+  await page.waitForTimeout(500);
   return page.evaluate(() => {
     const r = window.__explore;
     const marks = performance.getEntriesByName("vertebra:space-render");
@@ -94,7 +96,7 @@ async function drag(page, label, from, to, moves = 16) {
       list.find((m) => m.detail.quality === "full" && m.detail.requestedAt >= rest);
     const full = fullOf(marks);
     const fullSet = fullOf(sets);
-    const end = marks.at(-1).startTime;
+    const end = performance.now();
     const long = r.long.filter((e) => e.at >= inputs[0] && e.at <= end).map((e) => e.ms);
     return {
       inputs: inputs.length,
@@ -109,6 +111,7 @@ async function drag(page, label, from, to, moves = 16) {
         .filter((m) => m.detail.quality === "preview")
         .map((m) => m.detail.workerMs),
       workerFull: fullSet?.detail.workerMs ?? null,
+      gaps: inputs.slice(1).map((t, k) => t - inputs[k]),
       longest: Math.max(0, ...long),
       over50: long.filter((ms) => ms > 50).length,
     };
@@ -177,6 +180,7 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
       `handed over ${stat(runs.map((r) => r.restToFullSet))}\n` +
       `#   longest main-thread task per drag ${stat(runs.map((r) => r.longest))} [${ms(runs.map((r) => r.longest))}], ` +
       `tasks over 50 ms per drag [${runs.map((r) => r.over50).join(", ")}]\n` +
+      `#   gaps between the moves ${stat(runs.flatMap((r) => r.gaps))}\n` +
       `#   in the worker: preview ${stat(runs.flatMap((r) => r.workerPreview))}, ` +
       `paper resolution with its meshes ${stat(runs.map((r) => r.workerFull))}`,
   );

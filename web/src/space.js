@@ -118,9 +118,10 @@ export class SpaceView {
   /**
    * Shows a mesh {positions (degrees), indices: Uint32Array, normals?} of `kind` ("workspace"
    * or "joints"); frames it on first show. `live`: a preview while dragging (the axes' labels
-   * are kept when their ticks are the same).
+   * are kept when their ticks are the same); `draft`: the value may still move (the reduced
+   * drawing buffer, render-loop.js), `live` by default.
    */
-  setMesh(mesh, reframe, kind = this.kind, { live = false } = {}) {
+  setMesh(mesh, reframe, kind = this.kind, { live = false, draft = live } = {}) {
     this.kind = kind;
     // An empty workspace (no valid orientation at all): nothing to draw or frame.
     this.surface.visible = mesh.positions.length > 0;
@@ -128,9 +129,9 @@ export class SpaceView {
       this.requestRender();
       return;
     }
-    // While a value is dragged: a quarter of the pixels; the paper's resolution at full
-    // resolution (or after 1.5 s without a new mesh, if the final one never comes).
-    this.loop.draft(live, 1500);
+    // While a value is dragged: a quarter of the pixels; full resolution when it is let go
+    // (or after 1.5 s without a new mesh, if that never comes).
+    this.loop.draft(draft, 1500);
     const g = this.geometryFor(mesh);
     g.computeBoundingSphere();
     const { center, radius } = g.boundingSphere;

@@ -3,12 +3,13 @@
 // its stages in order (a coarse preview, then the paper's resolution), each posted when done;
 // slices are computed in batches of about 8 ms, and between batches the worker yields through a
 // MessageChannel (no timer clamping), so a newer request cancels the running one within a batch.
-// Messages in: {type: "compute", id, design, limits, stages: [{quality, options}], surfaces}
-// (the surface on screen first) and {type: "export", id, surface, format}; out: progress (at
-// most once per batch), done (one per stage: the result and the first surface's mesh with its
-// normals), mesh (the other surface), export, error; bulk arrays are transferred, not copied.
+// Messages in: {type: "compute", id, design, limits, stages: [{quality, options}], samples}
+// (the points per slice of the displayed surfaces) and {type: "export", id, surface, format};
+// out: progress (at most once per batch), done (one per stage: the result and both surfaces'
+// display meshes with their normals), export, error; bulk arrays are transferred, not copied.
+// The downloads (export) are the core's meshes at every ray of the last paper-resolution job.
 
-import { vertexNormals } from "./explore/mesh.js";
+import { DISPLAY_SAMPLES, displayMeshes } from "./explore/mesh.js";
 import { loadKinematics, sliceBuffers } from "./kinematics.js";
 import { objText, stlText } from "./meshtext.js";
 
@@ -30,10 +31,12 @@ const yieldToMessages = () =>
     channel.port2.postMessage(0);
   });
 
-const SURFACES = ["workspace", "joints"];
-
-async function compute({ id, design, limits, stages, surfaces = SURFACES }) {
+async function compute({ id, design, limits, stages, samples = DISPLAY_SAMPLES }) {
   current = id;
+  // Requests posted in the same task as this one (a change finished right after its last
+  // live value): only the newest runs.
+  await yieldToMessages();
+  if (current !== id) return;
   const kin = await loadKinematics();
   kin.useDesign(design);
   kin.limits = limits;
@@ -54,44 +57,21 @@ async function compute({ id, design, limits, stages, surfaces = SURFACES }) {
         batch = performance.now();
       }
     }
-    // The paper's resolution: the result, each mesh and its normals take tens of ms each;
-    // a newer request is looked at between them.
-    const cancelled = async () => {
-      if (quality !== "full") return false;
-      await yieldToMessages();
-      return current !== id;
-    };
-    if (await cancelled()) {
-      job.free();
-      return;
-    }
+    // The result and both displayed surfaces in one pass over the slices (explore/mesh.js: a
+    // few ms, where the core's meshes at every ray took tens), posted together.
     const result = job.result();
-    // The surface on screen first (`surfaces[0]`), the other one in its own message.
-    const [first, ...rest] = surfaces;
-    const mesh = (name) => {
-      const m = job.mesh(name);
-      return { ...m, normals: vertexNormals(m.positions, m.indices) };
-    };
-    const meshBuffers = (m) => [m.positions.buffer, m.indices.buffer, m.normals.buffer];
-    if (await cancelled()) {
-      job.free();
-      return;
-    }
-    const firstMesh = mesh(first);
+    const surfaces = displayMeshes(result, samples);
     const ms = performance.now() - started;
-    postMessage({ type: "done", id, quality, result, surfaces: { [first]: firstMesh }, ms }, [
-      ...meshBuffers(firstMesh),
+    const buffers = Object.values(surfaces).flatMap((m) => [
+      m.positions.buffer,
+      m.indices.buffer,
+      m.normals.buffer,
+    ]);
+    postMessage({ type: "done", id, quality, result, surfaces, ms }, [
+      ...buffers,
       ...sliceBuffers(result.slices),
     ]);
-    for (const name of rest) {
-      if (quality === "full") {
-        await yieldToMessages();
-        if (current !== id) break;
-      }
-      const m = mesh(name);
-      postMessage({ type: "mesh", id, quality, surface: name, mesh: m }, meshBuffers(m));
-    }
-    if (quality === "full" && current === id) {
+    if (quality === "full") {
       finished?.free();
       finished = job;
     } else job.free();

@@ -4,14 +4,19 @@
 
 import { download, fillList, fmt } from "./controls.js";
 import { placeSpaceView, STAGES, setupLiveSlot } from "./explore/live.js";
-import { meshSummary } from "./explore/mesh.js";
+import { DISPLAY_SAMPLES, meshSummary } from "./explore/mesh.js";
 import { stlWithParams } from "./share/export.js";
 import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
-/** How long a dragged value must stay still (no input) to count as at rest (ms). */
-const REST_MS = 120;
+/**
+ * How long a dragged value must stay still (no input) to count as at rest (ms): three of the
+ * recent gaps between its inputs (a pointer sends one a frame, 16 ms, while it moves), at least
+ * 60 ms and at most 200 ms, so the paper's resolution starts soon after the pointer stops
+ * without starting between the inputs of a slow or loaded machine's drag.
+ */
+const REST_MS = { min: 60, max: 200, gaps: 3 };
 /** The progress bar (index.html). */
 const progressBar = () => /** @type {HTMLProgressElement} */ ($("workspace-progress"));
 
@@ -44,6 +49,9 @@ export class WorkspacePanel {
       performance.mark("vertebra:space-render", { detail });
     };
     this.requestedAt = {};
+    /** The gaps between the last live inputs (ms) and the last one's time, for restDelay. */
+    this.gaps = [];
+    this.lastLive = undefined;
     this.liveSlot = setupLiveSlot((surface) => this.showSurface(surface));
     this.liveSlot.select(this.surface);
     onTab((id) => {
@@ -71,16 +79,25 @@ export class WorkspacePanel {
    * Computes the workspace of the current design and limits in the worker (live.js); a running
    * request is cancelled. `live` marks a change still being dragged: only the coarse preview,
    * so the worker does not compete with the drawing for the CPU, and the paper's resolution
-   * when the change is finished (onFinish) or the input rests for REST_MS. A finished change
+   * when the change is finished (onFinish) or the input rests (REST_MS). A finished change
    * whose full workspace is already requested is not recomputed; one whose preview is already
-   * shown goes straight to the paper's resolution.
+   * shown goes straight to the paper's resolution. Several calls in one task (a change
+   * finished right after its last live value) post one request, the last.
    */
-  compute({ live = false } = {}) {
+  compute({ live = false, resting = false } = {}) {
     const { kin } = this.app;
     const key = JSON.stringify([kin.design, kin.limits]);
     clearTimeout(this.restTimer);
-    if (live) this.restTimer = setTimeout(() => this.compute(), REST_MS);
-    if (!live && key === this.key && this.fullRequested) return;
+    if (live) this.restTimer = setTimeout(() => this.compute({ resting: true }), this.restDelay());
+    // While the value may still move (dragged, or held still), the 3D view draws into its
+    // reduced buffer, whatever the mesh's quality: no buffer resized back and forth.
+    // A finished change sharpens the view when its full workspace arrives, or now if that is
+    // already on screen.
+    this.interacting = live || resting;
+    if (!live && key === this.key && this.fullRequested) {
+      if (!this.interacting) this.view.loop.draft(false);
+      return;
+    }
     const stages = live ? [STAGES[0]] : key === this.key ? [STAGES[1]] : STAGES;
     this.fullRequested = !live;
     this.key = key;
@@ -96,15 +113,27 @@ export class WorkspacePanel {
     progressBar().value = 0;
     $("workspace-progress-text").textContent = "computing…";
     document.body.dataset.workspace = "computing";
-    const other = this.surface === "workspace" ? "joints" : "workspace";
-    this.worker.postMessage({
-      type: "compute",
-      id: this.request,
-      design: kin.design,
-      limits: kin.limits,
-      stages,
-      surfaces: [this.surface, other],
+    const post = !this.posting;
+    this.posting = { id: this.request, design: kin.design, limits: kin.limits, stages };
+    if (!post) return;
+    queueMicrotask(() => {
+      const request = this.posting;
+      this.posting = null;
+      this.worker.postMessage({ type: "compute", ...request, samples: DISPLAY_SAMPLES });
     });
+  }
+
+  /** The rest delay (REST_MS) from the gaps between the last live inputs. */
+  restDelay() {
+    const now = performance.now();
+    const gaps = this.gaps;
+    if (this.lastLive !== undefined && now - this.lastLive < REST_MS.max)
+      gaps.push(now - this.lastLive);
+    if (gaps.length > 8) gaps.shift();
+    this.lastLive = now;
+    const sorted = [...gaps].sort((a, b) => a - b);
+    const gap = sorted[Math.floor(sorted.length / 2)] ?? 0;
+    return Math.min(Math.max(REST_MS.gaps * gap, REST_MS.min), REST_MS.max);
   }
 
   message(data) {
@@ -132,9 +161,6 @@ export class WorkspacePanel {
       this.renderRanges();
       this.showSurface(this.surface);
       if (full) this.app.onWorkspace?.(data.result);
-    } else if (data.type === "mesh") {
-      this.surfaces[data.surface] = { mesh: data.mesh, quality: data.quality, id: data.id };
-      if (data.surface === this.surface) this.showSurface(this.surface);
     } else if (data.type === "export") {
       this.pendingExports.get(data.id)?.(data.text);
       this.pendingExports.delete(data.id);
@@ -157,7 +183,10 @@ export class WorkspacePanel {
     if (!shown || !this.view.visible) return;
     if (shown === this.shown && !changed) return;
     this.shown = shown;
-    this.view.setMesh(shown.mesh, changed, surface, { live: shown.quality !== "full" });
+    this.view.setMesh(shown.mesh, changed, surface, {
+      live: shown.quality !== "full",
+      draft: this.interacting,
+    });
     this.view.canvas.dataset.mesh = JSON.stringify({
       surface,
       quality: shown.quality,

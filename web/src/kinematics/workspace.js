@@ -42,7 +42,7 @@ import {
  * A slice as typed arrays in degrees, to transfer from the worker; boundBy keeps the codes
  * (255 = none).
  * @typedef {{
- *   torsion: number, center: Point2, starShaped: boolean, azimuth: Float64Array,
+ *   torsion: number, center: Point2, centerJoints: Vec3, starShaped: boolean, azimuth: Float64Array,
  *   tilt: Float64Array, x: Float64Array, y: Float64Array, boundBy: Uint8Array, joints: Float64Array,
  * }} CompactSlice
  */
@@ -82,6 +82,7 @@ function sliceCompact(s) {
   return {
     torsion: toDeg(s.torsion),
     center: listDeg(s.center),
+    centerJoints: listDeg(s.centerJoints),
     starShaped: s.starShaped,
     azimuth: float64Deg(s.azimuth),
     tilt: float64Deg(s.tilt),
