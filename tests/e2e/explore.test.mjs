@@ -31,7 +31,7 @@ const slider = (page, label) =>
 /** Records input times, rendered meshes and long tasks in the page from now on. */
 async function record(page) {
   await page.evaluate(() => {
-    const r = { inputs: [], meshes: [], long: [] };
+    const r = { inputs: [], meshes: [], long: [], sections: [] };
     window.__explore = r;
     addEventListener("mousemove", (e) => r.inputs.push(e.timeStamp), { capture: true });
     new PerformanceObserver((l) => {
@@ -40,6 +40,15 @@ async function record(page) {
     new MutationObserver(() =>
       r.meshes.push(document.getElementById("space-canvas").dataset.mesh),
     ).observe(document.getElementById("space-canvas"), { attributeFilter: ["data-mesh"] });
+    // The design pane's live cross-section: its boundary each time it is drawn.
+    const section = document.getElementById("design-polar-svg");
+    new MutationObserver(() =>
+      r.sections.push(
+        [...section.querySelectorAll(".layer-boundary polyline")]
+          .map((l) => l.getAttribute("points"))
+          .join(" "),
+      ),
+    ).observe(section, { attributeFilter: ["data-revision"] });
   });
 }
 
@@ -61,6 +70,7 @@ async function drag(page, label, from, to, moves = 16) {
     r.inputs.length = 0;
     r.meshes.length = 0;
     r.long.length = 0;
+    r.sections.length = 0;
     performance.clearMarks("vertebra:space-render");
     performance.clearMarks("vertebra:space-set");
   });
@@ -101,6 +111,8 @@ async function drag(page, label, from, to, moves = 16) {
     return {
       inputs: inputs.length,
       previews: marks.filter((m) => m.detail.quality === "preview").length,
+      sectionsDrawn: r.sections.length,
+      distinctSections: new Set(r.sections).size,
       distinctMeshes: new Set(r.meshes.map((m) => JSON.stringify({ ...JSON.parse(m), id: 0 })))
         .size,
       latency,
@@ -141,8 +153,10 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
   ])
     runs.push(await drag(page, "cone half-angle", from, to));
   for (const r of runs) {
-    // The mesh follows the drag: several different meshes reach the screen while it moves.
+    // The mesh follows the drag: several different meshes reach the screen while it moves;
+    // so does the cross-section beside it (a new boundary for several of the moves).
     assert.ok(r.previews >= 2 && r.distinctMeshes >= 3, JSON.stringify(r));
+    assert.ok(r.distinctSections >= 3, JSON.stringify(r));
     assert.ok(r.restToFull !== null);
   }
   const cone = await mesh(page);
@@ -158,11 +172,27 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
     return r.y >= 0 && r.y + r.height <= 768;
   };
   assert.equal(await inView(page.locator("#space-canvas")), true);
+  assert.equal(await inView(page.locator("#design-polar-svg")), true);
+  assert.ok(design.distinctSections >= 2, JSON.stringify(design));
   assert.equal(await inView(slider(page, "ρ1 rod")), true);
   assert.ok((await page.locator("#space-canvas").boundingBox()).height > 150);
   assert.equal(await page.$eval(".lil-gui select", (s) => s.value), "custom");
   const final = await mesh(page);
   const ranges = await page.getAttribute("#joint-ranges", "data-ranges");
+  // The design pane's cross-section is the Cross-section tab's: the same torsion, the same
+  // constraints along the boundary.
+  const drawn = (id) =>
+    page.$eval(id, (svg) => ({
+      torsion: svg.dataset.torsion,
+      bounds: [...svg.querySelectorAll(".layer-boundary polyline")].map(
+        (l) => l.dataset.constraint,
+      ),
+    }));
+  const compact = await drawn("#design-polar-svg");
+  await page.click("#tab-polar");
+  assert.deepEqual(await drawn("#polar-svg"), compact);
+  assert.ok(compact.bounds.length >= 1);
+  await page.click("#tab-design");
 
   // The three numbers of issue 14 item 1, each as a median over every input (or every drag)
   // with its range: "on screen" is the frame callback that drew the mesh, "handed over" the

@@ -27,6 +27,7 @@ import "./layout.css";
  * @property {(result: ReturnType<import("./kinematics.js").WorkspaceJob["result"]>) => void} [onWorkspace]
  * @property {() => (import("./kinematics/workspace.js").SliceUi | null)} [liveSlice]
  * @property {import("./polar.js").PolarPlot} [polar]
+ * @property {(frame: object) => void} [onSection] the current cross-section, for the design pane
  * @property {(name: string) => void} [setLimitsPreset]
  * @property {() => string} [shareLink]
  * @property {() => object} [shareState]

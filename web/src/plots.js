@@ -98,6 +98,7 @@ export function setupPlots(app) {
       }
     }
     torsionRow.set(state.torsion);
+    app.onSection?.(frame()); // the design pane's live cross-section (explore/live.js)
     if (hidden()) {
       state.stale = true;
       return;

@@ -54,13 +54,18 @@ export class WorkspacePanel {
     this.lastLive = undefined;
     this.liveSlot = setupLiveSlot((surface) => this.showSurface(surface));
     this.liveSlot.select(this.surface);
+    // The cross-section beside it follows every live value (plots.js calls this per slice).
+    app.onSection = (frame) => this.liveSlot.drawSection(frame);
     onTab((id) => {
       // The design tab shows the 3D view above its sliders (live.js), the surface last chosen.
       const space = id === "tab-workspace" || id === "tab-joints";
       placeSpaceView(id);
       this.view.show(space || id === "tab-design");
       if (space) this.showSurface(id === "tab-joints" ? "joints" : "workspace");
-      else if (id === "tab-design") this.showSurface(this.surface);
+      else if (id === "tab-design") {
+        this.showSurface(this.surface);
+        this.liveSlot.shown();
+      }
     });
     app.pose.subscribe(() => this.updatePoint());
     for (const format of ["stl", "obj"]) {

@@ -2,6 +2,7 @@
 // Live exploration (issue 14 item 1): what the worker computes for each change of the design
 // or limits, and where the 3D view goes while the "Design & limits" tab is open.
 
+import { PolarPlot } from "../polar.js";
 import "./explore.css";
 
 const DEG = Math.PI / 180;
@@ -22,9 +23,12 @@ export const STAGES = [
 const $ = (id) => document.getElementById(id);
 
 /**
- * The design pane's live view: a slot at its top (sticky, so it stays in sight while any
+ * The design pane's live views: a slot at its top (sticky, so it stays in sight while any
  * slider below is dragged) that holds the 3D view while the tab is open, with a choice of
- * surface. `choose(surface)` is called when the reader picks one.
+ * surface, and beside it a compact cross-section at the current torsion (the same slice as the
+ * Cross-section tab, its boundary coloured by constraint, the −ψ mirror and the pose; no
+ * overlay), redrawn with every live value. `choose(surface)` is called when the reader picks a
+ * surface.
  */
 export function setupLiveSlot(choose) {
   const slot = document.createElement("div");
@@ -46,13 +50,41 @@ export function setupLiveSlot(choose) {
     bar.append(b);
     return b;
   });
-  slot.append(bar);
+  const views = document.createElement("div");
+  views.id = "design-live-views";
+  views.className = "design-live-views";
+  const sectionBox = document.createElement("div");
+  sectionBox.id = "design-section";
+  sectionBox.className = "design-section";
+  views.append(sectionBox);
+  slot.append(bar, views);
   $("pane-design").prepend(slot);
+  const section = new PolarPlot(sectionBox, null, { id: "design-polar" });
+  section.svg.setAttribute(
+    "aria-label",
+    "Cross-section of the workspace at the current torsion, following the design and limits",
+  );
+  /** The last cross-section given while the pane was hidden (drawn when it shows). */
+  let pending = null;
   return {
     /** Marks the surface shown. */
     select(surface) {
       for (const b of buttons)
         b.setAttribute("aria-pressed", String(b.dataset.liveSurface === surface));
+    },
+    /**
+     * Draws the cross-section {slice, mirror, pose, torsion} (plots.js's frame) if the design
+     * pane is shown, else keeps it for when it is.
+     */
+    drawSection(frame) {
+      pending = frame;
+      if ($("pane-design").hidden || !frame) return;
+      pending = null;
+      section.draw({ ...frame, map: undefined });
+    },
+    /** The design pane was shown: the cross-section kept meanwhile. */
+    shown() {
+      if (pending) this.drawSection(pending);
     },
   };
 }
@@ -61,8 +93,8 @@ export function setupLiveSlot(choose) {
 export function placeSpaceView(tabId) {
   const box = $("space-box");
   if (tabId === "tab-design") {
-    const slot = $("design-live");
-    if (box.parentElement !== slot) slot.append(box);
+    const views = $("design-live-views");
+    if (box.parentElement !== views) views.prepend(box);
   } else if (box.parentElement !== $("pane-space")) {
     $("pane-space").insertBefore(box, $("joint-ranges"));
   }
