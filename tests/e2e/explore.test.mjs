@@ -102,8 +102,9 @@ async function drag(page, label, from, to, moves = 16) {
     const latency = after(marks);
     const setLatency = after(sets);
     const rest = inputs.at(-1);
-    const fullOf = (list) =>
-      list.find((m) => m.detail.quality === "full" && m.detail.requestedAt >= rest);
+    // The final value's paper-resolution mesh: the last one (the drag ends on it); when the
+    // last move changed nothing and that mesh came before it, it was on screen at rest (0 ms).
+    const fullOf = (list) => list.filter((m) => m.detail.quality === "full").at(-1);
     const full = fullOf(marks);
     const fullSet = fullOf(sets);
     const end = performance.now();
@@ -117,8 +118,8 @@ async function drag(page, label, from, to, moves = 16) {
         .size,
       latency,
       setLatency,
-      restToFull: full ? full.startTime - rest : null,
-      restToFullSet: fullSet ? fullSet.startTime - rest : null,
+      restToFull: full ? Math.max(0, full.startTime - rest) : null,
+      restToFullSet: fullSet ? Math.max(0, fullSet.startTime - rest) : null,
       workerPreview: sets
         .filter((m) => m.detail.quality === "preview")
         .map((m) => m.detail.workerMs),

@@ -81,6 +81,9 @@ async function start() {
   setupDesignPanel(app, {
     // While a value is dragged: the pose, the current slice (≈ 1 ms) and the workspace follow.
     onLive(kind) {
+      // The 3D workspace and joint space follow: a coarse preview, then the paper's resolution
+      // (first, so the worker computes while the page does the rest).
+      workspace.compute({ live: true });
       // The vertebra is drawn into a reduced buffer until the value rests (render-loop.js).
       view.loop.draft(true);
       if (kind === "design") {
@@ -91,8 +94,6 @@ async function start() {
         pose.refresh();
       }
       plots.update(true);
-      // The 3D workspace and joint space follow: a coarse preview, then the paper's resolution.
-      workspace.compute({ live: true });
     },
     // When the change is finished: the full workspace, unless already requested for it.
     onFinish: () => {

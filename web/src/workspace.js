@@ -86,8 +86,8 @@ export class WorkspacePanel {
    * so the worker does not compete with the drawing for the CPU, and the paper's resolution
    * when the change is finished (onFinish) or the input rests (REST_MS). A finished change
    * whose full workspace is already requested is not recomputed; one whose preview is already
-   * shown goes straight to the paper's resolution. Several calls in one task (a change
-   * finished right after its last live value) post one request, the last.
+   * shown goes straight to the paper's resolution; a live value already requested (the last
+   * one again, as when the change is let go) posts nothing.
    */
   compute({ live = false, resting = false } = {}) {
     const { kin } = this.app;
@@ -103,6 +103,7 @@ export class WorkspacePanel {
       if (!this.interacting) this.view.loop.draft(false);
       return;
     }
+    if (live && key === this.key) return;
     const stages = live ? [STAGES[0]] : key === this.key ? [STAGES[1]] : STAGES;
     this.fullRequested = !live;
     this.key = key;
@@ -118,13 +119,13 @@ export class WorkspacePanel {
     progressBar().value = 0;
     $("workspace-progress-text").textContent = "computing…";
     document.body.dataset.workspace = "computing";
-    const post = !this.posting;
-    this.posting = { id: this.request, design: kin.design, limits: kin.limits, stages };
-    if (!post) return;
-    queueMicrotask(() => {
-      const request = this.posting;
-      this.posting = null;
-      this.worker.postMessage({ type: "compute", ...request, samples: DISPLAY_SAMPLES });
+    this.worker.postMessage({
+      type: "compute",
+      id: this.request,
+      design: kin.design,
+      limits: kin.limits,
+      stages,
+      samples: DISPLAY_SAMPLES,
     });
   }
 
