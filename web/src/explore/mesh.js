@@ -35,7 +35,7 @@ export function vertexNormals(positions, indices) {
     n[c + 2] += z;
   }
   for (let k = 0; k < n.length; k += 3) {
-    const l = Math.hypot(n[k], n[k + 1], n[k + 2]) || 1;
+    const l = Math.sqrt(n[k] * n[k] + n[k + 1] * n[k + 1] + n[k + 2] * n[k + 2]) || 1;
     n[k] /= l;
     n[k + 1] /= l;
     n[k + 2] /= l;
@@ -135,7 +135,9 @@ export function arcSamples(xs, ys, n) {
   const len = (/** @type {number} */ k) => {
     const p = k % m;
     const q = (k + 1) % m;
-    return Math.hypot(xs[q] - xs[p], ys[q] - ys[p]);
+    const dx = xs[q] - xs[p];
+    const dy = ys[q] - ys[p];
+    return Math.sqrt(dx * dx + dy * dy); // (Math.hypot is several times slower in V8)
   };
   let total = 0;
   for (let k = 0; k < m; k++) total += len(k);
@@ -213,16 +215,21 @@ export function displayMeshes(result, samples = DISPLAY_SAMPLES) {
     }
     let shift = 0;
     if (hasPrev) {
+      // Every cyclic shift's cost Σ |prev_i − ring_(i+t) mod n|², the least (of equal ones the
+      // smallest t, as the core's `min_by` in order). Neighbouring slices are alike, so the
+      // shifts are tried from 0 outwards (0, 1, n − 1, 2, …): the best comes first and the
+      // other sums stop as soon as they pass it.
       let best = Infinity;
-      for (let t = 0; t < n; t++) {
+      for (let u = 0; u < n; u++) {
+        const t = u % 2 === 1 ? (u + 1) / 2 : (n - u / 2) % n;
         let cost = 0;
-        for (let i = 0; i < n && cost < best; i++) {
-          const p = (i + t) % n;
+        for (let i = 0, p = t; i < n && cost <= best; i++, p++) {
+          if (p === n) p = 0;
           const dx = prevX[i] - ringX[p];
           const dy = prevY[i] - ringY[p];
           cost += dx * dx + dy * dy;
         }
-        if (cost < best) {
+        if (cost < best || (cost === best && t < shift)) {
           best = cost;
           shift = t;
         }
