@@ -32,9 +32,14 @@ export function formatDeg(x) {
 }
 
 export class PolarPlot {
-  constructor(container, legend, { id = "polar" } = {}) {
+  /**
+   * `compact`: a small plot (the design pane's live cross-section) without the ring and spoke
+   * labels, the ring spacing in its title instead, its text still ≥ 12 CSS px.
+   */
+  constructor(container, legend, { id = "polar", compact = false } = {}) {
     this.legend = legend;
     this.id = id;
+    this.compact = compact;
     this.svg = el("svg", {
       xmlns: NS,
       viewBox: `0 0 ${SIZE} ${SIZE}`,
@@ -72,7 +77,7 @@ export class PolarPlot {
     const w = this.svg.getBoundingClientRect();
     const shown = Math.min(w.width, w.height);
     if (!(shown > 0)) return;
-    const fs = Math.min(Math.max(SIZE / shown, 1), 3);
+    const fs = Math.min(Math.max(SIZE / shown, 1), this.compact ? 6 : 3);
     if (Math.abs(fs - this.fontScale) < 0.02) return;
     this.fontScale = fs;
     this.clipCircle.setAttribute("r", HALF - this.pad());
@@ -82,6 +87,7 @@ export class PolarPlot {
 
   /** The margin around the disc: room for the spoke labels ("180°") at their size. */
   pad() {
+    if (this.compact) return 12;
     return Math.max(PAD, 6 + 28.5 * this.fontScale);
   }
 
@@ -107,10 +113,13 @@ export class PolarPlot {
     const s = this.scale();
     const font = LABEL_PX * this.fontScale;
     // Rings at least ~3 label heights apart, so their labels never run into each other.
-    const step = [10, 20, 30, 45, 60].find((k) => k * s >= 3 * font) ?? 90;
+    const step = this.compact
+      ? ([10, 20, 30, 45, 60].find((k) => k * s >= 40) ?? 90)
+      : ([10, 20, 30, 45, 60].find((k) => k * s >= 3 * font) ?? 90);
+    this.ringStep = step;
     for (let r = step; r <= this.radius + 1e-9; r += step) {
       el("circle", { cx: HALF, cy: HALF, r: f2(r * s), fill: "none", stroke: "#d9d5cc" }, g);
-      if (r > this.radius - step / 2) continue; // the outer ring meets the spoke labels
+      if (this.compact || r > this.radius - step / 2) continue; // outer ring: spoke labels
       // Ring labels along the 15° direction (between the 0° and 30° spokes), on a light
       // backing so a spoke or a boundary never crosses their text.
       const x = HALF + r * s * Math.cos(0.26) + 2;
@@ -146,6 +155,7 @@ export class PolarPlot {
         },
         g,
       );
+      if (this.compact) continue;
       const off = 6 + 1.1 * font;
       const t = el(
         "text",
@@ -282,9 +292,11 @@ export class PolarPlot {
     this.drawBoundary(slice, this.layers.boundary);
     // The title gives the torsion exactly as the torsion box shows it (two decimals).
     const psi = formatDeg(torsion);
-    this.title.textContent = slice
-      ? `torsion ψ = ${psi}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
-      : `torsion ψ = ${psi}°: no valid orientation at this torsion`;
+    this.title.textContent = this.compact
+      ? `ψ = ${psi}°${slice ? "" : ": empty"}, rings ${this.ringStep}°`
+      : slice
+        ? `torsion ψ = ${psi}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
+        : `torsion ψ = ${psi}°: no valid orientation at this torsion`;
     this.drawMarks(slice, pose);
     this.svg.dataset.torsion = torsion.toFixed(3);
     this.svg.dataset.radius = String(this.radius);

@@ -26,6 +26,8 @@ export const AXIS_NAMES = {
   joints: ["θ₁ − home (°)", "θ₂ − home (°)", "θ₃ − home (°)"],
 };
 const AXIS_COLORS = [0xd55e00, 0x009e73, 0x0072b2];
+/** Views narrower than this (CSS px) show no tick numbers. */
+const COMPACT_PX = 340;
 
 /** The standard views: directions from the target to the camera (z up). */
 export const STANDARD_VIEWS = {
@@ -326,6 +328,9 @@ export class SpaceView {
     fitToBox(this);
     const box = this.canvas.parentElement;
     this.labels.setSize(Math.max(box.clientWidth, 1), Math.max(box.clientHeight, 1));
+    // A small view (the design pane's, beside the cross-section) keeps the axis names and
+    // drops the tick numbers, which would pile up over the surface (layout.css).
+    this.labels.domElement.classList.toggle("compact", box.clientWidth < COMPACT_PX);
     this.requestRender();
   }
 

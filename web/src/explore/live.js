@@ -27,7 +27,7 @@ const $ = (id) => document.getElementById(id);
  * slider below is dragged) that holds the 3D view while the tab is open, with a choice of
  * surface, and beside it a compact cross-section at the current torsion (the same slice as the
  * Cross-section tab, its boundary coloured by constraint, the −ψ mirror and the pose; no
- * overlay), redrawn with every live value. `choose(surface)` is called when the reader picks a
+ * overlay; the ring spacing in its title), redrawn with every live value. `choose(surface)` is called when the reader picks a
  * surface.
  */
 export function setupLiveSlot(choose) {
@@ -59,7 +59,7 @@ export function setupLiveSlot(choose) {
   views.append(sectionBox);
   slot.append(bar, views);
   $("pane-design").prepend(slot);
-  const section = new PolarPlot(sectionBox, null, { id: "design-polar" });
+  const section = new PolarPlot(sectionBox, null, { id: "design-polar", compact: true });
   section.svg.setAttribute(
     "aria-label",
     "Cross-section of the workspace at the current torsion, following the design and limits",
