@@ -31,9 +31,10 @@ const slider = (page, label) =>
 /** Records input times, rendered meshes and long tasks in the page from now on. */
 async function record(page) {
   await page.evaluate(() => {
-    const r = { inputs: [], meshes: [], long: [], sections: [] };
+    const r = { inputs: [], releases: [], meshes: [], long: [], sections: [] };
     window.__explore = r;
     addEventListener("mousemove", (e) => r.inputs.push(e.timeStamp), { capture: true });
+    addEventListener("mouseup", (e) => r.releases.push(e.timeStamp), { capture: true });
     new PerformanceObserver((l) => {
       for (const e of l.getEntries()) r.long.push({ at: e.startTime, ms: e.duration });
     }).observe({ type: "longtask" });
@@ -71,6 +72,7 @@ async function drag(page, label, from, to, moves = 16) {
     r.meshes.length = 0;
     r.long.length = 0;
     r.sections.length = 0;
+    r.releases.length = 0;
     performance.clearMarks("vertebra:space-render");
     performance.clearMarks("vertebra:space-set");
   });
@@ -122,6 +124,9 @@ async function drag(page, label, from, to, moves = 16) {
       setLatency,
       restToFull: full ? Math.max(0, full.startTime - rest) : null,
       restToFullSet: fullSet ? Math.max(0, fullSet.startTime - rest) : null,
+      // From the button's release (the change finished) instead of the last move.
+      releaseToFull:
+        full && r.releases.length ? Math.max(0, full.startTime - r.releases.at(-1)) : null,
       workerPreview: sets
         .filter((m) => m.detail.quality === "preview")
         .map((m) => m.detail.workerMs),
@@ -210,7 +215,7 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
       `#   input → preview on screen ${stat(runs.flatMap((r) => r.latency))}, ` +
       `handed to three.js ${stat(runs.flatMap((r) => r.setLatency))}\n` +
       `#   rest → paper resolution on screen ${stat(runs.map((r) => r.restToFull))} [${ms(runs.map((r) => r.restToFull))}], ` +
-      `handed over ${stat(runs.map((r) => r.restToFullSet))}\n` +
+      `handed over ${stat(runs.map((r) => r.restToFullSet))}; from the release ${stat(runs.map((r) => r.releaseToFull))}\n` +
       `#   longest main-thread task per drag ${stat(runs.map((r) => r.longest))} [${ms(runs.map((r) => r.longest))}], ` +
       `tasks over 50 ms per drag [${runs.map((r) => r.over50).join(", ")}]\n` +
       `#   gaps between the moves ${stat(runs.flatMap((r) => r.gaps))}\n` +

@@ -163,10 +163,21 @@ export class WorkspacePanel {
           ? `${data.result.slices.length} slices in ${(data.ms / 1000).toFixed(2)} s`
           : `preview (${data.result.slices.length} slices), refining…`) +
         (r ? `, torsion ψ ∈ [${fmt(r[0])}°, ${fmt(r[1])}°]` : "");
-      document.body.dataset.workspace = full ? "done" : "preview";
       this.renderRanges();
       this.showSurface(this.surface);
-      if (full) this.app.onWorkspace?.(data.result);
+      if (!full) {
+        document.body.dataset.workspace = "preview";
+        return;
+      }
+      // The rest of the page (the slices traced from the new centres, the Swim plot's ranges)
+      // after the frame that draws the surface, not before it; "done" once all is current.
+      requestAnimationFrame(() =>
+        setTimeout(() => {
+          if (data.id !== this.request) return; // a newer request brings its own
+          this.app.onWorkspace?.(data.result);
+          document.body.dataset.workspace = "done";
+        }),
+      );
     } else if (data.type === "export") {
       this.pendingExports.get(data.id)?.(data.text);
       this.pendingExports.delete(data.id);
