@@ -31,15 +31,25 @@ const slider = (page, label) =>
 /** Records input times, rendered meshes and long tasks in the page from now on. */
 async function record(page) {
   await page.evaluate(() => {
-    const r = { inputs: [], meshes: [], long: [] };
+    const r = { inputs: [], releases: [], meshes: [], long: [], sections: [] };
     window.__explore = r;
     addEventListener("mousemove", (e) => r.inputs.push(e.timeStamp), { capture: true });
+    addEventListener("mouseup", (e) => r.releases.push(e.timeStamp), { capture: true });
     new PerformanceObserver((l) => {
       for (const e of l.getEntries()) r.long.push({ at: e.startTime, ms: e.duration });
     }).observe({ type: "longtask" });
     new MutationObserver(() =>
       r.meshes.push(document.getElementById("space-canvas").dataset.mesh),
     ).observe(document.getElementById("space-canvas"), { attributeFilter: ["data-mesh"] });
+    // The design pane's live cross-section: its boundary each time it is drawn.
+    const section = document.getElementById("design-polar-svg");
+    new MutationObserver(() =>
+      r.sections.push(
+        [...section.querySelectorAll(".layer-boundary polyline")]
+          .map((l) => l.getAttribute("points"))
+          .join(" "),
+      ),
+    ).observe(section, { attributeFilter: ["data-revision"] });
   });
 }
 
@@ -61,7 +71,10 @@ async function drag(page, label, from, to, moves = 16) {
     r.inputs.length = 0;
     r.meshes.length = 0;
     r.long.length = 0;
+    r.sections.length = 0;
+    r.releases.length = 0;
     performance.clearMarks("vertebra:space-render");
+    performance.clearMarks("vertebra:space-set");
   });
   await page.mouse.move(x(from), y);
   await page.mouse.down();
@@ -76,6 +89,8 @@ async function drag(page, label, from, to, moves = 16) {
     return m.quality === "full" && last?.detail.quality === "full";
   });
   await done(page);
+  // The frames right after (the view back at full resolution) count for the long tasks too.
+  await page.waitForTimeout(500);
   return page.evaluate(() => {
     const r = window.__explore;
     const marks = performance.getEntriesByName("vertebra:space-render");
@@ -89,26 +104,36 @@ async function drag(page, label, from, to, moves = 16) {
     const latency = after(marks);
     const setLatency = after(sets);
     const rest = inputs.at(-1);
-    const fullOf = (list) =>
-      list.find((m) => m.detail.quality === "full" && m.detail.requestedAt >= rest);
+    // The final value's paper-resolution mesh: the last one (the drag ends on it); when the
+    // last move changed nothing and that mesh came before it, it was on screen at rest (0 ms).
+    const fullOf = (list) => list.filter((m) => m.detail.quality === "full").at(-1);
     const full = fullOf(marks);
     const fullSet = fullOf(sets);
-    const end = marks.at(-1).startTime;
+    const end = performance.now();
     const long = r.long.filter((e) => e.at >= inputs[0] && e.at <= end).map((e) => e.ms);
     return {
       inputs: inputs.length,
       previews: marks.filter((m) => m.detail.quality === "preview").length,
+      // Meshes drawn: previews, and the paper's resolution wherever the pointer paused.
+      drawn: marks.length,
+      sectionsDrawn: r.sections.length,
+      distinctSections: new Set(r.sections).size,
       distinctMeshes: new Set(r.meshes.map((m) => JSON.stringify({ ...JSON.parse(m), id: 0 })))
         .size,
       latency,
       setLatency,
-      restToFull: full ? full.startTime - rest : null,
-      restToFullSet: fullSet ? fullSet.startTime - rest : null,
+      restToFull: full ? Math.max(0, full.startTime - rest) : null,
+      restToFullSet: fullSet ? Math.max(0, fullSet.startTime - rest) : null,
+      // From the button's release (the change finished) instead of the last move.
+      releaseToFull:
+        full && r.releases.length ? Math.max(0, full.startTime - r.releases.at(-1)) : null,
       workerPreview: sets
         .filter((m) => m.detail.quality === "preview")
         .map((m) => m.detail.workerMs),
       workerFull: fullSet?.detail.workerMs ?? null,
+      gaps: inputs.slice(1).map((t, k) => t - inputs[k]),
       longest: Math.max(0, ...long),
+      over50: long.filter((ms) => ms > 50).length,
     };
   });
 }
@@ -136,8 +161,10 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
   ])
     runs.push(await drag(page, "cone half-angle", from, to));
   for (const r of runs) {
-    // The mesh follows the drag: several different meshes reach the screen while it moves.
-    assert.ok(r.previews >= 2 && r.distinctMeshes >= 3, JSON.stringify(r));
+    // The mesh follows the drag: several different meshes reach the screen while it moves;
+    // so does the cross-section beside it (a new boundary for several of the moves).
+    assert.ok(r.drawn >= 3 && r.distinctMeshes >= 3, JSON.stringify(r));
+    assert.ok(r.distinctSections >= 3, JSON.stringify(r));
     assert.ok(r.restToFull !== null);
   }
   const cone = await mesh(page);
@@ -146,32 +173,54 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
   await page.click(".lil-gui .lil-title:has-text('Custom design')");
   const design = await drag(page, "ρ1 rod", 0.33, 0.36);
   runs.push(design);
-  assert.ok(design.previews >= 2, JSON.stringify(design));
+  assert.ok(design.drawn >= 2, JSON.stringify(design));
   // The slider being dragged and the 3D view are both on screen.
   const inView = async (locator) => {
     const r = await locator.boundingBox();
     return r.y >= 0 && r.y + r.height <= 768;
   };
   assert.equal(await inView(page.locator("#space-canvas")), true);
+  assert.equal(await inView(page.locator("#design-polar-svg")), true);
+  assert.ok(design.distinctSections >= 2, JSON.stringify(design));
   assert.equal(await inView(slider(page, "ρ1 rod")), true);
   assert.ok((await page.locator("#space-canvas").boundingBox()).height > 150);
   assert.equal(await page.$eval(".lil-gui select", (s) => s.value), "custom");
   const final = await mesh(page);
   const ranges = await page.getAttribute("#joint-ranges", "data-ranges");
+  // The design pane's cross-section is the Cross-section tab's: the same torsion, the same
+  // constraints along the boundary.
+  const drawn = (id) =>
+    page.$eval(id, (svg) => ({
+      torsion: svg.dataset.torsion,
+      bounds: [...svg.querySelectorAll(".layer-boundary polyline")].map(
+        (l) => l.dataset.constraint,
+      ),
+    }));
+  const compact = await drawn("#design-polar-svg");
+  await page.click("#tab-polar");
+  assert.deepEqual(await drawn("#polar-svg"), compact);
+  assert.ok(compact.bounds.length >= 1);
+  await page.click("#tab-design");
 
-  const all = runs.flatMap((r) => r.latency);
-  const set = runs.flatMap((r) => r.setLatency);
+  // The three numbers of issue 14 item 1, each as a median over every input (or every drag)
+  // with its range: "on screen" is the frame callback that drew the mesh, "handed over" the
+  // moment three.js got it.
+  const stat = (xs) => {
+    const v = xs.filter((x) => x !== null);
+    return `median ${median(v).toFixed(0)} ms (${Math.min(...v).toFixed(0)}–${Math.max(...v).toFixed(0)}, n = ${v.length})`;
+  };
   const ms = (xs) => xs.map((x) => x.toFixed(0)).join(", ");
-  // "On screen" is the frame callback that drew the mesh; "handed over" is when three.js got it.
   console.log(
-    `# live exploration at 1366×768, ${runs.length} drags of ${runs[0].inputs} moves: ` +
-      `input → mesh on screen median ${median(all).toFixed(0)} ms (max ${Math.max(...all).toFixed(0)}), ` +
-      `handed to three.js median ${median(set).toFixed(0)} ms; ` +
-      `rest → paper-resolution mesh on screen median ${median(runs.map((r) => r.restToFull)).toFixed(0)} ms ` +
-      `(${ms(runs.map((r) => r.restToFull))}), handed over median ${median(runs.map((r) => r.restToFullSet)).toFixed(0)} ms; ` +
-      `longest main-thread task per drag ${ms(runs.map((r) => r.longest))} ms; ` +
-      `in the worker: preview median ${median(runs.flatMap((r) => r.workerPreview)).toFixed(1)} ms, ` +
-      `paper resolution (with the first mesh) median ${median(runs.map((r) => r.workerFull)).toFixed(0)} ms`,
+    `# live exploration at 1366×768, ${runs.length} drags of ${runs[0].inputs} moves:\n` +
+      `#   input → preview on screen ${stat(runs.flatMap((r) => r.latency))}, ` +
+      `handed to three.js ${stat(runs.flatMap((r) => r.setLatency))}\n` +
+      `#   rest → paper resolution on screen ${stat(runs.map((r) => r.restToFull))} [${ms(runs.map((r) => r.restToFull))}], ` +
+      `handed over ${stat(runs.map((r) => r.restToFullSet))}; from the release ${stat(runs.map((r) => r.releaseToFull))}\n` +
+      `#   longest main-thread task per drag ${stat(runs.map((r) => r.longest))} [${ms(runs.map((r) => r.longest))}], ` +
+      `tasks over 50 ms per drag [${runs.map((r) => r.over50).join(", ")}]\n` +
+      `#   gaps between the moves ${stat(runs.flatMap((r) => r.gaps))}\n` +
+      `#   in the worker: preview ${stat(runs.flatMap((r) => r.workerPreview))}, ` +
+      `paper resolution with its meshes ${stat(runs.map((r) => r.workerFull))}`,
   );
 
   // The same design and limits opened fresh from the page's link: the same surface and ranges.

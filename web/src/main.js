@@ -27,6 +27,7 @@ import "./layout.css";
  * @property {(result: ReturnType<import("./kinematics.js").WorkspaceJob["result"]>) => void} [onWorkspace]
  * @property {() => (import("./kinematics/workspace.js").SliceUi | null)} [liveSlice]
  * @property {import("./polar.js").PolarPlot} [polar]
+ * @property {(frame: object) => void} [onSection] the current cross-section, for the design pane
  * @property {(name: string) => void} [setLimitsPreset]
  * @property {() => string} [shareLink]
  * @property {() => object} [shareState]
@@ -82,6 +83,9 @@ async function start() {
   setupDesignPanel(app, {
     // While a value is dragged: the pose, the current slice (≈ 1 ms) and the workspace follow.
     onLive(kind) {
+      // The 3D workspace and joint space follow: a coarse preview, then the paper's resolution
+      // (first, so the worker computes while the page does the rest).
+      workspace.compute({ live: true });
       // The vertebra is drawn into a reduced buffer until the value rests (render-loop.js).
       view.loop.draft(true);
       if (kind === "design") {
@@ -92,8 +96,6 @@ async function start() {
         pose.refresh();
       }
       plots.update(true);
-      // The 3D workspace and joint space follow: a coarse preview, then the paper's resolution.
-      workspace.compute({ live: true });
     },
     // When the change is finished: the full workspace, unless already requested for it.
     onFinish: () => {

@@ -11,6 +11,7 @@ import {
   LineLoop,
   LineSegments,
   Mesh,
+  MeshLambertMaterial,
   MeshStandardMaterial,
   SphereGeometry,
   Vector3,
@@ -25,6 +26,8 @@ export const AXIS_NAMES = {
   joints: ["θ₁ − home (°)", "θ₂ − home (°)", "θ₃ − home (°)"],
 };
 const AXIS_COLORS = [0xd55e00, 0x009e73, 0x0072b2];
+/** Views narrower than this (CSS px) show no tick numbers. */
+const COMPACT_PX = 340;
 
 /** The standard views: directions from the target to the camera (z up). */
 export const STANDARD_VIEWS = {
@@ -80,9 +83,10 @@ export class SpaceView {
       () => this.visible,
     );
     this.controls.addEventListener("change", () => this.requestRender());
-    this.material = new MeshStandardMaterial({
+    // Diffuse shading (Lambert): on a software WebGL a fifth cheaper per frame than the
+    // physically based material, and a translucent surface shows no highlight anyway.
+    this.material = new MeshLambertMaterial({
       color: 0x56b4e9,
-      roughness: 0.6,
       side: DoubleSide,
       transparent: true,
       opacity: 0.72,
@@ -118,9 +122,10 @@ export class SpaceView {
   /**
    * Shows a mesh {positions (degrees), indices: Uint32Array, normals?} of `kind` ("workspace"
    * or "joints"); frames it on first show. `live`: a preview while dragging (the axes' labels
-   * are kept when their ticks are the same).
+   * are kept when their ticks are the same); `draft`: the value may still move (the reduced
+   * drawing buffer, render-loop.js), `live` by default.
    */
-  setMesh(mesh, reframe, kind = this.kind, { live = false } = {}) {
+  setMesh(mesh, reframe, kind = this.kind, { live = false, draft = live } = {}) {
     this.kind = kind;
     // An empty workspace (no valid orientation at all): nothing to draw or frame.
     this.surface.visible = mesh.positions.length > 0;
@@ -128,9 +133,9 @@ export class SpaceView {
       this.requestRender();
       return;
     }
-    // While a value is dragged: a quarter of the pixels; the paper's resolution at full
-    // resolution (or after 1.5 s without a new mesh, if the final one never comes).
-    this.loop.draft(live, 1500);
+    // While a value is dragged: a quarter of the pixels; full resolution when it is let go
+    // (or after 1.5 s without a new mesh, if that never comes).
+    this.loop.draft(draft, 1500);
     const g = this.geometryFor(mesh);
     g.computeBoundingSphere();
     const { center, radius } = g.boundingSphere;
@@ -323,6 +328,9 @@ export class SpaceView {
     fitToBox(this);
     const box = this.canvas.parentElement;
     this.labels.setSize(Math.max(box.clientWidth, 1), Math.max(box.clientHeight, 1));
+    // A small view (the design pane's, beside the cross-section) keeps the axis names and
+    // drops the tick numbers, which would pile up over the surface (layout.css).
+    this.labels.domElement.classList.toggle("compact", box.clientWidth < COMPACT_PX);
     this.requestRender();
   }
 
