@@ -10,6 +10,12 @@ use crate::limits::Limits;
 use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
+#[cfg(test)]
+thread_local! {
+    /// Evaluations on this thread so far, full and verdict-only (tests count them).
+    pub(crate) static EVALS: std::cell::Cell<[u64; 2]> = const { std::cell::Cell::new([0; 2]) };
+}
+
 /// One evaluated point: violations, margin and per-constraint slacks (normalised, ≥ 0 where a
 /// constraint holds), and the joints when both legs reach.
 #[derive(Clone, Copy, Debug)]
@@ -90,6 +96,12 @@ impl Evaluator {
     /// constraint (validity scans).
     #[inline]
     pub fn eval<const FULL: bool>(&self, x: f64, y: f64) -> Point {
+        #[cfg(test)]
+        EVALS.with(|c| {
+            let mut n = c.get();
+            n[usize::from(!FULL)] += 1;
+            c.set(n);
+        });
         // A full evaluation guides the ray searches by its exact slacks; a partial one (the
         // star-shape scan) needs only the verdict.
         let e = if FULL {

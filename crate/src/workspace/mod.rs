@@ -25,6 +25,8 @@
 
 mod budget;
 mod builder;
+#[cfg(test)]
+mod counts;
 mod eval;
 mod export;
 mod joints;

@@ -5,7 +5,12 @@
 use super::eval::{Evaluator, Point};
 use super::ray::{Ray, Scan};
 use super::{BoundaryPoint, Slice};
+use crate::violations::Constraint;
 use std::f64::consts::PI;
+
+/// The largest correction of a warm start by the previous ray's error, in tolerances (larger
+/// errors are corners, where the boundary's shape changes, not drift).
+const DRIFT_CAP: f64 = 32.0;
 
 /// Where the ray from `c` along `d` crosses the closed polygon `poly`, searching the edges
 /// outward from edge `k` (the ray's own index, where it crosses when the centre has moved
@@ -59,6 +64,23 @@ pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
     }
 }
 
+/// What one traced ray cost (tests collect them).
+#[cfg(test)]
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RayStat {
+    pub full: u32,
+    pub partial: u32,
+    /// (guess − root) / tolerance, NaN without a guess.
+    pub guess_error: f64,
+    pub warm: bool,
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Every ray traced on this thread, in order.
+    pub(crate) static RAYS: std::cell::RefCell<Vec<RayStat>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 /// What a traced ray leaves for the next slices: its boundary's best estimate (absolute
 /// polar point) and the margin slope there (NaN if unknown).
 #[derive(Clone, Copy, Debug)]
@@ -106,6 +128,10 @@ pub(crate) fn trace(
     let mut memos = Vec::with_capacity(n);
     let mut non_star_rays = Vec::new();
     let mut running_slope: Option<f64> = None;
+    // The previous ray's warm-start error (its root minus its guess) and the constraint that
+    // stopped it: the extrapolation's error varies slowly from ray to ray along one
+    // constraint, so it corrects the next guess.
+    let mut drift: Option<(f64, Option<Constraint>)> = None;
     let ray_spacing = 2.0 * PI / n as f64;
     // The previous slices' boundaries extrapolated (linearly or quadratically) in torsion,
     // ray by ray: the warm start is where each ray crosses that polygon.
@@ -140,10 +166,17 @@ pub(crate) fn trace(
         // Warm start: the previous slices' points on this ray, extrapolated linearly in
         // torsion and projected on the ray; cold: the previous rays' distances, extrapolated.
         let project = |p: [f64; 2]| (p[0] - center[0]) * dir[0] + (p[1] - center[1]) * dir[1];
+        let mut raw = None;
         let (guess, slope) = match warm {
             Some(w) => {
                 let s = w.memos[0].map_or(f64::NAN, |m| m[k].slope);
-                let guess = ray_polygon(center, *dir, &extrapolated, k);
+                raw = ray_polygon(center, *dir, &extrapolated, k);
+                let guess = raw.map(|g| match drift {
+                    Some((e, by)) if by == key && e.abs() <= DRIFT_CAP * tolerance => {
+                        (g + e).max(0.0)
+                    }
+                    _ => g,
+                });
                 (
                     guess,
                     if s.is_finite() {
@@ -175,10 +208,29 @@ pub(crate) fn trace(
             ray: k,
             ray_spacing,
         };
+        #[cfg(test)]
+        let before = super::eval::EVALS.with(|c| c.get());
         let hit = ray.hit(guess, slope, center_point, scan);
+        #[cfg(test)]
+        {
+            let after = super::eval::EVALS.with(|c| c.get());
+            let err = guess.map_or(f64::NAN, |g| (g - hit.root) / tolerance);
+            RAYS.with(|r| {
+                r.borrow_mut().push(RayStat {
+                    full: (after[0] - before[0]) as u32,
+                    partial: (after[1] - before[1]) as u32,
+                    guess_error: err,
+                    warm: warm.is_some(),
+                })
+            });
+        }
         if hit.slope.is_some() {
             running_slope = hit.slope;
         }
+        drift = match (warm, raw) {
+            (Some(_), Some(g)) if hit.star => Some((hit.root - g, hit.bound_by)),
+            _ => None,
+        };
         memos.push(RayMemo {
             root: [center[0] + hit.root * dir[0], center[1] + hit.root * dir[1]],
             slope: hit.slope.unwrap_or(f64::NAN),

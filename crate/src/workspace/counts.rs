@@ -1,0 +1,55 @@
+//! Evaluation counts of the paper-resolution workspace (instrumented in test builds): the
+//! speed of the ray search measured in evaluations, which do not depend on the machine.
+
+use super::eval::EVALS;
+use super::slice::{RayStat, RAYS};
+use super::{compute_workspace, WorkspaceOptions};
+use crate::{Design, Limits, Preset};
+
+/// Full and verdict-only evaluations per ray, and every ray's statistics.
+fn counts(design: &Design, limits: &Limits, o: &WorkspaceOptions) -> (f64, f64, Vec<RayStat>) {
+    RAYS.with(|r| r.borrow_mut().clear());
+    let before = EVALS.with(|c| c.get());
+    let w = compute_workspace(design, limits, o).unwrap();
+    let after = EVALS.with(|c| c.get());
+    let rays: usize = w.slices.iter().map(|s| s.boundary.len()).sum();
+    let stats = RAYS.with(|r| r.take());
+    assert_eq!(stats.len(), rays);
+    let per = |i: usize| (after[i] - before[i]) as f64 / rays as f64;
+    (per(0), per(1), stats)
+}
+
+#[test]
+fn evaluations_per_ray_at_paper_resolution() {
+    let paper = WorkspaceOptions::default();
+    let no_scan = WorkspaceOptions {
+        star_scan_step: 0.0,
+        ..paper
+    };
+    for preset in Preset::ALL {
+        for (name, l) in [
+            ("default", Limits::default()),
+            ("prototype", Limits::paper_prototype()),
+        ] {
+            let d = Design::preset(preset);
+            let (full, partial, stats) = counts(&d, &l, &paper);
+            let (full_ns, partial_ns, _) = counts(&d, &l, &no_scan);
+            let mut hist = [0usize; 8];
+            let mut err = [0usize; 6];
+            for s in &stats {
+                hist[(s.full as usize).min(7)] += 1;
+                if s.warm {
+                    let e = s.guess_error.abs();
+                    let b = [0.25, 0.5, 0.75, 1.0, 2.0]
+                        .iter()
+                        .take_while(|b| e > **b)
+                        .count();
+                    err[b] += 1;
+                }
+            }
+            eprintln!(
+                "{preset} {name}: {full:.3} full + {partial:.3} scan per ray; no scan {full_ns:.3} + {partial_ns:.3}; full-eval histogram {hist:?}; |guess error|/tol in (≤.25, ≤.5, ≤.75, ≤1, ≤2, >2) {err:?}"
+            );
+        }
+    }
+}
