@@ -92,6 +92,27 @@ impl Evaluator {
         crate::orientation::tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg)) * self.home
     }
 
+    /// A trial of a ray search at the polar point (x, y): exact slacks of every constraint
+    /// checked, stopping at the first broken one (an invalid trial needs only that one's
+    /// slack, which the search follows, and the first broken constraint, the boundary's
+    /// `bound_by`).
+    #[inline]
+    pub fn trial(&self, x: f64, y: f64) -> Point {
+        #[cfg(test)]
+        EVALS.with(|c| {
+            let mut n = c.get();
+            n[0] += 1;
+            c.set(n);
+        });
+        let e = self.checker.home::<false, true>(&self.rotation(x, y));
+        Point {
+            violations: e.evaluation.violations,
+            margin: e.evaluation.margin,
+            slacks: e.evaluation.slacks,
+            joints: e.joints,
+        }
+    }
+
     /// Evaluates the polar point (x, y); without `FULL` the check stops at the first broken
     /// constraint (validity scans).
     #[inline]

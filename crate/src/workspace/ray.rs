@@ -91,7 +91,7 @@ pub(crate) struct Ray<'a> {
 impl Ray<'_> {
     #[inline]
     fn at(&self, t: f64) -> Point {
-        self.ev.eval::<true>(
+        self.ev.trial(
             self.center[0] + t * self.dir[0],
             self.center[1] + t * self.dir[1],
         )
