@@ -56,20 +56,67 @@ fn signed(p: &Point, key: Option<Constraint>) -> f64 {
 /// The coarse star-shape scan of one ray: its step (0 = off), the ray's index and the angle
 /// between rays.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Scan {
+pub(crate) struct Scan<'a> {
     pub step: f64,
     /// How far beyond the boundary the ray is scanned.
     pub extent: f64,
     pub ray: usize,
     pub ray_spacing: f64,
+    /// The inside samples' distances and thinning, shared by the slice's rays.
+    pub inside: &'a ScanTable,
 }
 
-impl Scan {
+/// Whether `k` is a multiple of the m of `c` = [`divisor`]`(m)`: one multiplication instead of a
+/// division (D. Lemire, "Faster remainder by direct computation", 2019).
+#[inline]
+fn divides(c: u64, k: u32) -> bool {
+    u64::from(k).wrapping_mul(c) <= c.wrapping_sub(1)
+}
+
+/// The constant of [`divides`] for m ≥ 1 (m past 32 bits divides only k = 0, as c = 1 says).
+fn divisor(m: usize) -> u64 {
+    match u32::try_from(m) {
+        Ok(m) => (u64::MAX / u64::from(m)).wrapping_add(1),
+        Err(_) => 1,
+    }
+}
+
+/// The inside samples of every ray of a slice: distances t = step, 2·step, … (accumulated as
+/// the scan does) with the [`divisor`] of their thinning m = ⌊step/(t·Δα)⌋ ≥ 1, up to
+/// [`ScanTable::LEN`] of them (the scan computes farther ones itself).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ScanTable {
+    samples: Vec<(f64, u64)>,
+}
+
+impl ScanTable {
+    const LEN: usize = 1024;
+
+    /// The table for `step` (> 0) and ray spacing Δα, for rays up to `t_max` long.
+    pub fn new(step: f64, ray_spacing: f64, t_max: f64) -> Self {
+        let mut samples = Vec::new();
+        let mut t = step;
+        while step > 0.0 && t < t_max && samples.len() < Self::LEN {
+            samples.push((t, divisor(thinning(step, t, ray_spacing))));
+            t += step;
+        }
+        ScanTable { samples }
+    }
+}
+
+/// Every m-th ray is sampled at distance t, m = ⌊step/(t·Δα)⌋ ≥ 1, so that the samples are
+/// about `step` apart in the plane.
+#[inline]
+fn thinning(step: f64, t: f64, ray_spacing: f64) -> usize {
+    ((step / (t * ray_spacing)) as usize).max(1)
+}
+
+impl Scan<'_> {
     /// Whether this ray is sampled at distance `t`: every m-th ray, m = ⌊step/(t·Δα)⌋ ≥ 1.
     /// m ≤ 1/Δα < 2^32 (t ≥ step), so the remainder is a 32-bit one when the ray index fits.
     #[inline]
     fn sampled(&self, t: f64) -> bool {
-        let thin = ((self.step / (t * self.ray_spacing)) as usize).max(1);
+        let thin = thinning(self.step, t, self.ray_spacing);
         match (u32::try_from(self.ray), u32::try_from(thin)) {
             (Ok(k), Ok(m)) => k % m == 0,
             _ => self.ray % thin == 0,
@@ -293,7 +340,13 @@ impl Ray<'_> {
     /// ray is sampled only where the rays are farther apart than the step (every m-th ray at
     /// distance t, m = ⌊step/(t·Δα)⌋), so the samples are about `step` apart in the plane;
     /// outside likewise, up to `scan.extent` beyond the boundary.
-    pub fn hit(&self, guess: Option<f64>, slope: Option<f64>, center: Point, scan: Scan) -> RayHit {
+    pub fn hit(
+        &self,
+        guess: Option<f64>,
+        slope: Option<f64>,
+        center: Point,
+        scan: Scan<'_>,
+    ) -> RayHit {
         let b = match guess {
             Some(g) => self.bracket(g, slope, center),
             None => self.march(0.0, center, COLD_STEP),
@@ -301,25 +354,48 @@ impl Ray<'_> {
         let mut hit = self.finish(b);
         let step = scan.step;
         if step > 0.0 {
+            // The first invalid inside sample, and the last valid one before it.
             let mut prev = 0.0;
+            let mut exit = None;
+            let table = &scan.inside.samples;
+            let k = u32::try_from(scan.ray).ok();
             let mut t = step;
-            while t < hit.t {
-                if scan.sampled(t) {
-                    if !self.valid_at(t) {
-                        let p = if prev > 0.0 { self.at(prev) } else { center };
-                        let q = self.at(t);
-                        let b = Bracket {
-                            lo: (prev, signed(&p, self.key), p),
-                            hi: Some((t, signed(&q, self.key), q)),
-                            last: -1,
-                        };
-                        hit = self.finish(b);
-                        hit.star = false;
-                        return hit;
-                    }
-                    prev = t;
+            for &(x, c) in table {
+                if !(x < hit.t) {
+                    break;
                 }
-                t += step;
+                if k.map_or_else(|| scan.sampled(x), |k| divides(c, k)) {
+                    if !self.valid_at(x) {
+                        exit = Some(x);
+                        break;
+                    }
+                    prev = x;
+                }
+                t = x + step;
+            }
+            if exit.is_none() && table.len() == ScanTable::LEN {
+                while t < hit.t {
+                    if scan.sampled(t) {
+                        if !self.valid_at(t) {
+                            exit = Some(t);
+                            break;
+                        }
+                        prev = t;
+                    }
+                    t += step;
+                }
+            }
+            if let Some(t) = exit {
+                let p = if prev > 0.0 { self.at(prev) } else { center };
+                let q = self.at(t);
+                let b = Bracket {
+                    lo: (prev, signed(&p, self.key), p),
+                    hi: Some((t, signed(&q, self.key), q)),
+                    last: -1,
+                };
+                hit = self.finish(b);
+                hit.star = false;
+                return hit;
             }
             if hit.bound_by.is_some() {
                 let end = (hit.t + scan.extent).min(self.t_max);
@@ -367,6 +443,21 @@ impl Ray<'_> {
                     slope: (slope.is_finite() && slope > 0.0).then_some(slope),
                     star: true,
                 }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn divides_is_the_remainder_test() {
+        for m in (1..200).chain([1 << 20, u32::MAX as usize, 1 << 40]) {
+            let c = divisor(m);
+            for k in (0..1000u32).chain([u32::MAX - 1, u32::MAX]) {
+                assert_eq!(divides(c, k), k as usize % m == 0, "{k} % {m}");
             }
         }
     }

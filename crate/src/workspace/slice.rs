@@ -3,7 +3,7 @@
 //! next slice's centre).
 
 use super::eval::{Evaluator, Point};
-use super::ray::{Ray, Scan};
+use super::ray::{Ray, Scan, ScanTable};
 use super::{BoundaryPoint, Slice};
 use crate::violations::Constraint;
 use std::f64::consts::PI;
@@ -133,6 +133,8 @@ pub(crate) fn trace(
     // constraint, so it corrects the next guess.
     let mut drift: Option<(f64, Option<Constraint>)> = None;
     let ray_spacing = 2.0 * PI / n as f64;
+    // No ray is longer than the diameter of the disc tilt ≤ π.
+    let inside = ScanTable::new(scan_step, ray_spacing, 2.0 * PI);
     // The previous slices' boundaries extrapolated (linearly or quadratically) in torsion,
     // ray by ray: the warm start is where each ray crosses that polygon.
     let extrapolated: Vec<[f64; 2]> = match warm {
@@ -207,6 +209,7 @@ pub(crate) fn trace(
             extent: scan_extent,
             ray: k,
             ray_spacing,
+            inside: &inside,
         };
         #[cfg(test)]
         let before = super::eval::EVALS.with(|c| c.get());
