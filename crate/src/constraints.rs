@@ -340,8 +340,18 @@ impl PoseChecker {
         self.home::<FULL, true>(m)
     }
 
-    /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only.
+    /// Whether orientation `m` is valid in the home working mode: the verdict of
+    /// [`PoseChecker::home`] alone, which the compiler keeps free of every slack and joint.
     #[inline]
+    pub(crate) fn home_valid(&self, m: &Matrix3<f64>) -> bool {
+        self.home::<false, false>(m)
+            .evaluation
+            .violations
+            .is_empty()
+    }
+
+    /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only.
+    #[inline(always)]
     pub(crate) fn home<const FULL: bool, const EXACT: bool>(
         &self,
         m: &Matrix3<f64>,

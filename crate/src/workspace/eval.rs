@@ -113,6 +113,19 @@ impl Evaluator {
         }
     }
 
+    /// Whether the polar point (x, y) is valid: the verdict alone (the star-shape scan), the
+    /// check stopping at the first broken constraint and keeping no slack.
+    #[inline]
+    pub fn valid(&self, x: f64, y: f64) -> bool {
+        #[cfg(test)]
+        EVALS.with(|c| {
+            let mut n = c.get();
+            n[1] += 1;
+            c.set(n);
+        });
+        self.checker.home_valid(&self.rotation(x, y))
+    }
+
     /// Evaluates the polar point (x, y); without `FULL` the check stops at the first broken
     /// constraint (validity scans).
     #[inline]

@@ -146,12 +146,10 @@ impl Ray<'_> {
 
     #[inline]
     fn valid_at(&self, t: f64) -> bool {
-        self.ev
-            .eval::<false>(
-                self.center[0] + t * self.dir[0],
-                self.center[1] + t * self.dir[1],
-            )
-            .valid()
+        self.ev.valid(
+            self.center[0] + t * self.dir[0],
+            self.center[1] + t * self.dir[1],
+        )
     }
 
     /// The ray length from `center` to the circle tilt = π (|center| ≤ π).
@@ -403,11 +401,7 @@ impl Ray<'_> {
                 while t < end + step {
                     let x = t.min(end);
                     if scan.sampled(x) {
-                        let p = self.ev.eval::<false>(
-                            self.center[0] + x * self.dir[0],
-                            self.center[1] + x * self.dir[1],
-                        );
-                        if p.valid() {
+                        if self.valid_at(x) {
                             hit.star = false;
                             break;
                         }
