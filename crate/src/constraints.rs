@@ -204,7 +204,6 @@ impl PoseChecker {
         joints: &JointTrig,
         legs: &[LegPose; 2],
     ) -> Evaluation {
-        let d = &self.design;
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
@@ -216,7 +215,21 @@ impl PoseChecker {
         {
             return out;
         }
-        let (w, cos_pitch) = leg3_row_trig(m, joints.cos[2], joints.sin[2]);
+        self.past_legs::<FULL, EXACT>(m, (joints.cos[2], joints.sin[2]), legs, out)
+    }
+
+    /// The constraints after the legs' own (leg 3, det A, the rods) of [`PoseChecker::evaluate`],
+    /// recorded in `out`; `yaw` is (cos, sin) of θ3.
+    #[inline(always)]
+    fn past_legs<const FULL: bool, const EXACT: bool>(
+        &self,
+        m: &Matrix3<f64>,
+        (cy, sy): (f64, f64),
+        legs: &[LegPose; 2],
+        mut out: Evaluation,
+    ) -> Evaluation {
+        let d = &self.design;
+        let (w, cos_pitch) = leg3_row_trig(m, cy, sy);
         if !out.record::<FULL, EXACT>(
             Constraint::Leg3Singular,
             cos_pitch >= self.margin,
@@ -341,11 +354,31 @@ impl PoseChecker {
     }
 
     /// Whether orientation `m` is valid in the home working mode: the verdict of
-    /// [`PoseChecker::home`] alone, which the compiler keeps free of every slack and joint.
+    /// [`PoseChecker::home`] alone, kept free of every slack and joint, with leg 1's
+    /// constraints checked before leg 2 is solved (any order gives the same verdict; a pose
+    /// that breaks one of leg 1's needs no leg 2).
     #[inline]
     pub(crate) fn home_valid(&self, m: &Matrix3<f64>) -> bool {
-        self.home::<false, false>(m)
-            .evaluation
+        let mut out = Evaluation {
+            violations: Violations::EMPTY,
+            margin: f64::INFINITY,
+            slacks: [f64::NAN; Constraint::ALL.len()],
+        };
+        let mut stop = false;
+        let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
+        let Some(l1) = self.home_leg::<false, false>(0, m, &mut out, &mut stop) else {
+            return false;
+        };
+        if !self.leg_check::<false, false>(0, &l1, &z_m, &mut out) {
+            return false;
+        }
+        let Some(l2) = self.home_leg::<false, false>(1, m, &mut out, &mut stop) else {
+            return false;
+        };
+        if !self.leg_check::<false, false>(1, &l2, &z_m, &mut out) {
+            return false;
+        }
+        self.past_legs::<false, false>(m, yaw_trig(m), &[l1, l2], out)
             .violations
             .is_empty()
     }
@@ -374,14 +407,7 @@ impl PoseChecker {
                 joints: None,
             };
         };
-        let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
-        let h = (m00 * m00 + m10 * m10).sqrt();
-        let (cy, sy) = if h > 0.0 {
-            let inv_h = 1.0 / h;
-            (m00 * inv_h, m10 * inv_h)
-        } else {
-            (1.0, 0.0)
-        };
+        let (cy, sy) = yaw_trig(m);
         let joints = JointTrig {
             cos: [l1.c, l2.c, cy],
             sin: [l1.s, l2.s, sy],
@@ -390,6 +416,19 @@ impl PoseChecker {
             evaluation: self.evaluate::<FULL, EXACT>(m, &joints, &[l1, l2]),
             joints: Some(joints),
         }
+    }
+}
+
+/// (cos, sin) of the yaw of `m` (leg 3's θ3) from its first column; (1, 0) when undefined.
+#[inline(always)]
+fn yaw_trig(m: &Matrix3<f64>) -> (f64, f64) {
+    let (m00, m10) = (m[(0, 0)], m[(1, 0)]);
+    let h = (m00 * m00 + m10 * m10).sqrt();
+    if h > 0.0 {
+        let inv_h = 1.0 / h;
+        (m00 * inv_h, m10 * inv_h)
+    } else {
+        (1.0, 0.0)
     }
 }
 

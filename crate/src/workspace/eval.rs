@@ -190,6 +190,8 @@ mod tests {
                 let q = ev.eval::<false>(x, y);
                 assert_eq!(q.valid(), v.is_empty());
                 assert_eq!(q.violations.first(), v.first());
+                // The verdict alone (leg 1 checked before leg 2 is solved) agrees too.
+                assert_eq!(ev.valid(x, y), v.is_empty());
                 // Slack signs match the verdicts.
                 for c in Constraint::ALL {
                     let s = p.slacks[c.code() as usize];
