@@ -354,11 +354,11 @@ impl PoseChecker {
     }
 
     /// Whether orientation `m` is valid in the home working mode: the verdict of
-    /// [`PoseChecker::home`] alone, kept free of every slack and joint, with leg 1's
-    /// constraints checked before leg 2 is solved (any order gives the same verdict; a pose
-    /// that breaks one of leg 1's needs no leg 2).
+    /// [`PoseChecker::home`] alone, kept free of every slack and joint, with leg `first`'s
+    /// constraints (0 or 1) checked before the other leg is solved (any order gives the same
+    /// verdict; a pose that breaks one of the first leg's needs no other leg).
     #[inline]
-    pub(crate) fn home_valid(&self, m: &Matrix3<f64>) -> bool {
+    pub(crate) fn home_valid(&self, m: &Matrix3<f64>, first: usize) -> bool {
         let mut out = Evaluation {
             violations: Violations::EMPTY,
             margin: f64::INFINITY,
@@ -366,19 +366,21 @@ impl PoseChecker {
         };
         let mut stop = false;
         let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
-        let Some(l1) = self.home_leg::<false, false>(0, m, &mut out, &mut stop) else {
+        let (i, j) = if first == 1 { (1, 0) } else { (0, 1) };
+        let Some(a) = self.home_leg::<false, false>(i, m, &mut out, &mut stop) else {
             return false;
         };
-        if !self.leg_check::<false, false>(0, &l1, &z_m, &mut out) {
+        if !self.leg_check::<false, false>(i, &a, &z_m, &mut out) {
             return false;
         }
-        let Some(l2) = self.home_leg::<false, false>(1, m, &mut out, &mut stop) else {
+        let Some(b) = self.home_leg::<false, false>(j, m, &mut out, &mut stop) else {
             return false;
         };
-        if !self.leg_check::<false, false>(1, &l2, &z_m, &mut out) {
+        if !self.leg_check::<false, false>(j, &b, &z_m, &mut out) {
             return false;
         }
-        self.past_legs::<false, false>(m, yaw_trig(m), &[l1, l2], out)
+        let legs = if i == 0 { [a, b] } else { [b, a] };
+        self.past_legs::<false, false>(m, yaw_trig(m), &legs, out)
             .violations
             .is_empty()
     }

@@ -114,16 +114,17 @@ impl Evaluator {
     }
 
     /// Whether the polar point (x, y) is valid: the verdict alone (the star-shape scan), the
-    /// check stopping at the first broken constraint and keeping no slack.
+    /// check stopping at the first broken constraint and keeping no slack, leg `first`'s
+    /// constraints (0 or 1) checked first.
     #[inline]
-    pub fn valid(&self, x: f64, y: f64) -> bool {
+    pub fn valid(&self, x: f64, y: f64, first: usize) -> bool {
         #[cfg(test)]
         EVALS.with(|c| {
             let mut n = c.get();
             n[1] += 1;
             c.set(n);
         });
-        self.checker.home_valid(&self.rotation(x, y))
+        self.checker.home_valid(&self.rotation(x, y), first)
     }
 
     /// Evaluates the polar point (x, y); without `FULL` the check stops at the first broken
@@ -190,8 +191,9 @@ mod tests {
                 let q = ev.eval::<false>(x, y);
                 assert_eq!(q.valid(), v.is_empty());
                 assert_eq!(q.violations.first(), v.first());
-                // The verdict alone (leg 1 checked before leg 2 is solved) agrees too.
-                assert_eq!(ev.valid(x, y), v.is_empty());
+                // The verdict alone (either leg checked before the other is solved) agrees too.
+                assert_eq!(ev.valid(x, y, 0), v.is_empty());
+                assert_eq!(ev.valid(x, y, 1), v.is_empty());
                 // Slack signs match the verdicts.
                 for c in Constraint::ALL {
                     let s = p.slacks[c.code() as usize];

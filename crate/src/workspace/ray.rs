@@ -53,6 +53,18 @@ fn signed(p: &Point, key: Option<Constraint>) -> f64 {
     }
 }
 
+/// Whether `c` is one of leg 2's own constraints.
+fn on_leg2(c: Constraint) -> bool {
+    matches!(
+        c,
+        Constraint::UnreachableLeg2
+            | Constraint::WorkingModeLeg2
+            | Constraint::ConeB2
+            | Constraint::ConeC2
+            | Constraint::BaseB2
+    )
+}
+
 /// The coarse star-shape scan of one ray: its step (0 = off), the ray's index and the angle
 /// between rays.
 #[derive(Clone, Copy, Debug)]
@@ -144,11 +156,13 @@ impl Ray<'_> {
         )
     }
 
+    /// The verdict at `t`, leg `first`'s constraints checked first.
     #[inline]
-    fn valid_at(&self, t: f64) -> bool {
+    fn valid_at(&self, t: f64, first: usize) -> bool {
         self.ev.valid(
             self.center[0] + t * self.dir[0],
             self.center[1] + t * self.dir[1],
+            first,
         )
     }
 
@@ -363,7 +377,7 @@ impl Ray<'_> {
                     break;
                 }
                 if k.map_or_else(|| scan.sampled(x), |k| divides(c, k)) {
-                    if !self.valid_at(x) {
+                    if !self.valid_at(x, 0) {
                         exit = Some(x);
                         break;
                     }
@@ -374,7 +388,7 @@ impl Ray<'_> {
             if exit.is_none() && table.len() == ScanTable::LEN {
                 while t < hit.t {
                     if scan.sampled(t) {
-                        if !self.valid_at(t) {
+                        if !self.valid_at(t, 0) {
                             exit = Some(t);
                             break;
                         }
@@ -395,13 +409,16 @@ impl Ray<'_> {
                 hit.star = false;
                 return hit;
             }
-            if hit.bound_by.is_some() {
+            if let Some(by) = hit.bound_by {
+                // Past the boundary, the leg whose constraint stopped the ray most likely
+                // breaks first.
+                let first = usize::from(on_leg2(by));
                 let end = (hit.t + scan.extent).min(self.t_max);
                 let mut t = hit.t + self.tolerance + step;
                 while t < end + step {
                     let x = t.min(end);
                     if scan.sampled(x) {
-                        if self.valid_at(x) {
+                        if self.valid_at(x, first) {
                             hit.star = false;
                             break;
                         }
