@@ -50,6 +50,13 @@ fn evaluations_per_ray_at_paper_resolution() {
             eprintln!(
                 "{preset} {name}: {full:.3} full + {partial:.3} scan per ray; no scan {full_ns:.3} + {partial_ns:.3}; full-eval histogram {hist:?}; |guess error|/tol in (≤.25, ≤.5, ≤.75, ≤1, ≤2, >2) {err:?}"
             );
+            // Two evaluations close a ray whose warm start is right; the benchmarked case
+            // (parallel actuators, default limits) took 2.78 before the warm starts were
+            // corrected ray by ray and the trials stopped at the first broken constraint.
+            assert!(full < 3.0 && full_ns <= full, "{preset} {name}: {full}");
+            if preset == Preset::ParallelActuators && name == "default" {
+                assert!(full < 2.6 && partial < 2.0, "{full} + {partial}");
+            }
         }
     }
 }
