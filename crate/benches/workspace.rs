@@ -1,7 +1,9 @@
-//! The workspace at the paper's resolution (issue 3's targets: the whole sweep ≤ 25 ms
-//! single-threaded native, one slice ≤ 1 ms), with and without the star-shape scan, plus one
-//! cold slice (what the page recomputes while a torsion slider moves), the two meshes and a
-//! torsion map.
+//! The workspace at the paper's resolution (1° torsion step, 360 rays, 0.01° tolerance; issue
+//! 3's targets: the whole sweep ≤ 25 ms single-threaded native, one slice ≤ 1 ms; issue 14's:
+//! ≤ 10 ms), with and without the star-shape scan, plus one cold slice (what the page
+//! recomputes while a torsion slider moves), the two meshes and a torsion map. Instruction
+//! counts, steadier on a busy machine: `valgrind --tool=callgrind` on the `workspace_loop`
+//! example.
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
