@@ -417,11 +417,9 @@ impl Ray<'_> {
                 let mut t = hit.t + self.tolerance + step;
                 while t < end + step {
                     let x = t.min(end);
-                    if scan.sampled(x) {
-                        if self.valid_at(x, first) {
-                            hit.star = false;
-                            break;
-                        }
+                    if scan.sampled(x) && self.valid_at(x, first) {
+                        hit.star = false;
+                        break;
                     }
                     if x >= end {
                         break;

@@ -68,8 +68,8 @@ pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
 #[cfg(test)]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RayStat {
+    /// Search trials (full or first-broken evaluations).
     pub full: u32,
-    pub partial: u32,
     /// (guess − root) / tolerance, NaN without a guess.
     pub guess_error: f64,
     pub warm: bool,
@@ -221,7 +221,6 @@ pub(crate) fn trace(
             RAYS.with(|r| {
                 r.borrow_mut().push(RayStat {
                     full: (after[0] - before[0]) as u32,
-                    partial: (after[1] - before[1]) as u32,
                     guess_error: err,
                     warm: warm.is_some(),
                 })
