@@ -463,7 +463,12 @@ mod tests {
 
     #[test]
     fn divides_is_the_remainder_test() {
-        for m in (1..200).chain([1 << 20, u32::MAX as usize, 1 << 40]) {
+        // m past 32 bits only where usize has them (not on wasm32).
+        let past_32_bits = 1usize.checked_shl(40).filter(|&m| m > 0);
+        for m in (1..200)
+            .chain([1 << 20, u32::MAX as usize])
+            .chain(past_32_bits)
+        {
             let c = divisor(m);
             for k in (0..1000u32).chain([u32::MAX - 1, u32::MAX]) {
                 assert_eq!(divides(c, k), k as usize % m == 0, "{k} % {m}");
