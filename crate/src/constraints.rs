@@ -386,7 +386,10 @@ impl PoseChecker {
     }
 
     /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only.
-    #[inline(always)]
+    /// Inlined into each caller natively (the workspace's trials, about 1 % of its time); only
+    /// a hint in wasm, where the copies would cost 4 KB of the gzipped package.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(target_arch = "wasm32", inline)]
     pub(crate) fn home<const FULL: bool, const EXACT: bool>(
         &self,
         m: &Matrix3<f64>,
