@@ -10,6 +10,12 @@ use crate::limits::Limits;
 use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
+#[cfg(test)]
+thread_local! {
+    /// Evaluations on this thread so far, full and verdict-only (tests count them).
+    pub(crate) static EVALS: std::cell::Cell<[u64; 2]> = const { std::cell::Cell::new([0; 2]) };
+}
+
 /// One evaluated point: violations, margin and per-constraint slacks (normalised, ≥ 0 where a
 /// constraint holds), and the joints when both legs reach.
 #[derive(Clone, Copy, Debug)]
@@ -86,10 +92,51 @@ impl Evaluator {
         crate::orientation::tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg)) * self.home
     }
 
+    /// A trial of a ray search at the polar point (x, y): exact slacks of every constraint
+    /// checked, stopping at the first broken one (an invalid trial needs only that one's
+    /// slack, which the search follows, and the first broken constraint, the boundary's
+    /// `bound_by`).
+    #[inline]
+    pub fn trial(&self, x: f64, y: f64) -> Point {
+        #[cfg(test)]
+        EVALS.with(|c| {
+            let mut n = c.get();
+            n[0] += 1;
+            c.set(n);
+        });
+        let e = self.checker.home::<false, true>(&self.rotation(x, y));
+        Point {
+            violations: e.evaluation.violations,
+            margin: e.evaluation.margin,
+            slacks: e.evaluation.slacks,
+            joints: e.joints,
+        }
+    }
+
+    /// Whether the polar point (x, y) is valid: the verdict alone (the star-shape scan), the
+    /// check stopping at the first broken constraint and keeping no slack, leg `first`'s
+    /// constraints (0 or 1) checked first.
+    #[inline]
+    pub fn valid(&self, x: f64, y: f64, first: usize) -> bool {
+        #[cfg(test)]
+        EVALS.with(|c| {
+            let mut n = c.get();
+            n[1] += 1;
+            c.set(n);
+        });
+        self.checker.home_valid(&self.rotation(x, y), first)
+    }
+
     /// Evaluates the polar point (x, y); without `FULL` the check stops at the first broken
     /// constraint (validity scans).
     #[inline]
     pub fn eval<const FULL: bool>(&self, x: f64, y: f64) -> Point {
+        #[cfg(test)]
+        EVALS.with(|c| {
+            let mut n = c.get();
+            n[usize::from(!FULL)] += 1;
+            c.set(n);
+        });
         // A full evaluation guides the ray searches by its exact slacks; a partial one (the
         // star-shape scan) needs only the verdict.
         let e = if FULL {
@@ -144,6 +191,9 @@ mod tests {
                 let q = ev.eval::<false>(x, y);
                 assert_eq!(q.valid(), v.is_empty());
                 assert_eq!(q.violations.first(), v.first());
+                // The verdict alone (either leg checked before the other is solved) agrees too.
+                assert_eq!(ev.valid(x, y, 0), v.is_empty());
+                assert_eq!(ev.valid(x, y, 1), v.is_empty());
                 // Slack signs match the verdicts.
                 for c in Constraint::ALL {
                     let s = p.slacks[c.code() as usize];
