@@ -6,6 +6,7 @@
 // outside input: read through the core's validation, what is not valid ignored with one
 // message, the page never broken by it.
 
+import { download } from "../controls.js";
 import * as api from "./api.js";
 import {
   cleanName,
@@ -242,16 +243,7 @@ export class SavedPanel {
     const e = this.store.find(name);
     if (!e) return;
     const file = fileName(name);
-    const url = URL.createObjectURL(
-      new Blob([designFileText(e.design)], { type: "application/json" }),
-    );
-    const a = document.createElement("a");
-    a.href = url;
-    a.download = file;
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    download(file, designFileText(e.design), "application/json");
     this.say(`Exported ${file}; measure it as the table does with`, cliCommand(file, e.limits));
   }
 
