@@ -1,5 +1,6 @@
 //! The per-frame path without object traffic (issue 11 item 4): inverse and direct kinematics,
-//! the pose check and the pose geometry as `Design` methods reading flat `Float64Array`s and
+//! the pose check and the pose geometry as `Design` methods (the nearest-solution choice over
+//! their solutions in [`super::nearest`]) reading flat `Float64Array`s and
 //! writing into a caller-owned `Float64Array` (the eel's frame is `Eel.frameInto`, in
 //! [`super::swim`]). Nothing is allocated on the JS side per call; no serde runs.
 //!
@@ -21,7 +22,8 @@ pub const GEOMETRY_LEN: usize = 51;
 const TS_FLAT: &'static str = r#"
 /**
  * The flat layouts of the per-frame `Design` methods (`inverseKinematicsInto`,
- * `directKinematicsInto`, `checkPoseFlat`, `poseGeometryInto`) and `Eel.frameInto`:
+ * `directKinematicsInto`, `nearestInverseFlat`, `nearestDirectFlat`, `checkPoseFlat`,
+ * `poseGeometryInto`) and `Eel.frameInto`:
  * - limits (5): coneLimit, baseClearance, rodClearance, singularityMargin, kneeConeRotation;
  * - ypr (3): yaw, pitch, roll; theta (3): θ1, θ2, θ3; pose (6): yaw, pitch, roll, θ1, θ2, θ3;
  * - inverse solution (7 each, up to 4): θ1, θ2, θ3, workingMode1, workingMode2, valid (1/0),

@@ -2,6 +2,7 @@
 //! nearest the previous one), the core's `nearest_inverse` / `nearest_direct`, for the lists
 //! `inverseKinematics` and `directKinematics` return.
 
+use super::handle::DesignHandle;
 use super::{core_error, parse};
 use vertebra::{DirectSolution, InverseSolution};
 use vertebra::{Violations, YawPitchRoll};
@@ -80,4 +81,84 @@ pub fn nearest_direct(
 
 fn index(i: Option<usize>) -> JsValue {
     i.map_or(JsValue::NULL, |i| JsValue::from_f64(i as f64))
+}
+
+// The flat forms (issue 11 item 4): the solutions as `inverseKinematicsInto` /
+// `directKinematicsInto` write them (7 numbers each, `FlatLayouts.solution`), so a caller can
+// hand back the array it got; nothing but the joints or the orientation of a row is read.
+#[wasm_bindgen(js_class = Design)]
+impl DesignHandle {
+    /// `nearestInverse` without objects: of the first `count` (0–4) rows of `solutions` (a
+    /// Float64Array of 28 as `inverseKinematicsInto` writes it), the index of the one whose
+    /// joints (θ1, θ2, θ3, each row's first 3 numbers) are nearest `previous` (3) — the largest
+    /// wrapped joint difference is least; −1 when `count` is 0.
+    #[wasm_bindgen(js_name = nearestInverseFlat)]
+    pub fn nearest_inverse_flat(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] solutions: JsValue,
+        count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] previous: JsValue,
+    ) -> Result<i32, JsError> {
+        let rows = flat_rows(&solutions, &count)?;
+        let previous = super::flat::read::<3>(&previous, "previous")?;
+        let all: Vec<InverseSolution> = rows
+            .into_iter()
+            .map(|r| InverseSolution {
+                theta: [r[0], r[1], r[2]],
+                working_mode: [1, 1],
+                valid: true,
+                violations: Violations::default(),
+            })
+            .collect();
+        Ok(flat_index(vertebra::nearest_inverse(&all, previous)))
+    }
+
+    /// `nearestDirect` without objects: of the first `count` (0–4) rows of `solutions` (a
+    /// Float64Array of 28 as `directKinematicsInto` writes it), the index of the one whose
+    /// orientation (yaw, pitch, roll, each row's first 3 numbers) is nearest `previous` (3: yaw,
+    /// pitch, roll) — the Frobenius distance of the rotation matrices is least; −1 when `count`
+    /// is 0.
+    #[wasm_bindgen(js_name = nearestDirectFlat)]
+    pub fn nearest_direct_flat(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] solutions: JsValue,
+        count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array")] previous: JsValue,
+    ) -> Result<i32, JsError> {
+        let rows = flat_rows(&solutions, &count)?;
+        let [yaw, pitch, roll] = super::flat::read::<3>(&previous, "previous")?;
+        let previous = YawPitchRoll::new(yaw, pitch, roll).to_rotation();
+        let all: Vec<DirectSolution> = rows
+            .into_iter()
+            .map(|r| DirectSolution {
+                orientation: YawPitchRoll::new(r[0], r[1], r[2]),
+                degenerate: false,
+                assembly_mode: 1,
+                valid: true,
+                violations: Violations::default(),
+            })
+            .collect();
+        Ok(flat_index(vertebra::nearest_direct(&all, &previous)))
+    }
+}
+
+/// The first 3 numbers of each of the first `count` rows of a flat solutions array (28 finite
+/// numbers, `count` 0–4).
+fn flat_rows(solutions: &JsValue, count: &JsValue) -> Result<Vec<[f64; 3]>, JsError> {
+    let n = super::number(count, "count")?;
+    if n.fract() != 0.0 || !(0.0..=4.0).contains(&n) {
+        return Err(JsError::new(&format!(
+            "count: must be a whole number from 0 to 4, got {n}"
+        )));
+    }
+    let all = super::flat::read::<{ 4 * STRIDE }>(solutions, "solutions")?;
+    Ok((0..n as usize)
+        .map(|k| [all[k * STRIDE], all[k * STRIDE + 1], all[k * STRIDE + 2]])
+        .collect())
+}
+
+const STRIDE: usize = super::flat::SOLUTION_STRIDE;
+
+fn flat_index(i: Option<usize>) -> i32 {
+    i.map_or(-1, |i| i as i32)
 }

@@ -421,16 +421,12 @@ test("dragging a pose slider makes no object-API kinematics call per input", asy
     const d = delta(before, await calls(page));
     console.log(`# ${drive} drive, ${n} slider inputs: wasm calls ${JSON.stringify(d)}`);
     assert.ok(n >= 6, `only ${n} input events`);
-    // The joints drive still picks its direct solution with the object API's nearestDirect
-    // (the binding has no flat form of it): one call per input, and nothing else.
-    const allowed = drive === "joints" ? ["Design.nearestDirect"] : [];
-    assert.deepEqual(
-      objectCalls(d).filter((k) => !allowed.includes(k)),
-      [],
-      JSON.stringify(d),
-    );
+    // No object call at all: the joints drive picks its direct solution with the flat
+    // nearestDirectFlat, once per input.
+    assert.deepEqual(objectCalls(d), [], JSON.stringify(d));
     const solver = drive === "joints" ? "directKinematicsInto" : "inverseKinematicsInto";
     assert.ok(d[`Design.${solver}`] >= n, JSON.stringify(d));
+    if (drive === "joints") assert.ok(d["Design.nearestDirectFlat"] >= n, JSON.stringify(d));
     const s = await shown(page);
     const want = await (drive === "joints" ? expectedJoints(s) : expected(s, { fromTt }));
     for (const key of Object.keys(want)) assert.deepEqual(s[key], want[key], `${drive}: ${key}`);

@@ -3,7 +3,7 @@
 // at the shared vectors' poses, in the facade's degrees: inverse and direct kinematics, the pose
 // check, the geometry (with the knee cones turned by the paper-prototype limits), the readouts
 // (tilt-and-torsion, det A, det B, condition numbers, singular flag), the tilt-and-torsion
-// drive's conversion and the eel's frames. The wasm binary is the page's (binding/pkg-web),
+// drive's conversion, the nearest-solution choice and the eel's frames. The wasm binary is the page's (binding/pkg-web),
 // resolved for "vertebra-wasm" as Vite does.
 import assert from "node:assert/strict";
 import { existsSync, readFileSync } from "node:fs";
@@ -85,6 +85,62 @@ test("the inverse solutions match the native vectors (default limits)", () => {
       assert.deepEqual(s.violations, w.violations);
     });
   }
+});
+
+test("the nearest-solution choice equals the object API's nearestInverse / nearestDirect", () => {
+  let inverse = 0;
+  let direct = 0;
+  let notFirst = 0;
+  for (const { label, c, d } of poses()) {
+    const ypr = yprDeg(c.orientation);
+    const solutions = kin.inverse(ypr);
+    // Previous joints: each solution's own, nudged, and two away from all of them.
+    const previous = [
+      ...solutions.map((s) => s.theta.map((x, j) => x + 3 * (j + 1))),
+      [0, 0, 0],
+      [170, -170, 90],
+    ];
+    for (const p of previous) {
+      const list = solutions.map((s) => ({ ...s, theta: s.theta.map((x) => x * DEG) }));
+      const want = d.nearestInverse(
+        list,
+        p.map((x) => x * DEG),
+      );
+      const got = kin.nearestInverse(solutions, p);
+      assert.equal(got, want ?? -1, `${label} inverse from ${p}`);
+      inverse++;
+      if (got > 0) notFirst++;
+    }
+    for (const s of solutions) {
+      const candidates = kin.direct(s.theta);
+      for (const p of [ypr, ...candidates.map((o) => o.orientation), kin.homeYpr()]) {
+        const list = candidates.map((o) => ({ ...o, orientation: rad(o.orientation) }));
+        const want = d.nearestDirect(list, rad(p));
+        const got = kin.nearestDirect(candidates, p);
+        assert.equal(got, want ?? -1, `${label} direct of ${s.theta} from ${JSON.stringify(p)}`);
+        direct++;
+        if (got > 0) notFirst++;
+      }
+    }
+  }
+  // Real choices were compared: many, and not always the first candidate.
+  assert.ok(inverse > 400 && direct > 1000 && notFirst > 500, `${inverse} ${direct} ${notFirst}`);
+  // None to choose from: -1 (the object API's null).
+  assert.equal(kin.nearestInverse([], [0, 0, 0]), -1);
+  assert.equal(kin.nearestDirect([], kin.homeYpr()), -1);
+  // The flat forms' guards name the argument.
+  const h = kin.handle;
+  const rows = new Float64Array(28);
+  const three = new Float64Array(3);
+  assert.throws(() => h.nearestInverseFlat(rows, 5, three), /^Error: count: /);
+  assert.throws(() => h.nearestDirectFlat(rows, 1.5, three), /^Error: count: /);
+  assert.throws(() => h.nearestDirectFlat(new Float64Array(27), 1, three), /^Error: solutions: /);
+  rows[2] = Number.NaN;
+  assert.throws(() => h.nearestInverseFlat(rows, 1, three), /^Error: solutions\[2\]: /);
+  assert.throws(
+    () => h.nearestDirectFlat(new Float64Array(28), 1, [0, 0, 0]),
+    /^Error: previous: /,
+  );
 });
 
 test("pose check, geometry, readouts and one frame equal the object API", () => {

@@ -1,7 +1,8 @@
 // @ts-check
 // The per-frame path of a pose (issue 11 item 4): the `Design` handle's flat methods
-// (`inverseKinematicsInto`, `directKinematicsInto`, `checkPoseFlat`, `poseGeometryInto`,
-// `poseReadoutsInto`, `tiltTorsionToYprInto`; layouts `FlatLayouts` in vertebra.d.ts) over
+// (`inverseKinematicsInto`, `directKinematicsInto`, `nearestInverseFlat`, `nearestDirectFlat`,
+// `checkPoseFlat`, `poseGeometryInto`, `poseReadoutsInto`, `tiltTorsionToYprInto`; layouts
+// `FlatLayouts` in vertebra.d.ts) over
 // Float64Arrays owned here, one set per handle, so an animation frame crosses the wasm boundary
 // without serde objects. Degrees in and out, as the rest of the facade; the decoded shapes are
 // the object API's (InverseSolution, DirectSolution, PoseCheck, PoseGeometry).
@@ -89,6 +90,9 @@ export class FlatPose {
     this.geometryOut = new Float64Array(GEOMETRY);
     this.readoutsOut = new Float64Array(READOUTS);
     this.yprOut = new Float64Array(3);
+    /** The candidates and the previous pose of a nearest-solution choice (radians). */
+    this.candidates = new Float64Array(4 * SOLUTION);
+    this.previous = new Float64Array(3);
     /** The geometry `frame` decodes into (valid until its next call). */
     this.geometryView = emptyGeometry();
     /** Constraint names per violations code, decoded once each. @type {Map<number, ConstraintName[]>} */
@@ -170,6 +174,42 @@ export class FlatPose {
       });
     }
     return out;
+  }
+
+  /**
+   * The index of the inverse solution (degrees, as `inverse` returns them) whose joints are
+   * nearest `previous` (degrees), -1 for none: the core's nearest_inverse.
+   * @param {InverseSolution[]} solutions @param {ArrayLike<number>} previous
+   */
+  nearestInverse(solutions, previous) {
+    const n = Math.min(solutions.length, 4);
+    const c = this.candidates;
+    for (let k = 0; k < n; k++) {
+      const t = solutions[k].theta;
+      for (let j = 0; j < 3; j++) c[SOLUTION * k + j] = t[j] * DEG;
+    }
+    for (let j = 0; j < 3; j++) this.previous[j] = previous[j] * DEG;
+    return this.handle.nearestInverseFlat(c, n, this.previous);
+  }
+
+  /**
+   * The index of the direct solution (degrees, as `direct` returns them) whose orientation is
+   * nearest `previous` (degrees), -1 for none: the core's nearest_direct.
+   * @param {DirectSolution[]} solutions @param {YawPitchRoll} previous
+   */
+  nearestDirect(solutions, previous) {
+    const n = Math.min(solutions.length, 4);
+    const c = this.candidates;
+    for (let k = 0; k < n; k++) {
+      const o = solutions[k].orientation;
+      c[SOLUTION * k] = o.yaw * DEG;
+      c[SOLUTION * k + 1] = o.pitch * DEG;
+      c[SOLUTION * k + 2] = o.roll * DEG;
+    }
+    this.previous[0] = previous.yaw * DEG;
+    this.previous[1] = previous.pitch * DEG;
+    this.previous[2] = previous.roll * DEG;
+    return this.handle.nearestDirectFlat(c, n, this.previous);
   }
 
   /** @param {TiltTorsion} tt degrees @returns {YawPitchRoll} degrees */

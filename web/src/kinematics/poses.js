@@ -3,11 +3,11 @@
 // inverse and direct kinematics (Figs. 13–14), Jacobians (Eqs. 7–9), pose checks (Figs. 15–17),
 // the geometry to draw, and which solution follows a path. Angles in degrees; the core's
 // arrays as the core returns them (three-adapters.js turns them into three.js objects).
-// Inverse and direct kinematics, the check, the geometry, the readouts and the tilt-and-torsion
-// drive go through the handle's flat path (flat.js: reused Float64Arrays, no serde objects), so
-// a frame of Play or of a dragged slider makes no object call; `jacobians` (the matrices), the
-// home orientation, the limits' validation and the nearest-solution choice (no flat form in the
-// binding) stay on the object API.
+// Inverse and direct kinematics, the nearest-solution choice, the check, the geometry, the
+// readouts and the tilt-and-torsion drive go through the handle's flat path (flat.js: reused
+// Float64Arrays, no serde objects), so a frame of Play or of a dragged slider makes no object
+// call; `jacobians` (the matrices), the home orientation and the limits' validation stay on the
+// object API.
 
 import { FlatPose } from "./flat.js";
 import { limitsFromUi, limitsToUi, loadWasm, vec3Rad, wasm, yprDeg, yprRad } from "./wasm.js";
@@ -273,8 +273,7 @@ export class Kinematics {
    * @param {DirectSolution[]} solutions @param {YawPitchRoll} previous
    */
   nearestDirect(solutions, previous) {
-    const list = solutions.map((s) => ({ ...s, orientation: yprRad(s.orientation) }));
-    return this.handle.nearestDirect(list, yprRad(previous)) ?? -1;
+    return this.flat.nearestDirect(solutions, previous);
   }
 
   /**
@@ -283,7 +282,6 @@ export class Kinematics {
    * @param {InverseSolution[]} solutions @param {Vec3} previous
    */
   nearestInverse(solutions, previous) {
-    const list = solutions.map((s) => ({ ...s, theta: vec3Rad(s.theta) }));
-    return this.handle.nearestInverse(list, vec3Rad(previous)) ?? -1;
+    return this.flat.nearestInverse(solutions, previous);
   }
 }
