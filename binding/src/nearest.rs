@@ -96,7 +96,7 @@ impl DesignHandle {
     pub fn nearest_inverse_flat(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] solutions: JsValue,
-        count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] previous: JsValue,
     ) -> Result<i32, JsError> {
         let rows = flat_rows(&solutions, &count)?;
@@ -122,7 +122,7 @@ impl DesignHandle {
     pub fn nearest_direct_flat(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] solutions: JsValue,
-        count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] previous: JsValue,
     ) -> Result<i32, JsError> {
         let rows = flat_rows(&solutions, &count)?;

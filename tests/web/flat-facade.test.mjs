@@ -3,8 +3,8 @@
 // at the shared vectors' poses, in the facade's degrees: inverse and direct kinematics, the pose
 // check, the geometry (with the knee cones turned by the paper-prototype limits), the readouts
 // (tilt-and-torsion, det A, det B, condition numbers, singular flag), the tilt-and-torsion
-// drive's conversion, the nearest-solution choice and the eel's frames. The wasm binary is the page's (binding/pkg-web),
-// resolved for "vertebra-wasm" as Vite does.
+// drive's conversion, the nearest-solution choice and the eel's frames. The wasm binary is the
+// page's (binding/pkg-web), resolved for "vertebra-wasm" as Vite does.
 import assert from "node:assert/strict";
 import { existsSync, readFileSync } from "node:fs";
 import { register } from "node:module";

@@ -1,7 +1,8 @@
 // @ts-check
-// The page's one door to the core's explorations (crate::explore through the wasm exports of
-// crate/src/wasm/explore.rs): the calls, and the conversions to what the page shows (degrees,
-// deg³, percent). Used by the exploration worker (worker.js) and the views.
+// The page's one door to the core's explorations (crate::explore through the `Design` handle's
+// methods of binding/src/explore.rs, one handle per design: `handleOf`): the calls, and the
+// conversions to what the page shows (degrees, deg³, percent). Used by the exploration worker
+// (worker.js) and the views.
 
 import init, * as wasm from "vertebra-wasm";
 
@@ -30,19 +31,59 @@ export const OPTIMIZE_OPTIONS = { maxWork: 1e10 };
 export const presetDesign = (name) => wasm.presetDesign(name);
 /** The core's validation of outside input (saved designs, design files): Errors name the field. */
 export const CHECK = {
-  design: (d) => wasm.validateDesign(d),
+  design: (d) => {
+    // Not cached: outside input is read once, by the core's bounded reader.
+    const handle = new wasm.Design(d);
+    try {
+      return handle.spec();
+    } finally {
+      handle.free();
+    }
+  },
   limits: (l) => wasm.validateLimits(l),
 };
+/**
+ * The validated `Design` handles of the designs seen lately, by their JSON: a job (a sweep's
+ * steps, a comparison's redraws) names the same design again and again, and each call then
+ * skips re-validating it. The least recently used handle is freed past `HANDLES` designs.
+ */
+const HANDLES = 8;
+/** @type {Map<string, import("vertebra-wasm").Design>} */
+const handles = new Map();
+/** The handle of a design spec (validated the first time: an invalid one throws, naming the field). */
+export function handleOf(design) {
+  let key;
+  try {
+    key = JSON.stringify(design);
+  } catch {
+    // Not plain data: the core's reader says which field (or, valid after all, used uncached).
+    return new wasm.Design(design);
+  }
+  let handle = handles.get(key);
+  if (handle) {
+    handles.delete(key);
+  } else {
+    handle = new wasm.Design(design);
+    if (handles.size >= HANDLES) {
+      const [oldest, old] = handles.entries().next().value;
+      handles.delete(oldest);
+      old.free();
+    }
+  }
+  handles.set(key, handle);
+  return handle;
+}
+
 export const designMetrics = (design, limits, options) =>
-  wasm.designMetrics(design, limits, options);
-export const sweepPlan = (design, limits, spec) => wasm.sweepPlan(design, limits, spec);
+  handleOf(design).designMetrics(limits, options);
+export const sweepPlan = (design, limits, spec) => handleOf(design).sweepPlan(limits, spec);
 export const sweepPoint = (design, limits, param, value, options) =>
-  wasm.sweepPoint(design, limits, param, value, options);
+  handleOf(design).sweepPoint(limits, param, value, options);
 export const optimizeDesign = (design, limits, spec, options, onStep) =>
-  wasm.optimizeDesign(design, limits, spec, options, onStep);
+  handleOf(design).optimizeDesign(limits, spec, options, onStep);
 /** One torsion slice of a design (the cross-section's rays), boundary points in degrees. */
 export function section(design, limits, torsionDeg) {
-  const s = wasm.workspaceSlice(design, limits, toRad(torsionDeg), [0, 0], {
+  const s = handleOf(design).workspaceSlice(limits, toRad(torsionDeg), [0, 0], {
     rays: 180,
     tolerance: toRad(0.02),
   });

@@ -120,7 +120,7 @@ export class Kinematics {
 
   /** This vertebra as a MuJoCo model (MJCF text, issue 15); `note` goes in its leading comment. @param {string} note */
   mjcf(note) {
-    return wasm.vertebraMjcf(this.design, this.limits, undefined, note);
+    return this.handle.vertebraMjcf(this.limits, undefined, note);
   }
 
   /** The limits of a named preset ("default" or "paper-prototype", the CLI's `--limits`). @param {string} name */

@@ -10,7 +10,6 @@ import { degOrNull, float64Deg, gaitFromUi, gaitToUi, listDeg, rangesDeg, wasm }
 /** @typedef {import("./wasm.js").GaitUi} GaitUi */
 /** @typedef {import("vertebra-wasm").FeasibilityReport} FeasibilityReport */
 /** @typedef {import("vertebra-wasm").EnvelopeFailure} EnvelopeFailure */
-/** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
 
 const DEG = Math.PI / 180;
@@ -100,7 +99,7 @@ function swimReportToUi(r) {
   };
 }
 
-/** The eel of the current design and limits; every call reads `kin.design` and `kin.limits`. */
+/** The eel of the current design and limits; every call goes through `kin.handle` with `kin.limits`. */
 export class Swimmer {
   /** @param {Kinematics} kin */
   constructor(kin) {
@@ -108,7 +107,7 @@ export class Swimmer {
     this.body = wasm.defaultBody();
     /**
      * The validated eel, its flat buffer and the frame decoded from it.
-     * @type {{ handle: import("vertebra-wasm").Eel, design: DesignSpec, limits: Limits, key: string, flat: Float64Array, frame: EelFrame } | undefined}
+     * @type {{ handle: import("vertebra-wasm").Eel, design: import("vertebra-wasm").Design, limits: Limits, key: string, flat: Float64Array, frame: EelFrame } | undefined}
      */
     this.eel = undefined;
   }
@@ -119,16 +118,16 @@ export class Swimmer {
 
   /** The eel as a MuJoCo model (MJCF text in metres, issue 15), the gait in its comment. @param {GaitUi} gaitUi @param {string} note */
   mjcf(gaitUi, note) {
-    const { design, limits } = this.kin;
-    return wasm.eelMjcf(design, limits, gaitFromUi(gaitUi), this.body, undefined, note);
+    const { handle, limits } = this.kin;
+    return handle.eelMjcf(limits, gaitFromUi(gaitUi), this.body, undefined, note);
   }
 
   /** The eel model's actuator targets (CSV, radians) over three gait cycles at 100 Hz. @param {GaitUi} gaitUi @param {string} note */
   ctrlCsv(gaitUi, note) {
     const duration = gaitUi.frequency > 0 ? Math.min(3 / gaitUi.frequency, 10) : 3;
-    const { design, limits } = this.kin;
+    const { handle, limits } = this.kin;
     const options = { duration, rate: 100 };
-    return wasm.eelCtrlCsv(design, limits, gaitFromUi(gaitUi), this.body, options, note);
+    return handle.eelCtrlCsv(limits, gaitFromUi(gaitUi), this.body, options, note);
   }
 
   /** Constraint names of a violations bitset (bit c is constraintNames()[c]). @param {number} bits */
@@ -143,7 +142,7 @@ export class Swimmer {
    */
   cycle(gaitUi, samples = 60) {
     const period = gaitUi.frequency > 0 ? 1 / gaitUi.frequency : 1;
-    const run = wasm.swim(this.kin.design, this.kin.limits, gaitFromUi(gaitUi), this.body, {
+    const run = this.kin.handle.swim(this.kin.limits, gaitFromUi(gaitUi), this.body, {
       duration: period,
       rate: samples / period,
     });
@@ -172,16 +171,16 @@ export class Swimmer {
     // A validated eel (the core's `Eel`), rebuilt when the design, limits or gait change: each
     // frame then skips re-validating them (≈ 60 µs of the ≈ 0.1 ms of `swimFrame`).
     if (
-      this.eel?.design !== this.kin.design ||
+      this.eel?.design !== this.kin.handle ||
       this.eel.limits !== this.kin.limits ||
       this.eel.key !== key
     ) {
-      const handle = new wasm.Eel(this.kin.design, this.kin.limits, gait, this.body);
+      const handle = this.kin.handle.eel(this.kin.limits, gait, this.body);
       this.eel?.handle.free();
       const n = this.body.vertebrae;
       this.eel = {
         handle,
-        design: this.kin.design,
+        design: this.kin.handle,
         limits: this.kin.limits,
         key,
         flat: new Float64Array(n * STRIDE),

@@ -107,8 +107,7 @@ export function sliceBuffers(slices) {
  * @returns {SliceUi | null}
  */
 export function slice(kin, torsionDeg, centerDeg, options) {
-  const s = wasm.workspaceSlice(
-    kin.design,
+  const s = kin.handle.workspaceSlice(
     kin.limits,
     toRad(torsionDeg),
     /** @type {Point2} */ (centerDeg.map(toRad)),
@@ -123,7 +122,7 @@ export function slice(kin, torsionDeg, centerDeg, options) {
  * @param {Kinematics} kin @param {number} torsionDeg @param {number} extentDeg @param {number} resolution
  */
 export function torsionMap(kin, torsionDeg, extentDeg, resolution) {
-  const m = wasm.torsionMap(kin.design, kin.limits, toRad(torsionDeg), {
+  const m = kin.handle.torsionMap(kin.limits, toRad(torsionDeg), {
     resolution,
     extent: toRad(extentDeg),
     center: [0, 0],
@@ -153,7 +152,7 @@ export function torsionMap(kin, torsionDeg, extentDeg, resolution) {
  * @returns {LociUi}
  */
 export function singularLoci(kin, torsionDeg, extentDeg, resolution) {
-  const l = wasm.singularLoci(kin.design, kin.limits, toRad(torsionDeg), {
+  const l = kin.handle.singularLoci(kin.limits, toRad(torsionDeg), {
     resolution,
     extent: toRad(extentDeg),
     center: [0, 0],
@@ -172,7 +171,7 @@ export class WorkspaceJob {
   /** @param {Kinematics} kin @param {WorkspaceOptions} options */
   constructor(kin, options) {
     this.names = kin.constraintNames;
-    this.handle = new wasm.Workspace(kin.design, kin.limits, options);
+    this.handle = kin.handle.workspace(kin.limits, options);
   }
 
   /** Computes one more slice; false when the sweep is over. */
