@@ -91,32 +91,11 @@ design_exports! {
     fn sweep_point as sweepPoint(
         &self, limits: "Limits", param: "string", value: "number"; options: "ExploreOptions"
     ) -> "SweepPoint" {
-        let d = &self.design;
         let l = super::limits(&limits)?;
         let p: Param = parse(&param, "param")?;
         let v = number(&value, "value")?;
         let o = explore_options(&options)?;
-        let point = match ex::candidate(d, &l, &[(p, v)]) {
-            Err(e) => ex::SweepPoint {
-                value: v,
-                design: None,
-                limits: None,
-                metrics: None,
-                gap: Some(ex::Gap {
-                    field: e.field().to_string(),
-                    reason: e.to_string(),
-                }),
-            },
-            Ok((d2, l2)) => ex::SweepPoint {
-                value: v,
-                design: Some(d2.spec()),
-                limits: Some(l2),
-                metrics: Some(
-                    ex::design_metrics(&d2, &l2, &o).map_err(|e| core_error(e, "options"))?,
-                ),
-                gap: None,
-            },
-        };
+        let point = ex::sweep_point(&self.design, &l, p, v, &o).map_err(|e| core_error(e, "options"))?;
         to_js(&point)
     }
 

@@ -41,7 +41,7 @@ pub use metrics::{design_metrics, workspace_metrics, BoundShare, DesignMetrics, 
 pub use optimize::{optimize, optimize_with};
 pub use optimize_spec::{Evaluated, OptimizeSpec, OptimizeStep, Optimum, ParamBound};
 pub use param::{candidate, Param};
-pub use sweep::{sweep, sweep_with, Gap, Sweep, SweepPoint, SweepSpec};
+pub use sweep::{sweep, sweep_point, sweep_with, Gap, Sweep, SweepPoint, SweepSpec};
 
 use crate::budget::{check_max_work, culprit, WorkEstimate, DEFAULT_MAX_WORK};
 use crate::error::VertebraError;

@@ -159,6 +159,40 @@ pub(crate) fn step_point(
     }
 }
 
+/// One step of a sweep on its own (issue 14 item 3; a page's worker measures a sweep step by
+/// step): `base` and `limits` with `param` set to `value`, measured at `options` as [`sweep`]
+/// measures each of its steps, the budget of one design checked first
+/// ([`ExploreOptions::check_budget`]). A design that cannot be built or limits made invalid are
+/// a gap, not an error; errors name `value`, an option or `limits.<field>` (of the base
+/// limits).
+///
+/// ```
+/// use vertebra::explore::{sweep, sweep_point, ExploreOptions, Param, SweepSpec};
+/// use vertebra::{Design, Limits};
+/// let (d, l, o) = (Design::default(), Limits::default(), ExploreOptions::coarse());
+/// let c = Param::Pivot { leg: None, axis: 2 };
+/// let p = sweep_point(&d, &l, c, -1.0, &o).unwrap();
+/// assert!(p.metrics.is_some() && p.gap.is_none());
+/// let spec = SweepSpec { param: c, from: -1.0, to: -3.0, steps: 2 };
+/// assert_eq!(p, sweep(&d, &l, &spec, &o).unwrap().points[0]); // the sweep's own step
+/// let gap = sweep_point(&d, &l, c, -3.0, &o).unwrap();
+/// assert_eq!(gap.gap.unwrap().field, "legs[0]"); // too far to reach home
+/// assert_eq!(sweep_point(&d, &l, c, f64::NAN, &o).unwrap_err().field(), "value");
+/// ```
+pub fn sweep_point(
+    base: &Design,
+    limits: &Limits,
+    param: Param,
+    value: f64,
+    options: &ExploreOptions,
+) -> Result<SweepPoint, VertebraError> {
+    let value = finite("value", value)?;
+    let options = options.validate()?;
+    options.check_budget(1.0, "designs", 1.0)?;
+    let limits = limits.validate().map_err(|e| e.within("limits"))?;
+    Ok(step_point(base, &limits, &[(param, value)], &options)?.0)
+}
+
 /// Sweeps `spec.param` from `base` and `limits` (issue 14 item 3), every step measured at
 /// `options` on every core when `options.parallel`; the budget of all steps is checked
 /// first (an estimate over it names `steps` or an option). Errors name `from`, `to`,
