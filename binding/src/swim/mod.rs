@@ -12,7 +12,7 @@ pub use types::*;
 
 use super::{core_error, design, limits, number, parse_or_default, to_js};
 use vertebra::swim as core;
-use vertebra::{pose_geometry, Constraint, PoseChecker, TiltTorsion};
+use vertebra::{Constraint, PoseChecker};
 use wasm_bindgen::prelude::*;
 
 // The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
@@ -94,41 +94,27 @@ const EEL_FIELDS: [usize; 11] = [3, 3, 9, 1, 1, 3, 3, 3, 6, 6, 9];
 pub const EEL_STRIDE: usize = 47;
 const _: () = assert!(3 + 3 + 9 + 1 + 1 + 3 + 3 + 3 + 6 + 6 + 9 == EEL_STRIDE);
 
-/// The frame at `t` of a validated gait and body: vertebra after vertebra, `EEL_STRIDE`
-/// numbers each, in the order of [`EEL_FIELDS`].
+/// The frame at `t` of a validated gait and body (the core's `eel_frame`): vertebra after
+/// vertebra, `EEL_STRIDE` numbers each, in the order of [`EEL_FIELDS`].
 fn rows(checker: &PoseChecker, g: &core::Gait, b: &core::Body, t: f64) -> Vec<f64> {
-    let d = checker.design();
-    let home = d.home_rotation();
-    let bends: Vec<core::Bend> = (0..b.vertebrae)
-        .map(|k| g.bend(b.joint_position(k), t))
-        .collect();
-    let poses = core::body_poses(b, &bends);
     let mut out = Vec::with_capacity(b.vertebrae * EEL_STRIDE);
-    for (bend, pose) in bends.iter().zip(&poses) {
-        let r = core::orientation_of(bend, &home);
-        let (theta, violations) = checker.inverse_home(&r);
-        let theta_dot = theta.and_then(|th| {
-            vertebra::joint_velocities(d, &r, th, core::angular_velocity_of(bend))
-                .map(|v| [v.x, v.y, v.z])
-        });
-        // The rod ends depend on the orientation only; the knees need the joints.
-        let geometry = pose_geometry(d, &r, theta.unwrap_or([0.0, 0.0, 0.0]));
-        let tt = TiltTorsion::from_rotation(&r, &home);
-        out.extend([bend.yaw, bend.pitch, bend.roll]);
-        out.extend(pose.position.iter());
-        out.extend(pose.rotation.iter().flatten());
-        out.push(f64::from(u8::from(violations.is_empty())));
-        out.push(f64::from(violations.bits()));
-        out.extend(triples(theta));
-        out.extend(triples(theta_dot));
+    for v in core::eel_frame(checker, g, b, t) {
+        let tt = v.tilt_torsion;
+        out.extend([v.bend.yaw, v.bend.pitch, v.bend.roll]);
+        out.extend(v.pose.position.iter());
+        out.extend(v.pose.rotation.iter().flatten());
+        out.push(f64::from(u8::from(v.violations.is_empty())));
+        out.push(f64::from(v.violations.bits()));
+        out.extend(triples(v.theta));
+        out.extend(triples(v.theta_dot));
         out.extend([tt.azimuth, tt.tilt, tt.torsion]);
-        for knee in geometry.knees {
-            out.extend(triples(theta.map(|_| [knee.x, knee.y, knee.z])));
+        for k in 0..2 {
+            out.extend(triples(v.knees.map(|c| [c[k].x, c[k].y, c[k].z])));
         }
-        for tip in geometry.tips {
+        for tip in v.tips {
             out.extend([tip.x, tip.y, tip.z]);
         }
-        out.extend(geometry.fixed_from_mobile.iter().flatten());
+        out.extend(v.fixed_from_mobile.iter().flatten());
     }
     out
 }

@@ -3,10 +3,12 @@
 //! ±30° yaw, ±15° pitch, ±4° roll per vertebra).
 
 mod body;
+mod frame;
 mod gait;
 mod report;
 
 pub use body::{angular_velocity_of, body_poses, orientation_of, Body, SegmentPose};
+pub use frame::{eel_frame, VertebraFrame};
 pub use gait::{Bend, Gait, SwimDirection};
 pub(crate) use report::envelope_grid;
 pub use report::{feasibility, EnvelopeFailure, EnvelopeReport, FeasibilityReport, VertebraReport};
