@@ -71,6 +71,7 @@ macro_rules! typed_arrays {
 }
 
 typed_arrays!(
+    Float32Array(f32),
     Float64Array(f64),
     Uint8Array(u8),
     Uint16Array(u16),

@@ -4,7 +4,9 @@
 //! `Design` methods ([`super::design_workspace`]).
 
 use super::plain::Plain;
-use super::workspace_types::{JointSpace, MeshData, SliceData, Surface, WorkspaceData};
+use super::workspace_types::{
+    DisplayMeshes, JointSpace, MeshData, SliceData, Surface, WorkspaceData,
+};
 use super::{budget, core_error, number, parse, parse_or_default, to_js};
 use std::cell::{RefCell, RefMut};
 use vertebra::workspace::{self as ws, WorkspaceBuilder};
@@ -192,6 +194,31 @@ impl WorkspaceHandle {
         #[wasm_bindgen(unchecked_param_type = "Surface")] surface: JsValue,
     ) -> Result<JsValue, JsError> {
         to_js(&MeshData::from(&self.surface(&surface)?))
+    }
+
+    /// Both surfaces as the page draws them, `samples` points per slice instead of one per ray
+    /// (the core's `sampled_surfaces`): `workspace` (Fig. 18) and `joints` (Fig. 21), positions
+    /// in degrees and unit normals as `Float32Array`s, `Uint32Array` indices. `samples` is a
+    /// whole number from 3 to 100000; more than the rays keeps every ray (then the meshes are
+    /// `mesh()`'s).
+    #[wasm_bindgen(js_name = displayMeshesDeg, unchecked_return_type = "DisplayMeshes")]
+    pub fn display_meshes_deg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] samples: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let n = number(&samples, "samples")?;
+        if n.fract() != 0.0 || !(3.0..=100_000.0).contains(&n) {
+            return Err(JsError::new(&format!(
+                "samples: must be a whole number from 3 to 100000, got {n}"
+            )));
+        }
+        let mut state = self.state()?;
+        let w = self.finish(&mut state)?;
+        let [workspace, joints] = ws::sampled_surfaces(w, n as usize);
+        to_js(&DisplayMeshes {
+            workspace: (&workspace).into(),
+            joints: (&joints).into(),
+        })
     }
 
     /// The mesh of `surface` as ASCII STL, solid named `name` (for CAD).

@@ -1,7 +1,7 @@
 //! The workspace's typed-array outputs: slices, the whole sweep, meshes, maps and the joint
 //! space, bulk data as typed arrays (the options and the loci are the core's own types).
 
-use super::types::{Float64Array, Uint32Array, Uint8Array};
+use super::types::{Float32Array, Float64Array, Uint32Array, Uint8Array};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use vertebra::workspace::{self as ws, StopReason, WorkspaceOptions};
@@ -135,6 +135,40 @@ impl From<&ws::Mesh> for MeshData {
             indices: m.indices[..].into(),
         }
     }
+}
+
+/// A surface as the page draws it: `positions` in degrees and `normals` (area-weighted, unit) as
+/// `Float32Array`s (what WebGL takes), `indices` three per triangle, outward.
+#[derive(Clone, Debug, Serialize, Tsify)]
+pub struct DisplayMesh {
+    /// Vertex positions in degrees, 3 per vertex.
+    pub positions: Float32Array,
+    /// Unit vertex normals, 3 per vertex.
+    pub normals: Float32Array,
+    /// Triangle vertex indices, 3 per triangle.
+    pub indices: Uint32Array,
+}
+
+impl From<&ws::Mesh> for DisplayMesh {
+    /// `m` in radians, drawn in degrees (the normals of the scaled mesh: the same directions).
+    fn from(m: &ws::Mesh) -> Self {
+        let deg = m.scaled(180.0 / std::f64::consts::PI);
+        let f32s = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<f32>>();
+        DisplayMesh {
+            positions: f32s(&deg.positions).into(),
+            normals: f32s(&deg.vertex_normals()).into(),
+            indices: deg.indices[..].into(),
+        }
+    }
+}
+
+/// Both surfaces of a workspace as the page draws them ([`DisplayMesh`]).
+#[derive(Clone, Debug, Serialize, Tsify)]
+pub struct DisplayMeshes {
+    /// The boundary surface in (x, y, torsion) (Fig. 18).
+    pub workspace: DisplayMesh,
+    /// The joint-space surface θ − home (Fig. 21).
+    pub joints: DisplayMesh,
 }
 
 /// One torsion plane sampled on a grid (row-major, row = y, column = x; cell (col, row) at

@@ -9,7 +9,7 @@
 // display meshes with their normals), export, error; bulk arrays are transferred, not copied.
 // The downloads (export) are the core's meshes at every ray of the last paper-resolution job.
 
-import { DISPLAY_SAMPLES, displayMeshes } from "./explore/mesh.js";
+import { DISPLAY_SAMPLES } from "./explore/mesh.js";
 import { loadKinematics, sliceBuffers } from "./kinematics.js";
 import { objText, stlText } from "./meshtext.js";
 
@@ -57,10 +57,10 @@ async function compute({ id, design, limits, stages, samples = DISPLAY_SAMPLES }
         batch = performance.now();
       }
     }
-    // The result and both displayed surfaces in one pass over the slices (explore/mesh.js: a
-    // few ms, where the core's meshes at every ray took tens), posted together.
+    // The result and both displayed surfaces, the core's meshes at `samples` points per slice
+    // (degrees, Float32 positions and normals, ready for WebGL), posted together.
     const result = job.result();
-    const surfaces = displayMeshes(result, samples);
+    const surfaces = job.handle.displayMeshesDeg(samples);
     const ms = performance.now() - started;
     const buffers = Object.values(surfaces).flatMap((m) => [
       m.positions.buffer,

@@ -3,7 +3,12 @@
 
 use super::Workspace;
 use crate::closed_form::wrap;
+use rings::{interpolate, ring_points, slice_samples, Samples};
 use std::collections::HashMap;
+
+mod rings;
+#[cfg(test)]
+mod tests;
 
 /// An indexed triangle mesh in typed-array form: `positions` = [x0, y0, z0, x1, …],
 /// `indices` = three vertex indices per triangle, counter-clockwise seen from outside.
@@ -201,161 +206,9 @@ fn tube(rings: &[Vec<[f64; 3]>], caps: [[f64; 3]; 2]) -> Mesh {
     Mesh { positions, indices }
 }
 
-/// Where a ring's samples fall: for each, the boundary point it starts from and the fraction
-/// of the way to the next one (`(k, s)`: the point is `(1 − s)·p_k + s·p_{k+1}`).
-type Samples = Vec<(usize, f64)>;
-
-/// `n` samples of the closed polygon `ring`, evenly spaced in arc length, starting where the ray
-/// from the polygon's area centroid along +x leaves it (its outermost crossing; the rightmost
-/// vertex if it crosses none).
-///
-/// Why: each slice's rays are cast from that slice's own centre, and the centres jump (the
-/// ψ = 0 slice is traced from the home pose, its neighbours from its centroid, ≈ 12° away on
-/// the default design), so "ray k" of two neighbouring slices can hit far-apart parts of the
-/// boundary. Joining them ray to ray twisted the tube into thin flaps (mid-height) and
-/// zigzags (the small top and bottom slices, where a centre shift is large against the
-/// slice). Samples at the same fraction of arc length from an aligned start match points that
-/// correspond along the boundary, whatever the centres.
-fn arc_samples(ring: &[[f64; 2]], n: usize) -> Samples {
-    let m = ring.len();
-    if m == 0 || n == 0 {
-        return Vec::new();
-    }
-    let (c, _) = centroid(ring);
-    // The start: the outermost crossing of the +x ray from the centroid.
-    let mut start: Option<(usize, f64, f64)> = None; // (edge, s, t along the ray)
-    for k in 0..m {
-        let (p, q) = (ring[k], ring[(k + 1) % m]);
-        let (dy0, dy1) = (p[1] - c[1], q[1] - c[1]);
-        if (dy0 < 0.0) == (dy1 < 0.0) || dy0 == dy1 {
-            continue;
-        }
-        let s = dy0 / (dy0 - dy1);
-        let t = p[0] + s * (q[0] - p[0]) - c[0];
-        let further = match start {
-            Some((_, _, best)) => t > best,
-            None => true,
-        };
-        if t >= 0.0 && further {
-            start = Some((k, s, t));
-        }
-    }
-    let (k0, s0) = match start {
-        Some((k, s, _)) => (k, s),
-        None => {
-            let k = (0..m)
-                .max_by(|&a, &b| ring[a][0].total_cmp(&ring[b][0]))
-                .unwrap_or(0);
-            (k, 0.0)
-        }
-    };
-    let len = |k: usize| {
-        let (p, q) = (ring[k % m], ring[(k + 1) % m]);
-        (q[0] - p[0]).hypot(q[1] - p[1])
-    };
-    let total: f64 = (0..m).map(len).sum();
-    if total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-        return (0..n).map(|i| (i * m / n, 0.0)).collect();
-    }
-    // Walk the edges from the start, placing a sample every total/n of arc length.
-    let mut out = Vec::with_capacity(n);
-    let mut edge = k0;
-    let mut along = s0 * len(k0); // arc length from the start of `edge` to the walker
-    let mut walked = 0.0; // arc length from the start point
-    let mut remaining_on_edge = len(k0) - along;
-    for i in 0..n {
-        let target = total * i as f64 / n as f64;
-        while walked + remaining_on_edge < target && edge < k0 + m {
-            walked += remaining_on_edge;
-            edge += 1;
-            along = 0.0;
-            remaining_on_edge = len(edge);
-        }
-        let l = len(edge);
-        let a = along + (target - walked);
-        let s = if l > 0.0 {
-            (a / l).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        out.push((edge % m, s));
-    }
-    out
-}
-
-/// The area centroid of a closed polygon (shoelace); the vertex mean when its area is zero.
-fn centroid(ring: &[[f64; 2]]) -> ([f64; 2], f64) {
-    let m = ring.len();
-    let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for k in 0..m {
-        let (p, q) = (ring[k], ring[(k + 1) % m]);
-        let cross = p[0] * q[1] - q[0] * p[1];
-        a2 += cross;
-        cx += (p[0] + q[0]) * cross;
-        cy += (p[1] + q[1]) * cross;
-    }
-    if a2.abs() > 1e-300 {
-        ([cx / (3.0 * a2), cy / (3.0 * a2)], 0.5 * a2)
-    } else {
-        let n = m.max(1) as f64;
-        (
-            [
-                ring.iter().map(|p| p[0]).sum::<f64>() / n,
-                ring.iter().map(|p| p[1]).sum::<f64>() / n,
-            ],
-            0.0,
-        )
-    }
-}
-
-/// The samples of every slice's boundary (one ring per slice, as many samples as rays), each
-/// ring's start turned (a cyclic shift of its samples) to match the previous ring's best in
-/// least squares: near the ends of the sweep a small slice's "+x" start is not stable.
-fn slice_samples(workspace: &Workspace) -> Vec<Samples> {
-    let mut out: Vec<Samples> = Vec::with_capacity(workspace.slices.len());
-    let mut previous: Option<Vec<[f64; 2]>> = None;
-    for s in &workspace.slices {
-        let ring: Vec<[f64; 2]> = s.boundary.iter().map(|p| [p.x, p.y]).collect();
-        let mut at = arc_samples(&ring, ring.len());
-        let points = interpolate(&ring, &at);
-        if let Some(prev) = previous.as_ref().filter(|p| p.len() == points.len()) {
-            let n = points.len();
-            let cost = |shift: usize| -> f64 {
-                (0..n)
-                    .map(|k| {
-                        let (p, q) = (prev[k], points[(k + shift) % n]);
-                        (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)
-                    })
-                    .sum()
-            };
-            // Each shift's cost once (the first of equal minima, as `min_by` on the costs).
-            let best = (0..n)
-                .map(|shift| (shift, cost(shift)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map_or(0, |(shift, _)| shift);
-            at.rotate_left(best);
-        }
-        previous = Some(interpolate(&ring, &at));
-        out.push(at);
-    }
-    out
-}
-
-/// `values` (one per boundary point) interpolated at the samples.
-fn interpolate<const N: usize>(values: &[[f64; N]], samples: &Samples) -> Vec<[f64; N]> {
-    let m = values.len();
-    samples
-        .iter()
-        .map(|&(k, s)| {
-            let (p, q) = (values[k], values[(k + 1) % m]);
-            std::array::from_fn(|i| p[i] + s * (q[i] - p[i]))
-        })
-        .collect()
-}
-
 /// The workspace surface of Fig. 18, (x, y, z) = (tilt cos azimuth, tilt sin azimuth,
 /// torsion) in radians: the slices' boundaries, each resampled at as many points as it has
-/// rays evenly in arc length from an aligned start (see `arc_samples`: joining the raw rays
+/// rays evenly in arc length from an aligned start (see `rings::arc_samples`: joining the raw rays
 /// would twist the tube where the slice centres jump), joined point to point, closed by flat
 /// caps on the lowest and highest slices (fans from their centres), normals outward. Every
 /// vertex lies on its slice's boundary polygon. Empty without slices.
@@ -368,11 +221,15 @@ fn interpolate<const N: usize>(values: &[[f64; N]], samples: &Samples) -> Vec<[f
 /// assert!(m.is_closed() && m.is_consistently_oriented() && m.signed_volume() > 0.0);
 /// ```
 pub fn workspace_surface(workspace: &Workspace) -> Mesh {
+    let samples = slice_samples(workspace, ring_points(workspace, usize::MAX));
+    workspace_mesh(workspace, &samples)
+}
+
+fn workspace_mesh(workspace: &Workspace, samples: &[Samples]) -> Mesh {
     let s = &workspace.slices;
-    let samples = slice_samples(workspace);
     let rings: Vec<Vec<[f64; 3]>> = s
         .iter()
-        .zip(&samples)
+        .zip(samples)
         .map(|(s, at)| {
             let xy: Vec<[f64; 2]> = s.boundary.iter().map(|p| [p.x, p.y]).collect();
             interpolate(&xy, at)
@@ -408,13 +265,17 @@ pub fn workspace_surface(workspace: &Workspace) -> Mesh {
 /// assert!(m.is_closed() && m.is_consistently_oriented() && m.signed_volume() > 0.0);
 /// ```
 pub fn joint_surface(workspace: &Workspace) -> Mesh {
+    let samples = slice_samples(workspace, ring_points(workspace, usize::MAX));
+    joint_mesh(workspace, &samples)
+}
+
+fn joint_mesh(workspace: &Workspace, samples: &[Samples]) -> Mesh {
     let home = workspace.home_joints;
     let rel = |t: &[f64; 3]| [0, 1, 2].map(|i| wrap(t[i] - home[i]));
     let s = &workspace.slices;
-    let samples = slice_samples(workspace);
     let rings: Vec<Vec<[f64; 3]>> = s
         .iter()
-        .zip(&samples)
+        .zip(samples)
         .map(|(s, at)| {
             let joints: Vec<[f64; 3]> = s.joints.iter().map(rel).collect();
             interpolate(&joints, at)
@@ -428,4 +289,27 @@ pub fn joint_surface(workspace: &Workspace) -> Mesh {
         mesh.flip();
     }
     mesh
+}
+
+/// Both surfaces, [`workspace_surface`] (Fig. 18) and [`joint_surface`] (Fig. 21), with
+/// `samples` points per ring instead of one per ray: each slice's boundary resampled at
+/// `samples` points evenly in arc length from the same aligned start, the rings turned and
+/// joined, the caps fanned, exactly as those (at `samples` ≥ the rays they are those meshes;
+/// `samples` is taken between 3 and the rays). Fewer points draw faster: the page shows 120 of
+/// the paper resolution's 360 rays, on a volume within 1 % of the full one. The two meshes
+/// share the samples, computed once.
+///
+/// ```
+/// use vertebra::{workspace::{compute_workspace, joint_surface, sampled_surfaces, workspace_surface, WorkspaceOptions}, Design, Limits};
+/// let w = compute_workspace(&Design::default(), &Limits::default(), &WorkspaceOptions { rays: 36, ..Default::default() }).unwrap();
+/// let [full, joints] = sampled_surfaces(&w, 36);
+/// assert_eq!((full, joints), (workspace_surface(&w), joint_surface(&w)));
+/// let [m, j] = sampled_surfaces(&w, 12);
+/// assert_eq!(m.vertex_count(), 12 * w.slices.len() + 2);
+/// assert!(m.is_closed() && m.is_consistently_oriented() && m.signed_volume() > 0.0);
+/// assert!(j.is_closed() && j.is_consistently_oriented() && j.signed_volume() > 0.0);
+/// ```
+pub fn sampled_surfaces(workspace: &Workspace, samples: usize) -> [Mesh; 2] {
+    let at = slice_samples(workspace, ring_points(workspace, samples));
+    [workspace_mesh(workspace, &at), joint_mesh(workspace, &at)]
 }

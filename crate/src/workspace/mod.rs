@@ -7,7 +7,8 @@
 //! star-shaped from their centre are detected by a coarse scan and reported.
 //!
 //! Around it: the joint space ([`Workspace::joint_ranges`], Fig. 21), closed triangle meshes of
-//! both surfaces ([`workspace_surface`], [`joint_surface`], [`Mesh`]) with STL and OBJ writers,
+//! both surfaces ([`workspace_surface`], [`joint_surface`], [`Mesh`]; at fewer points per slice
+//! [`sampled_surfaces`]) with STL and OBJ writers,
 //! per-cell maps of one torsion plane ([`torsion_map`]) and its singularity loci, det A = 0 and
 //! det B = 0, as polylines ([`singular_loci`]).
 //!
@@ -40,7 +41,7 @@ pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};
 pub use joints::joint_ranges;
 pub use loci::{singular_loci, Polyline, SingularLoci};
 pub use map::{torsion_map, torsion_map_until, MapOptions, TorsionMap};
-pub use mesh::{joint_surface, workspace_surface, Mesh};
+pub use mesh::{joint_surface, sampled_surfaces, workspace_surface, Mesh};
 
 use crate::budget::{check_max_work, find, in_table, Range, TAU};
 use crate::error::VertebraError;
