@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // The wasm speed figures of issue 4, native and wasm in the same run: the paper-resolution
-// workspace (1° torsion step, 360 rays, 0.01° tolerance), one torsion slice, and the per-call
+// workspace (1° torsion step, 360 rays, 0.01° tolerance), one torsion slice, its meshes (the
+// page's display meshes at 120 points per slice, the downloads' at every ray), and the per-call
 // cost of inverseKinematics from JS: free, on the Design handle, and the flat per-frame path
 // (Design.inverseKinematicsInto, issue 11 item 4), best of 9 runs of 50 000 calls each. Native numbers come from the `bench_wasm_native` example
 // (built with --release); wasm numbers from binding/pkg-node (run scripts/build-wasm.sh first).
@@ -67,6 +68,8 @@ let slices = 0;
 let workspaceMs;
 let steppedMs;
 let sliceMs;
+let displayMeshesMs;
+let fullMeshesMs;
 if (!callsOnly) {
   // Warm up the JIT and the wasm tiers first.
   for (let i = 0; i < 3; i++) v.computeWorkspace(design, limits, options);
@@ -81,6 +84,17 @@ if (!callsOnly) {
   sliceMs = medianMs(31, () => {
     if (v.workspaceSlice(design, limits, 0.1, [0, 0], options) === null) throw new Error('no slice');
   });
+  // The page's displayed surfaces of the finished workspace (both, 120 points per slice, what
+  // the worker posts) and the downloads' meshes (both, every ray), best of 30 and of 10.
+  const w = new v.Workspace(design, limits, options);
+  w.result();
+  for (let i = 0; i < 3; i++) w.displayMeshesDeg(120);
+  displayMeshesMs = bestPerCallMs(30, 1, () => w.displayMeshesDeg(120));
+  fullMeshesMs = bestPerCallMs(10, 1, () => {
+    w.mesh('workspace');
+    w.mesh('joints');
+  });
+  w.free();
 }
 const handle = new v.Design(design);
 const flatLimits = new Float64Array(v.limitsToArray(limits));
@@ -103,6 +117,8 @@ const wasm = {
   slices,
   steppedMs,
   sliceMs,
+  displayMeshesMs,
+  fullMeshesMs,
   inverseKinematicsMs,
   handleInverseKinematicsMs,
   flatInverseKinematicsMs,
@@ -117,6 +133,8 @@ if (!callsOnly) {
   row(`workspace (${slices} slices)`, workspaceMs, native?.workspaceMs);
   row('workspace via Workspace.step()', steppedMs);
   row('one slice (torsion 0.1 rad)', sliceMs, native?.sliceMs);
+  row('display meshes (120 per slice)', displayMeshesMs);
+  row('meshes, every ray (downloads)', fullMeshesMs);
 }
 row('inverseKinematics per call', inverseKinematicsMs, native?.inverseKinematicsMs, 'µs', 1e3);
 row('Design.inverseKinematics per call', handleInverseKinematicsMs, native?.inverseKinematicsMs, 'µs', 1e3);
