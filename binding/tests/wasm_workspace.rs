@@ -3,7 +3,7 @@
 //! meshes and maps cross intact, and the option types track the core's.
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
+use js_sys::{Float32Array, Float64Array, Reflect, Uint32Array, Uint8Array};
 use serde_json::{json, Value};
 use vertebra::workspace::{self as ws, WorkspaceOptions};
 use vertebra::{Design, Limits};
@@ -179,6 +179,43 @@ fn stepping_equals_the_one_shot_workspace() {
             .map_err(JsValue::from)
             .unwrap(),
         core_mesh.to_stl_binary()
+    );
+}
+
+#[test]
+fn the_display_meshes_are_the_cores_sampled_surfaces_in_degrees() {
+    let (options, core) = small();
+    let want = ws::compute_workspace(&Design::default(), &Limits::default(), &core).unwrap();
+    let w = wasm::WorkspaceHandle::new(design(), ok(wasm::default_limits()), js(&options))
+        .map_err(JsValue::from)
+        .unwrap();
+    let f32s = |v: &JsValue, key: &str| {
+        get(v, key)
+            .dyn_into::<Float32Array>()
+            .expect("a Float32Array")
+            .to_vec()
+    };
+    for samples in [8, 24] {
+        let shown = ok(w.display_meshes_deg(JsValue::from(samples as f64)));
+        let cores = ws::sampled_surfaces(&want, samples);
+        for (name, m) in ["workspace", "joints"].into_iter().zip(&cores) {
+            let mesh = get(&shown, name);
+            let deg = m.scaled(180.0 / std::f64::consts::PI);
+            let narrow = |v: &[f64]| v.iter().map(|&x| x as f32).collect::<Vec<_>>();
+            assert_eq!(f32s(&mesh, "positions"), narrow(&deg.positions), "{name}");
+            assert_eq!(
+                f32s(&mesh, "normals"),
+                narrow(&deg.vertex_normals()),
+                "{name}"
+            );
+            let indices = get(&mesh, "indices").dyn_into::<Uint32Array>().unwrap();
+            assert_eq!(indices.to_vec(), m.indices, "{name}");
+        }
+    }
+    // Every ray kept: the downloads' meshes.
+    assert_eq!(
+        ws::sampled_surfaces(&want, 24)[0],
+        ws::workspace_surface(&want)
     );
 }
 
