@@ -60,7 +60,7 @@ async function compute({ id, design, limits, stages, samples = DISPLAY_SAMPLES }
     // The result and both displayed surfaces, the core's meshes at `samples` points per slice
     // (degrees, Float32 positions and normals, ready for WebGL), posted together.
     const result = job.result();
-    const surfaces = job.handle.displayMeshesDeg(samples);
+    const surfaces = job.displayMeshes(samples);
     const ms = performance.now() - started;
     const buffers = Object.values(surfaces).flatMap((m) => [
       m.positions.buffer,

@@ -210,6 +210,15 @@ export class WorkspaceJob {
     };
   }
 
+  /**
+   * Both displayed surfaces, the core's meshes at `samples` points per slice: positions in
+   * degrees and normals as Float32Array (ready for WebGL), indices as Uint32Array.
+   * @param {number} samples
+   */
+  displayMeshes(samples) {
+    return this.handle.displayMeshesDeg(samples);
+  }
+
   /** A surface with its positions in degrees at full precision (for the CAD downloads). @param {Surface} surface */
   meshDeg(surface) {
     const m = this.handle.mesh(surface);
