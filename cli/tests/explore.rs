@@ -1,7 +1,7 @@
 //! `vertebra compare`, `sweep` and `optimize` (issue 14 items 2–4 on the command line).
 
 mod common;
-use common::{json, temp_file, vertebra};
+use common::{interrupted, json, temp_file, vertebra};
 use serde_json::Value;
 
 /// A quick resolution, the same for `workspace` and the explore commands.
@@ -358,9 +358,8 @@ fn bad_input_is_one_line_naming_the_flag() {
 
 #[test]
 fn ctrl_c_stops_a_long_sweep_between_designs() {
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_vertebra"))
-        .args([
+    let run = interrupted(
+        &[
             "sweep",
             "--param",
             "crankLength",
@@ -374,26 +373,11 @@ fn ctrl_c_stops_a_long_sweep_between_designs() {
             "csv",
             "--max-work",
             "1e12",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    assert!(child.try_wait().unwrap().is_none(), "finished early");
-    let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
-    let out = child.wait_with_output().unwrap();
-    assert_eq!(out.status.code(), Some(130));
-    assert_eq!(
-        String::from_utf8(out.stderr).unwrap(),
-        "error: interrupted: stopped by Ctrl-C (SIGINT)\n"
+        ],
+        1500,
     );
     // What was streamed before the signal is whole rows.
-    let stdout = String::from_utf8(out.stdout).unwrap();
+    let stdout = run.stdout;
     assert!(stdout.ends_with('\n'));
     let rows: Vec<&str> = stdout.lines().filter(|l| !l.starts_with('#')).collect();
     assert!(rows.len() > 1 && rows.len() < 10_001, "{} rows", rows.len());

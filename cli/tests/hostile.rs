@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{temp_file, vertebra};
+use common::{interrupted, temp_file, vertebra};
 use std::io::Write;
 use std::process::{Command, Stdio};
 
@@ -347,8 +347,8 @@ fn output_is_streamed_so_memory_stays_below_the_output_size() {
 #[test]
 fn ctrl_c_stops_a_long_workspace_between_slices() {
     // About 4e8 pose checks (a minute or more), allowed by --max-work.
-    let mut child = Command::new(BIN)
-        .args([
+    let run = interrupted(
+        &[
             "workspace",
             "--rays",
             "3",
@@ -360,28 +360,10 @@ fn ctrl_c_stops_a_long_workspace_between_slices() {
             "360",
             "--max-work",
             "1e9",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    assert!(
-        child.try_wait().unwrap().is_none(),
-        "finished before the signal"
+        ],
+        1500,
     );
-    let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
-    let out = child.wait_with_output().unwrap();
-    assert_eq!(out.status.code(), Some(130));
-    assert_eq!(out.stdout, b"");
-    assert_eq!(
-        String::from_utf8(out.stderr).unwrap(),
-        "error: interrupted: stopped by Ctrl-C (SIGINT)\n"
-    );
+    assert_eq!(run.stdout, "");
 }
 
 #[test]
@@ -406,28 +388,7 @@ fn ctrl_c_stops_a_long_map_or_swim_too() {
             "csv",
         ][..],
     ] {
-        let mut child = Command::new(BIN)
-            .args(args)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        std::thread::sleep(std::time::Duration::from_millis(1000));
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "{args:?} finished early"
-        );
-        let killed = Command::new("kill")
-            .args(["-INT", &child.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(killed.success());
-        let out = child.wait_with_output().unwrap();
-        assert_eq!(out.status.code(), Some(130), "{args:?}");
-        assert_eq!(out.stdout, b"", "{args:?}");
-        assert_eq!(
-            String::from_utf8(out.stderr).unwrap(),
-            "error: interrupted: stopped by Ctrl-C (SIGINT)\n"
-        );
+        let run = interrupted(args, 1000);
+        assert_eq!(run.stdout, "", "{args:?}");
     }
 }

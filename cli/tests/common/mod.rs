@@ -26,6 +26,41 @@ pub fn vertebra(args: &[&str]) -> Run {
     }
 }
 
+/// Starts `vertebra ARGS`, checks it still runs after `after_ms`, sends it SIGINT (Ctrl-C) and
+/// checks it stopped as the CLI promises: exit status 130 and one line on stderr. Returns
+/// what it printed.
+pub fn interrupted(args: &[&str], after_ms: u64) -> Run {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vertebra"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the vertebra binary starts");
+    std::thread::sleep(std::time::Duration::from_millis(after_ms));
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "{args:?} finished before the signal"
+    );
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let run = Run {
+        code: out.status.code().expect("exited normally"),
+        stdout: String::from_utf8(out.stdout).expect("utf-8 stdout"),
+        stderr: String::from_utf8(out.stderr).expect("utf-8 stderr"),
+    };
+    assert_eq!(run.code, 130, "{args:?}");
+    assert_eq!(
+        run.stderr, "error: interrupted: stopped by Ctrl-C (SIGINT)\n",
+        "{args:?}"
+    );
+    run
+}
+
 /// Runs `vertebra ARGS`, expects success and nothing on stderr, and parses the JSON.
 pub fn json(args: &[&str]) -> Value {
     let run = vertebra(args);
