@@ -245,6 +245,27 @@ fn refused(args: &[&str], flag: &str) {
 }
 
 #[test]
+fn a_star_scan_finer_than_the_tolerance_is_the_same_line_as_for_workspace() {
+    let line = "error: --star-scan-step-deg: --star-scan-step-deg (0.001) must be 0 (off) or at \
+                least --tolerance-deg (0.01)\n";
+    for command in ["workspace", "compare", "sweep"] {
+        let mut args = vec![
+            command,
+            "--star-scan-step-deg",
+            "0.001",
+            "--tolerance-deg",
+            "0.01",
+        ];
+        if command == "sweep" {
+            args.extend(["--param", "crankLength", "--from", "0.8", "--to", "1"]);
+        }
+        let run = vertebra(&args);
+        assert_eq!((run.code, run.stdout.as_str()), (2, ""), "{command}");
+        assert_eq!(run.stderr, line, "{command}");
+    }
+}
+
+#[test]
 fn bad_input_is_one_line_naming_the_flag() {
     refused(&["compare", "--rays", "0"], "--rays");
     refused(&["compare", "--rays", "20000"], "--rays");

@@ -3,7 +3,7 @@
 //! degrees), the metrics' JSON form, and a JSON document written piece by piece (so rows
 //! stream out as designs finish and Ctrl-C stops between designs).
 
-use super::workspace::{resolution_radians, RESOLUTION_FLAGS};
+use super::workspace::{resolution_flag, resolution_options, star_scan_error};
 use crate::error::CliError;
 use crate::options::{parse_count, parse_finite, Context, Units};
 use crate::output::render;
@@ -11,7 +11,6 @@ use clap::Args;
 use serde::Serialize;
 use std::io::Write;
 use vertebra::explore::{DesignMetrics, ExploreOptions};
-use vertebra::workspace::WorkspaceOptions;
 use vertebra::VertebraError;
 
 /// The resolution of each design's workspace and samples (defaults: 90 rays, 2° slices, no
@@ -51,14 +50,13 @@ pub struct ExploreArgs {
 pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
     let f = field.strip_prefix("workspace.").unwrap_or(field);
     let known = match f {
-        "rays" => Some("--rays"),
         "radialSamples" => Some("--radial-samples"),
-        "maxWork" => Some("--max-work"),
-        _ => RESOLUTION_FLAGS
-            .iter()
-            .chain(extra)
-            .find(|(_, core)| *core == f)
-            .map(|(flag, _)| *flag),
+        _ => resolution_flag(f).or_else(|| {
+            extra
+                .iter()
+                .find(|(_, core)| *core == f)
+                .map(|(flag, _)| *flag)
+        }),
     };
     known.map_or_else(|| field.to_string(), str::to_string)
 }
@@ -66,23 +64,18 @@ pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
 impl ExploreArgs {
     /// The core's options, each degree flag checked against its range in degrees.
     pub fn options(&self, ctx: &Context) -> Result<ExploreOptions, CliError> {
-        let rad = resolution_radians([
-            self.torsion_step_deg,
-            self.tolerance_deg,
-            self.star_scan_step_deg,
-            self.star_scan_extent_deg,
-            self.max_torsion_deg,
-        ])?;
         let o = ExploreOptions {
-            workspace: WorkspaceOptions {
-                torsion_step: rad[0],
-                rays: self.rays,
-                tolerance: rad[1],
-                star_scan_step: rad[2],
-                star_scan_extent: rad[3],
-                max_torsion: rad[4],
-                max_work: ctx.max_work,
-            },
+            workspace: resolution_options(
+                [
+                    self.torsion_step_deg,
+                    self.tolerance_deg,
+                    self.star_scan_step_deg,
+                    self.star_scan_extent_deg,
+                    self.max_torsion_deg,
+                ],
+                self.rays,
+                ctx.max_work,
+            )?,
             radial_samples: self.radial_samples,
             parallel: !self.serial,
             max_work: ctx.max_work,
@@ -95,14 +88,7 @@ impl ExploreArgs {
         let flag = flag_of(e.field(), extra);
         match e {
             VertebraError::Inconsistent { .. } if e.field().starts_with("workspace.") => {
-                CliError::new(
-                    flag,
-                    format!(
-                        "--star-scan-step-deg ({}) must be 0 (off) or at least --tolerance-deg \
-                         ({})",
-                        self.star_scan_step_deg, self.tolerance_deg
-                    ),
-                )
+                star_scan_error(&flag, self.star_scan_step_deg, self.tolerance_deg)
             }
             _ => CliError::from_core(&flag, e),
         }

@@ -59,16 +59,47 @@ pub fn resolution_radians(degrees: [f64; 5]) -> Result<[f64; 5], CliError> {
     Ok(rad)
 }
 
-/// The flag of a core field of `WorkspaceOptions`.
-fn flag_of(field: &str) -> &str {
+/// The core options of the resolution flags: the [`RESOLUTION_FLAGS`]' values in degrees
+/// (checked by [`resolution_radians`]), the rays and the work budget; not yet validated.
+pub fn resolution_options(
+    degrees: [f64; 5],
+    rays: usize,
+    max_work: f64,
+) -> Result<WorkspaceOptions, CliError> {
+    let rad = resolution_radians(degrees)?;
+    Ok(WorkspaceOptions {
+        torsion_step: rad[0],
+        rays,
+        tolerance: rad[1],
+        star_scan_step: rad[2],
+        star_scan_extent: rad[3],
+        max_torsion: rad[4],
+        max_work,
+    })
+}
+
+/// The flag of a core field of `WorkspaceOptions`, if it has one.
+pub fn resolution_flag(field: &str) -> Option<&'static str> {
     match field {
-        "rays" => "--rays",
-        "maxWork" => "--max-work",
+        "rays" => Some("--rays"),
+        "maxWork" => Some("--max-work"),
         f => RESOLUTION_FLAGS
             .iter()
             .find(|(_, core)| *core == f)
-            .map_or(f, |(flag, _)| flag),
+            .map(|(flag, _)| *flag),
     }
+}
+
+/// The one line for star-scan and tolerance flags that do not fit together (the core's
+/// cross-field check), in the flags' degrees.
+pub fn star_scan_error(flag: &str, star_scan_step_deg: f64, tolerance_deg: f64) -> CliError {
+    CliError::new(
+        flag,
+        format!(
+            "--star-scan-step-deg ({star_scan_step_deg}) must be 0 (off) or at least \
+             --tolerance-deg ({tolerance_deg})"
+        ),
+    )
 }
 
 /// Which surface or workspace job the budget is checked for.
@@ -84,22 +115,17 @@ impl ResolutionArgs {
     /// The core's options: each degree flag checked against its range in degrees (so a
     /// message's range is the one enforced, in the flag's unit), then the core's checks.
     pub fn options(&self, ctx: &Context) -> Result<WorkspaceOptions, CliError> {
-        let rad = resolution_radians([
-            self.torsion_step_deg,
-            self.tolerance_deg,
-            self.star_scan_step_deg,
-            self.star_scan_extent_deg,
-            self.max_torsion_deg,
-        ])?;
-        let o = WorkspaceOptions {
-            torsion_step: rad[0],
-            rays: self.rays,
-            tolerance: rad[1],
-            star_scan_step: rad[2],
-            star_scan_extent: rad[3],
-            max_torsion: rad[4],
-            max_work: ctx.max_work,
-        };
+        let o = resolution_options(
+            [
+                self.torsion_step_deg,
+                self.tolerance_deg,
+                self.star_scan_step_deg,
+                self.star_scan_extent_deg,
+                self.max_torsion_deg,
+            ],
+            self.rays,
+            ctx.max_work,
+        )?;
         o.validate().map_err(|e| self.error(&e))
     }
 
@@ -122,16 +148,12 @@ impl ResolutionArgs {
     }
 
     fn error(&self, e: &VertebraError) -> CliError {
-        let flag = flag_of(e.field());
+        let flag = resolution_flag(e.field()).unwrap_or(e.field());
         match e {
             // Cross-field: the core names the field given; the message, in degrees.
-            VertebraError::Inconsistent { .. } => CliError::new(
-                flag,
-                format!(
-                    "--star-scan-step-deg ({}) must be 0 (off) or at least --tolerance-deg ({})",
-                    self.star_scan_step_deg, self.tolerance_deg
-                ),
-            ),
+            VertebraError::Inconsistent { .. } => {
+                star_scan_error(flag, self.star_scan_step_deg, self.tolerance_deg)
+            }
             _ => CliError::from_core(flag, e),
         }
     }
