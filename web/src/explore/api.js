@@ -5,11 +5,8 @@
 // (worker.js) and the views.
 
 import init, * as wasm from "vertebra-wasm";
-
-// Degrees at the edges, as kinematics.js converts them (not imported: that module brings
-// three.js, which the exploration worker does not need).
-const toDeg = (rad) => (rad * 180) / Math.PI;
-const toRad = (deg) => (deg * Math.PI) / 180;
+// Degrees at the edges, by the facade's one conversion (kinematics/wasm.js brings no three.js).
+import { toDeg, toRad } from "../kinematics/wasm.js";
 
 let ready = null;
 /** Instantiates the wasm module once (in the page it is already; in a worker, here). */
