@@ -2,10 +2,9 @@
 // Live exploration (issue 14 item 1): what the worker computes for each change of the design
 // or limits, and where the 3D view goes while the "Design & limits" tab is open.
 
+import { DEG } from "../kinematics/wasm.js";
 import { PolarPlot } from "../polar.js";
 import "./explore.css";
-
-const DEG = Math.PI / 180;
 
 /**
  * A coarse preview (60 rays, 2° torsion step, 0.05° tolerance, no star-shape scan: about a

@@ -7,6 +7,8 @@
 // without serde objects. Degrees in and out, as the rest of the facade; the decoded shapes are
 // the object API's (InverseSolution, DirectSolution, PoseCheck, PoseGeometry).
 
+import { DEG } from "./wasm.js";
+
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
 /** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
@@ -32,7 +34,6 @@
  * }} Readouts
  */
 
-const DEG = Math.PI / 180;
 /** Numbers per solution, of a pose geometry, of the readouts (FlatLayouts, poseReadoutsInto). */
 const SOLUTION = 7;
 const GEOMETRY = 51;

@@ -4,7 +4,16 @@
 // (`Eel.frameInto`, 47 numbers per vertebra, FlatLayouts.eelVertebra) into buffers reused
 // frame after frame: no serde object and no new array per animation frame.
 
-import { degOrNull, float64Deg, gaitFromUi, gaitToUi, listDeg, rangesDeg, wasm } from "./wasm.js";
+import {
+  DEG,
+  degOrNull,
+  float64Deg,
+  gaitFromUi,
+  gaitToUi,
+  listDeg,
+  rangesDeg,
+  wasm,
+} from "./wasm.js";
 
 /** @typedef {import("./poses.js").Kinematics} Kinematics */
 /** @typedef {import("./wasm.js").GaitUi} GaitUi */
@@ -12,7 +21,6 @@ import { degOrNull, float64Deg, gaitFromUi, gaitToUi, listDeg, rangesDeg, wasm }
 /** @typedef {import("vertebra-wasm").EnvelopeFailure} EnvelopeFailure */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
 
-const DEG = Math.PI / 180;
 /** Numbers per vertebra of Eel.frameInto (FlatLayouts.eelVertebra). */
 const STRIDE = 47;
 

@@ -95,7 +95,8 @@ function countCalls() {
   return calls;
 }
 
-const DEG = Math.PI / 180;
+/** Radians per degree: the facade's one conversion factor. */
+export const DEG = Math.PI / 180;
 /** @param {number} deg */
 export const toRad = (deg) => deg * DEG;
 /** @param {number} rad */
