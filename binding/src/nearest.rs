@@ -1,11 +1,10 @@
 //! The continuity rule of docs/design.md ("Choosing a solution": along a path, the solution
-//! nearest the previous one), the core's `nearest_inverse` / `nearest_direct`, for the lists
+//! nearest the previous one), the core's `nearest_joints` / `nearest_orientation`, for the lists
 //! `inverseKinematics` and `directKinematics` return.
 
 use super::handle::DesignHandle;
 use super::{core_error, parse};
-use vertebra::{DirectSolution, InverseSolution};
-use vertebra::{Violations, YawPitchRoll};
+use vertebra::YawPitchRoll;
 use wasm_bindgen::prelude::*;
 
 /// What `nearestInverse` reads of a solution: its joints (other fields are ignored).
@@ -37,19 +36,15 @@ pub fn nearest_inverse(
 ) -> Result<JsValue, JsError> {
     let list: Vec<Joints> = parse(&solutions, "solutions")?;
     let previous = super::finite_array(&previous, "previous")?;
-    let mut all = Vec::with_capacity(list.len());
     for (i, s) in list.iter().enumerate() {
         for (k, x) in s.theta.iter().enumerate() {
             finite(format!("solutions[{i}].theta[{k}]"), *x)?;
         }
-        all.push(InverseSolution {
-            theta: s.theta,
-            working_mode: [1, 1],
-            valid: true,
-            violations: Violations::default(),
-        });
     }
-    Ok(index(vertebra::nearest_inverse(&all, previous)))
+    Ok(index(vertebra::nearest_joints(
+        list.iter().map(|s| s.theta),
+        previous,
+    )))
 }
 
 /// The index in `solutions` (as `directKinematics` returns them) of the one nearest `previous`
@@ -64,19 +59,13 @@ pub fn nearest_direct(
     let previous = super::ypr(&previous, "previous")?.to_rotation();
     let mut all = Vec::with_capacity(list.len());
     for (i, s) in list.iter().enumerate() {
-        let o = s
-            .orientation
-            .validate()
-            .map_err(|e| core_error(e, &format!("solutions[{i}].orientation")))?;
-        all.push(DirectSolution {
-            orientation: o,
-            degenerate: false,
-            assembly_mode: 1,
-            valid: true,
-            violations: Violations::default(),
-        });
+        all.push(
+            s.orientation
+                .validate()
+                .map_err(|e| core_error(e, &format!("solutions[{i}].orientation")))?,
+        );
     }
-    Ok(index(vertebra::nearest_direct(&all, &previous)))
+    Ok(index(vertebra::nearest_orientation(all, &previous)))
 }
 
 fn index(i: Option<usize>) -> JsValue {
@@ -101,16 +90,7 @@ impl DesignHandle {
     ) -> Result<i32, JsError> {
         let rows = flat_rows(&solutions, &count)?;
         let previous = super::flat::read::<3>(&previous, "previous")?;
-        let all: Vec<InverseSolution> = rows
-            .into_iter()
-            .map(|r| InverseSolution {
-                theta: [r[0], r[1], r[2]],
-                working_mode: [1, 1],
-                valid: true,
-                violations: Violations::default(),
-            })
-            .collect();
-        Ok(flat_index(vertebra::nearest_inverse(&all, previous)))
+        Ok(flat_index(vertebra::nearest_joints(rows, previous)))
     }
 
     /// `nearestDirect` without objects: of the first `count` (0–4) rows of `solutions` (a
@@ -128,17 +108,13 @@ impl DesignHandle {
         let rows = flat_rows(&solutions, &count)?;
         let [yaw, pitch, roll] = super::flat::read::<3>(&previous, "previous")?;
         let previous = YawPitchRoll::new(yaw, pitch, roll).to_rotation();
-        let all: Vec<DirectSolution> = rows
+        let orientations = rows
             .into_iter()
-            .map(|r| DirectSolution {
-                orientation: YawPitchRoll::new(r[0], r[1], r[2]),
-                degenerate: false,
-                assembly_mode: 1,
-                valid: true,
-                violations: Violations::default(),
-            })
-            .collect();
-        Ok(flat_index(vertebra::nearest_direct(&all, &previous)))
+            .map(|[yaw, pitch, roll]| YawPitchRoll::new(yaw, pitch, roll));
+        Ok(flat_index(vertebra::nearest_orientation(
+            orientations,
+            &previous,
+        )))
     }
 }
 

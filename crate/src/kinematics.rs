@@ -222,13 +222,39 @@ impl PoseChecker {
 /// assert_eq!(nearest_inverse(&s, d.home_theta()), Some(0));
 /// ```
 pub fn nearest_inverse(solutions: &[InverseSolution], previous: [f64; 3]) -> Option<usize> {
-    let distance = |s: &InverseSolution| {
+    nearest_joints(solutions.iter().map(|s| s.theta), previous)
+}
+
+/// [`nearest_inverse`] over bare joint triples (θ1, θ2, θ3): the index of the one nearest
+/// `previous`, by the largest wrapped joint difference (docs/design.md, "Choosing a solution");
+/// the first of equals, `None` when there is none. For callers that hold the joints without
+/// their solutions (the wasm binding's flat arrays).
+///
+/// ```
+/// use vertebra::nearest_joints;
+/// let candidates = [[0.0, 3.0, 0.0], [0.1, 0.0, 0.0], [6.2, 0.0, 0.0]];
+/// // 6.2 rad is 0.083 rad from 0 the other way round: the nearest after wrapping
+/// assert_eq!(nearest_joints(candidates, [0.0; 3]), Some(2));
+/// assert_eq!(nearest_joints([], [0.0; 3]), None);
+/// ```
+pub fn nearest_joints(
+    candidates: impl IntoIterator<Item = [f64; 3]>,
+    previous: [f64; 3],
+) -> Option<usize> {
+    let distance = |theta: [f64; 3]| {
         (0..3)
-            .map(|k| crate::closed_form::angle_diff(previous[k], s.theta[k]).abs())
+            .map(|k| crate::closed_form::angle_diff(previous[k], theta[k]).abs())
             .fold(0.0, f64::max)
     };
-    (0..solutions.len())
-        .min_by(|&a, &b| distance(&solutions[a]).total_cmp(&distance(&solutions[b])))
+    first_least(candidates.into_iter().map(distance))
+}
+
+/// The index of the first least of `distances`.
+fn first_least(distances: impl Iterator<Item = f64>) -> Option<usize> {
+    distances
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| i)
 }
 
 /// The index of the direct solution nearest `previous` orientation (Frobenius distance of the
@@ -242,8 +268,27 @@ pub fn nearest_inverse(solutions: &[InverseSolution], previous: [f64; 3]) -> Opt
 /// assert!(s[i].valid && !s[i].degenerate);
 /// ```
 pub fn nearest_direct(solutions: &[DirectSolution], previous: &Rotation) -> Option<usize> {
-    let distance =
-        |s: &DirectSolution| (s.orientation.to_rotation().matrix() - previous.matrix()).norm();
-    (0..solutions.len())
-        .min_by(|&a, &b| distance(&solutions[a]).total_cmp(&distance(&solutions[b])))
+    nearest_orientation(solutions.iter().map(|s| s.orientation), previous)
+}
+
+/// [`nearest_direct`] over bare orientations: the index of the one whose rotation is nearest
+/// `previous` (Frobenius distance of the matrices; docs/design.md, "Choosing a solution"), the
+/// first of equals, `None` when there is none. For callers that hold the orientations without
+/// their solutions (the wasm binding's flat arrays).
+///
+/// ```
+/// use vertebra::{nearest_orientation, YawPitchRoll};
+/// let previous = YawPitchRoll::new(0.5, 0.0, 0.0).to_rotation();
+/// let candidates = [YawPitchRoll::new(-0.5, 0.0, 0.0), YawPitchRoll::new(0.4, 0.1, 0.0)];
+/// assert_eq!(nearest_orientation(candidates, &previous), Some(1));
+/// ```
+pub fn nearest_orientation(
+    candidates: impl IntoIterator<Item = YawPitchRoll>,
+    previous: &Rotation,
+) -> Option<usize> {
+    first_least(
+        candidates
+            .into_iter()
+            .map(|o| (o.to_rotation().matrix() - previous.matrix()).norm()),
+    )
 }

@@ -69,8 +69,8 @@ pub use jacobian::{
     Singularity,
 };
 pub use kinematics::{
-    direct_kinematics, inverse_kinematics, nearest_direct, nearest_inverse, DirectSolution,
-    InverseSolution, DEGENERATE_EPS,
+    direct_kinematics, inverse_kinematics, nearest_direct, nearest_inverse, nearest_joints,
+    nearest_orientation, DirectSolution, InverseSolution, DEGENERATE_EPS,
 };
 pub use leg::{JointTrig, LegState, RusLeg, UNIT_TOLERANCE};
 pub use limits::Limits;
