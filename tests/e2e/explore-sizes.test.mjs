@@ -81,6 +81,7 @@ test("the design panel while a slider is dragged at every size: 390×844 touch, 
       return {
         canvas: rect(document.getElementById("space-canvas")),
         section: rect(document.getElementById("design-polar-svg")),
+        title: rect(document.getElementById("design-polar-title")),
         slot: rect(document.getElementById("design-live")),
         slider: rect(row.querySelector(".lil-slider")),
         width: document.documentElement.scrollWidth,
@@ -97,6 +98,9 @@ test("the design panel while a slider is dragged at every size: 390×844 touch, 
       assert.ok(r.top >= 0 && r.bottom <= rects.height && r.height > 0, `${key} in view: ${msg}`);
     }
     assert.ok(rects.canvas.height >= 150 && rects.section.height >= 150, msg);
+    // The cross-section's title is inside its drawing, not cut off at the right.
+    assert.ok(rects.title.right <= rects.section.right + 0.5, `title inside: ${msg}`);
+    assert.ok(rects.title.left >= rects.section.left - 0.5, `title inside: ${msg}`);
     // The views side by side, the slider below them (not hidden under the sticky slot).
     assert.ok(rects.canvas.right <= rects.section.left + 1, msg);
     assert.ok(rects.slider.top >= rects.slot.bottom - 1, msg);

@@ -85,6 +85,21 @@ export class PolarPlot {
     if (this.lastDraw) this.draw(this.lastDraw, true);
   }
 
+  /**
+   * Keeps the title inside the drawing: a title longer than the width (a small plot, or "not
+   * star-shaped from its centre" on a phone) is narrowed to fit instead of being cut off; one
+   * that fits is drawn as it is. Nothing is measured while the plot is not rendered.
+   */
+  fitTitle() {
+    const room = SIZE - 16;
+    this.title.removeAttribute("textLength");
+    this.title.removeAttribute("lengthAdjust");
+    if (this.title.getComputedTextLength() > room) {
+      this.title.setAttribute("textLength", String(room));
+      this.title.setAttribute("lengthAdjust", "spacingAndGlyphs");
+    }
+  }
+
   /** The margin around the disc: room for the spoke labels ("180°") at their size. */
   pad() {
     if (this.compact) return 12;
@@ -297,6 +312,7 @@ export class PolarPlot {
       : slice
         ? `torsion ψ = ${psi}°${slice.starShaped ? "" : " (not star-shaped from its centre)"}`
         : `torsion ψ = ${psi}°: no valid orientation at this torsion`;
+    this.fitTitle();
     this.drawMarks(slice, pose);
     this.svg.dataset.torsion = torsion.toFixed(3);
     this.svg.dataset.radius = String(this.radius);
