@@ -1,13 +1,13 @@
-//! The wasm side's own bounds on workspace work, so that no accepted option makes a call trap
+//! The wasm side's own caps on workspace work, so that no accepted option makes a call trap
 //! (out of memory) or run without end: every `Workspace.step()` and `workspaceSlice` traces one
-//! slice, whose pose checks are bounded above from the options ([`slice_checks`], from the
-//! searches of `workspace/ray.rs`); a whole sweep stores `slices × rays` boundary points.
+//! slice, whose pose checks the core bounds from the options (`WorkspaceOptions::
+//! slice_check_bound`); a whole sweep stores `slices × rays` boundary points. What stays here
+//! is the caps, the field to blame and the JS-facing messages.
 //!
 //! The core's work budget (issue 12) estimates and refuses jobs for CLI and wasm alike; these
 //! bounds stay as the per-step cap of the stepped `Workspace` (a step never runs unbounded, as
 //! the issue asks) and as a memory guard.
 
-use std::f64::consts::PI;
 use vertebra::workspace as ws;
 use wasm_bindgen::JsError;
 
@@ -18,37 +18,6 @@ pub const MAX_STEP_CHECKS: f64 = 5e7;
 pub const MAX_SWEEP_CHECKS: f64 = 2e9;
 /// Most boundary points (slices × rays) a sweep may store (≈ 90 bytes each, plus a mesh).
 pub const MAX_POINTS: f64 = 2e6;
-
-/// An upper bound on the pose checks of one slice with options `o`: per ray a cold march
-/// (≤ 361), a bracket search (≤ log2(8π/tol) + 2) and up to two refinements (≤ 3·log2(2π/tol) + 3
-/// each); then the star-shape scans, which sample every `starScanStep` along the ray inside
-/// (thinned with the ray spacing: ≤ 4π³/step² + 2π/step over all rays) and up to
-/// `starScanExtent` outside.
-pub fn slice_checks(o: &ws::WorkspaceOptions) -> f64 {
-    let n = o.rays as f64;
-    let tol = o.tolerance;
-    let per_ray =
-        361.0 + (8.0 * PI / tol).log2() + 2.0 + 2.0 * (3.0 * (2.0 * PI / tol).log2() + 3.0);
-    1.0 + n * per_ray + scan_checks(o)
-}
-
-fn scan_checks(o: &ws::WorkspaceOptions) -> f64 {
-    let step = o.star_scan_step;
-    if step <= 0.0 {
-        return 0.0;
-    }
-    let n = o.rays as f64;
-    let reach = 2.0 * PI; // the longest ray (centre to the tilt-π circle)
-    let inside = (n * reach / step).min(4.0 * PI.powi(3) / (step * step) + reach / step);
-    let extent = o.star_scan_extent.min(reach);
-    let outside = n.min(4.0 * PI * PI / step + 1.0) * (extent / step + 1.0);
-    inside + outside
-}
-
-/// The most slices a sweep can have.
-pub fn max_slices(o: &ws::WorkspaceOptions) -> f64 {
-    2.0 * (o.max_torsion / o.torsion_step + 1e-9).floor() + 1.0
-}
 
 /// The field to blame: the first of `candidates` the caller gave, else the first.
 fn blame(given: &[String], candidates: &[&'static str]) -> &'static str {
@@ -63,9 +32,9 @@ fn blame(given: &[String], candidates: &[&'static str]) -> &'static str {
 /// that drives the cost), and, when `sweep`, whose whole sweep could store more than
 /// [`MAX_POINTS`] points.
 pub fn check(o: &ws::WorkspaceOptions, given: &[String], sweep: bool) -> Result<(), JsError> {
-    let per_slice = slice_checks(o);
+    let per_slice = o.slice_check_bound();
     if per_slice > MAX_STEP_CHECKS {
-        let scan = scan_checks(o);
+        let scan = o.star_scan_check_bound();
         let field = if scan > per_slice / 2.0 {
             blame(given, &["starScanStep", "starScanExtent", "rays"])
         } else {
@@ -76,7 +45,7 @@ pub fn check(o: &ws::WorkspaceOptions, given: &[String], sweep: bool) -> Result<
              {MAX_STEP_CHECKS:.0e} (fewer rays, a coarser tolerance or starScanStep)"
         )));
     }
-    let points = max_slices(o) * o.rays as f64;
+    let points = o.max_slices() * o.rays as f64;
     if sweep && points > MAX_POINTS {
         let field = blame(given, &["rays", "torsionStep", "maxTorsion"]);
         return Err(JsError::new(&format!(
@@ -93,10 +62,10 @@ pub fn check_sweep(
     given: &[String],
     slices_left: f64,
 ) -> Result<(), JsError> {
-    let per_slice = slice_checks(o);
+    let per_slice = o.slice_check_bound();
     let checks = slices_left * per_slice;
     if checks > MAX_SWEEP_CHECKS {
-        let field = if scan_checks(o) > per_slice / 2.0 {
+        let field = if o.star_scan_check_bound() > per_slice / 2.0 {
             blame(given, &["starScanStep", "torsionStep", "rays", "tolerance"])
         } else {
             blame(given, &["rays", "torsionStep", "tolerance", "maxTorsion"])

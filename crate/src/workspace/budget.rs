@@ -60,6 +60,51 @@ impl WorkspaceOptions {
         }
     }
 
+    /// A guaranteed upper bound on the pose checks of one slice (the paper's section "The
+    /// algorithm used to determine the workspace", one torsion plane), for a caller that must
+    /// cap each step rather than budget a job (the wasm `Workspace.step()`): every ray at its
+    /// worst, a cold march (≤ 361), a bracket search (≤ log2(8π/tol) + 2) and two refinements
+    /// (≤ 3·log2(2π/tol) + 3 each), plus [`WorkspaceOptions::star_scan_check_bound`]. Looser
+    /// than [`WorkspaceOptions::slice_estimate`] (2 to 7 times on the defaults and the star
+    /// scan's extremes), which is calibrated on the real cost.
+    ///
+    /// ```
+    /// use vertebra::workspace::WorkspaceOptions;
+    /// let o = WorkspaceOptions::default();
+    /// assert!(o.slice_check_bound() > o.slice_estimate().pose_checks);
+    /// assert!(o.slice_check_bound() < 5e5);
+    /// ```
+    pub fn slice_check_bound(&self) -> f64 {
+        let n = self.rays as f64;
+        let tol = self.tolerance;
+        let per_ray =
+            361.0 + (8.0 * PI / tol).log2() + 2.0 + 2.0 * (3.0 * (2.0 * PI / tol).log2() + 3.0);
+        1.0 + n * per_ray + self.star_scan_check_bound()
+    }
+
+    /// The star-shape scans' share of [`WorkspaceOptions::slice_check_bound`]: a sample every
+    /// `star_scan_step` along each ray inside (thinned with the ray spacing: ≤ 4π³/step² +
+    /// 2π/step over all rays) and up to `star_scan_extent` outside; 0 with the scan off.
+    ///
+    /// ```
+    /// use vertebra::workspace::WorkspaceOptions;
+    /// let off = WorkspaceOptions { star_scan_step: 0.0, ..Default::default() };
+    /// assert_eq!(off.star_scan_check_bound(), 0.0);
+    /// assert!(WorkspaceOptions::default().star_scan_check_bound() > 0.0);
+    /// ```
+    pub fn star_scan_check_bound(&self) -> f64 {
+        let step = self.star_scan_step;
+        if step <= 0.0 {
+            return 0.0;
+        }
+        let n = self.rays as f64;
+        let reach = 2.0 * PI; // the longest ray (centre to the tilt-π circle)
+        let inside = (n * reach / step).min(4.0 * PI.powi(3) / (step * step) + reach / step);
+        let extent = self.star_scan_extent.min(reach);
+        let outside = n.min(4.0 * PI * PI / step + 1.0) * (extent / step + 1.0);
+        inside + outside
+    }
+
     /// What the whole workspace costs ([`super::compute_workspace`], [`super::WorkspaceBuilder`]):
     /// [`WorkspaceOptions::slice_estimate`] times [`WorkspaceOptions::max_slices`].
     ///
