@@ -5,17 +5,12 @@
 use super::handle::DesignHandle;
 use super::workspace::{workspace_options, WorkspaceHandle};
 use super::workspace_types::{SliceData, TorsionMapData};
-use super::{budget, core_error, field_error, finite_array, number, parse_or_default, to_js};
+use super::{budget, core_error, field_error, finite_array, number, to_js, valid_or_default};
 use vertebra::workspace as ws;
 use wasm_bindgen::prelude::*;
 
-/// The `options` of a map (`undefined` or `null`: every default), validated.
-fn map_options(value: &JsValue) -> Result<ws::MapOptions, JsError> {
-    let (o, _) = parse_or_default::<ws::MapOptions>(value, "options")?;
-    o.validate().map_err(|e| core_error(e, "options"))
-}
-
-/// A torsion plane's arguments: the limits, the torsion and the map options.
+/// A torsion plane's arguments: the limits, the torsion and the map options (`undefined` or
+/// `null`: every default).
 fn plane(
     limits: &JsValue,
     torsion: &JsValue,
@@ -24,7 +19,7 @@ fn plane(
     Ok((
         super::limits(limits)?,
         number(torsion, "torsion")?,
-        map_options(options)?,
+        valid_or_default(options, "options", ws::MapOptions::validate)?,
     ))
 }
 

@@ -5,7 +5,7 @@
 //! Designs and limits cross in the shapes every other export takes (`DesignSpec`, `Limits`).
 
 use super::handle::DesignHandle;
-use super::{core_error, field_error, number, parse, parse_or_default, to_js};
+use super::{core_error, field_error, number, parse, to_js, valid_or_default};
 use serde::Serialize;
 use vertebra::explore::{self as ex, ExploreOptions, Metric, OptimizeSpec, Param, SweepSpec};
 use wasm_bindgen::prelude::*;
@@ -13,8 +13,7 @@ use wasm_bindgen::prelude::*;
 /// The options of an exploration (`undefined` or `null`: the defaults, 90 rays, 2° slices,
 /// 4 samples per ray), validated; errors name `options.<field>`.
 fn explore_options(value: &JsValue) -> Result<ExploreOptions, JsError> {
-    let (o, _) = parse_or_default::<ExploreOptions>(value, "options")?;
-    o.validate().map_err(|e| core_error(e, "options"))
+    valid_or_default(value, "options", ExploreOptions::validate)
 }
 
 /// What the page offers: the default options, every parameter's name (angles in radians)

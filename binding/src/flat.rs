@@ -84,6 +84,13 @@ fn rotation(value: &JsValue, arg: &str) -> Result<Rotation, JsError> {
     Ok(YawPitchRoll::new(yaw, pitch, roll).to_rotation())
 }
 
+/// Flat `pose` (6: yaw, pitch, roll, θ1, θ2, θ3): its rotation and joints.
+fn pose(value: &JsValue) -> Result<(Rotation, [f64; 3]), JsError> {
+    let [yaw, pitch, roll, t1, t2, t3] = read::<6>(value, "pose")?;
+    let r = YawPitchRoll::new(yaw, pitch, roll).to_rotation();
+    Ok((r, [t1, t2, t3]))
+}
+
 fn write(out: &mut [f64], at: &mut usize, values: &[f64]) {
     out[*at..*at + values.len()].copy_from_slice(values);
     *at += values.len();
@@ -199,8 +206,7 @@ impl DesignHandle {
         let l = self::limits(&limits)?;
         let t = read::<3>(&theta, "theta")?;
         let target = output(&out, 4 * SOLUTION_STRIDE)?;
-        let s = vertebra::direct_kinematics(&self.design, &l, t)
-            .map_err(|e| JsError::new(&e.to_string()))?;
+        let s = vertebra::direct_kinematics(&self.design, &l, t).map_err(super::js_error)?;
         Ok(solutions_into(
             target,
             s.iter().map(|s| {
@@ -229,9 +235,8 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] pose: JsValue,
     ) -> Result<u32, JsError> {
         let l = self::limits(&limits)?;
-        let p = read::<6>(&pose, "pose")?;
-        let r = YawPitchRoll::new(p[0], p[1], p[2]).to_rotation();
-        let v = vertebra::check_pose(&self.design, &l, &r, [p[3], p[4], p[5]]);
+        let (r, theta) = self::pose(&pose)?;
+        let v = vertebra::check_pose(&self.design, &l, &r, theta);
         Ok(u32::from(v.bits()))
     }
 
@@ -243,11 +248,10 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] pose: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
     ) -> Result<(), JsError> {
-        let p = read::<6>(&pose, "pose")?;
+        let (r, theta) = self::pose(&pose)?;
         let target = output(&out, GEOMETRY_LEN)?;
         let mut out = [0.0; GEOMETRY_LEN];
-        let r = YawPitchRoll::new(p[0], p[1], p[2]).to_rotation();
-        let g = vertebra::pose_geometry(&self.design, &r, [p[3], p[4], p[5]]);
+        let g = vertebra::pose_geometry(&self.design, &r, theta);
         let mut at = 0;
         vecs(&mut out, &mut at, &g.pivots);
         vecs(&mut out, &mut at, &g.axes);
@@ -289,10 +293,8 @@ impl DesignHandle {
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
     ) -> Result<(), JsError> {
         let l = self::limits(&limits)?;
-        let p = read::<6>(&pose, "pose")?;
+        let (r, theta) = self::pose(&pose)?;
         let target = output(&out, READOUTS_LEN)?;
-        let r = YawPitchRoll::new(p[0], p[1], p[2]).to_rotation();
-        let theta = [p[3], p[4], p[5]];
         let tt = vertebra::TiltTorsion::from_rotation(&r, &self.design.home_rotation());
         let j = vertebra::jacobians(&self.design, &r, theta, l.singularity_margin);
         let g = vertebra::pose_geometry_with_limits(&self.design, &l, &r, theta);

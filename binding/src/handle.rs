@@ -88,8 +88,7 @@ design_exports! {
 
     /// Tilt-and-torsion relative to the design's home to leg-3 angles.
     fn tilt_torsion_to_ypr as tiltTorsionToYpr(&self, tt: "TiltTorsion") -> "YawPitchRoll" {
-        let t: TiltTorsion = parse(&tt, "tt")?;
-        let t = t.validate().map_err(|e| core_error(e, "tt"))?;
+        let t = TiltTorsion::validate(parse(&tt, "tt")?).map_err(|e| core_error(e, "tt"))?;
         let r = t.to_rotation(&self.design.home_rotation());
         to_js(&YawPitchRoll::from_rotation(&r))
     }
@@ -112,7 +111,7 @@ design_exports! {
         let l = super::limits(&limits)?;
         let t = super::theta(&theta)?;
         let s = vertebra::direct_kinematics(&self.design, &l, t)
-            .map_err(|e| JsError::new(&e.to_string()))?;
+            .map_err(super::js_error)?;
         to_js(&s)
     }
 

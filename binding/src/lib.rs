@@ -77,7 +77,7 @@ pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
 /// `torsion`, `limits.coneLimit`): that one stays, any other field gets `arg.` in front.
 pub(crate) fn field_error(e: VertebraError, args: &[&str], arg: &str) -> JsError {
     if args.iter().any(|a| e.field().starts_with(a)) {
-        JsError::new(&e.to_string())
+        js_error(e)
     } else {
         core_error(e, arg)
     }
@@ -116,6 +116,21 @@ pub(crate) fn parse_or_default<T: DeserializeOwned + Default>(
     }
 }
 
+/// Argument `arg` as `T` (`undefined` or `null`: every default), checked by the core's
+/// `validate`; errors name `arg.<field>`.
+pub(crate) fn valid_or_default<T: DeserializeOwned + Default>(
+    value: &JsValue,
+    arg: &str,
+    validate: fn(T) -> Result<T, VertebraError>,
+) -> Result<T, JsError> {
+    validate(parse_or_default(value, arg)?.0).map_err(|e| core_error(e, arg))
+}
+
+/// A core error as a JS `Error`, its message as the core words it (its field as it is).
+pub(crate) fn js_error(e: VertebraError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
 /// A finite number argument.
 pub fn number(value: &JsValue, arg: &str) -> Result<f64, JsError> {
     match value.as_f64() {
@@ -152,14 +167,12 @@ pub(crate) fn design(value: &JsValue) -> Result<vertebra::Design, JsError> {
 
 /// The `limits` argument, validated (missing fields take the defaults).
 pub(crate) fn limits(value: &JsValue) -> Result<vertebra::Limits, JsError> {
-    let l: vertebra::Limits = parse(value, "limits")?;
-    l.validate().map_err(|e| core_error(e, "limits"))
+    vertebra::Limits::validate(parse(value, "limits")?).map_err(|e| core_error(e, "limits"))
 }
 
 /// The `ypr` argument, finite.
 pub(crate) fn ypr(value: &JsValue, arg: &str) -> Result<vertebra::YawPitchRoll, JsError> {
-    let o: vertebra::YawPitchRoll = parse(value, arg)?;
-    o.validate().map_err(|e| core_error(e, arg))
+    vertebra::YawPitchRoll::validate(parse(value, arg)?).map_err(|e| core_error(e, arg))
 }
 
 /// The `theta` argument, three finite numbers.

@@ -2,7 +2,7 @@
 //! actuator targets over a swim as CSV ([`vertebra::mjcf`]). Strings; radians, seconds, metres.
 
 use super::handle::DesignHandle;
-use super::{core_error, number};
+use super::{core_error, js_error, number};
 use vertebra::mjcf::{self as core, MjcfOptions};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -43,7 +43,7 @@ fn mjcf_options(
         scale: scale(scale_arg, default)?,
         note: note(note_arg)?,
     };
-    o.validate().map_err(|e| JsError::new(&e.to_string()))?;
+    o.validate().map_err(js_error)?;
     Ok(o)
 }
 
@@ -56,7 +56,7 @@ design_exports! {
     ) -> "string" {
         let l = super::limits(&limits)?;
         let o = mjcf_options(&scale, &note, 1.0)?;
-        let xml = core::vertebra_mjcf(&self.design, &l, &o).map_err(|e| JsError::new(&e.to_string()))?;
+        let xml = core::vertebra_mjcf(&self.design, &l, &o).map_err(js_error)?;
         Ok(xml.into())
     }
 
@@ -67,10 +67,10 @@ design_exports! {
         &self, limits: "Limits"; gait: "Gait", body: "Body", scale: "number", note: "string"
     ) -> "string" {
         let l = super::limits(&limits)?;
-        let (g, b) = (super::swim::gait(&gait)?, super::swim::body(&body)?);
+        let (g, b) = super::swim::gait_body(&gait, &body)?;
         let o = mjcf_options(&scale, &note, core::PROTOTYPE_SCALE)?;
         let xml = core::eel_mjcf(&self.design, &l, Some(&g), &b, &o)
-            .map_err(|e| JsError::new(&e.to_string()))?;
+            .map_err(js_error)?;
         Ok(xml.into())
     }
 
@@ -81,7 +81,7 @@ design_exports! {
         &self, limits: "Limits"; gait: "Gait", body: "Body", options: "SwimOptions", note: "string"
     ) -> "string" {
         let l = super::limits(&limits)?;
-        let (g, b) = (super::swim::gait(&gait)?, super::swim::body(&body)?);
+        let (g, b) = super::swim::gait_body(&gait, &body)?;
         let o = super::swim::options(&options, &g, &b)?;
         let text = self::note(&note)?;
         let run = vertebra::swim::swim(&self.design, &l, &g, &b, &o)

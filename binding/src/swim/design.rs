@@ -15,10 +15,10 @@ design_exports! {
         &self, limits: "Limits"; gait: "Gait", body: "Body", options: "SwimOptions"
     ) -> "SwimData" {
         let l = crate::limits(&limits)?;
-        let (g, b) = (super::gait(&gait)?, super::body(&body)?);
+        let (g, b) = super::gait_body(&gait, &body)?;
         let o = super::options(&options, &g, &b)?;
         let run =
-            core::swim(&self.design, &l, &g, &b, &o).map_err(|e| JsError::new(&e.to_string()))?;
+            core::swim(&self.design, &l, &g, &b, &o).map_err(crate::js_error)?;
         let all = || run.samples.iter().flatten();
         let column = |f: fn(&VertebraSample) -> f64| all().map(f).collect::<Vec<_>>().into();
         let theta: Vec<f64> = all().flat_map(|s| triples(s.theta)).collect();

@@ -10,21 +10,19 @@ mod types;
 pub use design::*;
 pub use types::*;
 
-use super::{core_error, design, limits, number, parse_or_default, to_js};
+use super::{design, limits, number, to_js, valid_or_default};
 use vertebra::swim as core;
 use vertebra::{Constraint, PoseChecker};
 use wasm_bindgen::prelude::*;
 
 // The gait and the body are checked by the core (`Gait::validate`, `Body::validate`), whose
 // physical bounds keep every bend finite, so that the boundary search of `swim` always ends.
-pub(crate) fn gait(value: &JsValue) -> Result<core::Gait, JsError> {
-    let (g, _) = parse_or_default::<core::Gait>(value, "gait")?;
-    g.validate().map_err(|e| core_error(e, "gait"))
-}
-
-pub(crate) fn body(value: &JsValue) -> Result<core::Body, JsError> {
-    let (b, _) = parse_or_default::<core::Body>(value, "body")?;
-    b.validate().map_err(|e| core_error(e, "body"))
+// `undefined` or `null` is the default gait or body.
+pub(crate) fn gait_body(g: &JsValue, b: &JsValue) -> Result<(core::Gait, core::Body), JsError> {
+    Ok((
+        valid_or_default(g, "gait", core::Gait::validate)?,
+        valid_or_default(b, "body", core::Body::validate)?,
+    ))
 }
 
 /// Largest |t| `swimFrame` accepts, seconds (f·t stays far from overflow).
@@ -40,8 +38,7 @@ pub(crate) fn options(
     g: &core::Gait,
     b: &core::Body,
 ) -> Result<core::SwimOptions, JsError> {
-    let (o, _) = parse_or_default::<core::SwimOptions>(value, "options")?;
-    let o = o.validate().map_err(|e| core_error(e, "options"))?;
+    let o = valid_or_default(value, "options", core::SwimOptions::validate)?;
     if o.samples() * b.vertebrae > MAX_SWIM_SAMPLES {
         return Err(JsError::new(&format!(
             "options.duration: at most {MAX_SWIM_SAMPLES} vertebra samples (vertebrae × (duration × rate + 1)), got {}",
@@ -176,10 +173,11 @@ impl EelHandle {
         body_spec: &JsValue,
     ) -> Result<EelHandle, JsError> {
         let l = limits(limits_spec)?;
+        let (gait, body) = gait_body(gait_spec, body_spec)?;
         Ok(EelHandle {
             checker: PoseChecker::new(d, &l),
-            gait: gait(gait_spec)?,
-            body: body(body_spec)?,
+            gait,
+            body,
         })
     }
 }
