@@ -2,17 +2,17 @@
 // The paper's figures one click away: each button sets the page to the state of one figure
 // (the paper-prototype limits, the pose, the drive, the tab; Fig. 19's two slices side by side).
 
+import { toDeg } from "./kinematics/units.js";
 import { selectTab } from "./tabs.js";
 
 const $ = (id) => document.getElementById(id);
-const DEG = 180 / Math.PI;
 
 export const FIGURES = [
   {
     id: "13",
     title: "Fig. 13: the four direct kinematic solutions for θ = (0.1, 0.2, π/4) rad",
     drive: "joints",
-    joints: [0.1 * DEG, 0.2 * DEG, 45],
+    joints: [toDeg(0.1), toDeg(0.2), 45],
     tab: "polar",
   },
   {

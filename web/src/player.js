@@ -5,13 +5,15 @@
 // shrunk until every sample of the loop is a valid pose (home working mode, every constraint of
 // Figs. 15–17 holding), so the animation never leaves the workspace.
 
+import { toDeg } from "./kinematics/units.js";
+
 const PERIOD_S = 14;
 const SAMPLES = 180;
 
 function pathPoint(u, scale) {
   const a = 2 * Math.PI * u;
   return {
-    azimuth: (a * 180) / Math.PI,
+    azimuth: toDeg(a),
     tilt: scale.tilt * (0.65 + 0.35 * Math.sin(3 * a)),
     torsion: scale.torsion * Math.sin(2 * a),
   };

@@ -3,6 +3,7 @@
 // the 1/κ or det A overlay, clicks that move the platform, SVG/PNG export.
 
 import { download, SliderRow } from "./controls.js";
+import { toRad } from "./kinematics/units.js";
 import { formatDeg, PolarPlot } from "./polar.js";
 import { pngBlobWithParams } from "./share/export.js";
 import { onTab, setupTabs } from "./tabs.js";
@@ -61,8 +62,8 @@ export function setupPlots(app) {
     mirror: /** @type {HTMLInputElement} */ ($("mirror")).checked ? state.mirror : null,
     torsion: state.torsion,
     pose: {
-      x: pose.tt.tilt * Math.cos(rad(pose.tt.azimuth)),
-      y: pose.tt.tilt * Math.sin(rad(pose.tt.azimuth)),
+      x: pose.tt.tilt * Math.cos(toRad(pose.tt.azimuth)),
+      y: pose.tt.tilt * Math.sin(toRad(pose.tt.azimuth)),
     },
     overlay: /** @type {HTMLSelectElement} */ ($("overlay")).value,
   });
@@ -167,8 +168,6 @@ export function setupPlots(app) {
   recomputeMap();
   return { plot, update };
 }
-
-const rad = (deg) => (deg * Math.PI) / 180;
 
 /**
  * Where a live slice's rays start: the centre the full workspace used at the nearest torsion

@@ -2,6 +2,7 @@
 // The tilt-and-torsion cross-section as SVG (the paper's Figs. 4, 19, 20): the polar plane
 // (x, y) = (tilt cos azimuth, tilt sin azimuth) for one torsion, in degrees.
 
+import { toDeg, toRad } from "./kinematics/units.js";
 import { legendItems, MIRROR_STYLE, renderLegendHtml } from "./legend.js";
 import { drawLoci, lociPresent } from "./loci.js";
 import { overlayImage } from "./overlay.js";
@@ -156,8 +157,8 @@ export class PolarPlot {
       t.textContent = label;
     }
     for (let a = 0; a < 360; a += 30) {
-      const c = Math.cos((a * Math.PI) / 180);
-      const sn = Math.sin((a * Math.PI) / 180);
+      const c = Math.cos(toRad(a));
+      const sn = Math.sin(toRad(a));
       const R = this.radius * s;
       el(
         "line",
@@ -396,7 +397,7 @@ export class PolarPlot {
 
   click(e) {
     const { x, y } = this.pointFromEvent(e);
-    this.onPick({ azimuth: (Math.atan2(y, x) * 180) / Math.PI, tilt: Math.hypot(x, y) });
+    this.onPick({ azimuth: toDeg(Math.atan2(y, x)), tilt: Math.hypot(x, y) });
   }
 
   /** The plot as a standalone SVG document with a title and its legend (polar-export.js). */

@@ -6,7 +6,7 @@
 
 import init, * as wasm from "vertebra-wasm";
 // Degrees at the edges, by the facade's one conversion (kinematics/wasm.js brings no three.js).
-import { toDeg, toRad } from "../kinematics/wasm.js";
+import { DEG_VOLUME, toDeg, toRad } from "../kinematics/wasm.js";
 
 let ready = null;
 /** Instantiates the wasm module once (in the page it is already; in a worker, here). */
@@ -105,12 +105,11 @@ export const paramFromUi = (param, v) => (param.angle ? toRad(v) : v);
 /** Joint and torsion ranges of metrics in degrees ([lo, hi] pairs, null when absent). */
 export const rangeDeg = (r) => (r ? [toDeg(r[0]), toDeg(r[1])] : null);
 
-const DEG3 = (180 / Math.PI) ** 3;
 /** A goal's value from the core (radians, rad³, fractions) as the page shows it. */
 export function goalToUi(goal, v) {
   if (v === null || v === undefined) return null;
   if (goal === "torsionRange") return toDeg(v);
-  if (goal === "volume") return v * DEG3;
+  if (goal === "volume") return v * DEG_VOLUME;
   if (goal === "so3Fraction") return 100 * v;
   return v;
 }

@@ -5,6 +5,7 @@
 // takes the core's arrays as they are.
 
 import init, * as wasmModule from "vertebra-wasm";
+import { DEG, toDeg, toRad } from "./units.js";
 
 /** @typedef {import("vertebra-wasm").YawPitchRoll} YawPitchRoll */
 /** @typedef {import("vertebra-wasm").TiltTorsion} TiltTorsion */
@@ -95,14 +96,8 @@ function countCalls() {
   return calls;
 }
 
-/** Radians per degree: the facade's one conversion factor. */
-export const DEG = Math.PI / 180;
-/** @param {number} deg */
-export const toRad = (deg) => deg * DEG;
-/** @param {number} rad */
-export const toDeg = (rad) => rad / DEG;
-/** Square degrees per square radian (slice areas). */
-export const DEG_AREA = (180 / Math.PI) ** 2;
+// The unit factors: defined in units.js (no imports, for pure modules), exported here.
+export { DEG, DEG_AREA, DEG_VOLUME, toDeg, toRad } from "./units.js";
 
 /** @param {number | null | undefined} x radians, or none (the core sends none as null) */
 export const degOrNull = (x) => (x === null || x === undefined ? null : toDeg(x));

@@ -8,6 +8,8 @@
 // design's unit. Numbers are written with JavaScript's shortest round-trip form, so a link
 // reproduces the page's numbers bit for bit.
 
+import { toDeg, toRad } from "../kinematics/units.js";
+
 export const PRESETS = ["parallel-actuators", "parallel-axes", "orthogonal-axes"];
 export const TABS = ["polar", "workspace", "joints", "design", "swim", "compare"];
 export const VIEWS = ["all", "vertebra", "polar", "workspace", "joints"];
@@ -423,7 +425,6 @@ export function serializeState(values) {
  * @returns {import("vertebra-wasm").DesignSpec}
  */
 export function specFromLists(legs, homeDeg) {
-  const rad = Math.PI / 180;
   const leg = (k) => {
     const xs = legs.slice(k * LEG_SIZE, (k + 1) * LEG_SIZE);
     const spec = /** @type {import("vertebra-wasm").RusLeg} */ ({});
@@ -436,7 +437,7 @@ export function specFromLists(legs, homeDeg) {
   };
   return {
     legs: [leg(0), leg(1)],
-    home: { yaw: homeDeg[0] * rad, pitch: homeDeg[1] * rad, roll: homeDeg[2] * rad },
+    home: { yaw: toRad(homeDeg[0]), pitch: toRad(homeDeg[1]), roll: toRad(homeDeg[2]) },
   };
 }
 
@@ -445,7 +446,6 @@ export function listsFromSpec(spec) {
   const legs = spec.legs.flatMap((leg) =>
     LEG_FIELDS.flatMap(([key, n]) => (n === 1 ? [leg[key]] : leg[key])),
   );
-  const deg = 180 / Math.PI;
   const h = spec.home ?? { yaw: Math.PI / 4, pitch: 0, roll: 0 };
-  return { legs, home: [h.yaw * deg, h.pitch * deg, h.roll * deg] };
+  return { legs, home: [toDeg(h.yaw), toDeg(h.pitch), toDeg(h.roll)] };
 }

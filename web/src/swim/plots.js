@@ -3,6 +3,8 @@
 // joint ranges, and its current orientation on the tilt-and-torsion cross-section of the
 // workspace at its torsion (the polar plane of the paper's Figs. 4, 19, 20).
 
+import { toRad } from "../kinematics/units.js";
+
 const NS = "http://www.w3.org/2000/svg";
 const JOINT_COLORS = ["#0072b2", "#cc79a7", "#009e73"];
 const RED = "#e0182d";
@@ -292,7 +294,7 @@ export class SectionPlot {
 
   /** The vertebra's orientation: T&T degrees; valid or not. */
   mark(tt, valid, k) {
-    const a = (tt.azimuth * Math.PI) / 180;
+    const a = toRad(tt.azimuth);
     const [x, y] = this.px(tt.tilt * Math.cos(a), tt.tilt * Math.sin(a));
     this.dot.setAttribute("cx", f1(x));
     this.dot.setAttribute("cy", f1(y));
