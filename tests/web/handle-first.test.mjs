@@ -1,5 +1,5 @@
 // The page is handle-first (issue 11 item 3): every operation on a design goes through a
-// validated `Design` handle (the facade's `kin.handle`, explore/api.js's `handleOf`), so no call
+// validated `Design` handle (the facade's `kin.handle`, explore/api.js's `withHandle`), so no call
 // re-parses and re-validates the design. The package keeps its free functions that take a
 // `DesignSpec` first (and the `Workspace` / `Eel` constructors that take one) for people; this
 // test reads them from the generated vertebra.d.ts and fails if any file of web/src calls one

@@ -1,6 +1,6 @@
 // @ts-check
 // The page's one door to the core's explorations (crate::explore through the `Design` handle's
-// methods of binding/src/explore.rs, one handle per design: `handleOf`): the calls, and the
+// methods of binding/src/explore.rs, one handle per design: `withHandle`): the calls, and the
 // conversions to what the page shows (degrees, deg³, percent). Used by the exploration worker
 // (worker.js) and the views.
 
@@ -47,14 +47,27 @@ export const CHECK = {
 const HANDLES = 8;
 /** @type {Map<string, import("vertebra-wasm").Design>} */
 const handles = new Map();
-/** The handle of a design spec (validated the first time: an invalid one throws, naming the field). */
-export function handleOf(design) {
+/**
+ * `use(handle)` with the handle of a design spec (validated the first time: an invalid one
+ * throws, naming the field), cached by the spec's JSON. A spec JSON.stringify cannot write
+ * (a getter that throws, a BigInt, a cycle) is read by the core's bounded reader instead, which
+ * names the field it cannot read; valid after all, its handle serves this one call and is freed.
+ * @template T
+ * @param {import("vertebra-wasm").DesignSpec} design
+ * @param {(handle: import("vertebra-wasm").Design) => T} use
+ * @returns {T}
+ */
+export function withHandle(design, use) {
   let key;
   try {
     key = JSON.stringify(design);
   } catch {
-    // Not plain data: the core's reader says which field (or, valid after all, used uncached).
-    return new wasm.Design(design);
+    const once = new wasm.Design(design);
+    try {
+      return use(once);
+    } finally {
+      once.free();
+    }
   }
   let handle = handles.get(key);
   if (handle) {
@@ -68,22 +81,21 @@ export function handleOf(design) {
     }
   }
   handles.set(key, handle);
-  return handle;
+  return use(handle);
 }
 
 export const designMetrics = (design, limits, options) =>
-  handleOf(design).designMetrics(limits, options);
-export const sweepPlan = (design, limits, spec) => handleOf(design).sweepPlan(limits, spec);
+  withHandle(design, (h) => h.designMetrics(limits, options));
+export const sweepPlan = (design, limits, spec) =>
+  withHandle(design, (h) => h.sweepPlan(limits, spec));
 export const sweepPoint = (design, limits, param, value, options) =>
-  handleOf(design).sweepPoint(limits, param, value, options);
+  withHandle(design, (h) => h.sweepPoint(limits, param, value, options));
 export const optimizeDesign = (design, limits, spec, options, onStep) =>
-  handleOf(design).optimizeDesign(limits, spec, options, onStep);
+  withHandle(design, (h) => h.optimizeDesign(limits, spec, options, onStep));
 /** One torsion slice of a design (the cross-section's rays), boundary points in degrees. */
 export function section(design, limits, torsionDeg) {
-  const s = handleOf(design).workspaceSlice(limits, toRad(torsionDeg), [0, 0], {
-    rays: 180,
-    tolerance: toRad(0.02),
-  });
+  const options = { rays: 180, tolerance: toRad(0.02) };
+  const s = withHandle(design, (h) => h.workspaceSlice(limits, toRad(torsionDeg), [0, 0], options));
   return s && Array.from(s.x, (x, k) => [toDeg(x), toDeg(s.y[k])]);
 }
 

@@ -1,0 +1,81 @@
+// explore/api.js keeps one validated `Design` handle per design (by its JSON) and frees the
+// least recently used; a design JSON.stringify cannot write (a getter that throws, a BigInt, a
+// cycle) is read by the core's bounded reader instead: refused with the field's name, or, valid
+// after all, used for the one call and freed (no handle left for the finalizer to find).
+import assert from "node:assert/strict";
+import { existsSync, readFileSync } from "node:fs";
+import { register } from "node:module";
+import { test } from "node:test";
+
+const repo = new URL("../../", import.meta.url);
+const pkg = new URL("binding/pkg-web/vertebra.js", repo);
+if (!existsSync(pkg)) throw new Error(`${pkg.pathname} is missing: run scripts/build-wasm.sh`);
+// "vertebra-wasm" → the page's package (web/vite.config.js aliases it the same way).
+register(
+  `data:text/javascript,${encodeURIComponent(`
+    export async function resolve(specifier, context, next) {
+      if (specifier === "vertebra-wasm") return { url: ${JSON.stringify(pkg.href)}, shortCircuit: true };
+      return next(specifier, context);
+    }`)}`,
+);
+const v = await import(pkg.href);
+v.initSync({ module: readFileSync(new URL("binding/pkg-web/vertebra_bg.wasm", repo)) });
+const api = await import("../../web/src/explore/api.js");
+
+// Every `free()` of a Design handle, counted.
+let freed = 0;
+const free = v.Design.prototype.free;
+v.Design.prototype.free = function () {
+  freed++;
+  return free.call(this);
+};
+
+const spec = v.presetDesign("parallel-actuators");
+const limits = v.defaultLimits();
+const sweep = { param: "coneLimit", from: 0.5, to: 0.7, steps: 3 };
+const want = v.sweepPlan(spec, limits, sweep);
+
+/** `spec` whose `legs` getter throws the first time it is read (JSON.stringify's read). */
+function throwsOnce() {
+  let reads = 0;
+  return {
+    get legs() {
+      if (reads++ === 0) throw new Error("not now");
+      return spec.legs;
+    },
+    home: spec.home,
+  };
+}
+
+test("a design JSON cannot write but the core reads is used once and freed", () => {
+  for (let k = 0; k < 3; k++) {
+    const before = freed;
+    assert.deepStrictEqual(api.sweepPlan(throwsOnce(), limits, sweep), want);
+    assert.equal(freed, before + 1, "the uncached handle is freed");
+  }
+});
+
+test("one the core refuses too throws naming the field, with no handle made", () => {
+  const before = freed;
+  const bad = { ...spec, legs: [{ ...spec.legs[0], crankLength: 10n }, spec.legs[1]] };
+  assert.throws(
+    () => api.sweepPlan(bad, limits, sweep),
+    /^Error: design\.legs\[0\]\.crankLength: /,
+  );
+  const cyclic = { ...spec };
+  cyclic.home = { yaw: 0, pitch: 0, roll: 0, self: cyclic };
+  assert.throws(() => api.sweepPlan(cyclic, limits, sweep), /^Error: design\.home\./);
+  assert.equal(freed, before);
+});
+
+test("plain designs are cached: the same handle again, the oldest freed past eight", () => {
+  assert.deepStrictEqual(api.sweepPlan(spec, limits, sweep), want);
+  const before = freed;
+  for (let k = 0; k < 3; k++) api.sweepPlan(spec, limits, sweep);
+  assert.equal(freed, before, "a cached handle is not freed after its call");
+  for (let k = 0; k < 9; k++) {
+    const d = { ...spec, legs: [{ ...spec.legs[0], crankLength: 1 + k / 100 }, spec.legs[1]] };
+    api.sweepPlan(d, limits, sweep);
+  }
+  assert.ok(freed >= before + 2, `evicted handles are freed (${freed - before})`);
+});
