@@ -39,13 +39,12 @@ pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
     to_js(&vertebra::Limits::paper_prototype())
 }
 
-/// Validated limits with every field filled in (a missing field takes its default); throws an
-/// `Error` naming the field when one is out of its range (`limits.coneLimit: …`).
-#[wasm_bindgen(js_name = validateLimits, unchecked_return_type = "Limits")]
-pub fn validate_limits(
-    #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-) -> Result<JsValue, JsError> {
-    to_js(&super::limits(&limits)?)
+design_free_exports! {
+    #[doc = " Validated limits with every field filled in (a missing field takes its default); throws"]
+    #[doc = " an `Error` naming the field when one is out of its range (`limits.coneLimit: …`)."]
+    fn validate_limits as validateLimits(limits: "Limits") -> "Limits" {
+        to_js(&super::limits(&limits)?)
+    }
 }
 
 /// The constraint names; the index of a name is the code used in typed arrays

@@ -24,9 +24,9 @@ fn plane(
 }
 
 design_exports! {
-    /// One torsion slice traced from `center` (polar plane (tilt cos azimuth, tilt sin
-    /// azimuth)), cold: what a page recomputes while a torsion slider moves. `null` when the
-    /// centre itself is not a valid pose.
+    #[doc = " One torsion slice traced from `center` (polar plane (tilt cos azimuth, tilt sin"]
+    #[doc = " azimuth)), cold: what a page recomputes while a torsion slider moves. `null` when the"]
+    #[doc = " centre itself is not a valid pose."]
     fn workspace_slice as workspaceSlice(
         &self, limits: "Limits", torsion: "number", center: "[number, number]";
         options: "WorkspaceOptions"
@@ -44,8 +44,8 @@ design_exports! {
         }
     }
 
-    /// One torsion plane on a grid: validity, first broken constraint, det A and dexterity per
-    /// cell, as typed arrays (the paper's Figs. 19–20 planes with colour overlays).
+    #[doc = " One torsion plane on a grid: validity, first broken constraint, det A and dexterity per"]
+    #[doc = " cell, as typed arrays (the paper's Figs. 19–20 planes with colour overlays)."]
     fn torsion_map as torsionMap(
         &self, limits: "Limits", torsion: "number"; options: "MapOptions"
     ) -> "TorsionMapData" {
@@ -55,8 +55,8 @@ design_exports! {
         to_js(&TorsionMapData::from(&map))
     }
 
-    /// det A = 0 and det B = 0 in the plane `torsion` over the grid `options` (as `torsionMap`'s),
-    /// each grid-edge crossing refined by bisection (the paper's Figs. 7 and 8).
+    #[doc = " det A = 0 and det B = 0 in the plane `torsion` over the grid `options` (as `torsionMap`'s),"]
+    #[doc = " each grid-edge crossing refined by bisection (the paper's Figs. 7 and 8)."]
     fn singular_loci as singularLoci(
         &self, limits: "Limits", torsion: "number"; options: "MapOptions"
     ) -> "SingularLoci" {
@@ -66,9 +66,9 @@ design_exports! {
         to_js(&loci)
     }
 
-    /// The knee cone axes at B_1, B_2 for orientation `ypr` and joints `theta`, with the limits'
-    /// knee-cone rotation applied (`poseGeometry`'s `kneeConeAxes` are those of rotation 0;
-    /// Fig. 16).
+    #[doc = " The knee cone axes at B_1, B_2 for orientation `ypr` and joints `theta`, with the limits'"]
+    #[doc = " knee-cone rotation applied (`poseGeometry`'s `kneeConeAxes` are those of rotation 0;"]
+    #[doc = " Fig. 16)."]
     fn knee_cone_axes as kneeConeAxes(
         &self, limits: "Limits", ypr: "YawPitchRoll", theta: "Vec3"
     ) -> "[Vec3, Vec3]" {
@@ -79,7 +79,7 @@ design_exports! {
         to_js(&g.knee_cone_axes.map(|a| [a.x, a.y, a.z]))
     }
 
-    /// The whole workspace at once (`new Workspace(...).result()`).
+    #[doc = " The whole workspace at once (`new Workspace(...).result()`)."]
     fn compute_workspace as computeWorkspace(
         &self, limits: "Limits"; options: "WorkspaceOptions"
     ) -> "WorkspaceData" {

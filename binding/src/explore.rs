@@ -52,9 +52,9 @@ pub fn explore_catalog() -> Result<JsValue, JsError> {
 }
 
 design_exports! {
-    /// The measures of one design under `limits` at `options`
-    /// (`vertebra::explore::design_metrics`, one row of `vertebra compare`): refused when over
-    /// the work budget, naming the option.
+    #[doc = " The measures of one design under `limits` at `options`"]
+    #[doc = " (`vertebra::explore::design_metrics`, one row of `vertebra compare`): refused when over"]
+    #[doc = " the work budget, naming the option."]
     fn design_metrics as designMetrics(
         &self, limits: "Limits"; options: "ExploreOptions"
     ) -> "DesignMetrics" {
@@ -65,9 +65,9 @@ design_exports! {
         to_js(&m)
     }
 
-    /// A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps
-    /// 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's
-    /// mark).
+    #[doc = " A sweep's plan: the values of `spec` ({param, from, to, steps}, angles in radians; steps"]
+    #[doc = " 1 to 10 000) and the parameter's value in `design` and `limits` (the current design's"]
+    #[doc = " mark)."]
     fn sweep_plan as sweepPlan(
         &self, limits: "Limits", spec: "SweepSpec"
     ) -> "{ values: number[]; baseValue: number }" {
@@ -84,9 +84,9 @@ design_exports! {
         to_js(&Plan { values, base_value })
     }
 
-    /// One step of a sweep: `design` and `limits` with `param` set to `value`, measured at
-    /// `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that
-    /// cannot reach home) or invalid limits are a gap with its field and reason, not an error.
+    #[doc = " One step of a sweep: `design` and `limits` with `param` set to `value`, measured at"]
+    #[doc = " `options` as `vertebra sweep` measures it; a design that cannot be built (a leg that"]
+    #[doc = " cannot reach home) or invalid limits are a gap with its field and reason, not an error."]
     fn sweep_point as sweepPoint(
         &self, limits: "Limits", param: "string", value: "number"; options: "ExploreOptions"
     ) -> "SweepPoint" {
@@ -98,12 +98,12 @@ design_exports! {
         to_js(&point)
     }
 
-    /// The design within `spec.bounds` that maximises `spec.goal`
-    /// (`vertebra::explore::optimize`: start points, then a compass search; `vertebra
-    /// optimize`), refused when its `maxEvaluations` designs could exceed the work budget.
-    /// `onStep`, when given, is called with the best point after the start points and after
-    /// every iteration; returning `false` stops the search (the result is then `null`), and an
-    /// error it throws stops it and is rethrown.
+    #[doc = " The design within `spec.bounds` that maximises `spec.goal`"]
+    #[doc = " (`vertebra::explore::optimize`: start points, then a compass search; `vertebra"]
+    #[doc = " optimize`), refused when its `maxEvaluations` designs could exceed the work budget."]
+    #[doc = " `onStep`, when given, is called with the best point after the start points and after"]
+    #[doc = " every iteration; returning `false` stops the search (the result is then `null`), and an"]
+    #[doc = " error it throws stops it and is rethrown."]
     fn optimize_design as optimizeDesign(
         &self, limits: "Limits", spec: "OptimizeSpec";
         options: "ExploreOptions", on_step: "(step: OptimizeStep) => boolean | void"

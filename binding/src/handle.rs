@@ -43,58 +43,29 @@ impl DesignHandle {
     pub fn spec(&self) -> Result<JsValue, JsError> {
         to_js(&self.design.spec())
     }
-
-    /// See `validateLimits` (limits do not depend on the design; here for a handle-only caller).
-    #[wasm_bindgen(js_name = validateLimits, unchecked_return_type = "Limits")]
-    pub fn validate_limits(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "Limits")] limits: JsValue,
-    ) -> Result<JsValue, JsError> {
-        super::api::validate_limits(limits)
-    }
-
-    /// See `nearestInverse` (the same for every design; here for a handle-only caller).
-    #[wasm_bindgen(js_name = nearestInverse, unchecked_return_type = "number | null")]
-    pub fn nearest_inverse(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "InverseSolution[]")] solutions: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Theta")] previous: JsValue,
-    ) -> Result<JsValue, JsError> {
-        super::nearest::nearest_inverse(solutions, previous)
-    }
-
-    /// See `nearestDirect` (the same for every design; here for a handle-only caller).
-    #[wasm_bindgen(js_name = nearestDirect, unchecked_return_type = "number | null")]
-    pub fn nearest_direct(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "DirectSolution[]")] solutions: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] previous: JsValue,
-    ) -> Result<JsValue, JsError> {
-        super::nearest::nearest_direct(solutions, previous)
-    }
 }
 
 design_exports! {
-    /// The home orientation of a design.
+    #[doc = " The home orientation of a design."]
     fn home_orientation as homeOrientation(&self) -> "YawPitchRoll" {
         to_js(&self.design.home())
     }
 
-    /// Leg-3 angles to tilt-and-torsion relative to the design's home (the paper's Fig. 3).
+    #[doc = " Leg-3 angles to tilt-and-torsion relative to the design's home (the paper's Fig. 3)."]
     fn ypr_to_tilt_torsion as yprToTiltTorsion(&self, ypr: "YawPitchRoll") -> "TiltTorsion" {
         let r = super::ypr(&ypr, "ypr")?.to_rotation();
         to_js(&TiltTorsion::from_rotation(&r, &self.design.home_rotation()))
     }
 
-    /// Tilt-and-torsion relative to the design's home to leg-3 angles.
+    #[doc = " Tilt-and-torsion relative to the design's home to leg-3 angles."]
     fn tilt_torsion_to_ypr as tiltTorsionToYpr(&self, tt: "TiltTorsion") -> "YawPitchRoll" {
         let t = TiltTorsion::validate(parse(&tt, "tt")?).map_err(|e| core_error(e, "tt"))?;
         let r = t.to_rotation(&self.design.home_rotation());
         to_js(&YawPitchRoll::from_rotation(&r))
     }
 
-    /// Every real inverse solution of an orientation (up to 4; the paper's Fig. 14), home working
-    /// mode first, each checked against the limits. Empty when unreachable.
+    #[doc = " Every real inverse solution of an orientation (up to 4; the paper's Fig. 14), home working"]
+    #[doc = " mode first, each checked against the limits. Empty when unreachable."]
     fn inverse_kinematics as inverseKinematics(
         &self, limits: "Limits", ypr: "YawPitchRoll"
     ) -> "InverseSolution[]" {
@@ -105,8 +76,8 @@ design_exports! {
         to_js(&s)
     }
 
-    /// Every real direct solution of joint angles (up to 4; the paper's Fig. 13), valid home
-    /// assembly mode first.
+    #[doc = " Every real direct solution of joint angles (up to 4; the paper's Fig. 13), valid home"]
+    #[doc = " assembly mode first."]
     fn direct_kinematics as directKinematics(&self, limits: "Limits", theta: "Theta") -> "DirectSolution[]" {
         let l = super::limits(&limits)?;
         let t = super::theta(&theta)?;
@@ -115,8 +86,8 @@ design_exports! {
         to_js(&s)
     }
 
-    /// A, B, J⁻¹ = B⁻¹A, their determinants and condition numbers, and the singularity the pose is
-    /// at or near (within `limits.singularityMargin`) (the paper's Eqs. (7)–(9)).
+    #[doc = " A, B, J⁻¹ = B⁻¹A, their determinants and condition numbers, and the singularity the pose is"]
+    #[doc = " at or near (within `limits.singularityMargin`) (the paper's Eqs. (7)–(9))."]
     fn jacobians as jacobians(
         &self, limits: "Limits", ypr: "YawPitchRoll", theta: "Theta"
     ) -> "Jacobians" {
@@ -126,7 +97,7 @@ design_exports! {
         to_js(&vertebra::jacobians(&self.design, &r, t, l.singularity_margin))
     }
 
-    /// Every constraint the pose (orientation with joints) breaks.
+    #[doc = " Every constraint the pose (orientation with joints) breaks."]
     fn check_pose as checkPose(
         &self, limits: "Limits", ypr: "YawPitchRoll", theta: "Theta"
     ) -> "PoseCheck" {
@@ -140,8 +111,8 @@ design_exports! {
         })
     }
 
-    /// The points and axes a renderer draws for one pose (A_i, axes, B_i, C_i, leg-3 axes, cone
-    /// axes, platform normal, rotation), fixed frame, O at the origin.
+    #[doc = " The points and axes a renderer draws for one pose (A_i, axes, B_i, C_i, leg-3 axes, cone"]
+    #[doc = " axes, platform normal, rotation), fixed frame, O at the origin."]
     fn pose_geometry as poseGeometry(&self, ypr: "YawPitchRoll", theta: "Theta") -> "PoseGeometry" {
         let r = super::ypr(&ypr, "ypr")?.to_rotation();
         let t = super::theta(&theta)?;

@@ -48,9 +48,9 @@ fn mjcf_options(
 }
 
 design_exports! {
-    /// One vertebra as MJCF: closed loops by `connect` equalities, position actuators
-    /// `theta1..3` (qpos = θ), home as qpos0. `scale` (default 1) multiplies every length;
-    /// `note` goes in the leading comment.
+    #[doc = " One vertebra as MJCF: closed loops by `connect` equalities, position actuators"]
+    #[doc = " `theta1..3` (qpos = θ), home as qpos0. `scale` (default 1) multiplies every length;"]
+    #[doc = " `note` goes in the leading comment."]
     fn vertebra_mjcf as vertebraMjcf(
         &self, limits: "Limits"; scale: "number", note: "string"
     ) -> "string" {
@@ -60,9 +60,9 @@ design_exports! {
         Ok(xml.into())
     }
 
-    /// The eel as MJCF: the vertebrae chained platform to base, a free head, a tail, water;
-    /// actuators `v{k}_theta{i}`. `gait` (recorded in the comment) and `body` may be omitted;
-    /// `scale` defaults to the prototype's 0.05 m per design unit.
+    #[doc = " The eel as MJCF: the vertebrae chained platform to base, a free head, a tail, water;"]
+    #[doc = " actuators `v{k}_theta{i}`. `gait` (recorded in the comment) and `body` may be omitted;"]
+    #[doc = " `scale` defaults to the prototype's 0.05 m per design unit."]
     fn eel_mjcf as eelMjcf(
         &self, limits: "Limits"; gait: "Gait", body: "Body", scale: "number", note: "string"
     ) -> "string" {
@@ -74,9 +74,9 @@ design_exports! {
         Ok(xml.into())
     }
 
-    /// The eel model's actuator targets over a swim (`options` as for `swim`, same bounds), as
-    /// CSV: `# ` lines (the `note`, then the parameters), a header `time,v1_theta1,…`, one row
-    /// per sample, radians.
+    #[doc = " The eel model's actuator targets over a swim (`options` as for `swim`, same bounds), as"]
+    #[doc = " CSV: `# ` lines (the `note`, then the parameters), a header `time,v1_theta1,…`, one row"]
+    #[doc = " per sample, radians."]
     fn eel_ctrl_csv as eelCtrlCsv(
         &self, limits: "Limits"; gait: "Gait", body: "Body", options: "SwimOptions", note: "string"
     ) -> "string" {

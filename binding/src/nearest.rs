@@ -27,45 +27,37 @@ fn finite(field: String, x: f64) -> Result<(), JsError> {
     }
 }
 
-/// The index in `solutions` (as `inverseKinematics` returns them) of the one nearest `previous`
-/// joints: the largest wrapped joint difference is least. `null` for an empty list.
-#[wasm_bindgen(js_name = nearestInverse, unchecked_return_type = "number | null")]
-pub fn nearest_inverse(
-    #[wasm_bindgen(unchecked_param_type = "InverseSolution[]")] solutions: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Theta")] previous: JsValue,
-) -> Result<JsValue, JsError> {
-    let list: Vec<Joints> = parse(&solutions, "solutions")?;
-    let previous = super::finite_array(&previous, "previous")?;
-    for (i, s) in list.iter().enumerate() {
-        for (k, x) in s.theta.iter().enumerate() {
-            finite(format!("solutions[{i}].theta[{k}]"), *x)?;
+design_free_exports! {
+    #[doc = " The index in `solutions` (as `inverseKinematics` returns them) of the one nearest"]
+    #[doc = " `previous` joints: the largest wrapped joint difference is least. `null` for an empty list."]
+    fn nearest_inverse as nearestInverse(
+        solutions: "InverseSolution[]", previous: "Theta"
+    ) -> "number | null" {
+        let list: Vec<Joints> = parse(&solutions, "solutions")?;
+        let previous = super::finite_array(&previous, "previous")?;
+        for (i, s) in list.iter().enumerate() {
+            for (k, x) in s.theta.iter().enumerate() {
+                finite(format!("solutions[{i}].theta[{k}]"), *x)?;
+            }
         }
+        Ok(index(vertebra::nearest_joints(list.iter().map(|s| s.theta), previous)))
     }
-    Ok(index(vertebra::nearest_joints(
-        list.iter().map(|s| s.theta),
-        previous,
-    )))
-}
 
-/// The index in `solutions` (as `directKinematics` returns them) of the one nearest `previous`
-/// orientation: the Frobenius distance of the rotation matrices is least. `null` for an empty
-/// list.
-#[wasm_bindgen(js_name = nearestDirect, unchecked_return_type = "number | null")]
-pub fn nearest_direct(
-    #[wasm_bindgen(unchecked_param_type = "DirectSolution[]")] solutions: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "YawPitchRoll")] previous: JsValue,
-) -> Result<JsValue, JsError> {
-    let list: Vec<Orientation> = parse(&solutions, "solutions")?;
-    let previous = super::ypr(&previous, "previous")?.to_rotation();
-    let mut all = Vec::with_capacity(list.len());
-    for (i, s) in list.iter().enumerate() {
-        all.push(
-            s.orientation
-                .validate()
-                .map_err(|e| core_error(e, &format!("solutions[{i}].orientation")))?,
-        );
+    #[doc = " The index in `solutions` (as `directKinematics` returns them) of the one nearest"]
+    #[doc = " `previous` orientation: the Frobenius distance of the rotation matrices is least. `null`"]
+    #[doc = " for an empty list."]
+    fn nearest_direct as nearestDirect(
+        solutions: "DirectSolution[]", previous: "YawPitchRoll"
+    ) -> "number | null" {
+        let list: Vec<Orientation> = parse(&solutions, "solutions")?;
+        let previous = super::ypr(&previous, "previous")?.to_rotation();
+        let mut all = Vec::with_capacity(list.len());
+        for (i, s) in list.iter().enumerate() {
+            let field = format!("solutions[{i}].orientation");
+            all.push(s.orientation.validate().map_err(|e| core_error(e, &field))?);
+        }
+        Ok(index(vertebra::nearest_orientation(all, &previous)))
     }
-    Ok(index(vertebra::nearest_orientation(all, &previous)))
 }
 
 fn index(i: Option<usize>) -> JsValue {

@@ -8,9 +8,9 @@ use vertebra::swim::{self as core, VertebraSample};
 use wasm_bindgen::prelude::*;
 
 design_exports! {
-    /// Simulates the gait on the body (every vertebra every 1/rate s for `duration` s) and
-    /// reports its feasibility. `gait`, `body` and `options` may be omitted for the defaults.
-    /// At most 200 000 vertebra samples per call.
+    #[doc = " Simulates the gait on the body (every vertebra every 1/rate s for `duration` s) and"]
+    #[doc = " reports its feasibility. `gait`, `body` and `options` may be omitted for the defaults."]
+    #[doc = " At most 200 000 vertebra samples per call."]
     fn swim as swim(
         &self, limits: "Limits"; gait: "Gait", body: "Body", options: "SwimOptions"
     ) -> "SwimData" {
@@ -40,10 +40,10 @@ design_exports! {
         })
     }
 
-    /// The eel at time `t` (seconds): each wrist's bend, inverse kinematics, validity and parts,
-    /// and the body's chain of poses (about 0.1 ms for 10 vertebrae, most of it checking the
-    /// arguments: `Eel` checks them once). `gait` and `body` may be `null` or `undefined` for
-    /// the defaults.
+    #[doc = " The eel at time `t` (seconds): each wrist's bend, inverse kinematics, validity and parts,"]
+    #[doc = " and the body's chain of poses (about 0.1 ms for 10 vertebrae, most of it checking the"]
+    #[doc = " arguments: `Eel` checks them once). `gait` and `body` may be `null` or `undefined` for"]
+    #[doc = " the defaults."]
     fn swim_frame as swimFrame(
         &self, limits: "Limits", gait: "Gait | null | undefined", body: "Body | null | undefined",
         t: "number"
