@@ -49,11 +49,7 @@ pub(crate) fn read<const N: usize>(value: &JsValue, arg: &str) -> Result<[f64; N
         .ok_or_else(|| JsError::new(&format!("{arg}: must be a Float64Array of {N} numbers")))?;
     let mut v = [0.0; N];
     a.copy_to(&mut v);
-    if let Some(k) = v.iter().position(|x| !x.is_finite()) {
-        return Err(JsError::new(&format!(
-            "{arg}[{k}]: must be a finite number"
-        )));
-    }
+    super::all_finite(&v, arg)?;
     Ok(v)
 }
 

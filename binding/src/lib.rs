@@ -186,10 +186,27 @@ where
     [f64; N]: DeserializeOwned,
 {
     let t: [f64; N] = parse(value, arg)?;
-    match t.iter().position(|x| !x.is_finite()) {
+    all_finite(&t, arg)?;
+    Ok(t)
+}
+
+/// Refuses the first entry of `xs` (argument `arg`) that is not finite: `arg[i]: …`.
+pub(crate) fn all_finite(xs: &[f64], arg: &str) -> Result<(), JsError> {
+    match xs.iter().position(|x| !x.is_finite()) {
         Some(i) => Err(JsError::new(&format!(
             "{arg}[{i}]: must be a finite number"
         ))),
-        None => Ok(t),
+        None => Ok(()),
     }
+}
+
+/// A whole-number argument in `[lo, hi]`.
+pub(crate) fn whole(value: &JsValue, arg: &str, lo: f64, hi: f64) -> Result<usize, JsError> {
+    let n = number(value, arg)?;
+    if n.fract() != 0.0 || !(lo..=hi).contains(&n) {
+        return Err(JsError::new(&format!(
+            "{arg}: must be a whole number from {lo} to {hi}, got {n}"
+        )));
+    }
+    Ok(n as usize)
 }

@@ -19,14 +19,6 @@ struct Orientation {
     orientation: YawPitchRoll,
 }
 
-fn finite(field: String, x: f64) -> Result<(), JsError> {
-    if x.is_finite() {
-        Ok(())
-    } else {
-        Err(JsError::new(&format!("{field}: must be a finite number")))
-    }
-}
-
 design_free_exports! {
     #[doc = " The index in `solutions` (as `inverseKinematics` returns them) of the one nearest"]
     #[doc = " `previous` joints: the largest wrapped joint difference is least. `null` for an empty list."]
@@ -36,9 +28,7 @@ design_free_exports! {
         let list: Vec<Joints> = parse(&solutions, "solutions")?;
         let previous = super::finite_array(&previous, "previous")?;
         for (i, s) in list.iter().enumerate() {
-            for (k, x) in s.theta.iter().enumerate() {
-                finite(format!("solutions[{i}].theta[{k}]"), *x)?;
-            }
+            super::all_finite(&s.theta, &format!("solutions[{i}].theta"))?;
         }
         Ok(index(vertebra::nearest_joints(list.iter().map(|s| s.theta), previous)))
     }
@@ -113,14 +103,9 @@ impl DesignHandle {
 /// The first 3 numbers of each of the first `count` rows of a flat solutions array (28 finite
 /// numbers, `count` 0–4).
 fn flat_rows(solutions: &JsValue, count: &JsValue) -> Result<Vec<[f64; 3]>, JsError> {
-    let n = super::number(count, "count")?;
-    if n.fract() != 0.0 || !(0.0..=4.0).contains(&n) {
-        return Err(JsError::new(&format!(
-            "count: must be a whole number from 0 to 4, got {n}"
-        )));
-    }
+    let n = super::whole(count, "count", 0.0, 4.0)?;
     let all = super::flat::read::<{ 4 * STRIDE }>(solutions, "solutions")?;
-    Ok((0..n as usize)
+    Ok((0..n)
         .map(|k| [all[k * STRIDE], all[k * STRIDE + 1], all[k * STRIDE + 2]])
         .collect())
 }

@@ -206,15 +206,10 @@ impl WorkspaceHandle {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] samples: JsValue,
     ) -> Result<JsValue, JsError> {
-        let n = number(&samples, "samples")?;
-        if n.fract() != 0.0 || !(3.0..=100_000.0).contains(&n) {
-            return Err(JsError::new(&format!(
-                "samples: must be a whole number from 3 to 100000, got {n}"
-            )));
-        }
+        let n = super::whole(&samples, "samples", 3.0, 100_000.0)?;
         let mut state = self.state()?;
         let w = self.finish(&mut state)?;
-        let [workspace, joints] = ws::sampled_surfaces(w, n as usize);
+        let [workspace, joints] = ws::sampled_surfaces(w, n);
         to_js(&DisplayMeshes {
             workspace: (&workspace).into(),
             joints: (&joints).into(),
