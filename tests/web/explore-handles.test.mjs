@@ -3,23 +3,9 @@
 // cycle) is read by the core's bounded reader instead: refused with the field's name, or, valid
 // after all, used for the one call and freed (no handle left for the finalizer to find).
 import assert from "node:assert/strict";
-import { existsSync, readFileSync } from "node:fs";
-import { register } from "node:module";
 import { test } from "node:test";
+import { v } from "./page-wasm.mjs";
 
-const repo = new URL("../../", import.meta.url);
-const pkg = new URL("binding/pkg-web/vertebra.js", repo);
-if (!existsSync(pkg)) throw new Error(`${pkg.pathname} is missing: run scripts/build-wasm.sh`);
-// "vertebra-wasm" → the page's package (web/vite.config.js aliases it the same way).
-register(
-  `data:text/javascript,${encodeURIComponent(`
-    export async function resolve(specifier, context, next) {
-      if (specifier === "vertebra-wasm") return { url: ${JSON.stringify(pkg.href)}, shortCircuit: true };
-      return next(specifier, context);
-    }`)}`,
-);
-const v = await import(pkg.href);
-v.initSync({ module: readFileSync(new URL("binding/pkg-web/vertebra_bg.wasm", repo)) });
 const api = await import("../../web/src/explore/api.js");
 
 // Every `free()` of a Design handle, counted.

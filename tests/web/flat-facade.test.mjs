@@ -6,23 +6,10 @@
 // drive's conversion, the nearest-solution choice and the eel's frames. The wasm binary is the
 // page's (binding/pkg-web), resolved for "vertebra-wasm" as Vite does.
 import assert from "node:assert/strict";
-import { existsSync, readFileSync } from "node:fs";
-import { register } from "node:module";
+import { readFileSync } from "node:fs";
 import { test } from "node:test";
+import { repo, v } from "./page-wasm.mjs";
 
-const repo = new URL("../../", import.meta.url);
-const pkg = new URL("binding/pkg-web/vertebra.js", repo);
-if (!existsSync(pkg)) throw new Error(`${pkg.pathname} is missing: run scripts/build-wasm.sh`);
-// "vertebra-wasm" → the page's package (web/vite.config.js aliases it the same way).
-register(
-  `data:text/javascript,${encodeURIComponent(`
-    export async function resolve(specifier, context, next) {
-      if (specifier === "vertebra-wasm") return { url: ${JSON.stringify(pkg.href)}, shortCircuit: true };
-      return next(specifier, context);
-    }`)}`,
-);
-const v = await import(pkg.href);
-v.initSync({ module: readFileSync(new URL("binding/pkg-web/vertebra_bg.wasm", repo)) });
 const { loadKinematics } = await import("../../web/src/kinematics/poses.js");
 const { Swimmer } = await import("../../web/src/kinematics/swim.js");
 const { gaitFromUi, limitsToUi } = await import("../../web/src/kinematics/wasm.js");
