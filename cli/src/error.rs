@@ -48,6 +48,17 @@ impl CliError {
         }
     }
 
+    /// The same error, its message ending with the design file it is about (`shown`, cut to
+    /// [`MAX_FIELD_CHARS`] like a key).
+    pub fn in_file(self, shown: &str) -> Self {
+        let message = format!(
+            "{} (in `{}`)",
+            self.message,
+            truncate(&escape(shown), MAX_FIELD_CHARS)
+        );
+        CliError { message, ..self }
+    }
+
     /// stdout failed while writing.
     pub fn output(e: &std::io::Error) -> Self {
         CliError {

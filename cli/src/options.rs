@@ -3,6 +3,7 @@
 //! Parsers reject bad input (NaN, ±inf, a wrong count) while clap parses, so a command only
 //! ever sees finite numbers; what they reject is reported as one line naming the flag.
 
+use crate::design_file::FileResolution;
 use crate::error::CliError;
 use clap::Args;
 use std::path::PathBuf;
@@ -17,18 +18,20 @@ pub struct CommonArgs {
           value_parser = parse_preset, conflicts_with = "design_file")]
     pub design: Preset,
 
-    /// Custom design: a JSON file holding a DesignSpec (camelCase keys, as `vertebra::DesignSpec`),
-    /// at most 1 MiB; `-` reads stdin. `compare` takes it up to 16 times (one row each)
+    /// Custom design: a JSON file holding a DesignSpec (camelCase keys, as `vertebra::DesignSpec`)
+    /// or a "vertebra-design/1" file that also carries its limits and resolution (flags given
+    /// here override the file's values), at most 1 MiB; `-` reads stdin. `compare` takes it up
+    /// to 16 times (one row each, under its own limits)
     #[arg(long, global = true, value_name = "FILE", allow_hyphen_values = true,
           action = clap::ArgAction::Append)]
     pub design_file: Vec<PathBuf>,
 
     /// Starting limits, before the flags below: `default`, or `paper-prototype` (chosen so the
     /// joint ranges match the paper's prototype: 37.3° cones, knee cones turned 14.3° towards
-    /// x = 0, θ_i ≥ −17°; docs/prototype.md)
-    #[arg(long, global = true, value_name = "NAME", default_value = "default",
-          value_parser = parse_limits_preset)]
-    pub limits: Limits,
+    /// x = 0, θ_i ≥ −17°; docs/prototype.md); given, it replaces a design file's limits
+    /// [default: default, or the design file's limits]
+    #[arg(long, global = true, value_name = "NAME", value_parser = parse_limits_preset)]
+    pub limits: Option<Limits>,
 
     /// Half-angle of the joint-limit cones at B_i and C_i, degrees [default: 45]
     #[arg(long, global = true, value_name = "DEG", value_parser = parse_finite,
@@ -103,21 +106,41 @@ impl Units {
     }
 }
 
+/// One `--design-file`, with the limits its design is measured under.
+#[derive(Clone, Debug)]
+pub struct FileDesign {
+    /// The row's name: the file's `name`, else its path as given.
+    pub name: String,
+    /// The design.
+    pub design: Design,
+    /// Its limits: the file's (or the command line's when it has none or `--limits` is
+    /// given), each limit flag given replacing its field; validated.
+    pub limits: Limits,
+    /// The resolution the file asks for (the command's flags, when given, replace it).
+    pub workspace: FileResolution,
+}
+
 /// What a command runs against: the validated design and limits, and the angle unit.
 #[derive(Clone, Debug)]
 pub struct Context {
-    /// The design (preset or file).
+    /// The design (preset or the first file).
     pub design: Design,
-    /// The limits, validated.
+    /// The design's limits, validated (the first file's own, when it has them, under the
+    /// flags given).
     pub limits: Limits,
+    /// The command line's limits (`--limits` and the limit flags over the defaults): those of
+    /// the presets `compare` measures.
+    pub base_limits: Limits,
+    /// The resolution the first design file asks for (empty without one).
+    pub resolution: FileResolution,
     /// Degrees or radians at the edges.
     pub units: Units,
     /// Indent the JSON output.
     pub pretty: bool,
     /// The work budget of a job (`max_work` of its options).
     pub max_work: f64,
-    /// Every `--design-file` with its name (the path as given), in order (`compare`).
-    pub design_files: Vec<(String, Design)>,
+    /// Every `--design-file`, in order (`compare`).
+    pub design_files: Vec<FileDesign>,
 }
 
 /// The most `--design-file` flags (`compare`; every other command takes one).
@@ -142,18 +165,28 @@ impl CommonArgs {
                 ),
             ));
         }
+        let base_limits = self.limits(self.limits.unwrap_or_default())?;
         let mut design_files = Vec::with_capacity(self.design_file.len());
         for path in &self.design_file {
-            let d = crate::design_file::load_design(path)?;
-            design_files.push((path.display().to_string(), d));
+            let f = crate::design_file::load_design(path)?;
+            let limits = match (self.limits, f.limits) {
+                (None, Some(own)) => self.limits(own)?,
+                _ => base_limits,
+            };
+            design_files.push(FileDesign {
+                name: f.name.unwrap_or_else(|| path.display().to_string()),
+                design: f.design,
+                limits,
+                workspace: f.workspace,
+            });
         }
-        let design = design_files
-            .first()
-            .map_or_else(|| Design::preset(self.design), |f| f.1);
+        let first = design_files.first();
         Ok(Context {
+            design: first.map_or_else(|| Design::preset(self.design), |f| f.design),
+            limits: first.map_or(base_limits, |f| f.limits),
+            resolution: first.map_or_else(FileResolution::default, |f| f.workspace),
+            base_limits,
             design_files,
-            design,
-            limits: self.limits()?,
             units: Units { deg: self.deg },
             pretty: self.pretty,
             max_work: self.max_work(),
@@ -165,8 +198,9 @@ impl CommonArgs {
         self.max_work.unwrap_or(vertebra::budget::DEFAULT_MAX_WORK)
     }
 
-    fn limits(&self) -> Result<Limits, CliError> {
-        let defaults = self.limits;
+    /// `defaults` (the `--limits` preset, or a file's own limits) with each limit flag given
+    /// replacing its field, validated.
+    fn limits(&self, defaults: Limits) -> Result<Limits, CliError> {
         let limits = Limits {
             cone_limit: self
                 .cone_limit_deg

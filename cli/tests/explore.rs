@@ -153,7 +153,9 @@ fn sweep_json_has_a_point_per_step_and_gaps_with_reasons() {
     let c = run_json(&with(&["compare", "--radial-samples", "1"]));
     let mut row = c["rows"][0].clone();
     row.as_object_mut().unwrap().remove("name");
+    let limits = row.as_object_mut().unwrap().remove("limits").unwrap();
     assert_eq!(points[2]["metrics"], row);
+    assert_eq!(points[2]["limits"], limits);
 }
 
 #[test]

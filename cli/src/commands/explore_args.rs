@@ -3,7 +3,8 @@
 //! degrees), the metrics' JSON form, and a JSON document written piece by piece (so rows
 //! stream out as designs finish and Ctrl-C stops between designs).
 
-use super::workspace::{resolution_flag, resolution_options, star_scan_error};
+use super::workspace::{resolution_flag, GivenResolution};
+use crate::design_file::FileResolution;
 use crate::error::CliError;
 use crate::options::{parse_count, parse_finite, Context, Units};
 use crate::output::render;
@@ -18,25 +19,25 @@ use vertebra::VertebraError;
 #[derive(Args, Debug, Clone)]
 #[command(next_help_heading = "Resolution of each design")]
 pub struct ExploreArgs {
-    /// Distance between torsion slices, degrees, in [0.00573, 180]
-    #[arg(long, default_value_t = 2.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    torsion_step_deg: f64,
-    /// Rays per slice, from 3 to 100000
-    #[arg(long, default_value_t = 90, value_parser = parse_count, allow_hyphen_values = true)]
-    rays: usize,
-    /// Boundary tolerance along each ray, degrees, in [5.73e-8, 5.729]
-    #[arg(long, default_value_t = 0.01, value_parser = parse_finite, allow_hyphen_values = true)]
-    tolerance_deg: f64,
+    /// Distance between torsion slices, degrees, in [0.00573, 180] [default: 2]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    torsion_step_deg: Option<f64>,
+    /// Rays per slice, from 3 to 100000 [default: 90]
+    #[arg(long, value_parser = parse_count, allow_hyphen_values = true)]
+    rays: Option<usize>,
+    /// Boundary tolerance along each ray, degrees, in [5.73e-8, 5.729] [default: 0.01]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    tolerance_deg: Option<f64>,
     /// Step of the star-shape scan, degrees, 0 (off) or in [5.73e-8, 57.29], and at least
-    /// --tolerance-deg
-    #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    star_scan_step_deg: f64,
-    /// How far beyond each boundary the scan looks, degrees, in [0, 360]
-    #[arg(long, default_value_t = 10.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    star_scan_extent_deg: f64,
-    /// The largest |torsion| computed, degrees, in (0, 180]
-    #[arg(long, default_value_t = 180.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    max_torsion_deg: f64,
+    /// --tolerance-deg [default: 0]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    star_scan_step_deg: Option<f64>,
+    /// How far beyond each boundary the scan looks, degrees, in [0, 360] [default: 10]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    star_scan_extent_deg: Option<f64>,
+    /// The largest |torsion| computed, degrees, in (0, 180] [default: 180]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    max_torsion_deg: Option<f64>,
     /// Interior samples per ray of each slice (dexterity, det A), from 1 to 64
     #[arg(long, default_value_t = 4, value_parser = parse_count, allow_hyphen_values = true)]
     radial_samples: usize,
@@ -44,6 +45,9 @@ pub struct ExploreArgs {
     #[arg(long)]
     serial: bool,
 }
+
+/// The defaults of the explorations: 2°, 0.01°, no star scan, 10°, 180°, 90 rays.
+const DEFAULTS: ([f64; 5], usize) = ([2.0, 0.01, 0.0, 10.0, 180.0], 90);
 
 /// The flag of a core field of `ExploreOptions` or of the job (`extra`: the command's own
 /// fields and flags).
@@ -62,33 +66,47 @@ pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
 }
 
 impl ExploreArgs {
-    /// The core's options, each degree flag checked against its range in degrees.
+    fn given(&self) -> GivenResolution {
+        GivenResolution {
+            degrees: [
+                self.torsion_step_deg,
+                self.tolerance_deg,
+                self.star_scan_step_deg,
+                self.star_scan_extent_deg,
+                self.max_torsion_deg,
+            ],
+            rays: self.rays,
+        }
+    }
+
+    /// The core's options of the command's design (the first design file's resolution where
+    /// no flag is given), each degree flag checked against its range in degrees.
     pub fn options(&self, ctx: &Context) -> Result<ExploreOptions, CliError> {
+        self.options_for(ctx, &ctx.resolution)
+    }
+
+    /// The core's options of a design whose file asks for `file`: each flag given, else the
+    /// file's value, else the default.
+    pub fn options_for(
+        &self,
+        ctx: &Context,
+        file: &FileResolution,
+    ) -> Result<ExploreOptions, CliError> {
         let o = ExploreOptions {
-            workspace: resolution_options(
-                [
-                    self.torsion_step_deg,
-                    self.tolerance_deg,
-                    self.star_scan_step_deg,
-                    self.star_scan_extent_deg,
-                    self.max_torsion_deg,
-                ],
-                self.rays,
-                ctx.max_work,
-            )?,
+            workspace: self.given().options(DEFAULTS, file, ctx.max_work)?,
             radial_samples: self.radial_samples,
             parallel: !self.serial,
             max_work: ctx.max_work,
         };
-        o.validate().map_err(|e| self.error(&e, &[]))
+        o.validate().map_err(|e| self.error(&e, &o, &[]))
     }
 
-    /// A core error as one line naming the flag.
-    pub fn error(&self, e: &VertebraError, extra: &[(&str, &str)]) -> CliError {
+    /// A core error about a job at options `o` as one line naming the flag.
+    pub fn error(&self, e: &VertebraError, o: &ExploreOptions, extra: &[(&str, &str)]) -> CliError {
         let flag = flag_of(e.field(), extra);
         match e {
             VertebraError::Inconsistent { .. } if e.field().starts_with("workspace.") => {
-                star_scan_error(&flag, self.star_scan_step_deg, self.tolerance_deg)
+                self.given().star_scan_error(&flag, &o.workspace)
             }
             _ => CliError::from_core(&flag, e),
         }

@@ -129,7 +129,7 @@ pub fn run(args: &OptimizeArgs, ctx: &Context, out: &mut dyn Write) -> Result<()
         if e.field().starts_with("bounds[") {
             return crate::error::CliError::from_core("--bound", e);
         }
-        args.resolution.error(e, &FLAGS)
+        args.resolution.error(e, &options, &FLAGS)
     };
     spec.validate().map_err(|e| error(&e))?;
     options

@@ -167,7 +167,7 @@ pub fn run(args: &SweepArgs, ctx: &Context, out: &mut dyn Write) -> Result<(), C
         to: input(args.to),
         steps: args.steps,
     };
-    let error = |e: &vertebra::VertebraError| args.resolution.error(e, &FLAGS);
+    let error = |e: &vertebra::VertebraError| args.resolution.error(e, &options, &FLAGS);
     spec.values().map_err(|e| error(&e))?;
     options
         .check_budget(spec.steps as f64, "steps", 21.0)

@@ -1,6 +1,7 @@
 //! `vertebra workspace`: the paper's workspace algorithm (its last section, Figs. 18–21) slice
 //! by slice, with each boundary point's stopping constraint and joints, and the ranges.
 
+use crate::design_file::FileResolution;
 use crate::error::CliError;
 use crate::options::{check_degrees, parse_count, parse_finite, Context, Units};
 use crate::out;
@@ -16,27 +17,28 @@ use vertebra::VertebraError;
 #[derive(Args, Debug, Clone)]
 #[command(next_help_heading = "Workspace resolution")]
 pub struct ResolutionArgs {
-    /// Distance between torsion slices, degrees, in [0.00573, 180]
-    #[arg(long, default_value_t = 1.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    torsion_step_deg: f64,
+    /// Distance between torsion slices, degrees, in [0.00573, 180] [default: 1]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    torsion_step_deg: Option<f64>,
     /// Rays per slice, from 3 to 100000 (ray k at angle 360°·k/rays from the slice's centre)
-    #[arg(long, default_value_t = 360, value_parser = parse_count, allow_hyphen_values = true)]
-    rays: usize,
+    /// [default: 360]
+    #[arg(long, value_parser = parse_count, allow_hyphen_values = true)]
+    rays: Option<usize>,
     /// Each boundary point is valid and the point this much farther along its ray is not,
-    /// degrees, in [5.73e-8, 5.729]
-    #[arg(long, default_value_t = 0.01, value_parser = parse_finite, allow_hyphen_values = true)]
-    tolerance_deg: f64,
+    /// degrees, in [5.73e-8, 5.729] [default: 0.01]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    tolerance_deg: Option<f64>,
     /// Step of the coarse scan that detects slices not star-shaped from their centre, degrees,
-    /// 0 (off) or in [5.73e-8, 57.29], and at least --tolerance-deg
-    #[arg(long, default_value_t = 2.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    star_scan_step_deg: f64,
+    /// 0 (off) or in [5.73e-8, 57.29], and at least --tolerance-deg [default: 2]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    star_scan_step_deg: Option<f64>,
     /// How far beyond each boundary the scan looks, degrees, in [0, 360] (180: up to
-    /// tilt = 180°)
-    #[arg(long, default_value_t = 10.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    star_scan_extent_deg: f64,
-    /// The largest |torsion| computed, degrees, in (0, 180]
-    #[arg(long, default_value_t = 180.0, value_parser = parse_finite, allow_hyphen_values = true)]
-    max_torsion_deg: f64,
+    /// tilt = 180°) [default: 10]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    star_scan_extent_deg: Option<f64>,
+    /// The largest |torsion| computed, degrees, in (0, 180] [default: 180]
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    max_torsion_deg: Option<f64>,
 }
 
 /// The degree flags of the resolution and their core fields.
@@ -78,6 +80,67 @@ pub fn resolution_options(
     })
 }
 
+/// The resolution flags as given on the command line (None: not given), in the order of
+/// [`RESOLUTION_FLAGS`], and `--rays`.
+#[derive(Clone, Copy, Debug)]
+pub struct GivenResolution {
+    /// The degree flags.
+    pub degrees: [Option<f64>; 5],
+    /// `--rays`.
+    pub rays: Option<usize>,
+}
+
+impl GivenResolution {
+    /// The core options (not yet validated): each flag given (checked in degrees), else the
+    /// design file's value (`file`, radians, checked when the file was read), else the
+    /// command's default (`defaults`: the degrees, then the rays).
+    pub fn options(
+        &self,
+        defaults: ([f64; 5], usize),
+        file: &FileResolution,
+        max_work: f64,
+    ) -> Result<WorkspaceOptions, CliError> {
+        let mut deg = defaults.0;
+        for (d, given) in deg.iter_mut().zip(self.degrees) {
+            *d = given.unwrap_or(*d);
+        }
+        let mut o = resolution_options(deg, self.rays.unwrap_or(defaults.1), max_work)?;
+        let from_file = [
+            file.torsion_step,
+            file.tolerance,
+            file.star_scan_step,
+            file.star_scan_extent,
+            file.max_torsion,
+        ];
+        let fields = [
+            &mut o.torsion_step,
+            &mut o.tolerance,
+            &mut o.star_scan_step,
+            &mut o.star_scan_extent,
+            &mut o.max_torsion,
+        ];
+        for ((field, value), given) in fields.into_iter().zip(from_file).zip(self.degrees) {
+            if let (None, Some(x)) = (given, value) {
+                *field = x;
+            }
+        }
+        if let (None, Some(r)) = (self.rays, file.rays) {
+            o.rays = r;
+        }
+        Ok(o)
+    }
+
+    /// The star-scan and tolerance line for `o`: each flag's value as given, else the
+    /// option's in degrees.
+    pub fn star_scan_error(&self, flag: &str, o: &WorkspaceOptions) -> CliError {
+        star_scan_error(
+            flag,
+            self.degrees[2].unwrap_or(o.star_scan_step.to_degrees()),
+            self.degrees[1].unwrap_or(o.tolerance.to_degrees()),
+        )
+    }
+}
+
 /// The flag of a core field of `WorkspaceOptions`, if it has one.
 pub fn resolution_flag(field: &str) -> Option<&'static str> {
     match field {
@@ -111,22 +174,31 @@ pub enum Job {
     Surface,
 }
 
+/// The defaults of `workspace` and `surface` (the core's): 1°, 0.01°, 2°, 10°, 180°, 360 rays.
+const DEFAULTS: ([f64; 5], usize) = ([1.0, 0.01, 2.0, 10.0, 180.0], 360);
+
 impl ResolutionArgs {
-    /// The core's options: each degree flag checked against its range in degrees (so a
-    /// message's range is the one enforced, in the flag's unit), then the core's checks.
-    pub fn options(&self, ctx: &Context) -> Result<WorkspaceOptions, CliError> {
-        let o = resolution_options(
-            [
+    fn given(&self) -> GivenResolution {
+        GivenResolution {
+            degrees: [
                 self.torsion_step_deg,
                 self.tolerance_deg,
                 self.star_scan_step_deg,
                 self.star_scan_extent_deg,
                 self.max_torsion_deg,
             ],
-            self.rays,
-            ctx.max_work,
-        )?;
-        o.validate().map_err(|e| self.error(&e))
+            rays: self.rays,
+        }
+    }
+
+    /// The core's options: each degree flag checked against its range in degrees (so a
+    /// message's range is the one enforced, in the flag's unit), a design file's resolution
+    /// where no flag is given, then the core's checks.
+    pub fn options(&self, ctx: &Context) -> Result<WorkspaceOptions, CliError> {
+        let o = self
+            .given()
+            .options(DEFAULTS, &ctx.resolution, ctx.max_work)?;
+        o.validate().map_err(|e| self.error(&e, &o))
     }
 
     /// The workspace of `ctx`'s design and limits, slice by slice (Ctrl-C stops it between
@@ -137,9 +209,9 @@ impl ResolutionArgs {
             Job::Workspace => o.check_budget(),
             Job::Surface => o.check_surface_budget(),
         }
-        .map_err(|e| self.error(&e))?;
+        .map_err(|e| self.error(&e, &o))?;
         let mut b =
-            WorkspaceBuilder::new(&ctx.design, &ctx.limits, &o).map_err(|e| self.error(&e))?;
+            WorkspaceBuilder::new(&ctx.design, &ctx.limits, &o).map_err(|e| self.error(&e, &o))?;
         crate::interrupt::install();
         while b.next_slice().is_some() {
             crate::interrupt::check()?;
@@ -147,13 +219,11 @@ impl ResolutionArgs {
         Ok(b.finish())
     }
 
-    fn error(&self, e: &VertebraError) -> CliError {
+    fn error(&self, e: &VertebraError, o: &WorkspaceOptions) -> CliError {
         let flag = resolution_flag(e.field()).unwrap_or(e.field());
         match e {
             // Cross-field: the core names the field given; the message, in degrees.
-            VertebraError::Inconsistent { .. } => {
-                star_scan_error(flag, self.star_scan_step_deg, self.tolerance_deg)
-            }
+            VertebraError::Inconsistent { .. } => self.given().star_scan_error(flag, o),
             _ => CliError::from_core(flag, e),
         }
     }
