@@ -2,8 +2,9 @@
 // localStorage, across a reload; they are rows of the Compare table (after the presets and the
 // custom design) and outlines of the overlay, measured as loading them and comparing them as
 // the custom design is; deleted, renamed; hostile stored content is ignored with one message
-// and no console error; a design exported by the page is read by the native CLI, whose
-// `vertebra compare` gives the page's row to 1e-9 relative, and imported back.
+// and no console error; a design exported by the page (with its limits and the table's
+// resolution) is read by the native CLI, whose `vertebra compare` gives the page's row to 1e-9
+// relative without a limit flag, and imported back with its limits.
 import assert from "node:assert/strict";
 import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -11,7 +12,9 @@ import { join } from "node:path";
 import { after, before, test } from "node:test";
 import {
   cliArgs,
+  FORMAT,
   MAX_STORE_CHARS,
+  PAGE_RESOLUTION,
   STORAGE_KEY,
   storeText,
 } from "../../web/src/explore/saved-store.js";
@@ -228,62 +231,109 @@ test("hostile stored content: ignored with one message, the page works, no conso
   await context.close();
 });
 
-test("export → native CLI gives the page's row to 1e-9; import brings it back; a bad file is refused", async () => {
-  const [entry] = twoSaved();
-  // The page's limits are the saved ones (default), so an import (current limits) matches.
-  const { page, problems, context } = await openSeeded(storeText([entry]));
+test("export → native CLI (no limit flag) gives the page's row to 1e-9; import brings it back with its limits; a bad file is refused", async () => {
+  const [entry, proto] = twoSaved();
+  // The page's limits are the default ones, the second saved design's the prototype's.
+  const { page, problems, context } = await openSeeded(storeText([entry, proto]));
   await compared(page);
-  const [download] = await Promise.all([
-    page.waitForEvent("download"),
-    page.click(`#saved-list li[data-saved='${entry.name}'] button[data-action='export']`),
-  ]);
-  assert.equal(download.suggestedFilename(), "long-crank-0.85.json");
   const dir = mkdtempSync(join(tmpdir(), "vertebra-saved-e2e-"));
   after(() => rmSync(dir, { recursive: true, force: true }));
-  const file = join(dir, download.suggestedFilename());
-  await download.saveAs(file);
-  // Exactly the design (the CLI's strict reader refuses anything else).
-  assert.deepEqual(JSON.parse(readFileSync(file, "utf8")), entry.design);
-  const command = await page.textContent("#saved-status code");
-  assert.match(command, /^vertebra compare --no-presets --design-file=long-crank-0\.85\.json /);
-  const out = cliJson(cliArgs(file, entry.limits));
-  const page0 = (await rows(page)).find((r) => r.name === entry.name).metrics;
-  const cli = out.rows[0];
-  close(cli.volume_deg3, page0.volumeDeg3, "volume");
-  close(cli.so3_fraction, page0.so3Fraction, "so3");
-  close(cli.mean_dexterity, page0.meanDexterity, "mean 1/κ");
-  close(cli.min_dexterity, page0.minDexterity, "min 1/κ");
-  close(cli.min_abs_det_a, page0.minAbsDetA, "min |det A|");
-  close(cli.envelope.margin, page0.envelope.margin, "envelope");
-  for (const [k, x] of cli.torsion_range.entries()) close(x, page0.torsionRange[k], "torsion");
-  for (const [k, x] of cli.joint_ranges.flat().entries())
-    close(x, page0.jointRanges.flat()[k], "joints");
-  cli.bound_by.forEach((b, k) => {
-    assert.equal(b.constraint, page0.boundBy[k].constraint);
-    close(b.share, page0.boundBy[k].share, "bound_by");
-  });
-  assert.equal(cli.slices, page0.slices);
+  const exported = async (e) => {
+    const [download] = await Promise.all([
+      page.waitForEvent("download"),
+      page.click(`#saved-list li[data-saved='${e.name}'] button[data-action='export']`),
+    ]);
+    const file = join(dir, download.suggestedFilename());
+    await download.saveAs(file);
+    return { file, name: download.suggestedFilename() };
+  };
+  for (const e of [entry, proto]) {
+    const { file, name } = await exported(e);
+    // The design with its name, its own limits and the table's resolution.
+    assert.deepEqual(JSON.parse(readFileSync(file, "utf8")), {
+      format: FORMAT,
+      name: e.name,
+      design: e.design,
+      limits: e.limits,
+      workspace: PAGE_RESOLUTION,
+    });
+    const command = await page.textContent("#saved-status code");
+    assert.equal(command, `vertebra compare --no-presets --design-file=${name} --max-work=1e9`);
+    const out = cliJson(cliArgs(file));
+    const page0 = (await rows(page)).find((r) => r.name === e.name).metrics;
+    const cli = out.rows[0];
+    assert.equal(cli.name, e.name);
+    assert.deepEqual(cli.limits, e.limits);
+    close(cli.volume_deg3, page0.volumeDeg3, "volume");
+    close(cli.so3_fraction, page0.so3Fraction, "so3");
+    close(cli.mean_dexterity, page0.meanDexterity, "mean 1/κ");
+    close(cli.min_dexterity, page0.minDexterity, "min 1/κ");
+    close(cli.min_abs_det_a, page0.minAbsDetA, "min |det A|");
+    close(cli.envelope.margin, page0.envelope.margin, "envelope");
+    for (const [k, x] of cli.torsion_range.entries()) close(x, page0.torsionRange[k], "torsion");
+    for (const [k, x] of cli.joint_ranges.flat().entries())
+      close(x, page0.jointRanges.flat()[k], "joints");
+    cli.bound_by.forEach((b, k) => {
+      assert.equal(b.constraint, page0.boundBy[k].constraint);
+      close(b.share, page0.boundBy[k].share, "bound_by");
+    });
+    assert.equal(cli.slices, page0.slices);
+  }
+  const { file } = await exported(proto);
 
+  // Imported back: under its file's name (a free one) and its own limits, not the page's.
   await recompared(page, () => page.setInputFiles("#saved-import", file));
-  assert.match(await page.textContent("#saved-status"), /Imported “long-crank-0\.85”/);
-  const table = await rows(page);
+  assert.match(
+    await page.textContent("#saved-status"),
+    /Imported “ortho, rod 1\.1 2” \(with its own limits\)/,
+  );
+  let table = await rows(page);
   assert.deepEqual(
     table.map((r) => r.name),
-    [...PRESETS, entry.name, "long-crank-0.85"],
+    [...PRESETS, entry.name, proto.name, "ortho, rod 1.1 2"],
   );
-  assert.deepEqual(table[4].metrics, table[3].metrics);
+  assert.deepEqual(table[5].metrics, table[4].metrics);
+  const stored = await page.evaluate((k) => JSON.parse(localStorage.getItem(k)), STORAGE_KEY);
+  assert.deepEqual(stored.designs[2].limits, proto.limits);
+  // A bare design (the older export) takes the current limits and its file's name.
+  await recompared(page, () =>
+    page.setInputFiles("#saved-import", {
+      name: "bare crank.json",
+      mimeType: "application/json",
+      buffer: Buffer.from(JSON.stringify(entry.design)),
+    }),
+  );
+  assert.match(
+    await page.textContent("#saved-status"),
+    /Imported “bare crank” \(with the current limits\)/,
+  );
+  table = await rows(page);
+  assert.deepEqual(table.at(-1).metrics, table[3].metrics);
 
-  // A file that is not a design: refused naming the field, nothing added.
-  await page.setInputFiles("#saved-import", {
-    name: "bad.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify({ ...entry.design, limits: {} })),
-  });
-  await page.waitForFunction(() =>
-    /Not done/.test(document.getElementById("saved-status").textContent),
+  // Files that are not design files: refused naming the field, nothing added.
+  const refused = async (doc, why) => {
+    await page.setInputFiles("#saved-import", {
+      name: "bad.json",
+      mimeType: "application/json",
+      buffer: Buffer.from(JSON.stringify(doc)),
+    });
+    await page.waitForFunction(() =>
+      /Not done/.test(document.getElementById("saved-status").textContent),
+    );
+    assert.match(await page.textContent("#saved-status"), why);
+    assert.equal((await savedNames(page)).length, 4);
+    await page.evaluate(() => {
+      document.getElementById("saved-status").textContent = "";
+    });
+  };
+  const wrapped = JSON.parse(readFileSync(file, "utf8"));
+  await refused({ ...entry.design, limits: {} }, /design file format: missing/);
+  await refused({ ...wrapped, format: "vertebra-design/9" }, /unsupported version/);
+  await refused({ ...wrapped, colour: "red" }, /design file colour: unknown key/);
+  await refused(
+    { ...wrapped, limits: { ...wrapped.limits, coneLimit: -1 } },
+    /design file limits\.coneLimit/,
   );
-  assert.match(await page.textContent("#saved-status"), /design file .*limits/);
-  assert.equal((await savedNames(page)).length, 2);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -1,8 +1,9 @@
 // Saved designs as data (web/src/explore/saved-store.js, issue 14 item 2): the stored text is
 // outside input (bounded, each entry through the core's validation, the bad ones dropped with
-// one message line), and a design file the page writes is one the native CLI reads, measured
-// by `vertebra compare` with the page's flags to the same numbers as the page's row (1e-9
-// relative, as tests/node/explore-cli.test.mjs).
+// one message line), and a design file the page writes (the design with its limits and the
+// table's resolution) is one the native CLI reads, measured by `vertebra compare` without a
+// limit or resolution flag to the same numbers as the page's row (1e-9 relative, as
+// tests/node/explore-cli.test.mjs); a bare design file is read too.
 import assert from "node:assert/strict";
 import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -12,9 +13,12 @@ import {
   cleanName,
   cliArgs,
   designFileText,
+  FORMAT,
   fileName,
+  isPageResolution,
   MAX_SAVED,
   MAX_STORE_CHARS,
+  PAGE_RESOLUTION,
   parseDesignFile,
   parseStore,
   storeText,
@@ -116,28 +120,94 @@ test("at most MAX_SAVED entries are kept; names are cleaned and bounded", () => 
   assert.equal(fileName("///"), "design.json");
 });
 
-test("a design file reads back to the same design; bad ones are refused naming the field", () => {
-  const d = longer();
-  assert.deepEqual(parseDesignFile(designFileText(d), check), d);
+test("a design file reads back to the same design and limits; bad ones are refused naming the field", () => {
+  const e = entry("long crank", longer(), v.paperPrototypeLimits());
+  const text = designFileText(e);
+  const doc = JSON.parse(text);
+  assert.equal(doc.format, FORMAT);
+  assert.deepEqual(Object.keys(doc), ["format", "name", "design", "limits", "workspace"]);
+  assert.deepEqual(parseDesignFile(text, check), {
+    name: "long crank",
+    design: e.design,
+    limits: e.limits,
+    workspace: PAGE_RESOLUTION,
+  });
+  assert.ok(isPageResolution(doc.workspace));
+  assert.ok(!isPageResolution({ rays: 90 }));
+  // The bare design (what the page wrote before, and what `vertebra sweep` prints).
+  assert.deepEqual(parseDesignFile(JSON.stringify(e.design), check), {
+    name: null,
+    design: e.design,
+    limits: null,
+    workspace: null,
+  });
+  const bad = (edit, why) => {
+    const d = structuredClone(doc);
+    edit(d);
+    assert.throws(() => parseDesignFile(JSON.stringify(d), check), why);
+  };
   assert.throws(() => parseDesignFile("{", check), /design file: not valid JSON/);
   assert.throws(() => parseDesignFile("[1]", check), /must be a JSON object/);
   assert.throws(
-    () => parseDesignFile(JSON.stringify({ ...d, limits: {} }), check),
-    /design file .*limits/,
+    () => parseDesignFile(JSON.stringify({ ...e.design, limits: {} }), check),
+    /design file format: missing/,
   );
+  bad((d) => {
+    d.format = "vertebra-design/2";
+    d.future = 1;
+  }, /design file format: unsupported version “vertebra-design\/2”/);
+  bad((d) => {
+    d.format = 1;
+  }, /design file format: must be the text/);
+  bad((d) => {
+    d["evil\n\u001b[2J"] = 1;
+  }, /^Error: design file evil\\n\\u\{1b\}\[2J: unknown key$/);
+  bad((d) => {
+    d.limits.coneLimit = 7;
+  }, /design file limits\.coneLimit/);
+  bad((d) => {
+    d.limits.cone = 1;
+  }, /design file limits\.cone/);
+  bad((d) => {
+    d.design.legs[1].crankLength = -1;
+  }, /design file design\.legs\[1\]\.crankLength/);
+  bad((d) => {
+    d.workspace.maxWork = 1e12;
+  }, /design file workspace\.maxWork: unknown key/);
+  bad((d) => {
+    d.workspace.rays = 2.5;
+  }, /design file workspace\.rays: must be a finite number/);
+  bad((d) => {
+    d.name = 5;
+  }, /design file name: must be text/);
 });
 
-test("the page's design file and flags give `vertebra compare` the page's numbers", () => {
+test("the table's resolution in the file is the one the table measures at, to the bit", () => {
+  const d = longer();
+  const l = v.defaultLimits();
+  const table = v.designMetrics(d, l, COMPARE_OPTIONS);
+  const file = v.designMetrics(d, l, { workspace: PAGE_RESOLUTION, maxWork: 1e9 });
+  assert.deepEqual(file, table);
+});
+
+test("the page's design file gives `vertebra compare` the page's numbers, without a limit flag", () => {
   const dir = mkdtempSync(join(tmpdir(), "vertebra-saved-"));
   try {
     for (const limits of [v.defaultLimits(), v.paperPrototypeLimits()]) {
       const design = longer();
       const file = join(dir, fileName("long crank"));
-      writeFileSync(file, designFileText(design));
-      const out = cliJson(cliArgs(file, limits));
+      writeFileSync(file, designFileText(entry("long crank", design, limits)));
+      const args = cliArgs(file);
+      assert.ok(
+        !args.some((a) => /limit|clearance|margin|rotation|rays|step/.test(a)),
+        args.join(" "),
+      );
+      const out = cliJson(args);
       assert.equal(out.rows.length, 1);
       const page = v.designMetrics(design, limits, COMPARE_OPTIONS);
       const cli = out.rows[0];
+      assert.equal(cli.name, "long crank");
+      assert.deepEqual(cli.limits, limits);
       const close = (a, b, what) =>
         assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `${what}: ${a} ≠ ${b}`);
       close(cli.volume_deg3, page.volumeDeg3, "volume");
@@ -145,6 +215,7 @@ test("the page's design file and flags give `vertebra compare` the page's number
       close(cli.mean_dexterity, page.meanDexterity, "mean 1/κ");
       close(cli.min_dexterity, page.minDexterity, "min 1/κ");
       close(cli.min_abs_det_a, page.minAbsDetA, "min |det A|");
+      close(cli.envelope.margin, page.envelope.margin, "envelope");
       for (const [k, x] of cli.torsion_range.entries()) close(x, page.torsionRange[k], "torsion");
       for (const [k, x] of cli.joint_ranges.flat().entries())
         close(x, page.jointRanges.flat()[k], "joints");

@@ -2,7 +2,8 @@
 // Saved designs as data (issue 14 item 2), without the page: the stored text parsed like any
 // outside input (bounded, every entry validated by the core's design and limits validation,
 // the bad ones dropped with one message), its serialisation, and a design file (the JSON that
-// `vertebra compare --design-file` reads) written and read. The validators are passed in, so
+// `vertebra compare --design-file` reads: the design with its limits and resolution,
+// docs/design-file.md) written and read. The validators are passed in, so
 // the node tests run this module against the nodejs package (tests/node/saved-store.test.mjs).
 
 /** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
@@ -136,17 +137,55 @@ export function storeText(entries) {
   return text;
 }
 
+/** The `format` of a design file that carries its limits (docs/design-file.md). */
+export const FORMAT = "vertebra-design/1";
+const RAD = Math.PI / 180;
 /**
- * A design file: the design alone as `vertebra --design-file` reads it (the JSON form of
- * DesignSpec, docs in README "Design files"; the CLI refuses unknown keys, so the limits are
- * not in it: they are the flags of `cliCommand`).
- * @param {DesignSpec} design
+ * The Compare table's resolution as a design file writes it (radians, the core's
+ * `WorkspaceOptions` fields but its budget): the core's workspace defaults, which the table
+ * uses (explore/api.js COMPARE_OPTIONS: 360 rays, 1° slices, 0.01°, the star-shape scan at
+ * 2° up to 10° beyond the boundary, torsion up to 180°).
  */
-export const designFileText = (design) => `${JSON.stringify(design, null, 2)}\n`;
+export const PAGE_RESOLUTION = Object.freeze({
+  torsionStep: 1 * RAD,
+  rays: 360,
+  tolerance: 0.01 * RAD,
+  starScanStep: 2 * RAD,
+  starScanExtent: 10 * RAD,
+  maxTorsion: Math.PI,
+});
+const WRAPPER_KEYS = ["format", "name", "design", "limits", "workspace"];
+const RESOLUTION_KEYS = Object.keys(PAGE_RESOLUTION);
 
 /**
- * The design in a design file's text, validated by the core (an Error naming the field).
+ * A saved design's design file: the design with its name, its own limits and the table's
+ * resolution, as `vertebra compare --design-file` reads it (so the command needs no limit
+ * or resolution flag: cliArgs).
+ * @param {Saved} entry
+ */
+export const designFileText = (entry) =>
+  `${JSON.stringify(
+    {
+      format: FORMAT,
+      name: entry.name,
+      design: entry.design,
+      limits: entry.limits,
+      workspace: PAGE_RESOLUTION,
+    },
+    null,
+    2,
+  )}\n`;
+
+/** `key` of an object as one escaped, short line. @param {string} key */
+const keyName = (key) => oneLine(key.slice(0, 40));
+
+/**
+ * A design file's text read as the CLI reads it (outside input: bounded, strict): either the
+ * bare design (DesignSpec) or the FORMAT wrapper, whose version is checked first and whose
+ * unknown keys are refused. The design and limits come back as the core validates them;
+ * `name`, `limits` and `workspace` are null when the file has none. An Error naming the field.
  * @param {unknown} text @param {Validators} check
+ * @returns {{ name: string | null, design: DesignSpec, limits: Limits | null, workspace: Record<string, number> | null }}
  */
 export function parseDesignFile(text, check) {
   if (typeof text !== "string") throw new Error("design file: not text");
@@ -158,13 +197,65 @@ export function parseDesignFile(text, check) {
     throw new Error(`design file: not valid JSON (${why(e)})`);
   }
   if (!doc || typeof doc !== "object" || Array.isArray(doc))
-    throw new Error("design file: must be a JSON object {legs, home}");
-  try {
-    return check.design(doc);
-  } catch (e) {
-    throw new Error(`design file ${why(e)}`);
+    throw new Error("design file: must be a JSON object (a design, or {format, design, …})");
+  // The core's messages name `design.<field>` or `limits.<field>`: the wrapper's own paths.
+  const inside = (f, bare = false) => {
+    try {
+      return f();
+    } catch (e) {
+      const m = why(e);
+      throw new Error(`design file ${bare ? m.replace(/^design\./, "") : m}`);
+    }
+  };
+  if (!("format" in doc)) {
+    if (WRAPPER_KEYS.some((k) => k in doc))
+      throw new Error(
+        `design file format: missing: a file with "design" starts with "format": "${FORMAT}"`,
+      );
+    return {
+      name: null,
+      design: inside(() => check.design(doc), true),
+      limits: null,
+      workspace: null,
+    };
   }
+  if (doc.format !== FORMAT)
+    throw new Error(
+      typeof doc.format === "string"
+        ? `design file format: unsupported version “${keyName(doc.format)}”, this page reads “${FORMAT}” (or a bare design)`
+        : `design file format: must be the text “${FORMAT}”`,
+    );
+  const extra = Object.keys(doc).filter((k) => !WRAPPER_KEYS.includes(k));
+  if (extra.length) throw new Error(`design file ${keyName(extra[0])}: unknown key`);
+  if (doc.name !== undefined && typeof doc.name !== "string")
+    throw new Error("design file name: must be text");
+  if (!doc.design || typeof doc.design !== "object") throw new Error("design file design: missing");
+  const design = inside(() => check.design(doc.design));
+  let limits = null;
+  if (doc.limits !== undefined) {
+    if (!doc.limits || typeof doc.limits !== "object" || Array.isArray(doc.limits))
+      throw new Error("design file limits: must be an object");
+    limits = inside(() => check.limits(doc.limits));
+  }
+  let workspace = null;
+  if (doc.workspace !== undefined) {
+    const w = doc.workspace;
+    if (!w || typeof w !== "object" || Array.isArray(w))
+      throw new Error("design file workspace: must be an object");
+    for (const [k, v] of Object.entries(w)) {
+      if (!RESOLUTION_KEYS.includes(k))
+        throw new Error(`design file workspace.${keyName(k)}: unknown key`);
+      if (typeof v !== "number" || !Number.isFinite(v) || (k === "rays" && !Number.isInteger(v)))
+        throw new Error(`design file workspace.${k}: must be a finite number`);
+    }
+    workspace = w;
+  }
+  return { name: doc.name ?? null, design, limits, workspace };
 }
+
+/** True when a file's resolution is the table's (what the page measures at). @param {Record<string, number> | null} w */
+export const isPageResolution = (w) =>
+  !w || RESOLUTION_KEYS.every((k) => !(k in w) || w[k] === PAGE_RESOLUTION[k]);
 
 /** A file name for a saved design's design file: its name, letters, digits, `.`, `-`, `_` kept. @param {string} name */
 export const fileName = (name) =>
@@ -173,34 +264,19 @@ export const fileName = (name) =>
 /** A file name's design name (the extension dropped). @param {string} file */
 export const nameOfFile = (file) => file.replace(/\.json$/i, "").slice(0, MAX_NAME);
 
-const deg = (rad) => String((rad * 180) / Math.PI);
-
 /**
- * The `vertebra compare` command that measures a design file as the Compare table does: the
- * saved limits as flags, the table's resolution (the core's workspace defaults: 360 rays, 1°
- * slices, the star-shape scan at 2°; explore/api.js COMPARE_OPTIONS).
- * @param {string} file @param {Limits} limits @returns {string[]}
+ * The `vertebra compare` command that measures a saved design's design file as the Compare
+ * table does: the file carries the limits and the resolution, so only the budget the table
+ * gives itself (explore/api.js COMPARE_OPTIONS) is a flag.
+ * @param {string} file @returns {string[]}
  */
-export function cliArgs(file, limits) {
-  // `--flag=value`: a negative value is never taken for a flag.
-  return [
-    "compare",
-    "--no-presets",
-    `--design-file=${file}`,
-    `--cone-limit-deg=${deg(limits.coneLimit)}`,
-    `--base-clearance=${limits.baseClearance}`,
-    `--rod-clearance=${limits.rodClearance}`,
-    `--singularity-margin=${limits.singularityMargin}`,
-    `--knee-cone-rotation-deg=${deg(limits.kneeConeRotation ?? 0)}`,
-    "--rays=360",
-    "--torsion-step-deg=1",
-    "--star-scan-step-deg=2",
-    "--max-work=1e9",
-  ];
+export function cliArgs(file) {
+  // `--flag=value`: a file name starting with `-` is never taken for a flag.
+  return ["compare", "--no-presets", `--design-file=${file}`, "--max-work=1e9"];
 }
 
-/** cliArgs as one shell line (the file name quoted). @param {string} file @param {Limits} limits */
-export const cliCommand = (file, limits) =>
-  ["vertebra", ...cliArgs(file, limits)]
+/** cliArgs as one shell line (the file name quoted). @param {string} file */
+export const cliCommand = (file) =>
+  ["vertebra", ...cliArgs(file)]
     .map((a) => (/^[\w.=+-]+$/.test(a) ? a : `'${a.replaceAll("'", "'\\''")}'`))
     .join(" ");

@@ -1,8 +1,9 @@
 // @ts-check
 // Saved designs in the page (issue 14 item 2): the current design and limits kept under a name
 // in this browser's localStorage (bounded: saved-store.js), listed in the Compare tab, loaded,
-// renamed, deleted, exported as the design file `vertebra compare --design-file` reads (with
-// the command that measures it as the table does) and imported from one. The stored text is
+// renamed, deleted, exported as the design file `vertebra compare --design-file` reads (the
+// design with its limits and resolution, and the command that measures it as the table does)
+// and imported from one (that form, or a bare design). The stored text is
 // outside input: read through the core's validation, what is not valid ignored with one
 // message, the page never broken by it.
 
@@ -13,6 +14,7 @@ import {
   cliCommand,
   designFileText,
   fileName,
+  isPageResolution,
   MAX_FILE_BYTES,
   MAX_SAVED,
   nameOfFile,
@@ -138,9 +140,10 @@ export class SavedPanel {
         <ul id="saved-list" class="saved-list"></ul>
         <p class="explain">The current design and limits, kept in this browser (at most
           ${MAX_SAVED}); each is a row of the table above, measured under its own limits. Export
-          writes the design file that <code>vertebra compare --design-file</code> reads (the
-          limits are the command's flags, shown after an export); an imported file takes the
-          current limits.</p>
+          writes the design file that <code>vertebra compare --design-file</code> reads: the
+          design with its name, its limits and the table's resolution (the command is shown
+          after an export). Import reads such a file, or a bare design, which takes the current
+          limits.</p>
       </section>`,
     );
     const $ = (id) => /** @type {HTMLInputElement} */ (root.querySelector(`#${id}`));
@@ -216,13 +219,28 @@ export class SavedPanel {
       this.say(`Not done: design file: cannot be read (${oneLine(e?.name ?? e)})`);
       return;
     }
+    let file = null;
     const kept = this.attempt(() => {
-      const design = parseDesignFile(text, this.store.check);
-      const name = this.store.freeName(cleanName(nameOfFile(f.name) || "imported"));
-      return this.store.save(name, design, this.app.kin.limits);
+      file = parseDesignFile(text, this.store.check);
+      // The file's name when it makes a good one, else the file name's.
+      let stem;
+      try {
+        stem = cleanName(file.name);
+      } catch {
+        stem = cleanName(nameOfFile(f.name) || "imported");
+      }
+      return this.store.save(
+        this.store.freeName(stem),
+        file.design,
+        file.limits ?? this.app.kin.limits,
+      );
     });
-    if (kept !== null) {
-      this.say(`Imported “${kept}” (with the current limits).`);
+    if (kept !== null && file) {
+      const limits = file.limits ? "with its own limits" : "with the current limits";
+      const resolution = isPageResolution(file.workspace)
+        ? ""
+        : "; its resolution is not the table's, which measures it at 360 rays and 1° slices";
+      this.say(`Imported “${kept}” (${limits}${resolution}).`);
       this.render();
     }
   }
@@ -243,8 +261,11 @@ export class SavedPanel {
     const e = this.store.find(name);
     if (!e) return;
     const file = fileName(name);
-    download(file, designFileText(e.design), "application/json");
-    this.say(`Exported ${file}; measure it as the table does with`, cliCommand(file, e.limits));
+    download(file, designFileText(e), "application/json");
+    this.say(
+      `Exported ${file} (the design, its limits and the table's resolution); measure it as the table does with`,
+      cliCommand(file),
+    );
   }
 
   render() {
