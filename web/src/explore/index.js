@@ -15,7 +15,13 @@ export async function setupExplore(app) {
   const root = document.getElementById("compare-root");
   const catalog = await api.load();
   const compare = new ComparePanel(app, root, new Pool(2));
-  const sweep = new SweepPanel(app, root, new Pool(2), catalog);
+  const sweep = new SweepPanel(app, root, new Pool(2), catalog, compare.store);
+  // The saved designs are bases of the sweep too: its choice follows them.
+  const onSaved = compare.store.onChange;
+  compare.store.onChange = () => {
+    onSaved();
+    sweep.refreshBases();
+  };
   new OptimizePanel(app, root, new Pool(1), catalog);
   // Opening the tab compares the designs (again when the limits, the custom design or the
   // saved designs changed).

@@ -1,8 +1,10 @@
 // @ts-check
-// The sweep (issue 14 item 3): one design or limit parameter across a range, every step's
-// design measured in one of two workers; the chosen metric as a curve, the current design
-// marked, steps whose design cannot be built shown as gaps with their reason; a click on a
-// point loads that step's design and limits.
+// The sweep (issue 14 item 3): one design or limit parameter across a range around a base
+// design (the current design, a preset under the current limits, or a saved design under its
+// own limits), every step's design measured in one of two workers; the chosen metric as a
+// curve, the base design's value marked (and its step, when the range holds it), steps whose
+// design cannot be built shown as gaps with their reason; a click on a point loads that
+// step's design and limits.
 
 import * as api from "./api.js";
 import { num, svgEl, ticks } from "./chart.js";
@@ -23,17 +25,43 @@ function defaultRange(param, v) {
 
 const round = (v) => Number(v.toPrecision(4));
 
+/** The base-design choice's value of the current design. */
+const CURRENT = "current";
+
+/** The step of `values` at the base value (within 1e-9 relative), or -1. @param {number[]} values @param {number} base */
+export function baseStep(values, base) {
+  const tol = 1e-9 * Math.max(1, Math.abs(base));
+  let best = -1;
+  values.forEach((v, k) => {
+    if (
+      Math.abs(v - base) <= tol &&
+      (best < 0 || Math.abs(v - base) < Math.abs(values[best] - base))
+    )
+      best = k;
+  });
+  return best;
+}
+
 export class SweepPanel {
-  constructor(app, root, pool, catalog) {
+  /**
+   * @param {any} app the page (kin, loadDesign)
+   * @param {any} root where the block is appended
+   * @param {any} pool
+   * @param {any} catalog
+   * @param {{ entries: import("./saved-store.js").Saved[] }} [saved] the saved designs
+   */
+  constructor(app, root, pool, catalog, saved = { entries: [] }) {
     this.app = app;
     this.pool = pool;
     this.params = catalog.params;
+    this.saved = saved;
     const options = (list) => list.map(([v, t]) => `<option value="${v}">${t}</option>`).join("");
     root.insertAdjacentHTML(
       "beforeend",
       `<section class="explore-block" aria-labelledby="sweep-title">
         <h3 id="sweep-title">Sweep a parameter</h3>
         <div class="explore-row">
+          <label>around <select id="sweep-base"></select></label>
           <label>parameter <select id="sweep-param">${options(
             this.params.map((p) => [p.name, p.angle ? `${p.name} (°)` : p.name]),
           )}</select></label>
@@ -53,15 +81,20 @@ export class SweepPanel {
         <svg id="sweep-chart" class="sweep-chart" viewBox="0 0 640 ${H}" role="img"
           aria-label="The chosen metric against the swept parameter"></svg>
         <ul id="sweep-gaps" class="sweep-gaps"></ul>
-        <p class="explain">Each step is the current design and limits with one parameter
+        <p class="explain">Each step is the base design and its limits with one parameter
           changed (a, b, c move both pivots as Eq. 1 places them; leg1.… one leg), measured as
-          <code>vertebra sweep</code> does (90 rays, 2° slices). The dashed line is the current
-          value; a cross on the axis is a step whose design cannot be built, with its reason.
-          Click or press Enter on a point to load its design.</p>
+          <code>vertebra sweep</code> does (90 rays, 2° slices). The base is the current design,
+          a preset under the current limits (<code>--design NAME</code>), or a saved design
+          under its own limits (<code>--design-file</code> its exported file, with
+          <code>--rays 90 --torsion-step-deg 2 --star-scan-step-deg 0</code>: the file carries
+          the table's resolution). The dashed line is the base design's value, its step ringed
+          when the range holds it; a cross on the axis is a step whose design cannot be built,
+          with its reason. Click or press Enter on a point to load its design.</p>
       </section>`,
     );
     const $ = (id) => root.querySelector(`#${id}`);
     this.el = {
+      base: $("sweep-base"),
       param: $("sweep-param"),
       from: $("sweep-from"),
       to: $("sweep-to"),
@@ -76,6 +109,8 @@ export class SweepPanel {
     };
     this.el.param.value = "c";
     this.el.param.addEventListener("change", () => this.resetRange());
+    this.refreshBases();
+    this.el.base.addEventListener("change", () => this.resetRange());
     this.el.metric.value = "volume";
     this.el.metric.addEventListener("change", () => this.draw());
     this.el.run.addEventListener("click", () => this.run());
@@ -86,11 +121,50 @@ export class SweepPanel {
     return this.params.find((p) => p.name === this.el.param.value);
   }
 
-  /** The parameter's current value, in page units. */
-  baseValue() {
+  /** The choices of base design: the current one, each preset, each saved design (kept when still there). */
+  refreshBases() {
+    const select = this.el.base;
+    const was = select.value || CURRENT;
+    const option = (value, text) => {
+      const o = document.createElement("option");
+      o.value = value;
+      o.textContent = text;
+      return o;
+    };
+    const saved = this.saved.entries.map((e) => option(`saved:${e.name}`, `saved: ${e.name}`));
+    select.replaceChildren(
+      option(CURRENT, "the current design"),
+      ...this.app.kin.presetNames.map((n) => option(`preset:${n}`, `${n} (current limits)`)),
+      ...saved,
+    );
+    const still = [...select.options].some((o) => o.value === was);
+    select.value = still ? was : CURRENT;
+    if (!still && was !== CURRENT && this.el.from) this.resetRange();
+  }
+
+  /**
+   * The base design and limits chosen, with its name on the chart.
+   * @returns {{ design: any, limits: any, label: string }}
+   */
+  base() {
     const { kin } = this.app;
+    const v = this.el.base.value;
+    if (v.startsWith("preset:")) {
+      const name = v.slice("preset:".length);
+      return { design: api.presetDesign(name), limits: kin.limits, label: name };
+    }
+    if (v.startsWith("saved:")) {
+      const e = this.saved.entries.find((s) => `saved:${s.name}` === v);
+      if (e) return { design: e.design, limits: e.limits, label: e.name };
+    }
+    return { design: kin.design, limits: kin.limits, label: "current" };
+  }
+
+  /** The parameter's value in the base design, in page units. */
+  baseValue() {
+    const { design, limits } = this.base();
     const p = this.param();
-    const plan = api.sweepPlan(kin.design, kin.limits, { param: p.name, from: 0, to: 0, steps: 1 });
+    const plan = api.sweepPlan(design, limits, { param: p.name, from: 0, to: 0, steps: 1 });
     return api.paramToUi(p, plan.baseValue);
   }
 
@@ -108,7 +182,7 @@ export class SweepPanel {
   }
 
   run() {
-    const { kin } = this.app;
+    const base = this.base();
     const p = this.param();
     if (this.el.from.value === "") this.resetRange();
     const spec = {
@@ -120,12 +194,19 @@ export class SweepPanel {
     let plan;
     try {
       if (spec.steps > 101) throw new Error("steps: at most 101 on this page");
-      plan = api.sweepPlan(kin.design, kin.limits, spec);
+      plan = api.sweepPlan(base.design, base.limits, spec);
     } catch (error) {
       this.el.status.textContent = `Rejected: ${error.message ?? error}`;
       return;
     }
-    this.sweep = { param: p, plan, points: [], base: api.paramToUi(p, plan.baseValue) };
+    this.sweep = {
+      param: p,
+      plan,
+      points: [],
+      base: api.paramToUi(p, plan.baseValue),
+      baseStep: baseStep(plan.values, plan.baseValue),
+      label: base.label,
+    };
     const n = plan.values.length;
     const steps = plan.values.map((v, k) => [k, v]);
     const messages = [0, 1]
@@ -133,8 +214,8 @@ export class SweepPanel {
       .filter((s) => s.length)
       .map((s) => ({
         type: "sweep",
-        design: kin.design,
-        limits: kin.limits,
+        design: base.design,
+        limits: base.limits,
         param: p.name,
         steps: s,
         options: api.SWEEP_OPTIONS,
@@ -173,7 +254,7 @@ export class SweepPanel {
     svg.setAttribute("viewBox", `0 0 ${W} ${H}`);
     this.el.gaps.replaceChildren();
     if (!this.sweep) return;
-    const { param, plan, points, base } = this.sweep;
+    const { param, plan, points, base, label } = this.sweep;
     const metric = api.METRICS[this.el.metric.value];
     const xs = plan.values.map((v) => api.paramToUi(param, v));
     const ys = points.map((p) => (p?.metrics ? metric.value(p.metrics) : null));
@@ -215,7 +296,7 @@ export class SweepPanel {
     ).textContent = param.angle ? `${param.name} (°)` : param.name;
     svgEl("text", { x: PAD.left + 4, y: PAD.top + 12, "font-size": 13 }, svg).textContent =
       metric.label;
-    // The current design's value.
+    // The base design's value.
     svgEl(
       "path",
       {
@@ -226,11 +307,21 @@ export class SweepPanel {
       },
       svg,
     );
-    svgEl(
+    // Its name, cut to 28 characters, right of the line, or left of it when it has no room
+    // there, and never past the chart's edges (measured once drawn; 0 in a hidden tab).
+    const name = [...label].length > 28 ? `${[...label].slice(0, 27).join("")}…` : label;
+    const tag = svgEl(
       "text",
       { x: X(base) + 4, y: H - PAD.bottom - 6, "font-size": 12, fill: "#a04000" },
       svg,
-    ).textContent = "current";
+    );
+    tag.textContent = label === "current" ? "current" : `base: ${name}`;
+    const len = tag.getComputedTextLength();
+    if (X(base) + 4 + len > W - 2) {
+      const left = X(base) - 4 - len;
+      tag.setAttribute("x", String(left >= 2 ? left : Math.max(2, W - 2 - len)));
+    }
+    svgEl("title", {}, tag).textContent = label === "current" ? "the current design" : label;
     // The curve, broken at every gap or undefined value.
     let run = [];
     const flush = () => {
@@ -274,21 +365,24 @@ export class SweepPanel {
       const y = ys[k];
       if (y === null || !Number.isFinite(y)) return;
       drawn += 1;
+      const isBase = k === this.sweep.baseStep;
       const c = svgEl(
         "circle",
         {
           cx: X(x),
           cy: Y(y),
-          r: 6,
+          r: isBase ? 8 : 6,
           fill: "#0072b2",
           tabindex: 0,
           role: "button",
-          class: "sweep-point",
+          class: isBase ? "sweep-point sweep-base" : "sweep-point",
           "data-index": k,
-          "aria-label": `load the design at ${param.name} = ${num(x)} (${metric.label} ${num(y)})`,
+          "aria-label": `load the design at ${param.name} = ${num(x)} (${metric.label} ${num(y)})${isBase ? ", the base design" : ""}`,
         },
         svg,
       );
+      // The base step's numbers, for a reader (and the tests) to compare with its row.
+      if (isBase) c.dataset.metrics = JSON.stringify(p.metrics);
       svgEl("title", {}, c).textContent =
         `${param.name} = ${num(x)}: ${metric.label} ${num(y)} — click to load`;
       const load = () => this.load(k);
@@ -298,6 +392,7 @@ export class SweepPanel {
       });
     });
     svg.dataset.points = String(drawn);
+    svg.dataset.baseStep = String(this.sweep.baseStep);
     svg.dataset.gaps = String(gaps);
   }
 
