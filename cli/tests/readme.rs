@@ -65,6 +65,26 @@ fn readme_examples_print_what_the_readme_shows() {
     let mut spec = serde_json::to_value(Design::preset(Preset::ParallelActuators).spec()).unwrap();
     spec["legs"][0]["crankLength"] = (-1.0).into();
     std::fs::write(dir.join("crank.json"), spec.to_string()).unwrap();
+    // And two wrapped files: a later format version, and limits out of range.
+    let wrapped = |edit: &dyn Fn(&mut serde_json::Value)| {
+        let mut w = serde_json::json!({
+            "format": "vertebra-design/1",
+            "design": Design::preset(Preset::ParallelActuators).spec(),
+            "limits": vertebra::Limits::default(),
+        });
+        edit(&mut w);
+        w.to_string()
+    };
+    std::fs::write(
+        dir.join("future.json"),
+        wrapped(&|w| w["format"] = "vertebra-design/2".into()),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("cone.json"),
+        wrapped(&|w| w["limits"]["coneLimit"] = 7.into()),
+    )
+    .unwrap();
 
     let run = |args: &[String]| {
         let out = Command::new(env!("CARGO_BIN_EXE_vertebra"))
@@ -177,10 +197,14 @@ fn update_readme(run: &Runner) {
 }
 
 #[test]
-fn readme_design_file_is_the_parallel_actuators_preset() {
+fn readme_design_files_are_the_parallel_actuators_preset_bare_and_wrapped() {
     let text = readme();
     let json = blocks(&text, "json");
-    assert_eq!(json.len(), 1, "one JSON example");
+    assert_eq!(
+        json.len(),
+        2,
+        "two JSON examples: the bare form, the wrapped form"
+    );
     let spec: DesignSpec = serde_json::from_str(&json[0].join("\n")).expect("a DesignSpec");
     let design = Design::new(spec).expect("buildable");
     let preset = Design::preset(Preset::ParallelActuators);
@@ -191,4 +215,33 @@ fn readme_design_file_is_the_parallel_actuators_preset() {
         assert_eq!((a.axis, a.crank), (b.axis, b.crank));
     }
     assert_eq!(design.home(), preset.home());
+    // The wrapped one: the CLI reads it, under the paper-prototype limits, at 24 rays.
+    let path = common::temp_file("readme_wrapped.json", &json[1].join("\n"));
+    let c = common::json(&["compare", "--no-presets", "--design-file", &path]);
+    let row = &c["rows"][0];
+    assert_eq!(row["name"], "prototype, coarse");
+    assert_eq!(
+        row["limits"],
+        serde_json::to_value(vertebra::Limits::paper_prototype()).unwrap()
+    );
+    let bare = common::temp_file(
+        "readme_bare.json",
+        &serde_json::to_string(&preset.spec()).unwrap(),
+    );
+    let flags = common::json(&[
+        "compare",
+        "--no-presets",
+        "--limits",
+        "paper-prototype",
+        "--rays",
+        "24",
+        "--design-file",
+        &bare,
+    ]);
+    let strip = |r: &serde_json::Value| {
+        let mut r = r.clone();
+        r.as_object_mut().unwrap().remove("name");
+        r
+    };
+    assert_eq!(strip(row), strip(&flags["rows"][0]));
 }

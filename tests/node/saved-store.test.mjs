@@ -232,3 +232,43 @@ test("the page's design file gives `vertebra compare` the page's numbers, withou
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test("the sweep around a saved design is `vertebra sweep --design-file` its file at the sweep's resolution", () => {
+  const dir = mkdtempSync(join(tmpdir(), "vertebra-saved-sweep-"));
+  try {
+    const design = longer();
+    const limits = v.validateLimits({ ...v.defaultLimits(), coneLimit: (40 * Math.PI) / 180 });
+    const file = join(dir, "base.json");
+    writeFileSync(file, designFileText(entry("base", design, limits)));
+    const spec = { param: "crankLength", from: 0.8, to: 0.9, steps: 3 };
+    // web/src/explore/sweep.js: each step is sweepPoint of the base at api.SWEEP_OPTIONS ({}).
+    const plan = v.sweepPlan(design, limits, spec);
+    const out = cliJson([
+      "sweep",
+      `--design-file=${file}`,
+      "--param=crankLength",
+      "--from=0.8",
+      "--to=0.9",
+      "--steps=3",
+      "--rays=90",
+      "--torsion-step-deg=2",
+      "--star-scan-step-deg=0",
+    ]);
+    assert.equal(out.base_value, plan.baseValue);
+    for (const [k, value] of plan.values.entries()) {
+      const page = v.sweepPoint(design, limits, spec.param, value, {}).metrics;
+      const cli = out.points[k].metrics;
+      assert.deepEqual(out.points[k].limits, limits);
+      for (const [a, b] of [
+        [cli.volume_deg3, page.volumeDeg3],
+        [cli.mean_dexterity, page.meanDexterity],
+        [cli.min_abs_det_a, page.minAbsDetA],
+        [cli.torsion_span, page.torsionSpan],
+      ])
+        assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `step ${k}: ${a} ≠ ${b}`);
+      assert.equal(cli.slices, page.slices);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
