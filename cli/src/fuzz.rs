@@ -94,6 +94,37 @@ fn mutated_design() -> impl Strategy<Value = String> {
     })
 }
 
+/// A `vertebra-design/1` file with one of its parts (or a leaf of its limits or resolution)
+/// replaced by a hostile value, or an unknown key added.
+fn mutated_wrapper() -> impl Strategy<Value = (String, bool)> {
+    let base = serde_json::json!({
+        "format": "vertebra-design/1",
+        "name": "fuzz",
+        "design": vertebra::Design::default().spec(),
+        "limits": vertebra::Limits::default(),
+        "workspace": { "rays": 12, "torsionStep": 0.1 },
+    });
+    (0usize..12, json_value()).prop_map(move |(part, value)| {
+        let mut v = base.clone();
+        let unknown = part == 11;
+        match part {
+            0 => v["format"] = value,
+            1 => v["name"] = value,
+            2 => v["design"] = value,
+            3 => v["limits"] = value,
+            4 => v["workspace"] = value,
+            5 => v["limits"]["coneLimit"] = value,
+            6 => v["limits"]["kneeConeRotation"] = value,
+            7 => v["workspace"]["rays"] = value,
+            8 => v["workspace"]["starScanStep"] = value,
+            9 => v["workspace"]["tolerance"] = value,
+            10 => v["design"]["legs"][0]["crankLength"] = value,
+            _ => v["limits"]["extra"] = value,
+        }
+        (v.to_string(), unknown)
+    })
+}
+
 proptest! {
     #![proptest_config(Config { cases: cases(), failure_persistence: None, ..Config::default() })]
 
@@ -119,6 +150,23 @@ proptest! {
             Ok(_) => {
                 let strict = !text.ends_with('x') && !text.ends_with(" {}");
                 prop_assert!(strict && !text.contains("\"extra\""), "accepted: {}", text);
+            }
+        }
+    }
+
+    #[test]
+    fn fuzz_design_file_wrappers((text, unknown) in mutated_wrapper()) {
+        match parse_design(text.as_bytes(), "fuzz.json") {
+            Err(e) => clean(&e)?,
+            Ok(f) => {
+                // An unknown key is never accepted; what is accepted is valid.
+                prop_assert!(!unknown, "accepted: {}", text);
+                if let Some(l) = f.limits {
+                    prop_assert!(l.validate().is_ok());
+                }
+                if let Some(r) = f.workspace.rays {
+                    prop_assert!((3..=100_000).contains(&r));
+                }
             }
         }
     }
