@@ -57,7 +57,9 @@ for (const limitsName of ["default", "paper-prototype"]) {
       const free = v.designMetrics(v.presetDesign(row.name), limits, options);
       handle.free();
       assert.deepEqual(viaHandle, free, `${row.name}: the handle and the free function`);
-      const { name, ...numbers } = row;
+      // Each row says the limits it was measured under (here the command's, for every row).
+      const { name, limits: measuredUnder, ...numbers } = row;
+      assertSame(measuredUnder, limits, `${row.name}.limits`);
       assertSame(numbers, free, row.name);
     }
   });
