@@ -19,7 +19,7 @@ const FACTOR = [
 // Files of other helpers' areas this round, to be routed through the facade there (draw:
 // scene.js's field of view, workspace.js's azimuth; file: explore/saved-store.js's degrees in
 // a saved design's text); nothing else may join them.
-const NOT_YET = new Set(["scene.js", "workspace.js", join("explore", "saved-store.js")]);
+const NOT_YET = new Set(["scene.js", "workspace.js"]);
 
 /** Every .js file under `dir`, relative to web/src. */
 function files(dir) {

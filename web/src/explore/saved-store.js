@@ -6,6 +6,8 @@
 // docs/design-file.md) written and read. The validators are passed in, so
 // the node tests run this module against the nodejs package (tests/node/saved-store.test.mjs).
 
+import { DEG } from "../kinematics/units.js";
+
 /** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
 /** @typedef {{ name: string, design: DesignSpec, limits: Limits }} Saved */
@@ -139,7 +141,6 @@ export function storeText(entries) {
 
 /** The `format` of a design file that carries its limits (docs/design-file.md). */
 export const FORMAT = "vertebra-design/1";
-const RAD = Math.PI / 180;
 /**
  * The Compare table's resolution as a design file writes it (radians, the core's
  * `WorkspaceOptions` fields but its budget): the core's workspace defaults, which the table
@@ -147,11 +148,11 @@ const RAD = Math.PI / 180;
  * 2° up to 10° beyond the boundary, torsion up to 180°).
  */
 export const PAGE_RESOLUTION = Object.freeze({
-  torsionStep: 1 * RAD,
+  torsionStep: 1 * DEG,
   rays: 360,
-  tolerance: 0.01 * RAD,
-  starScanStep: 2 * RAD,
-  starScanExtent: 10 * RAD,
+  tolerance: 0.01 * DEG,
+  starScanStep: 2 * DEG,
+  starScanExtent: 10 * DEG,
   maxTorsion: Math.PI,
 });
 const WRAPPER_KEYS = ["format", "name", "design", "limits", "workspace"];
