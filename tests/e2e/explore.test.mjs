@@ -33,6 +33,8 @@ async function record(page) {
   await page.evaluate(() => {
     const r = { inputs: [], releases: [], meshes: [], long: [], sections: [] };
     window.__explore = r;
+    // Every 3D view drawn (render-loop.js pushes {view, at, ms, draft} here when it exists).
+    window.__vertebraDraws = [];
     addEventListener("mousemove", (e) => r.inputs.push(e.timeStamp), { capture: true });
     addEventListener("mouseup", (e) => r.releases.push(e.timeStamp), { capture: true });
     new PerformanceObserver((l) => {
@@ -73,6 +75,7 @@ async function drag(page, label, from, to, moves = 16) {
     r.long.length = 0;
     r.sections.length = 0;
     r.releases.length = 0;
+    window.__vertebraDraws.length = 0;
     performance.clearMarks("vertebra:space-render");
     performance.clearMarks("vertebra:space-set");
   });
@@ -110,7 +113,19 @@ async function drag(page, label, from, to, moves = 16) {
     const full = fullOf(marks);
     const fullSet = fullOf(sets);
     const end = performance.now();
-    const long = r.long.filter((e) => e.at >= inputs[0] && e.at <= end).map((e) => e.ms);
+    const longTasks = r.long.filter((e) => e.at >= inputs[0] && e.at <= end);
+    const long = longTasks.map((e) => e.ms);
+    // What each task over 50 ms drew: the 3D views (a star: into the reduced buffer), and
+    // whether it came before the button's release (while dragging) or after (at rest).
+    const release = r.releases.at(-1) ?? end;
+    const what = longTasks
+      .filter((e) => e.ms > 50)
+      .map((e) => {
+        const drawn = window.__vertebraDraws
+          .filter((d) => d.at >= e.at && d.at <= e.at + e.ms)
+          .map((d) => `${d.view.replace("-canvas", "")}${d.draft ? "*" : ""}`);
+        return `${e.ms.toFixed(0)} ms ${e.at < release ? "dragging" : "at rest"}: ${drawn.join("+") || "no view"}`;
+      });
     return {
       inputs: inputs.length,
       previews: marks.filter((m) => m.detail.quality === "preview").length,
@@ -134,6 +149,7 @@ async function drag(page, label, from, to, moves = 16) {
       gaps: inputs.slice(1).map((t, k) => t - inputs[k]),
       longest: Math.max(0, ...long),
       over50: long.filter((ms) => ms > 50).length,
+      what,
     };
   });
 }
@@ -217,7 +233,8 @@ test("dragging a limit or a design slider reshapes the 3D workspace live; the fi
       `#   rest → paper resolution on screen ${stat(runs.map((r) => r.restToFull))} [${ms(runs.map((r) => r.restToFull))}], ` +
       `handed over ${stat(runs.map((r) => r.restToFullSet))}; from the release ${stat(runs.map((r) => r.releaseToFull))}\n` +
       `#   longest main-thread task per drag ${stat(runs.map((r) => r.longest))} [${ms(runs.map((r) => r.longest))}], ` +
-      `tasks over 50 ms per drag [${runs.map((r) => r.over50).join(", ")}]\n` +
+      `tasks over 50 ms per drag [${runs.map((r) => r.over50).join(", ")}]` +
+      `${runs.some((r) => r.what.length) ? `: ${runs.flatMap((r) => r.what).join("; ")}` : ""}\n` +
       `#   gaps between the moves ${stat(runs.flatMap((r) => r.gaps))}\n` +
       `#   in the worker: preview ${stat(runs.flatMap((r) => r.workerPreview))}, ` +
       `paper resolution with its meshes ${stat(runs.map((r) => r.workerFull))}`,

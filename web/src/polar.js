@@ -91,10 +91,17 @@ export class PolarPlot {
    * that fits is drawn as it is. Nothing is measured while the plot is not rendered.
    */
   fitTitle() {
+    // Measuring the text forces a layout: only when the title or its size changed (not at
+    // every live redraw while a value is dragged).
+    const key = `${this.title.textContent}|${this.title.getAttribute("font-size")}`;
+    if (key === this.fittedTitle) return;
     const room = SIZE - 16;
     this.title.removeAttribute("textLength");
     this.title.removeAttribute("lengthAdjust");
-    if (this.title.getComputedTextLength() > room) {
+    const length = this.title.getComputedTextLength();
+    // A plot not rendered measures 0: measured again at its next draw.
+    this.fittedTitle = length > 0 ? key : undefined;
+    if (length > room) {
       this.title.setAttribute("textLength", String(room));
       this.title.setAttribute("lengthAdjust", "spacingAndGlyphs");
     }

@@ -1,13 +1,60 @@
 // @ts-check
 // When the page's 3D views draw (issue 14 item 1: a drag must not wait on the compositor). On a
-// software WebGL (SwiftShader) the cost of a frame is the compositor's copy of every canvas
-// drawn, proportional to its pixels; so a view draws at most once per frame, not at all while
-// its canvas is off screen or its pane hidden (it draws when it comes back), and into a drawing
-// buffer of a quarter of the pixels while a value is dragged (the CSS size is kept: the browser
-// scales it up), at full resolution again once the input rests.
+// software WebGL (SwiftShader, software compositing) the browser reads every canvas drawn in a
+// frame back on the main thread while it commits the frame, waiting there for the GPU process
+// to draw it: so the page draws at most one view per frame (the views take turns, frame()),
+// none while its canvas is off screen or its pane hidden (it draws when it comes back), and
+// into a drawing buffer of a quarter of the pixels while a value is dragged (the CSS size is
+// kept: the browser scales it up), at full resolution again once the input rests.
 
 /** The drawing buffer's scale (per side) while a value is dragged: a quarter of the pixels. */
 export const DRAFT_SCALE = 0.5;
+
+/** A WebGL renderer's name that says it runs on the CPU (SwiftShader, llvmpipe). */
+export const SOFTWARE_GL = /swiftshader|llvmpipe|software/i;
+
+/** The views waiting for a frame. */
+/** @type {Set<RenderLoop>} */
+const waiting = new Set();
+let frameAsked = false;
+/** A view draws on a software WebGL: one view per frame (on a GPU all draw in one frame). */
+let onePerFrame = false;
+
+/** Asks for the shared frame that draws `loop` (or another waiting view before it). */
+function schedule(loop) {
+  waiting.add(loop);
+  if (frameAsked) return;
+  frameAsked = true;
+  requestAnimationFrame(frame);
+}
+
+/**
+ * One animation frame: draws the waiting view drawn longest ago (the two views alternate while
+ * both change, as while a design is dragged), the others at the next frames. On a software
+ * WebGL the browser reads every canvas drawn in a frame back to the CPU on the main thread
+ * while it commits the frame (waiting for the GPU process to draw it), so two views in one frame
+ * were one task of over 50 ms; one view per frame halves it. On a GPU (no read-back) every
+ * waiting view draws in the frame.
+ */
+function frame() {
+  frameAsked = false;
+  if (!onePerFrame) {
+    const all = [...waiting];
+    waiting.clear();
+    for (const loop of all) loop.run();
+    return;
+  }
+  let next;
+  for (const loop of waiting) if (!next || loop.drawnAt < next.drawnAt) next = loop;
+  if (!next) return;
+  waiting.delete(next);
+  // A view that could not draw (hidden meanwhile) gives its frame to the next one.
+  if (!next.run()) return frame();
+  if (waiting.size) {
+    frameAsked = true;
+    requestAnimationFrame(frame);
+  }
+}
 
 export class RenderLoop {
   /**
@@ -18,11 +65,21 @@ export class RenderLoop {
    */
   constructor(renderer, canvas, draw, enabled = () => true) {
     this.renderer = renderer;
+    const gl = renderer.getContext();
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    if (
+      SOFTWARE_GL.test(String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)))
+    )
+      onePerFrame = true;
     this.draw = draw;
+    /** The canvas's id, for the e2e timings. */
+    this.name = canvas.id;
     this.enabled = enabled;
     /** The pixel ratio at rest (createViewport's). */
     this.fullRatio = renderer.getPixelRatio();
     this.pending = false;
+    /** When it last drew (performance.now()), to alternate the views. */
+    this.drawnAt = -Infinity;
     /** A frame was asked for while the canvas could not be seen. */
     this.missed = false;
     this.onScreen = true;
@@ -49,11 +106,32 @@ export class RenderLoop {
       return;
     }
     this.pending = true;
-    requestAnimationFrame(() => {
-      this.pending = false;
-      this.missed = false;
-      this.draw();
+    schedule(this);
+  }
+
+  /** Draws the frame asked for (called by the shared frame, at most one view per frame). */
+  run() {
+    this.pending = false;
+    this.missed = false;
+    // Hidden or scrolled away since it asked: drawn when it is back.
+    if (!this.onScreen || !this.enabled()) {
+      this.missed = true;
+      return false;
+    }
+    const at = performance.now();
+    this.draw();
+    this.drawnAt = at;
+    // The e2e timings (explore.test.mjs) collect the draws when they define the array.
+    /** @type {any} */ (globalThis).__vertebraDraws?.push({
+      view: this.name,
+      at,
+      ms: performance.now() - at,
+      draft: this.drafting,
+      calls: this.renderer.info.render.calls,
+      triangles: this.renderer.info.render.triangles,
+      px: this.renderer.domElement.width * this.renderer.domElement.height,
     });
+    return true;
   }
 
   /**

@@ -29,7 +29,7 @@ import {
   setBroken,
   shapeCone,
 } from "./parts.js";
-import { RenderLoop } from "./render-loop.js";
+import { RenderLoop, SOFTWARE_GL } from "./render-loop.js";
 import { poseToThree } from "./three-adapters.js";
 
 /** @typedef {import("vertebra-wasm").PoseGeometry} PoseGeometry */
@@ -69,7 +69,7 @@ export function softwareRenderer() {
   const ext = gl.getExtension("WEBGL_debug_renderer_info");
   const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   gl.getExtension("WEBGL_lose_context")?.loseContext();
-  return /swiftshader|llvmpipe|software/i.test(name);
+  return SOFTWARE_GL.test(name);
 }
 
 /**

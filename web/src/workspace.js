@@ -208,7 +208,11 @@ export class WorkspacePanel {
       surface,
       quality: shown.quality,
       id: shown.id,
-      ...meshSummary(shown.mesh),
+      // The box three.js computed for the surface (no second pass over the positions).
+      ...meshSummary(
+        shown.mesh,
+        this.view.surface.visible ? this.view.surface.geometry.boundingBox : null,
+      ),
     });
     // The mesh handed to three.js (drawn at the next frame), for the e2e timings.
     performance.mark("vertebra:space-set", {

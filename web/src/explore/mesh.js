@@ -17,9 +17,16 @@ export function bounds(positions) {
   return { min, max };
 }
 
-/** A mesh's size and box (degrees, 4 decimals), for the page's test hook `data-mesh`. */
-export function meshSummary(mesh) {
-  const { min, max } = bounds(mesh.positions);
+/**
+ * A mesh's size and box (degrees, 4 decimals), for the page's test hook `data-mesh`; `box`,
+ * when given, is the positions' box already computed (the 3D view's, three.js Box3-like).
+ * @param {{positions: ArrayLike<number>, indices: ArrayLike<number>}} mesh
+ * @param {{min: {x: number, y: number, z: number}, max: {x: number, y: number, z: number}} | null} [box]
+ */
+export function meshSummary(mesh, box = null) {
+  const { min, max } = box
+    ? { min: [box.min.x, box.min.y, box.min.z], max: [box.max.x, box.max.y, box.max.z] }
+    : bounds(mesh.positions);
   const r = (v) => Math.round(v * 1e4) / 1e4;
   return {
     vertices: mesh.positions.length / 3,
