@@ -20,6 +20,39 @@ const slider = (page, label) =>
     .locator(".lil-gui .lil-controller", { has: page.locator(".lil-name", { hasText: label }) })
     .locator(".lil-slider");
 
+/**
+ * Where each shown axis name of the 3D view lies, in CSS px inside its canvas's edges (negative:
+ * cut off), after the view has drawn its current surface.
+ */
+async function axisNames(frame) {
+  return frame.evaluate(async () => {
+    // The views take turns drawing (render-loop.js): a few frames for both to be current.
+    for (let k = 0; k < 4; k++) await new Promise((r) => requestAnimationFrame(r));
+    const c = document.getElementById("space-canvas").getBoundingClientRect();
+    return [...document.querySelectorAll(".axis-labels .axis-label.name")]
+      .filter((e) => e.isConnected && getComputedStyle(e).display !== "none")
+      .map((e) => {
+        const r = e.getBoundingClientRect();
+        const f = (v) => Math.round(v * 10) / 10;
+        return {
+          text: e.textContent,
+          left: f(r.left - c.left),
+          right: f(c.right - r.right),
+          top: f(r.top - c.top),
+          bottom: f(c.bottom - r.bottom),
+        };
+      });
+  });
+}
+
+/** Every shown axis name lies inside the canvas (none cut at its edge), at least two shown. */
+function assertNamesInside(names, where) {
+  const msg = `${where}: ${JSON.stringify(names)}`;
+  assert.ok(names.length >= 2, msg);
+  for (const n of names)
+    assert.ok(Math.min(n.left, n.right, n.top, n.bottom) >= -0.5, `${n.text} cut off: ${msg}`);
+}
+
 test("the design panel while a slider is dragged at every size: 390×844 touch, 1366×768, 1920×1080, a 640×520 iframe", async () => {
   const sizes = {
     phone: { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true },
@@ -105,6 +138,20 @@ test("the design panel while a slider is dragged at every size: 390×844 touch, 
     assert.ok(rects.canvas.right <= rects.section.left + 1, msg);
     assert.ok(rects.slider.top >= rects.slot.bottom - 1, msg);
     await frame.waitForSelector("body[data-workspace='done']", { timeout: 60000 });
+    // The 3D view's axis names are inside its canvas: the workspace and the joint space in the
+    // design pane, and the workspace in its own tab.
+    assertNamesInside(await axisNames(frame), `${name}, design pane, workspace`);
+    await frame.click("[data-live-surface='joints']");
+    await frame.waitForFunction(
+      () => JSON.parse(document.getElementById("space-canvas").dataset.mesh).surface === "joints",
+    );
+    assertNamesInside(await axisNames(frame), `${name}, design pane, joint space`);
+    await page.screenshot({ path: join(screenshots, `explore-design-joints-${name}.png`) });
+    await frame.click("[data-live-surface='workspace']");
+    await frame.click("#tab-workspace");
+    assertNamesInside(await axisNames(frame), `${name}, 3D workspace tab`);
+    await frame.locator("#space-canvas").scrollIntoViewIfNeeded();
+    await page.screenshot({ path: join(screenshots, `explore-workspace-tab-${name}.png`) });
     assert.deepEqual(problems, []);
     await context.close();
   }

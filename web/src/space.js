@@ -26,6 +26,10 @@ export const AXIS_NAMES = {
   joints: ["θ₁ − home (°)", "θ₂ − home (°)", "θ₃ − home (°)"],
 };
 const AXIS_COLORS = [0xd55e00, 0x009e73, 0x0072b2];
+/** The least room between an axis name and the view's edge (CSS px). */
+const LABEL_MARGIN = 3;
+/** Scratch vector for a label's projection. */
+const LABEL_AT = new Vector3();
 /** Views narrower than this (CSS px) show no tick numbers. */
 const COMPACT_PX = 340;
 
@@ -283,7 +287,37 @@ export class SpaceView {
     div.textContent = text;
     const o = new CSS2DObject(div);
     o.position.fromArray(position);
+    // An axis name is never cut at the view's edge (a small view: the design pane's, a phone's,
+    // an iframe's): moved towards the centre as far as it would overflow.
+    if (kind === "name") o.onAfterRender = () => this.keepInside(o);
     return o;
+  }
+
+  /**
+   * Places a label (CSS2DRenderer has just put its centre at its anchor's projection) so its
+   * box lies inside the view with a margin: its centre clamped into the view shrunk by half the
+   * box. The box is measured once per label (one layout when the axes are rebuilt), not per
+   * frame; a label wider than the view is centred.
+   * @param {CSS2DObject} o
+   */
+  keepInside(o) {
+    const el = o.element;
+    if (!o.userData.size) {
+      const w = el.offsetWidth;
+      const h = el.offsetHeight;
+      if (!w || !h) return; // not laid out yet (a hidden pane): measured at a later frame
+      o.userData.size = [w, h];
+    }
+    const [w, h] = o.userData.size;
+    const { width, height } = this.labels.getSize();
+    const at = LABEL_AT.setFromMatrixPosition(o.matrixWorld).project(this.camera);
+    const inside = (v, half, room) =>
+      2 * (half + LABEL_MARGIN) > room
+        ? room / 2
+        : Math.min(Math.max(v, half + LABEL_MARGIN), room - half - LABEL_MARGIN);
+    const x = inside(((at.x + 1) / 2) * width, w / 2, width);
+    const y = inside(((1 - at.y) / 2) * height, h / 2, height);
+    el.style.transform = `translate(-50%, -50%) translate(${x}px, ${y}px)`;
   }
 
   /** Looks at the surface from a standard direction: "top", "front", "side" or "iso". */
