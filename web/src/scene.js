@@ -17,6 +17,7 @@ import {
   WebGLRenderer,
 } from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { toDeg, toRad } from "./kinematics/wasm.js";
 import {
   arrow,
   ball,
@@ -343,8 +344,8 @@ export class VertebraView {
     // A tall narrow box (a phone, a column): widen the vertical field of view so the plates'
     // width still fits (40° for boxes at least 1.2 times as wide as tall).
     const a = this.camera.aspect;
-    const half = Math.atan(Math.tan((20 * Math.PI) / 180) * Math.max(1, 1.2 / a));
-    this.camera.fov = (2 * half * 180) / Math.PI;
+    const half = Math.atan(Math.tan(toRad(20)) * Math.max(1, 1.2 / a));
+    this.camera.fov = toDeg(2 * half);
     this.camera.updateProjectionMatrix();
     this.requestRender();
   }

@@ -343,10 +343,21 @@ export class SpaceView {
   setPoint(p, ring = null) {
     this.marker.position.set(p[0], p[1], p[2]);
     if (ring) {
-      const g = new BufferGeometry();
-      g.setAttribute("position", new BufferAttribute(Float32Array.from(ring), 3));
-      this.ring.geometry.dispose();
-      this.ring.geometry = g;
+      // The slice's ring changes with every pose and live value: written into the buffer on
+      // the GPU (its draw range the ring's points) while it fits, a larger buffer otherwise.
+      const pos = this.ring.geometry.getAttribute("position");
+      if (pos && pos.array.length >= ring.length) {
+        pos.array.set(ring);
+        pos.needsUpdate = true;
+      } else {
+        const g = new BufferGeometry();
+        const room = new Float32Array(Math.max(ring.length, 3) * 2);
+        room.set(ring);
+        g.setAttribute("position", new BufferAttribute(room, 3));
+        this.ring.geometry.dispose();
+        this.ring.geometry = g;
+      }
+      this.ring.geometry.setDrawRange(0, ring.length / 3);
     }
     this.ring.visible = Boolean(ring);
     this.canvas.dataset.point = p.map((x) => x.toFixed(4)).join(",");

@@ -5,6 +5,7 @@
 import { download, fillList, fmt } from "./controls.js";
 import { placeSpaceView, STAGES, setupLiveSlot } from "./explore/live.js";
 import { DISPLAY_SAMPLES, meshSummary } from "./explore/mesh.js";
+import { toRad } from "./kinematics/wasm.js";
 import { stlWithParams } from "./share/export.js";
 import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
@@ -231,7 +232,7 @@ export class WorkspacePanel {
     if (!this.result || !this.view.visible) return;
     if (this.surface === "workspace") {
       const { azimuth, tilt, torsion } = pose.tt;
-      const a = (azimuth * Math.PI) / 180;
+      const a = toRad(azimuth);
       const ring = this.app.liveSlice?.();
       this.view.setPoint(
         [tilt * Math.cos(a), tilt * Math.sin(a), torsion],
