@@ -30,7 +30,8 @@ function schedule(loop) {
 
 /**
  * One animation frame: draws the waiting view drawn longest ago (the two views alternate while
- * both change, as while a design is dragged), the others at the next frames. On a software
+ * both change, as while a design is dragged), the others at the next frames; a view asked
+ * urgently (the paper-resolution workspace when the input rests) goes first. On a software
  * WebGL the browser reads every canvas drawn in a frame back to the CPU on the main thread
  * while it commits the frame (waiting for the GPU process to draw it), so two views in one frame
  * were one task of over 50 ms; one view per frame halves it. On a GPU (no read-back) every
@@ -44,8 +45,11 @@ function frame() {
     for (const loop of all) loop.run();
     return;
   }
+  /** @type {RenderLoop | undefined} */
   let next;
-  for (const loop of waiting) if (!next || loop.drawnAt < next.drawnAt) next = loop;
+  /** @param {RenderLoop} a @param {RenderLoop} b */
+  const before = (a, b) => (a.urgent !== b.urgent ? a.urgent : a.drawnAt < b.drawnAt);
+  for (const loop of waiting) if (!next || before(loop, next)) next = loop;
   if (!next) return;
   waiting.delete(next);
   // A view that could not draw (hidden meanwhile) gives its frame to the next one.
@@ -78,6 +82,8 @@ export class RenderLoop {
     /** The pixel ratio at rest (createViewport's). */
     this.fullRatio = renderer.getPixelRatio();
     this.pending = false;
+    /** Asked to draw before the other views (request). */
+    this.urgent = false;
     /** When it last drew (performance.now()), to alternate the views. */
     this.drawnAt = -Infinity;
     /** A frame was asked for while the canvas could not be seen. */
@@ -98,8 +104,12 @@ export class RenderLoop {
     return this.renderer.getPixelRatio() !== this.fullRatio;
   }
 
-  /** Asks for one frame (several calls before it are one frame). */
-  request() {
+  /**
+   * Asks for one frame (several calls before it are one frame); `urgent`: before the other
+   * views waiting.
+   */
+  request(urgent = false) {
+    if (urgent) this.urgent = true;
     if (this.pending) return;
     if (!this.onScreen || !this.enabled()) {
       this.missed = true;
@@ -112,6 +122,7 @@ export class RenderLoop {
   /** Draws the frame asked for (called by the shared frame, at most one view per frame). */
   run() {
     this.pending = false;
+    this.urgent = false;
     this.missed = false;
     // Hidden or scrolled away since it asked: drawn when it is back.
     if (!this.onScreen || !this.enabled()) {

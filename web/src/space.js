@@ -155,7 +155,8 @@ export class SpaceView {
       this.standardView(reframe || !this.framed ? "iso" : (this.canvas.dataset.view ?? "iso"));
       this.framed = radius;
     }
-    this.requestRender();
+    // A final surface (not a preview) is drawn before the other view waiting.
+    this.loop.request(!live);
   }
 
   /**

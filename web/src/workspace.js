@@ -100,6 +100,8 @@ export class WorkspacePanel {
     // A finished change sharpens the view when its full workspace arrives, or now if that is
     // already on screen.
     this.interacting = live || resting;
+    // From the first live input on (the 3D view may draw a new pose before a preview comes).
+    if (this.interacting) this.view.loop.draft(true, 1500);
     if (!live && key === this.key && this.fullRequested) {
       if (!this.interacting) this.view.loop.draft(false);
       return;
