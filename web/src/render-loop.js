@@ -45,6 +45,20 @@ function frame() {
     for (const loop of all) loop.run();
     return;
   }
+  // A view whose canvas was resized since it last drew (its box changed) shows blank until it
+  // draws: it draws in this frame, whatever the turn.
+  const resized = [...waiting].filter((loop) => loop.resized());
+  if (resized.length) {
+    for (const loop of resized) {
+      waiting.delete(loop);
+      loop.run();
+    }
+    if (waiting.size) {
+      frameAsked = true;
+      requestAnimationFrame(frame);
+    }
+    return;
+  }
   /** @type {RenderLoop | undefined} */
   let next;
   /** @param {RenderLoop} a @param {RenderLoop} b */
@@ -81,9 +95,13 @@ export class RenderLoop {
     this.enabled = enabled;
     /** The pixel ratio at rest (createViewport's). */
     this.fullRatio = renderer.getPixelRatio();
+    /** The pixel ratio of the next frame drawn (draft). */
+    this.ratio = this.fullRatio;
     this.pending = false;
     /** Asked to draw before the other views (request). */
     this.urgent = false;
+    /** @type {string | undefined} the drawing buffer's size when it last drew */
+    this.drawnSize = undefined;
     /** When it last drew (performance.now()), to alternate the views. */
     this.drawnAt = -Infinity;
     /** A frame was asked for while the canvas could not be seen. */
@@ -99,9 +117,20 @@ export class RenderLoop {
     }).observe(canvas);
   }
 
-  /** True while the drawing buffer is reduced. */
+  /** The drawing buffer's size now, as "width×height". */
+  size() {
+    const c = this.renderer.domElement;
+    return `${c.width}×${c.height}`;
+  }
+
+  /** True when the canvas was resized (and so cleared) since this view last drew. */
+  resized() {
+    return this.drawnSize !== undefined && this.size() !== this.drawnSize;
+  }
+
+  /** True while the drawing buffer is reduced (or will be at the next frame). */
   get drafting() {
-    return this.renderer.getPixelRatio() !== this.fullRatio;
+    return this.ratio !== this.fullRatio;
   }
 
   /**
@@ -129,9 +158,12 @@ export class RenderLoop {
       this.missed = true;
       return false;
     }
+    // Only the drawing buffer: setPixelRatio keeps the canvas's CSS size.
+    if (this.renderer.getPixelRatio() !== this.ratio) this.renderer.setPixelRatio(this.ratio);
     const at = performance.now();
     this.draw();
     this.drawnAt = at;
+    this.drawnSize = this.size();
     // The e2e timings (explore.test.mjs) collect the draws when they define the array.
     /** @type {any} */ (globalThis).__vertebraDraws?.push({
       view: this.name,
@@ -152,10 +184,9 @@ export class RenderLoop {
   draft(on, restAfter = 300) {
     clearTimeout(this.restTimer);
     if (on) this.restTimer = setTimeout(() => this.draft(false), restAfter);
-    const ratio = on ? this.fullRatio * DRAFT_SCALE : this.fullRatio;
-    if (this.renderer.getPixelRatio() === ratio) return;
-    // Only the drawing buffer: setPixelRatio keeps the canvas's CSS size.
-    this.renderer.setPixelRatio(ratio);
-    this.request();
+    this.ratio = on ? this.fullRatio * DRAFT_SCALE : this.fullRatio;
+    // The buffer is resized when the view next draws (run), in the same frame: a canvas
+    // resized and not drawn in that frame would show blank until its turn.
+    if (this.renderer.getPixelRatio() !== this.ratio) this.request();
   }
 }
