@@ -17,6 +17,7 @@ import {
   WebGLRenderer,
 } from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { toDeg, toRad } from "./kinematics/wasm.js";
 import {
   arrow,
   ball,
@@ -29,7 +30,7 @@ import {
   setBroken,
   shapeCone,
 } from "./parts.js";
-import { RenderLoop } from "./render-loop.js";
+import { RenderLoop, SOFTWARE_GL } from "./render-loop.js";
 import { poseToThree } from "./three-adapters.js";
 
 /** @typedef {import("vertebra-wasm").PoseGeometry} PoseGeometry */
@@ -69,7 +70,7 @@ export function softwareRenderer() {
   const ext = gl.getExtension("WEBGL_debug_renderer_info");
   const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
   gl.getExtension("WEBGL_lose_context")?.loseContext();
-  return /swiftshader|llvmpipe|software/i.test(name);
+  return SOFTWARE_GL.test(name);
 }
 
 /**
@@ -343,8 +344,8 @@ export class VertebraView {
     // A tall narrow box (a phone, a column): widen the vertical field of view so the plates'
     // width still fits (40° for boxes at least 1.2 times as wide as tall).
     const a = this.camera.aspect;
-    const half = Math.atan(Math.tan((20 * Math.PI) / 180) * Math.max(1, 1.2 / a));
-    this.camera.fov = (2 * half * 180) / Math.PI;
+    const half = Math.atan(Math.tan(toRad(20)) * Math.max(1, 1.2 / a));
+    this.camera.fov = toDeg(2 * half);
     this.camera.updateProjectionMatrix();
     this.requestRender();
   }

@@ -26,6 +26,10 @@ export const AXIS_NAMES = {
   joints: ["θ₁ − home (°)", "θ₂ − home (°)", "θ₃ − home (°)"],
 };
 const AXIS_COLORS = [0xd55e00, 0x009e73, 0x0072b2];
+/** The least room between an axis name and the view's edge (CSS px). */
+const LABEL_MARGIN = 3;
+/** Scratch vector for a label's projection. */
+const LABEL_AT = new Vector3();
 /** Views narrower than this (CSS px) show no tick numbers. */
 const COMPACT_PX = 340;
 
@@ -151,7 +155,8 @@ export class SpaceView {
       this.standardView(reframe || !this.framed ? "iso" : (this.canvas.dataset.view ?? "iso"));
       this.framed = radius;
     }
-    this.requestRender();
+    // A final surface (not a preview) is drawn before the other view waiting.
+    this.loop.request(!live);
   }
 
   /**
@@ -283,7 +288,37 @@ export class SpaceView {
     div.textContent = text;
     const o = new CSS2DObject(div);
     o.position.fromArray(position);
+    // An axis name is never cut at the view's edge (a small view: the design pane's, a phone's,
+    // an iframe's): moved towards the centre as far as it would overflow.
+    if (kind === "name") o.onAfterRender = () => this.keepInside(o);
     return o;
+  }
+
+  /**
+   * Places a label (CSS2DRenderer has just put its centre at its anchor's projection) so its
+   * box lies inside the view with a margin: its centre clamped into the view shrunk by half the
+   * box. The box is measured once per label (one layout when the axes are rebuilt), not per
+   * frame; a label wider than the view is centred.
+   * @param {CSS2DObject} o
+   */
+  keepInside(o) {
+    const el = o.element;
+    if (!o.userData.size) {
+      const w = el.offsetWidth;
+      const h = el.offsetHeight;
+      if (!w || !h) return; // not laid out yet (a hidden pane): measured at a later frame
+      o.userData.size = [w, h];
+    }
+    const [w, h] = o.userData.size;
+    const { width, height } = this.labels.getSize();
+    const at = LABEL_AT.setFromMatrixPosition(o.matrixWorld).project(this.camera);
+    const inside = (v, half, room) =>
+      2 * (half + LABEL_MARGIN) > room
+        ? room / 2
+        : Math.min(Math.max(v, half + LABEL_MARGIN), room - half - LABEL_MARGIN);
+    const x = inside(((at.x + 1) / 2) * width, w / 2, width);
+    const y = inside(((1 - at.y) / 2) * height, h / 2, height);
+    el.style.transform = `translate(-50%, -50%) translate(${x}px, ${y}px)`;
   }
 
   /** Looks at the surface from a standard direction: "top", "front", "side" or "iso". */
@@ -309,10 +344,21 @@ export class SpaceView {
   setPoint(p, ring = null) {
     this.marker.position.set(p[0], p[1], p[2]);
     if (ring) {
-      const g = new BufferGeometry();
-      g.setAttribute("position", new BufferAttribute(Float32Array.from(ring), 3));
-      this.ring.geometry.dispose();
-      this.ring.geometry = g;
+      // The slice's ring changes with every pose and live value: written into the buffer on
+      // the GPU (its draw range the ring's points) while it fits, a larger buffer otherwise.
+      const pos = this.ring.geometry.getAttribute("position");
+      if (pos && pos.array.length >= ring.length) {
+        pos.array.set(ring);
+        pos.needsUpdate = true;
+      } else {
+        const g = new BufferGeometry();
+        const room = new Float32Array(Math.max(ring.length, 3) * 2);
+        room.set(ring);
+        g.setAttribute("position", new BufferAttribute(room, 3));
+        this.ring.geometry.dispose();
+        this.ring.geometry = g;
+      }
+      this.ring.geometry.setDrawRange(0, ring.length / 3);
     }
     this.ring.visible = Boolean(ring);
     this.canvas.dataset.point = p.map((x) => x.toFixed(4)).join(",");

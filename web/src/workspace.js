@@ -5,6 +5,7 @@
 import { download, fillList, fmt } from "./controls.js";
 import { placeSpaceView, STAGES, setupLiveSlot } from "./explore/live.js";
 import { DISPLAY_SAMPLES, meshSummary } from "./explore/mesh.js";
+import { toRad } from "./kinematics/wasm.js";
 import { stlWithParams } from "./share/export.js";
 import { SpaceView } from "./space.js";
 import { onTab } from "./tabs.js";
@@ -99,6 +100,8 @@ export class WorkspacePanel {
     // A finished change sharpens the view when its full workspace arrives, or now if that is
     // already on screen.
     this.interacting = live || resting;
+    // From the first live input on (the 3D view may draw a new pose before a preview comes).
+    if (this.interacting) this.view.loop.draft(true, 1500);
     if (!live && key === this.key && this.fullRequested) {
       if (!this.interacting) this.view.loop.draft(false);
       return;
@@ -208,7 +211,11 @@ export class WorkspacePanel {
       surface,
       quality: shown.quality,
       id: shown.id,
-      ...meshSummary(shown.mesh),
+      // The box three.js computed for the surface (no second pass over the positions).
+      ...meshSummary(
+        shown.mesh,
+        this.view.surface.visible ? this.view.surface.geometry.boundingBox : null,
+      ),
     });
     // The mesh handed to three.js (drawn at the next frame), for the e2e timings.
     performance.mark("vertebra:space-set", {
@@ -227,7 +234,7 @@ export class WorkspacePanel {
     if (!this.result || !this.view.visible) return;
     if (this.surface === "workspace") {
       const { azimuth, tilt, torsion } = pose.tt;
-      const a = (azimuth * Math.PI) / 180;
+      const a = toRad(azimuth);
       const ring = this.app.liveSlice?.();
       this.view.setPoint(
         [tilt * Math.cos(a), tilt * Math.sin(a), torsion],
