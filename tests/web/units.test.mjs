@@ -16,10 +16,6 @@ const FACTOR = [
   /\b57\.29\d*/,
   /\b0\.01745\d*/,
 ];
-// Files of other helpers' areas this round, to be routed through the facade there (draw:
-// scene.js's field of view, workspace.js's azimuth; file: explore/saved-store.js's degrees in
-// a saved design's text); nothing else may join them.
-const NOT_YET = new Set(["scene.js", "workspace.js"]);
 
 /** Every .js file under `dir`, relative to web/src. */
 function files(dir) {
@@ -57,7 +53,7 @@ test("the check sees the forms a degree factor takes", () => {
 
 test("no web/src file but the facade's unit module converts degrees by itself", () => {
   const found = files(src)
-    .filter((f) => f !== join("kinematics", "units.js") && !NOT_YET.has(f))
+    .filter((f) => f !== join("kinematics", "units.js"))
     .flatMap((f) => ownFactors(readFileSync(join(src, f), "utf8")).map((l) => `${f}:${l}`));
   assert.deepEqual(found, []);
 });
