@@ -265,7 +265,10 @@ export class SpaceView {
           ),
         );
       }
-      line.add(this.label(names[a], at(to + step * 0.75), "name"));
+      const name = this.label(names[a], at(to + step * 0.75), "name");
+      // The name wears its axis's colour, so names near each other still say which is which.
+      name.element.style.borderLeftColor = `#${AXIS_COLORS[a].toString(16).padStart(6, "0")}`;
+      line.add(name);
       this.scene.add(line);
       this.helpers.push(line);
       this.axisLines[a] = line;
