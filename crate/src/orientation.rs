@@ -250,7 +250,8 @@ impl TiltTorsion {
 
 /// Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) expanded, from the (cos, sin) of the azimuth, the
 /// tilt and torsion − azimuth: the T&T formula of the paper's Fig. 3, shared by
-/// [`TiltTorsion::to_rotation`] and the workspace's trigonometry-free inner loop.
+/// [`TiltTorsion::to_rotation`] and the explorations' samples (the workspace's inner loop turns
+/// by the tilt about the tilt axis instead, `workspace::eval`).
 #[inline]
 pub(crate) fn tilt_torsion_matrix(
     (ca, sa): (f64, f64),

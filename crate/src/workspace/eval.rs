@@ -52,44 +52,104 @@ impl Point {
 pub(crate) struct Evaluator {
     checker: PoseChecker,
     home: Matrix3<f64>,
-    /// sin and cos of the plane's torsion.
-    torsion_sc: (f64, f64),
+    /// Rz(torsion) · home: the plane's rotation at tilt 0.
+    plane: Matrix3<f64>,
+}
+
+/// sin θ / θ = Σ (−1)^k θ^2k / (2k+1)! and (1 − cos θ) / θ² = Σ (−1)^k θ^2k / (2k+2)!, k < 14,
+/// the coefficients rounded from the exact fractions: both series truncated past 1e-17 for
+/// θ ≤ π (the tilt cap), where their largest terms are below 2, so a few ulps.
+const SINC: [f64; 14] = [
+    1.0,
+    -0.16666666666666666,
+    0.008333333333333333,
+    -0.0001984126984126984,
+    2.7557319223985893e-06,
+    -2.505210838544172e-08,
+    1.6059043836821613e-10,
+    -7.647163731819816e-13,
+    2.8114572543455206e-15,
+    -8.22063524662433e-18,
+    1.9572941063391263e-20,
+    -3.868170170630684e-23,
+    6.446950284384474e-26,
+    -9.183689863795546e-29,
+];
+const VERSINC: [f64; 14] = [
+    0.5,
+    -0.041666666666666664,
+    0.001388888888888889,
+    -2.48015873015873e-05,
+    2.755731922398589e-07,
+    -2.08767569878681e-09,
+    1.1470745597729725e-11,
+    -4.779477332387385e-14,
+    1.5619206968586225e-16,
+    -4.110317623312165e-19,
+    8.896791392450574e-22,
+    -1.6117375710961184e-24,
+    2.4795962632247976e-27,
+    -3.279889237069838e-30,
+];
+
+/// (sin θ / θ, (1 − cos θ) / θ²) from θ² (Horner on the even series: no root, division or
+/// trigonometric call).
+#[inline(always)]
+fn sinc_versinc(s2: f64) -> (f64, f64) {
+    let mut a = SINC[13];
+    let mut b = VERSINC[13];
+    for k in (0..13).rev() {
+        a = a * s2 + SINC[k];
+        b = b * s2 + VERSINC[k];
+    }
+    (a, b)
 }
 
 impl Evaluator {
     /// Limits are assumed validated.
     pub fn new(design: &Design, limits: &Limits, torsion: f64) -> Self {
+        let home = *design.home_rotation().matrix();
         Evaluator {
             checker: PoseChecker::new(design, limits),
-            home: *design.home_rotation().matrix(),
-            torsion_sc: torsion.sin_cos(),
+            home,
+            plane: Self::plane(&home, torsion),
         }
+    }
+
+    /// Rz(torsion) · home.
+    fn plane(home: &Matrix3<f64>, torsion: f64) -> Matrix3<f64> {
+        let (s, c) = torsion.sin_cos();
+        Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0) * home
     }
 
     /// The same check on another torsion plane.
     pub fn with_torsion(mut self, torsion: f64) -> Self {
-        self.torsion_sc = torsion.sin_cos();
+        self.plane = Self::plane(&self.home, torsion);
         self
     }
 
     /// `fixed_from_mobile` of the polar point (x, y): `TiltTorsion::from_polar(x, y,
-    /// torsion).to_rotation(home)`, i.e. Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) · home,
-    /// with cos/sin of the azimuth from (x, y) and of torsion − azimuth by the angle
-    /// difference formulas: one `sin_cos` per point.
+    /// torsion).to_rotation(home)` = Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) · home, i.e.
+    /// the turn by the tilt about the axis (−sin azimuth, cos azimuth, 0) (Rodrigues: I + σ X
+    /// + ν X², X = [[0, 0, x], [0, 0, y], [−x, −y, 0]], σ = sin θ/θ, ν = (1 − cos θ)/θ²,
+    /// θ² = x² + y²) applied to the plane's Rz(torsion) · home: no root, division or
+    /// trigonometric call per point.
     #[inline]
     pub fn rotation(&self, x: f64, y: f64) -> Matrix3<f64> {
-        let tilt = (x * x + y * y).sqrt();
-        let (ca, sa) = if tilt > 0.0 {
-            let inv = 1.0 / tilt;
-            (x * inv, y * inv)
-        } else {
-            (1.0, 0.0)
-        };
-        let (st, ct) = tilt.sin_cos();
-        let (s_tor, c_tor) = self.torsion_sc;
-        let cg = c_tor * ca + s_tor * sa;
-        let sg = s_tor * ca - c_tor * sa;
-        crate::orientation::tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg)) * self.home
+        let s2 = x * x + y * y;
+        let (sigma, nu) = sinc_versinc(s2);
+        let cos = 1.0 - nu * s2;
+        let m = &self.plane;
+        let (sx, sy, nx, ny) = (sigma * x, sigma * y, nu * x, nu * y);
+        let mut r = Matrix3::zeros();
+        for j in 0..3 {
+            let (m0, m1, m2) = (m[(0, j)], m[(1, j)], m[(2, j)]);
+            let u = x * m0 + y * m1;
+            r[(0, j)] = m0 + sx * m2 - nx * u;
+            r[(1, j)] = m1 + sy * m2 - ny * u;
+            r[(2, j)] = cos * m2 - sigma * u;
+        }
+        r
     }
 
     /// A trial of a ray search at the polar point (x, y): exact slacks of every constraint
@@ -157,6 +217,26 @@ impl Evaluator {
 mod tests {
     use super::*;
     use crate::{Preset, TiltTorsion};
+    use std::f64::consts::PI;
+
+    /// The fast rotation is the T&T one at every tilt up to the cap (π).
+    #[test]
+    fn rotation_is_tilt_torsion_to_the_cap() {
+        let d = Design::preset(Preset::OrthogonalAxes);
+        let home = d.home_rotation();
+        let mut worst: f64 = 0.0;
+        for i in 0..=200 {
+            let tilt = PI * i as f64 / 200.0;
+            for (j, torsion) in [-3.0, -0.7, 0.0, 0.4, 2.9].into_iter().enumerate() {
+                let ev = Evaluator::new(&d, &Limits::default(), torsion);
+                let azimuth = 0.37 * i as f64 + 1.3 * j as f64;
+                let (x, y) = (tilt * azimuth.cos(), tilt * azimuth.sin());
+                let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&home);
+                worst = worst.max((ev.rotation(x, y) - r.matrix()).abs().max());
+            }
+        }
+        assert!(worst < 4e-15, "{worst}");
+    }
 
     /// The fast rotation and the evaluation agree with `TiltTorsion::to_rotation` and
     /// `PoseChecker::inverse_home` on random points of random planes, for every preset.
