@@ -246,13 +246,14 @@ impl PoseChecker {
         if !out.record::<FULL, EXACT>(Constraint::DetASign, det >= self.margin, det - self.margin) {
             return out;
         }
-        if !EXACT {
-            // Rods whose midpoints are far apart are clear: no closest points needed.
+        if !EXACT || !FULL {
+            // Rods whose midpoints are far apart are clear: no closest points needed. (A
+            // partial check's rod slack is 0 wherever it is recorded, below as here: only
+            // `FULL` measures it.)
             let gap = (legs[0].knee + legs[0].tip) - (legs[1].knee + legs[1].tip);
             let far_sq = 0.25 * gap.norm_squared();
             if far_sq >= self.rod_far_sq {
-                // Verdicts only: the slack is not evaluated.
-                out.record::<FULL, EXACT>(Constraint::RodRod, true, f64::NAN);
+                out.record::<FULL, EXACT>(Constraint::RodRod, true, 0.0);
                 return out;
             }
         }
