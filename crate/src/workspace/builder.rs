@@ -2,7 +2,7 @@
 
 use super::eval::Evaluator;
 use super::joints::joint_ranges;
-use super::slice::{trace, RayMemo, Tracer, Warm};
+use super::slice::{reproject, trace, RayMemo, Tracer, Warm};
 use super::{Slice, StopReason, Workspace, WorkspaceOptions};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
@@ -144,7 +144,10 @@ impl WorkspaceBuilder {
                     });
                     let center = self.up.last().map_or([0.0, 0.0], |s| s.centroid);
                     match self.trace(torsion, center, warm) {
-                        Some((s, memos)) => {
+                        Some((s, mut memos)) => {
+                            if j == 0 {
+                                reproject(&mut memos, &self.dirs, s.centroid);
+                            }
                             self.up_memos.push(memos);
                             self.up.push(s);
                             return self.up.last();

@@ -89,6 +89,19 @@ pub(crate) struct RayMemo {
     pub slope: f64,
 }
 
+/// The memos of slice 0 (traced from the origin) seen from `center`, the next slices' centre:
+/// each ray's root moved to where the ray from `center` crosses slice 0's polygon of roots,
+/// so that the torsion extrapolations combine points of the same rays (None where a ray
+/// crosses none: the root is kept).
+pub(crate) fn reproject(memos: &mut [RayMemo], dirs: &[[f64; 2]], center: [f64; 2]) {
+    let roots: Vec<[f64; 2]> = memos.iter().map(|m| m.root).collect();
+    for (k, (m, d)) in memos.iter_mut().zip(dirs).enumerate() {
+        if let Some(t) = ray_polygon(center, *d, &roots, k) {
+            m.root = [center[0] + t * d[0], center[1] + t * d[1]];
+        }
+    }
+}
+
 /// Warm start of one slice: the previous slice (for each ray's stopping constraint) and the
 /// memos of the last three slices, most recent first (for a quadratic extrapolation in
 /// torsion).
