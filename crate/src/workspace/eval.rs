@@ -130,10 +130,10 @@ impl Evaluator {
 
     /// `fixed_from_mobile` of the polar point (x, y): `TiltTorsion::from_polar(x, y,
     /// torsion).to_rotation(home)` = Rz(azimuth) Ry(tilt) Rz(torsion − azimuth) · home, i.e.
-    /// the turn by the tilt about the axis (−sin azimuth, cos azimuth, 0) (Rodrigues: I + σ X
-    /// + ν X², X = [[0, 0, x], [0, 0, y], [−x, −y, 0]], σ = sin θ/θ, ν = (1 − cos θ)/θ²,
-    /// θ² = x² + y²) applied to the plane's Rz(torsion) · home: no root, division or
-    /// trigonometric call per point.
+    /// the turn by the tilt about the axis (−sin azimuth, cos azimuth, 0) (Rodrigues:
+    /// I + σ X + ν X², X = [[0, 0, x], [0, 0, y], [−x, −y, 0]], σ = sin θ/θ,
+    /// ν = (1 − cos θ)/θ², θ² = x² + y²) applied to the plane's Rz(torsion) · home: no root,
+    /// division or trigonometric call per point.
     #[inline]
     pub fn rotation(&self, x: f64, y: f64) -> Matrix3<f64> {
         let s2 = x * x + y * y;
