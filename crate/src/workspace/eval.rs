@@ -92,17 +92,19 @@ const VERSINC: [f64; 14] = [
     -3.279889237069838e-30,
 ];
 
-/// (sin θ / θ, (1 − cos θ) / θ²) from θ² (Horner on the even series: no root, division or
-/// trigonometric call).
+/// (sin θ / θ, (1 − cos θ) / θ²) from θ² (Estrin's scheme on the even series, its depth 4
+/// instead of Horner's 13: no root, division or trigonometric call).
 #[inline(always)]
-fn sinc_versinc(s2: f64) -> (f64, f64) {
-    let mut a = SINC[13];
-    let mut b = VERSINC[13];
-    for k in (0..13).rev() {
-        a = a * s2 + SINC[k];
-        b = b * s2 + VERSINC[k];
-    }
-    (a, b)
+fn sinc_versinc(s: f64) -> (f64, f64) {
+    let (s2, s4) = (s * s, s * s * (s * s));
+    let s8 = s4 * s4;
+    let estrin = |c: &[f64; 14]| {
+        let q = |j: usize| c[2 * j] + c[2 * j + 1] * s;
+        let low = (q(0) + q(1) * s2) + (q(2) + q(3) * s2) * s4;
+        let high = (q(4) + q(5) * s2) + q(6) * s4;
+        low + high * s8
+    };
+    (estrin(&SINC), estrin(&VERSINC))
 }
 
 impl Evaluator {
