@@ -4,6 +4,7 @@
 //! substitution of Eqs. (10)–(11)) both reduce to it; solving it with `atan2` and `acos` avoids the
 //! tangent half-angle's blow-up at x = π.
 
+use crate::math;
 use std::f64::consts::PI;
 
 /// The two roots of `a cos x + b sin x = k`, or none.
@@ -46,8 +47,8 @@ pub fn solve_trig(a: f64, b: f64, k: f64) -> Option<Roots> {
     if !(c.abs() <= 1.0 + TANGENT_SLACK) {
         return None;
     }
-    let alpha = b.atan2(a);
-    let beta = c.clamp(-1.0, 1.0).acos();
+    let alpha = math::atan2(b, a);
+    let beta = math::acos(c.clamp(-1.0, 1.0));
     Some(Roots {
         minus: wrap(alpha - beta),
         plus: wrap(alpha + beta),

@@ -5,6 +5,7 @@
 use crate::design::Design;
 use crate::leg::{leg3_row_trig, JointTrig, RusLeg};
 use crate::limits::Limits;
+use crate::math;
 use crate::orientation::{Rotation, Vec3};
 use crate::segment::segment_distance_sq;
 use crate::violations::{Constraint, Violations};
@@ -95,7 +96,7 @@ impl PoseChecker {
     pub fn new(design: &Design, limits: &Limits) -> Self {
         PoseChecker {
             design: *design,
-            cos_cone: limits.cone_limit.cos(),
+            cos_cone: math::cos(limits.cone_limit),
             legs: design.legs().map(|leg| LegScales {
                 inv_l_rho: 1.0 / (leg.crank_length * leg.rod_length),
                 inv_rho: 1.0 / leg.rod_length,

@@ -8,6 +8,7 @@
 use crate::closed_form::solve_trig;
 use crate::error::VertebraError;
 use crate::leg::{leg3_row, normalized_det, LegState, RusLeg};
+use crate::math;
 use crate::orientation::{Rotation, Vec3, YawPitchRoll};
 use crate::preset::Preset;
 use std::f64::consts::FRAC_PI_4;
@@ -219,7 +220,7 @@ impl Design {
     #[inline]
     pub fn knee(&self, i: usize, theta: f64) -> Vec3 {
         let leg = &self.legs[i];
-        let (s, c) = theta.sin_cos();
+        let (s, c) = math::sincos(theta);
         leg.pivot + leg.crank_length * (c * leg.crank + s * self.normals[i])
     }
 
@@ -269,7 +270,7 @@ impl Design {
     /// ```
     pub fn knee_cone_coefficients(&self, i: usize, rotation: f64) -> Vec3 {
         let c = self.knee_cone[i];
-        let (s, co) = (self.knee_cone_turn[i] * rotation).sin_cos();
+        let (s, co) = math::sincos(self.knee_cone_turn[i] * rotation);
         Vec3::new(c.x, c.y * co - c.z * s, c.y * s + c.z * co)
     }
 

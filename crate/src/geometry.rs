@@ -3,6 +3,7 @@
 use crate::constraints::PoseChecker;
 use crate::design::Design;
 use crate::limits::Limits;
+use crate::math;
 use crate::orientation::{Rotation, Vec3};
 
 /// The points and axes of one pose, fixed frame (z up). The centre O is the origin.
@@ -49,7 +50,7 @@ pub struct PoseGeometry {
 pub fn pose_geometry(design: &Design, r: &Rotation, theta: [f64; 3]) -> PoseGeometry {
     let states = design.leg_states(r, theta);
     let legs = design.legs();
-    let (sy, cy) = theta[2].sin_cos();
+    let (sy, cy) = math::sincos(theta[2]);
     let m = r.matrix();
     let col = |j: usize| Vec3::new(m[(0, j)], m[(1, j)], m[(2, j)]);
     PoseGeometry {

@@ -7,6 +7,7 @@ use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::leg::{leg3_row, normalized_det, JointTrig};
 use crate::limits::Limits;
+use crate::math;
 use crate::orientation::{Rotation, YawPitchRoll};
 use crate::violations::Violations;
 
@@ -138,7 +139,7 @@ pub fn direct_kinematics(
     let limits = limits.validate().map_err(|e| e.within("limits"))?;
     let checker = PoseChecker::new(design, &limits);
     let yaw = theta[2];
-    let (sy, cy) = yaw.sin_cos();
+    let (sy, cy) = math::sincos(yaw);
     let [leg1, leg2] = design.legs();
     let b1 = design.knee(0, theta[0]);
     let b2 = design.knee(1, theta[1]);
@@ -152,7 +153,7 @@ pub fn direct_kinematics(
         return Ok(out);
     };
     for pitch in [pitches.minus, pitches.plus] {
-        let (sp, cp) = pitch.sin_cos();
+        let (sp, cp) = math::sincos(pitch);
         let Some(rolls) = solve_trig(
             p2 * (-sy * b2.x + cy * b2.y),
             p2 * (sp * (cy * b2.x + sy * b2.y) + cp * b2.z),

@@ -6,6 +6,7 @@
 //! ([`crate::Design::leg_states`]); the pose check, the kinematics and the Jacobians read them.
 
 use crate::error::{finite, positive, VertebraError};
+use crate::math;
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
 
@@ -69,7 +70,7 @@ impl RusLeg {
     /// ```
     #[inline]
     pub fn knee(&self, theta: f64) -> Vec3 {
-        let (s, c) = theta.sin_cos();
+        let (s, c) = math::sincos(theta);
         self.pivot + self.crank_length * (c * self.crank + s * self.crank_normal())
     }
 
@@ -127,7 +128,7 @@ pub struct LegState {
 /// (docs/design.md erratum: wᵀω = cos(pitch) θ̇3). Returns (w, cos pitch) with yaw = θ3 = `yaw`.
 #[inline]
 pub(crate) fn leg3_row(r: &Rotation, yaw: f64) -> (Vec3, f64) {
-    let (sy, cy) = yaw.sin_cos();
+    let (sy, cy) = math::sincos(yaw);
     leg3_row_trig(r.matrix(), cy, sy)
 }
 
@@ -182,6 +183,6 @@ impl JointTrig {
     /// ```
     #[inline]
     pub fn theta(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| libm::atan2(self.sin[i], self.cos[i]))
+        [0, 1, 2].map(|i| math::atan2(self.sin[i], self.cos[i]))
     }
 }

@@ -43,6 +43,7 @@ mod jacobian;
 mod kinematics;
 mod leg;
 mod limits;
+mod math;
 mod orientation;
 mod preset;
 mod segment;

@@ -2,6 +2,7 @@
 //! numbers the paper leaves unpublished chosen here and documented.
 
 use crate::error::{finite, VertebraError};
+use crate::math;
 
 /// The limits a pose is checked against ([`crate::check_pose`]). Lengths are in the design's
 /// unit (the presets are unit mechanisms: ρ_i = p_i = 1).
@@ -104,7 +105,7 @@ impl Limits {
     pub fn paper_prototype() -> Self {
         Limits {
             cone_limit: 37.3f64.to_radians(),
-            base_clearance: std::f64::consts::FRAC_1_SQRT_2 * 17f64.to_radians().sin(),
+            base_clearance: std::f64::consts::FRAC_1_SQRT_2 * math::sin(17f64.to_radians()),
             rod_clearance: 0.1,
             singularity_margin: 0.05,
             knee_cone_rotation: 14.3f64.to_radians(),

@@ -4,6 +4,7 @@
 
 use crate::closed_form::wrap;
 use crate::error::{finite, VertebraError};
+use crate::math;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
 /// A rotation matrix of the platform: maps mobile-frame coordinates to fixed-frame ones.
@@ -69,9 +70,9 @@ impl YawPitchRoll {
     /// assert!((x_m - nalgebra::Vector3::y()).norm() < 1e-15);
     /// ```
     pub fn to_rotation(self) -> Rotation {
-        let (sy, cy) = self.yaw.sin_cos();
-        let (sp, cp) = self.pitch.sin_cos();
-        let (sr, cr) = self.roll.sin_cos();
+        let (sy, cy) = math::sincos(self.yaw);
+        let (sp, cp) = math::sincos(self.pitch);
+        let (sr, cr) = math::sincos(self.roll);
         Rotation::from_matrix_unchecked(nalgebra::Matrix3::new(
             cy * cp,
             cy * sp * sr - sy * cr,
@@ -97,17 +98,17 @@ impl YawPitchRoll {
     /// ```
     pub fn from_rotation(r: &Rotation) -> Self {
         let m = r.matrix();
-        let cp = m[(0, 0)].hypot(m[(1, 0)]);
-        let pitch = (-m[(2, 0)]).atan2(cp);
+        let cp = math::hypot(m[(0, 0)], m[(1, 0)]);
+        let pitch = math::atan2(-m[(2, 0)], cp);
         if cp > GIMBAL_EPS {
             Self {
-                yaw: m[(1, 0)].atan2(m[(0, 0)]),
+                yaw: math::atan2(m[(1, 0)], m[(0, 0)]),
                 pitch,
-                roll: m[(2, 1)].atan2(m[(2, 2)]),
+                roll: math::atan2(m[(2, 1)], m[(2, 2)]),
             }
         } else {
             Self {
-                yaw: (-m[(0, 1)]).atan2(m[(1, 1)]),
+                yaw: math::atan2(-m[(0, 1)], m[(1, 1)]),
                 pitch,
                 roll: 0.0,
             }
@@ -162,8 +163,8 @@ impl TiltTorsion {
     /// ```
     pub fn from_polar(x: f64, y: f64, torsion: f64) -> Self {
         Self {
-            azimuth: y.atan2(x),
-            tilt: x.hypot(y),
+            azimuth: math::atan2(y, x),
+            tilt: math::hypot(x, y),
             torsion,
         }
     }
@@ -175,7 +176,7 @@ impl TiltTorsion {
     /// assert!(x.abs() < 1e-15 && (y - 0.3).abs() < 1e-15);
     /// ```
     pub fn polar(self) -> (f64, f64) {
-        let (s, c) = self.azimuth.sin_cos();
+        let (s, c) = math::sincos(self.azimuth);
         (self.tilt * c, self.tilt * s)
     }
 
@@ -202,9 +203,9 @@ impl TiltTorsion {
     /// assert!((r.angle() - 0.3).abs() < 1e-12);
     /// ```
     pub fn to_rotation(self, home: &Rotation) -> Rotation {
-        let (sa, ca) = self.azimuth.sin_cos();
-        let (st, ct) = self.tilt.sin_cos();
-        let (sg, cg) = (self.torsion - self.azimuth).sin_cos();
+        let (sa, ca) = math::sincos(self.azimuth);
+        let (st, ct) = math::sincos(self.tilt);
+        let (sg, cg) = math::sincos(self.torsion - self.azimuth);
         let m = tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg));
         Rotation::from_matrix_unchecked(m * home.matrix())
     }
@@ -222,11 +223,11 @@ impl TiltTorsion {
     /// ```
     pub fn from_rotation(r: &Rotation, home: &Rotation) -> Self {
         let m = r.matrix() * home.matrix().transpose();
-        let st = m[(0, 2)].hypot(m[(1, 2)]);
-        let tilt = st.atan2(m[(2, 2)]);
+        let st = math::hypot(m[(0, 2)], m[(1, 2)]);
+        let tilt = math::atan2(st, m[(2, 2)]);
         if st > GIMBAL_EPS {
-            let azimuth = m[(1, 2)].atan2(m[(0, 2)]);
-            let gamma = m[(2, 1)].atan2(-m[(2, 0)]);
+            let azimuth = math::atan2(m[(1, 2)], m[(0, 2)]);
+            let gamma = math::atan2(m[(2, 1)], -m[(2, 0)]);
             Self {
                 azimuth,
                 tilt,
@@ -236,13 +237,13 @@ impl TiltTorsion {
             Self {
                 azimuth: 0.0,
                 tilt: 0.0,
-                torsion: m[(1, 0)].atan2(m[(0, 0)]),
+                torsion: math::atan2(m[(1, 0)], m[(0, 0)]),
             }
         } else {
             Self {
                 azimuth: 0.0,
                 tilt,
-                torsion: m[(1, 0)].atan2(m[(1, 1)]),
+                torsion: math::atan2(m[(1, 0)], m[(1, 1)]),
             }
         }
     }

@@ -3,8 +3,8 @@
 // custom design) and outlines of the overlay, measured as loading them and comparing them as
 // the custom design is; deleted, renamed; hostile stored content is ignored with one message
 // and no console error; a design exported by the page (with its limits and the table's
-// resolution) is read by the native CLI, whose `vertebra compare` gives the page's row to 1e-9
-// relative without a limit flag, and imported back with its limits.
+// resolution) is read by the native CLI, whose `vertebra compare` gives the page's row bit for bit
+// without a limit flag, and imported back with its limits.
 import assert from "node:assert/strict";
 import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -61,8 +61,8 @@ async function setGui(page, label, value) {
   await input.press("Enter");
 }
 
-const close = (a, b, what) =>
-  assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `${what}: ${a} ≠ ${b}`);
+/** The same number, bit for bit (the core computes the same bits native and in wasm). */
+const close = (a, b, what) => assert.ok(a === b, `${what}: ${a} ≠ ${b}`);
 
 /** Two designs as the page would store them (for the hostile-storage and screenshot tests). */
 function twoSaved() {
@@ -231,7 +231,7 @@ test("hostile stored content: ignored with one message, the page works, no conso
   await context.close();
 });
 
-test("export → native CLI (no limit flag) gives the page's row to 1e-9; import brings it back with its limits; a bad file is refused", async () => {
+test("export → native CLI (no limit flag) gives the page's row bit for bit; import brings it back with its limits; a bad file is refused", async () => {
   const [entry, proto] = twoSaved();
   // The page's limits are the default ones, the second saved design's the prototype's.
   const { page, problems, context } = await openSeeded(storeText([entry, proto]));

@@ -1,8 +1,10 @@
-// The page and the CLI agree (issue 14 item 2): `designMetrics` through wasm, on the `Design`
-// handle or free, gives every number `vertebra compare` prints for the same designs, limits and
-// resolution, to 1e-9 relative: wasm's sin/cos (Rust's libm) and the native ones may differ in
-// the last bit, which sums over thousands of samples amplify to ~1e-12 near a singularity
-// (orthogonal-axes), far below the 4-6 significant digits the Compare table shows.
+// The page and the CLI agree to the last digit (issue 14 item 2): `designMetrics` through
+// wasm, on the `Design` handle or free, gives every number `vertebra compare` prints for the
+// same designs, limits and resolution, bit for bit. The core takes its sines, cosines and arc
+// functions from one library on every target (crate/src/math.rs), so the native and the wasm
+// builds compute the same bits; with the platform's own functions they differed in the last
+// bit, and a ray search could turn that into a boundary point moved within the tolerance
+// (volumes then differed by ~1e-8).
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import { cliJson, vertebra as v } from "./helpers.mjs";
@@ -15,15 +17,11 @@ const cli = cliJson;
 const camel = (key) => key.replace(/_([a-z0-9])/g, (_, c) => c.toUpperCase());
 const renames = { volumeRad3: "volume" };
 
-/** Every leaf of the CLI's row equals the wasm's, numbers to 1e-9 relative. */
+/** Every leaf of the CLI's row equals the wasm's, numbers bit for bit. */
 function assertSame(cliValue, wasmValue, path) {
   if (typeof cliValue === "number") {
     assert.equal(typeof wasmValue, "number", path);
-    const scale = Math.max(1, Math.abs(cliValue));
-    assert.ok(
-      Math.abs(cliValue - wasmValue) <= 1e-9 * scale,
-      `${path}: ${cliValue} ≠ ${wasmValue}`,
-    );
+    assert.ok(cliValue === wasmValue, `${path}: ${cliValue} ≠ ${wasmValue}`);
   } else if (Array.isArray(cliValue)) {
     assert.equal(wasmValue.length, cliValue.length, path);
     for (const [k, x] of cliValue.entries()) assertSame(x, wasmValue[k], `${path}[${k}]`);

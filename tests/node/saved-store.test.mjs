@@ -2,7 +2,7 @@
 // outside input (bounded, each entry through the core's validation, the bad ones dropped with
 // one message line), and a design file the page writes (the design with its limits and the
 // table's resolution) is one the native CLI reads, measured by `vertebra compare` without a
-// limit or resolution flag to the same numbers as the page's row (1e-9 relative, as
+// limit or resolution flag to the same numbers as the page's row, bit for bit (as
 // tests/node/explore-cli.test.mjs); a bare design file is read too.
 import assert from "node:assert/strict";
 import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
@@ -208,8 +208,7 @@ test("the page's design file gives `vertebra compare` the page's numbers, withou
       const cli = out.rows[0];
       assert.equal(cli.name, "long crank");
       assert.deepEqual(cli.limits, limits);
-      const close = (a, b, what) =>
-        assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `${what}: ${a} ≠ ${b}`);
+      const close = (a, b, what) => assert.ok(a === b, `${what}: ${a} ≠ ${b}`);
       close(cli.volume_deg3, page.volumeDeg3, "volume");
       close(cli.so3_fraction, page.so3Fraction, "so3");
       close(cli.mean_dexterity, page.meanDexterity, "mean 1/κ");
@@ -265,7 +264,7 @@ test("the sweep around a saved design is `vertebra sweep --design-file` its file
         [cli.min_abs_det_a, page.minAbsDetA],
         [cli.torsion_span, page.torsionSpan],
       ])
-        assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `step ${k}: ${a} ≠ ${b}`);
+        assert.ok(a === b, `step ${k}: ${a} ≠ ${b}`);
       assert.equal(cli.slices, page.slices);
     }
   } finally {

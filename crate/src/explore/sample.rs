@@ -4,6 +4,7 @@
 
 use crate::design::Design;
 use crate::leg::leg3_row_trig;
+use crate::math;
 use crate::orientation::tilt_torsion_matrix;
 use crate::workspace::{Slice, Workspace};
 use crate::PoseChecker;
@@ -49,7 +50,7 @@ fn sinc(r: f64) -> f64 {
     if r < 1e-4 {
         1.0 - r * r / 6.0
     } else {
-        r.sin() / r
+        math::sin(r) / r
     }
 }
 
@@ -78,7 +79,7 @@ fn haar_area(s: &Slice, areas: &[f64]) -> f64 {
                 .map(|(l, w)| {
                     let x = l[0] * c[0] + l[1] * p.x + l[2] * q.x;
                     let y = l[0] * c[1] + l[1] * p.y + l[2] * q.y;
-                    w * sinc(x.hypot(y))
+                    w * sinc(math::hypot(x, y))
                 })
                 .sum();
             areas[k] * mean
@@ -121,7 +122,7 @@ fn extreme_eigenvalues(j: &Matrix3<f64>, det: f64) -> (f64, f64) {
         let p = (p2 / 6.0).sqrt();
         let b = (m - Matrix3::identity() * q) / p;
         let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
-        q + 2.0 * p * (r.acos() / 3.0).cos()
+        q + 2.0 * p * math::cos(math::acos(r) / 3.0)
     };
     if !(l1 > 0.0) {
         return (0.0, 0.0);
@@ -150,7 +151,7 @@ pub(crate) fn dexterity(
     } else {
         (1.0, 0.0)
     };
-    let (st, ct) = tilt.sin_cos();
+    let (st, ct) = math::sincos(tilt);
     let (s_tor, c_tor) = torsion_sc;
     let (cg, sg) = (c_tor * ca + s_tor * sa, s_tor * ca - c_tor * sa);
     let m = tilt_torsion_matrix((ca, sa), (ct, st), (cg, sg)) * design.home_rotation().matrix();
@@ -224,7 +225,7 @@ pub(crate) fn measure(
         }
         let n = s.boundary.len();
         let c = s.center;
-        let sc = s.torsion.sin_cos();
+        let sc = math::sincos(s.torsion);
         if let Some(v) = dexterity(design, checker, c[0], c[1], sc) {
             least(&mut m, v);
         }
@@ -286,7 +287,7 @@ mod tests {
             for _ in 0..4000 {
                 let torsion = (rnd() - 0.5) * 3.0;
                 let (x, y) = ((rnd() - 0.5) * 3.0, (rnd() - 0.5) * 3.0);
-                let Some((k, det)) = dexterity(&d, &checker, x, y, torsion.sin_cos()) else {
+                let Some((k, det)) = dexterity(&d, &checker, x, y, math::sincos(torsion)) else {
                     continue;
                 };
                 let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&d.home_rotation());
@@ -337,10 +338,10 @@ mod tests {
                     std::f64::consts::PI * (j + 1) as f64 / strips as f64,
                 );
                 let pts = [
-                    [r0 * a0.cos(), r0 * a0.sin()],
-                    [r1 * a0.cos(), r1 * a0.sin()],
-                    [r1 * a1.cos(), r1 * a1.sin()],
-                    [r0 * a1.cos(), r0 * a1.sin()],
+                    [r0 * math::cos(a0), r0 * math::sin(a0)],
+                    [r1 * math::cos(a0), r1 * math::sin(a0)],
+                    [r1 * math::cos(a1), r1 * math::sin(a1)],
+                    [r0 * math::cos(a1), r0 * math::sin(a1)],
                 ];
                 for tri in [[0, 1, 2], [0, 2, 3]] {
                     let [p, q, r] = tri.map(|i| pts[i]);
@@ -351,7 +352,7 @@ mod tests {
                         .map(|(l, w)| {
                             let x = l[0] * p[0] + l[1] * q[0] + l[2] * r[0];
                             let y = l[0] * p[1] + l[1] * q[1] + l[2] * r[1];
-                            w * sinc(x.hypot(y))
+                            w * sinc(math::hypot(x, y))
                         })
                         .sum();
                     disc += area * mean;

@@ -10,6 +10,7 @@ use super::xml::{number, numbers, Xml};
 use super::{PLATE_SEMI_AXES, PLATE_THICKNESS};
 use crate::design::Design;
 use crate::limits::Limits;
+use crate::math;
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::UnitQuaternion;
 use std::f64::consts::PI;
@@ -304,7 +305,7 @@ pub(crate) fn vertebra_bodies(
     passive(x, names.name("roll"), "1 0 0", home.roll, None);
     let [a, b] = PLATE_SEMI_AXES;
     let major = platform_major(&home_r);
-    let angle = major.y.atan2(major.x);
+    let angle = math::atan2(major.y, major.x);
     x.empty(
         "geom",
         &[

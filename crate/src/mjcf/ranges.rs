@@ -2,6 +2,7 @@
 //! constraints"): the crank–base clearance (Fig. 17) and leg 3's distance from its serial
 //! singularity.
 
+use crate::math;
 use std::f64::consts::PI;
 
 /// The range of a crank angle allowed by the crank–base clearance (the paper's
@@ -13,15 +14,15 @@ pub(crate) fn crank_range(clearance: f64, length: f64, home: f64) -> Option<[f64
     if !(s.abs() < 1.0) {
         return None;
     }
-    let lo = -s.asin();
-    let hi = PI + s.asin();
+    let lo = -math::asin(s);
+    let hi = PI + math::asin(s);
     let shift = if home < lo - 1e-12 { -2.0 * PI } else { 0.0 };
     Some([lo + shift, hi + shift])
 }
 
 /// The pitch range kept away from leg 3's serial singularity: cos pitch ≥ margin.
 pub(crate) fn pitch_range(margin: f64) -> [f64; 2] {
-    let p = margin.clamp(0.0, 1.0).acos();
+    let p = math::acos(margin.clamp(0.0, 1.0));
     [-p, p]
 }
 
@@ -32,7 +33,7 @@ mod tests {
     #[test]
     fn the_crank_range_is_the_base_clearance() {
         let [lo, hi] = crank_range(0.2, std::f64::consts::FRAC_1_SQRT_2, 0.0).unwrap();
-        assert!((std::f64::consts::FRAC_1_SQRT_2 * lo.sin() + 0.2).abs() < 1e-15);
+        assert!((std::f64::consts::FRAC_1_SQRT_2 * math::sin(lo) + 0.2).abs() < 1e-15);
         assert!((hi - (PI - lo)).abs() < 1e-15);
         assert_eq!(crank_range(2.0, 1.0, 0.0), None);
         assert_eq!(crank_range(-1.0, 1.0, 0.0), None);
@@ -41,6 +42,6 @@ mod tests {
     #[test]
     fn the_pitch_range_keeps_cos_pitch_above_the_margin() {
         let [lo, hi] = pitch_range(0.05);
-        assert!((hi.cos() - 0.05).abs() < 1e-15 && lo == -hi);
+        assert!((math::cos(hi) - 0.05).abs() < 1e-15 && lo == -hi);
     }
 }

@@ -4,6 +4,7 @@
 use super::gait::Bend;
 use crate::budget::{in_table, Range};
 use crate::error::VertebraError;
+use crate::math;
 use crate::orientation::{Rotation, Vec3};
 use nalgebra::Matrix3;
 
@@ -120,9 +121,20 @@ pub fn orientation_of(bend: &Bend, home: &Rotation) -> Rotation {
 }
 
 fn relative_rotation(bend: &Bend) -> Rotation {
-    Rotation::from_axis_angle(&Vec3::x_axis(), bend.yaw)
-        * Rotation::from_axis_angle(&Vec3::y_axis(), bend.pitch)
-        * Rotation::from_axis_angle(&Vec3::z_axis(), bend.roll)
+    about(0, bend.yaw) * about(1, bend.pitch) * about(2, bend.roll)
+}
+
+/// The rotation by `angle` about coordinate axis `axis` (0 = x, 1 = y, 2 = z), its sine and
+/// cosine from `crate::math` (the same bits native and in wasm).
+fn about(axis: usize, angle: f64) -> Rotation {
+    let (s, c) = math::sincos(angle);
+    let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+    let mut m = nalgebra::Matrix3::identity();
+    m[(i, i)] = c;
+    m[(j, j)] = c;
+    m[(j, i)] = s;
+    m[(i, j)] = -s;
+    Rotation::from_matrix_unchecked(m)
 }
 
 /// The platform's angular velocity (fixed frame) for a bend and its rates:
@@ -134,8 +146,8 @@ fn relative_rotation(bend: &Bend) -> Rotation {
 /// assert!((angular_velocity_of(&b) - nalgebra::Vector3::new(1.5, 0.0, 0.0)).norm() < 1e-15);
 /// ```
 pub fn angular_velocity_of(bend: &Bend) -> Vec3 {
-    let rx = Rotation::from_axis_angle(&Vec3::x_axis(), bend.yaw);
-    let ry = Rotation::from_axis_angle(&Vec3::y_axis(), bend.pitch);
+    let rx = about(0, bend.yaw);
+    let ry = about(1, bend.pitch);
     bend.yaw_rate * Vec3::x()
         + bend.pitch_rate * (rx * Vec3::y())
         + bend.roll_rate * (rx * ry * Vec3::z())

@@ -3,6 +3,7 @@
 
 use crate::budget::{in_table, Range};
 use crate::error::VertebraError;
+use crate::math;
 use std::f64::consts::{PI, TAU};
 
 /// Which way the bending wave travels.
@@ -182,7 +183,7 @@ impl Gait {
     /// assert!(g.amplitude(0.2) < g.amplitude(0.8));
     /// ```
     pub fn amplitude(&self, s: f64) -> f64 {
-        self.tail_amplitude * (self.envelope_growth * (s - 1.0)).exp()
+        self.tail_amplitude * math::exp(self.envelope_growth * (s - 1.0))
     }
 
     /// The bend of the joint at arc length `s` at time `t` (seconds), with its rates.
@@ -200,7 +201,7 @@ impl Gait {
         };
         let amplitude = self.amplitude(s);
         let phase = TAU * (self.frequency * t - sigma * s / self.wavelength);
-        let (sin, cos) = phase.sin_cos();
+        let (sin, cos) = math::sincos(phase);
         let yaw = amplitude * sin;
         let yaw_rate = amplitude * cos * TAU * self.frequency;
         let pitch = self.dive_pitch;

@@ -7,6 +7,7 @@ use super::{Slice, StopReason, Workspace, WorkspaceOptions};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
+use crate::math;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Phase {
@@ -289,11 +290,11 @@ pub fn compute_slice(
     finite("torsion", torsion)?;
     finite("center[0]", center[0])?;
     finite("center[1]", center[1])?;
-    if center[0].hypot(center[1]) > std::f64::consts::PI {
+    if math::hypot(center[0], center[1]) > std::f64::consts::PI {
         return Err(VertebraError::OutOfRange {
             field: "center".into(),
             expected: "a polar point with tilt ≤ π",
-            got: center[0].hypot(center[1]),
+            got: math::hypot(center[0], center[1]),
         });
     }
     let b = WorkspaceBuilder::prepare(design, limits, options)?;

@@ -7,6 +7,7 @@ use crate::constraints::PoseChecker;
 use crate::design::Design;
 use crate::leg::JointTrig;
 use crate::limits::Limits;
+use crate::math;
 use crate::violations::{Constraint, Violations};
 use nalgebra::Matrix3;
 
@@ -120,7 +121,7 @@ impl Evaluator {
 
     /// Rz(torsion) · home.
     fn plane(home: &Matrix3<f64>, torsion: f64) -> Matrix3<f64> {
-        let (s, c) = torsion.sin_cos();
+        let (s, c) = math::sincos(torsion);
         Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0) * home
     }
 
@@ -232,7 +233,7 @@ mod tests {
             for (j, torsion) in [-3.0, -0.7, 0.0, 0.4, 2.9].into_iter().enumerate() {
                 let ev = Evaluator::new(&d, &Limits::default(), torsion);
                 let azimuth = 0.37 * i as f64 + 1.3 * j as f64;
-                let (x, y) = (tilt * azimuth.cos(), tilt * azimuth.sin());
+                let (x, y) = (tilt * math::cos(azimuth), tilt * math::sin(azimuth));
                 let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&home);
                 worst = worst.max((ev.rotation(x, y) - r.matrix()).abs().max());
             }

@@ -19,6 +19,7 @@ use crate::constraints::PoseChecker;
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
 use crate::limits::Limits;
+use crate::math;
 use crate::orientation::{Rotation, TiltTorsion, Vec3};
 use std::collections::HashMap;
 
@@ -196,8 +197,8 @@ fn chain(
 /// h = R_home e_x at azimuth ψ + atan2(h_y, h_x) (+ π) and tilt atan2(|h_xy|, ∓h_z).
 fn cos_pitch_points(design: &Design, torsion: f64, options: &MapOptions) -> Vec<[f64; 2]> {
     let h: Vec3 = design.home_rotation() * Vec3::x();
-    let rho = h.x.hypot(h.y);
-    let base = h.y.atan2(h.x);
+    let rho = math::hypot(h.x, h.y);
+    let base = math::atan2(h.y, h.x);
     let inside = |p: [f64; 2]| {
         (p[0] - options.center[0]).abs() <= options.extent
             && (p[1] - options.center[1]).abs() <= options.extent
@@ -205,8 +206,8 @@ fn cos_pitch_points(design: &Design, torsion: f64, options: &MapOptions) -> Vec<
     let mut out = Vec::new();
     for (shift, z) in [(0.0, -h.z), (std::f64::consts::PI, h.z)] {
         let azimuth = torsion + base - shift;
-        let tilt = rho.atan2(z);
-        let p = [tilt * azimuth.cos(), tilt * azimuth.sin()];
+        let tilt = math::atan2(rho, z);
+        let p = [tilt * math::cos(azimuth), tilt * math::sin(azimuth)];
         if inside(p) && !out.contains(&p) {
             out.push(p);
         }

@@ -45,6 +45,7 @@ pub use mesh::{joint_surface, sampled_surfaces, workspace_surface, Mesh};
 
 use crate::budget::{check_max_work, find, in_table, Range, TAU};
 use crate::error::VertebraError;
+use crate::math;
 use crate::violations::Constraint;
 use std::f64::consts::PI;
 
@@ -238,7 +239,7 @@ impl WorkspaceOptions {
     /// assert!(d[0].abs() < 1e-15 && (d[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn ray_direction(&self, k: usize) -> [f64; 2] {
-        let (s, c) = (2.0 * PI * k as f64 / self.rays as f64).sin_cos();
+        let (s, c) = math::sincos(2.0 * PI * k as f64 / self.rays as f64);
         [c, s]
     }
 }

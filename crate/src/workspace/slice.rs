@@ -5,6 +5,7 @@
 use super::eval::{Evaluator, Point};
 use super::ray::{Ray, Scan, ScanTable};
 use super::{BoundaryPoint, Slice};
+use crate::math;
 use crate::violations::Constraint;
 use std::f64::consts::PI;
 
@@ -256,8 +257,8 @@ pub(crate) fn trace(
         let x = center[0] + hit.t * dir[0];
         let y = center[1] + hit.t * dir[1];
         boundary.push(BoundaryPoint {
-            azimuth: libm::atan2(y, x),
-            tilt: x.hypot(y),
+            azimuth: math::atan2(y, x),
+            tilt: math::hypot(x, y),
             x,
             y,
             bound_by: hit.bound_by,

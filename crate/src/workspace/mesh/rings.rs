@@ -2,6 +2,7 @@
 //! start, each ring turned to match the previous one (see [`slice_samples`]).
 
 use super::super::Workspace;
+use crate::math;
 
 /// Where a ring's samples fall: for each, the boundary point it starts from and the fraction
 /// of the way to the next one (`(k, s)`: the point is `(1 − s)·p_k + s·p_{k+1}`).
@@ -53,7 +54,7 @@ fn arc_samples(ring: &[[f64; 2]], n: usize) -> Samples {
     };
     let len = |k: usize| {
         let (p, q) = (ring[k % m], ring[(k + 1) % m]);
-        (q[0] - p[0]).hypot(q[1] - p[1])
+        math::hypot(q[0] - p[0], q[1] - p[1])
     };
     let total: f64 = (0..m).map(len).sum();
     if total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {

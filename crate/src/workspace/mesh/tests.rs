@@ -3,6 +3,7 @@
 
 use super::rings::best_shift;
 use super::*;
+use crate::math;
 use crate::workspace::{compute_workspace, WorkspaceOptions};
 use crate::{Design, Limits};
 
@@ -33,7 +34,7 @@ fn the_pruned_shift_search_is_the_exhaustive_one() {
                 .map(|k| {
                     let t = std::f64::consts::TAU * k as f64 / n as f64 + turn;
                     let r = 1.0 + noise * ((7 * k % 5) as f64 - 2.0);
-                    [a * r * t.cos(), r * t.sin()]
+                    [a * r * math::cos(t), r * math::sin(t)]
                 })
                 .collect()
         };
