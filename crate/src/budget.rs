@@ -23,6 +23,7 @@
 
 pub use crate::error::number;
 use crate::error::{finite, VertebraError};
+use crate::math;
 use std::f64::consts::PI;
 
 /// The work a job may do unless its `max_work` option says otherwise: 10⁸ units (pose checks
@@ -242,7 +243,7 @@ fn round4(x: f64, up: bool) -> f64 {
     if x == 0.0 || !x.is_finite() {
         return x;
     }
-    let scale = 10f64.powi(3 - x.abs().log10().floor() as i32);
+    let scale = 10f64.powi(3 - math::log10(x.abs()).floor() as i32);
     let y = x * scale;
     let r = if up { y.ceil() } else { y.floor() };
     // Round to the nearest integer first when y is one (180 × 10 is exactly 1800).

@@ -57,6 +57,31 @@ pub(crate) fn exp(x: f64) -> f64 {
     libm::exp(x)
 }
 
+/// log₂ x.
+#[inline]
+pub(crate) fn log2(x: f64) -> f64 {
+    libm::log2(x)
+}
+
+/// log₁₀ x.
+#[inline]
+pub(crate) fn log10(x: f64) -> f64 {
+    libm::log10(x)
+}
+
+/// The rotation by `angle` about the unit vector `axis` (Rodrigues), its sine and cosine from
+/// [`sincos`]: nalgebra's `Rotation3::from_axis_angle` takes them from std.
+pub(crate) fn rotation_about(
+    axis: &nalgebra::Unit<nalgebra::Vector3<f64>>,
+    angle: f64,
+) -> nalgebra::Rotation3<f64> {
+    let (s, c) = sincos(angle);
+    let k = axis.cross_matrix();
+    nalgebra::Rotation3::from_matrix_unchecked(
+        nalgebra::Matrix3::identity() + k * s + k * k * (1.0 - c),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -75,6 +100,23 @@ mod tests {
             assert!((super::atan2(x, 0.7) - x.atan2(0.7)).abs() <= 4.0 * f64::EPSILON);
             assert!((super::hypot(x, 0.7) - x.hypot(0.7)).abs() <= 4.0 * f64::EPSILON);
             assert!((super::exp(y) - y.exp()).abs() <= 4.0 * f64::EPSILON * y.exp());
+            let z = x.abs() + 1e-3;
+            assert!((super::log2(z) - z.log2()).abs() <= 8.0 * f64::EPSILON);
+            assert!((super::log10(z) - z.log10()).abs() <= 8.0 * f64::EPSILON);
+        }
+    }
+
+    #[test]
+    fn rotation_about_is_nalgebras_axis_angle() {
+        let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::new(0.3, -1.2, 0.7));
+        for k in -12..=12 {
+            let angle = f64::from(k) * 0.27;
+            let ours = super::rotation_about(&axis, angle);
+            let theirs = nalgebra::Rotation3::from_axis_angle(&axis, angle);
+            assert!(
+                (ours.matrix() - theirs.matrix()).abs().max() < 1e-15,
+                "{angle}"
+            );
         }
     }
 }

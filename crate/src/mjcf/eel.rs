@@ -9,7 +9,8 @@ use super::{
 };
 use crate::design::Design;
 use crate::limits::Limits;
-use crate::orientation::{Rotation, Vec3};
+use crate::math;
+use crate::orientation::Vec3;
 use crate::swim::{Body, Gait, SwimDirection};
 use std::f64::consts::PI;
 
@@ -237,7 +238,7 @@ pub fn eel_mjcf(
         &[("pos", "0 -1 2".into()), ("dir", "0 0.5 -1".into())],
     );
     // Body x up, body z along −x: the Swim tab's BODY_TO_SCENE.
-    let lay = Rotation::from_axis_angle(&Vec3::y_axis(), -PI / 2.0);
+    let lay = math::rotation_about(&Vec3::y_axis(), -PI / 2.0);
     x.open("body", &[("name", "head".into()), ("quat", quat(&lay))]);
     x.empty("freejoint", &[("name", "head".into())]);
     let first = Chain::names(1);

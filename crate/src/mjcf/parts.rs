@@ -236,9 +236,8 @@ pub(crate) fn vertebra_bodies(
             CENTRE_RADIUS * s,
         )
     };
-    let about = |axis: Vec3, angle: f64| {
-        Rotation::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle)
-    };
+    let about =
+        |axis: Vec3, angle: f64| math::rotation_about(&nalgebra::Unit::new_normalize(axis), angle);
     let passive =
         |x: &mut Xml, name: String, axis: &str, reference: f64, range: Option<[f64; 2]>| {
             let mut joint = vec![

@@ -5,6 +5,7 @@ use super::slice::RayMemo;
 use super::{BoundaryPoint, MapOptions, WorkspaceOptions};
 use crate::budget::{culprit, WorkEstimate};
 use crate::error::VertebraError;
+use crate::math;
 use std::f64::consts::PI;
 use std::mem::size_of;
 
@@ -24,7 +25,7 @@ impl WorkspaceOptions {
     /// at distance t on a fraction min(1, 2 t·spacing/step) of the rays.
     fn ray_checks(&self) -> f64 {
         let length = (PI + self.star_scan_extent).min(2.0 * PI);
-        let refine = (length / self.tolerance).log2().max(1.0) + BRACKET;
+        let refine = math::log2(length / self.tolerance).max(1.0) + BRACKET;
         let scan = if self.star_scan_step > 0.0 {
             let step = self.star_scan_step;
             let spacing = 2.0 * PI / self.rays as f64;
@@ -77,8 +78,10 @@ impl WorkspaceOptions {
     pub fn slice_check_bound(&self) -> f64 {
         let n = self.rays as f64;
         let tol = self.tolerance;
-        let per_ray =
-            361.0 + (8.0 * PI / tol).log2() + 2.0 + 2.0 * (3.0 * (2.0 * PI / tol).log2() + 3.0);
+        let per_ray = 361.0
+            + math::log2(8.0 * PI / tol)
+            + 2.0
+            + 2.0 * (3.0 * math::log2(2.0 * PI / tol) + 3.0);
         1.0 + n * per_ray + self.star_scan_check_bound()
     }
 
