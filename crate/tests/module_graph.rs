@@ -1,7 +1,13 @@
-//! The core's modules import one another without a cycle: read from the sources, every
-//! `crate::module` (or `crate::Item`, resolved through the root's re-exports) a module's code
-//! names is an edge, and the graph of the top-level modules has a topological order.
-//! Native only: it reads the source files.
+//! Checks read from the core's sources (native only: they read the source files).
+//!
+//! - The core's modules import one another without a cycle: every `crate::module` (or
+//!   `crate::Item`, resolved through the root's re-exports) a module's code names is an edge,
+//!   and the graph of the top-level modules has a topological order.
+//! - The core computes the same bits natively and in wasm (docs/design.md, "Same numbers native
+//!   and in wasm"): no file outside `math.rs` calls std's transcendental functions (`f64::sin`,
+//!   `cos`, `atan2`, …) or nalgebra's constructors that call them (`from_axis_angle`, …), whose
+//!   last bits differ between the platform's C library and wasm's. The numbers themselves are
+//!   compared native against wasm by tests/node/same-bits.test.mjs.
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -150,4 +156,64 @@ fn the_core_modules_have_no_cycle() {
         }
     }
     assert!(left.is_empty(), "modules on a cycle: {left:?}");
+}
+
+const STD_TRANSCENDENTALS: [&str; 22] = [
+    ".sin(",
+    ".cos(",
+    ".tan(",
+    ".asin(",
+    ".acos(",
+    ".atan(",
+    ".atan2(",
+    ".sin_cos(",
+    ".hypot(",
+    ".exp(",
+    ".exp2(",
+    ".exp_m1(",
+    ".ln(",
+    ".ln_1p(",
+    ".log(",
+    ".log2(",
+    ".log10(",
+    ".powf(",
+    ".cbrt(",
+    ".sinh(",
+    ".cosh(",
+    ".tanh(",
+];
+const NALGEBRA_TRIG: [&str; 6] = [
+    "from_axis_angle",
+    "from_euler_angles",
+    "from_scaled_axis",
+    "euler_angles(",
+    ".angle()",
+    "slerp(",
+];
+
+#[test]
+fn no_platform_transcendental_outside_math() {
+    let src = src();
+    let mut paths = Vec::new();
+    files(&src, &mut paths);
+    assert!(paths.len() > 30, "{} source files", paths.len());
+    let mut found = Vec::new();
+    for p in &paths {
+        let rel = p.strip_prefix(&src).unwrap().display().to_string();
+        if rel == "math.rs" {
+            continue;
+        }
+        for (n, line) in code(&fs::read_to_string(p).unwrap()).lines().enumerate() {
+            for pat in STD_TRANSCENDENTALS.iter().chain(&NALGEBRA_TRIG) {
+                if line.contains(pat) {
+                    found.push(format!("{rel}:{}: {pat} in `{}`", n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "use crate::math instead:\n{}",
+        found.join("\n")
+    );
 }
