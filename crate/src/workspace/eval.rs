@@ -36,6 +36,12 @@ impl Point {
         self.violations.is_empty()
     }
 
+    /// cos/sin of the joints (None when a leg cannot reach).
+    #[inline]
+    pub fn joints(&self) -> Option<JointTrig> {
+        self.joints
+    }
+
     /// The slack of `key` when evaluated, else the margin: the function a ray's search
     /// follows (one constraint's slack is smooth where the minimum of all has kinks).
     #[inline]

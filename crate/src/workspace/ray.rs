@@ -4,6 +4,7 @@
 //! that detects a ray leaving and re-entering the valid set.
 
 use super::eval::{Evaluator, Point};
+use crate::leg::JointTrig;
 use crate::violations::{Constraint, Violations};
 use std::f64::consts::PI;
 
@@ -23,8 +24,8 @@ pub(crate) struct RayHit {
     pub t: f64,
     /// The boundary's best estimate (secant root in the final bracket).
     pub root: f64,
-    /// The evaluation there.
-    pub point: Point,
+    /// The joints there (cos/sin), when both legs reach.
+    pub joints: Option<JointTrig>,
     /// The first broken constraint at the invalid end of the final bracket (None when the ray
     /// reached the tilt cap, tilt = π, still valid).
     pub bound_by: Option<Constraint>,
@@ -34,10 +35,23 @@ pub(crate) struct RayHit {
     pub star: bool,
 }
 
-/// A valid end (t, margin, evaluation) and an invalid one (t, margin, violations).
+/// The invalid end of a bracket: what the search reads of it, not the whole evaluation.
+#[derive(Clone, Copy, Debug)]
+struct Hi {
+    t: f64,
+    /// The signed slack of the ray's key.
+    f: f64,
+    violations: Violations,
+    /// The constraint the refinement follows from this end (the ray's key when broken here,
+    /// else the first broken one) and its signed slack.
+    key: Option<Constraint>,
+    f_key: f64,
+}
+
+/// A valid end (t, margin, evaluation) and an invalid one.
 struct Bracket {
     lo: (f64, f64, Point),
-    hi: Option<(f64, f64, Point)>,
+    hi: Option<Hi>,
     /// +1 when the valid end was found last, −1 when the invalid one was.
     last: i8,
 }
@@ -148,6 +162,22 @@ pub(crate) struct Ray<'a> {
 }
 
 impl Ray<'_> {
+    /// The invalid end at `t`, evaluated as `q`.
+    #[inline(always)]
+    fn hi(&self, t: f64, q: &Point) -> Hi {
+        let key = self
+            .key
+            .filter(|k| q.violations.contains(*k))
+            .or(q.violations.first());
+        Hi {
+            t,
+            f: signed(q, self.key),
+            violations: q.violations,
+            key,
+            f_key: signed(q, key),
+        }
+    }
+
     #[inline]
     fn at(&self, t: f64) -> Point {
         self.ev.trial(
@@ -190,7 +220,7 @@ impl Ray<'_> {
             if !q.valid() {
                 return Bracket {
                     lo,
-                    hi: Some((x, signed(&q, self.key), q)),
+                    hi: Some(self.hi(x, &q)),
                     last: -1,
                 };
             }
@@ -229,7 +259,7 @@ impl Ray<'_> {
                 if !q.valid() {
                     return Bracket {
                         lo,
-                        hi: Some((x, signed(&q, self.key), q)),
+                        hi: Some(self.hi(x, &q)),
                         last: -1,
                     };
                 }
@@ -245,9 +275,9 @@ impl Ray<'_> {
                 lo = (x, f, q);
             }
         }
-        let mut hi = (g, signed(&p, self.key), p);
+        let mut hi = self.hi(g, &p);
         loop {
-            let x = hi.0 - step;
+            let x = hi.t - step;
             if x <= 0.0 {
                 return Bracket {
                     lo: (0.0, signed(&center, self.key), center),
@@ -264,14 +294,14 @@ impl Ray<'_> {
                 };
             }
             let f = signed(&q, self.key);
-            let local = ((hi.1 - f) / (hi.0 - x)).abs();
+            let local = ((hi.f - f) / (hi.t - x)).abs();
             step = self
                 .predicted(
                     f,
                     Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
                 )
                 .max(2.0 * step);
-            hi = (x, f, q);
+            hi = self.hi(x, &q);
         }
     }
 
@@ -284,18 +314,17 @@ impl Ray<'_> {
     fn refine(
         &self,
         lo: (f64, f64, Point),
-        hi: (f64, f64, Point),
+        hi: Hi,
         mut last: i8,
     ) -> (f64, Point, f64, Violations, f64, f64) {
         let (mut lo_t, _, mut plo) = lo;
-        let (mut hi_t, _, mut phi) = hi;
+        let (mut hi_t, mut vhi) = (hi.t, hi.violations);
         let tol = self.tolerance;
         // Follow the slack of what breaks at the invalid end (it changes at corners).
-        let mut key = self
-            .key
-            .filter(|k| phi.violations.contains(*k))
-            .or(phi.violations.first());
-        let (mut flo, mut fhi) = (signed(&plo, key), signed(&phi, key));
+        let mut key = hi.key;
+        let (mut flo, mut fhi) = (signed(&plo, key), hi.f_key);
+        // The ends' signed slacks of `key` without the Illinois weights.
+        let (mut raw_lo, mut raw_hi) = (flo, fhi);
         let mut same = 0;
         while hi_t - lo_t > tol {
             let w = hi_t - lo_t;
@@ -326,22 +355,25 @@ impl Ray<'_> {
             last = side;
             if side > 0 {
                 (lo_t, plo, flo) = (x, q, signed(&q, key));
+                raw_lo = flo;
             } else {
-                (hi_t, phi) = (x, q);
+                (hi_t, vhi) = (x, q.violations);
                 if !key.is_some_and(|k| q.violations.contains(k)) {
                     key = q.violations.first();
                     flo = signed(&plo, key);
+                    raw_lo = flo;
                     same = 0;
                 }
                 fhi = signed(&q, key);
+                raw_hi = fhi;
             }
         }
-        let (flo, fhi) = (signed(&plo, key), signed(&phi, key));
+        let (flo, fhi) = (raw_lo, raw_hi);
         let slope = (flo - fhi) / (hi_t - lo_t);
         // The secant root inside the final bracket: far more accurate than either end, it is
         // what the next slices extrapolate from.
         let root = lo_t + (hi_t - lo_t) * (flo / (flo - fhi)).clamp(0.0, 1.0);
-        (lo_t, plo, hi_t, phi.violations, slope, root)
+        (lo_t, plo, hi_t, vhi, slope, root)
     }
 
     /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
@@ -402,7 +434,7 @@ impl Ray<'_> {
                 let q = self.at(t);
                 let b = Bracket {
                     lo: (prev, signed(&p, self.key), p),
-                    hi: Some((t, signed(&q, self.key), q)),
+                    hi: Some(self.hi(t, &q)),
                     last: -1,
                 };
                 hit = self.finish(b);
@@ -437,7 +469,7 @@ impl Ray<'_> {
             None => RayHit {
                 t: b.lo.0,
                 root: b.lo.0,
-                point: b.lo.2,
+                joints: b.lo.2.joints(),
                 bound_by: None,
                 slope: None,
                 star: true,
@@ -447,7 +479,7 @@ impl Ray<'_> {
                 RayHit {
                     t,
                     root,
-                    point,
+                    joints: point.joints(),
                     bound_by: vhi.first(),
                     slope: (slope.is_finite() && slope > 0.0).then_some(slope),
                     star: true,

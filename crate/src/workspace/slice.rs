@@ -262,7 +262,7 @@ pub(crate) fn trace(
             y,
             bound_by: hit.bound_by,
         });
-        joints.push(hit.point.theta().unwrap_or([f64::NAN; 3]));
+        joints.push(hit.joints.map_or([f64::NAN; 3], |j| j.theta()));
     }
     let (area, centroid) = area_centroid(&boundary);
     let slice = Slice {
