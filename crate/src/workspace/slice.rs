@@ -11,6 +11,9 @@ use std::f64::consts::PI;
 /// The largest correction of a warm start by the previous ray's error, in tolerances (larger
 /// errors are corners, where the boundary's shape changes, not drift).
 const DRIFT_CAP: f64 = 32.0;
+/// A larger correction is applied when the two previous rays' errors agree to this fraction
+/// (a smooth drift, e.g. a slice extrapolated from one or two slices).
+const SMOOTH: f64 = 0.25;
 
 /// Where the ray from `c` along `d` crosses the closed polygon `poly`, searching the edges
 /// outward from edge `k` (the ray's own index, where it crosses when the centre has moved
@@ -145,6 +148,8 @@ pub(crate) fn trace(
     // stopped it: the extrapolation's error varies slowly from ray to ray along one
     // constraint, so it corrects the next guess.
     let mut drift: Option<(f64, Option<Constraint>)> = None;
+    // The drift of the ray before that (to tell a smooth drift from a corner).
+    let mut drift2: Option<(f64, Option<Constraint>)> = None;
     let ray_spacing = 2.0 * PI / n as f64;
     // No ray is longer than the diameter of the disc tilt ≤ π.
     let inside = ScanTable::new(scan_step, ray_spacing, 2.0 * PI);
@@ -166,7 +171,12 @@ pub(crate) fn trace(
     };
     for (k, dir) in dirs.iter().enumerate() {
         let key = match warm {
-            Some(w) => w.previous[k].bound_by,
+            // The previous slice's constraint on this ray, unless the previous ray, which
+            // had the same one there, is now stopped by another: a constraint taking over.
+            Some(w) => {
+                let old = w.previous[k].bound_by;
+                old
+            }
             None => boundary.last().and_then(|b| b.bound_by),
         };
         let t_max = Ray::length_to_cap(center, *dir);
@@ -186,9 +196,16 @@ pub(crate) fn trace(
             Some(w) => {
                 let s = w.memos[0].map_or(f64::NAN, |m| m[k].slope);
                 raw = ray_polygon(center, *dir, &extrapolated, k);
-                let guess = raw.map(|g| match drift {
-                    Some((e, by)) if by == key && e.abs() <= DRIFT_CAP * tolerance => {
-                        (g + e).max(0.0)
+                let guess = raw.map(|g| match (drift, drift2) {
+                    (Some((e, by)), d2) if by == key => {
+                        let smooth = d2.is_some_and(|(e2, by2)| {
+                            by2 == key && (e - e2).abs() <= SMOOTH * e.abs().max(tolerance)
+                        });
+                        if smooth || e.abs() <= DRIFT_CAP * tolerance {
+                            (g + e).max(0.0)
+                        } else {
+                            g
+                        }
                     }
                     _ => g,
                 });
@@ -242,6 +259,7 @@ pub(crate) fn trace(
         if hit.slope.is_some() {
             running_slope = hit.slope;
         }
+        drift2 = drift;
         drift = match (warm, raw) {
             (Some(_), Some(g)) if hit.star => Some((hit.root - g, hit.bound_by)),
             _ => None,
