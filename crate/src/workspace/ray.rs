@@ -138,14 +138,22 @@ fn thinning(step: f64, t: f64, ray_spacing: f64) -> usize {
 }
 
 impl Scan<'_> {
-    /// Whether this ray is sampled at distance `t`: every m-th ray, m = ⌊step/(t·Δα)⌋ ≥ 1.
-    /// m ≤ 1/Δα < 2^32 (t ≥ step), so the remainder is a 32-bit one when the ray index fits.
+    /// Whether this ray is sampled at distance `t`: every m-th ray, m = ⌊q⌋ ≥ 1 with
+    /// q = step/(t·Δα) (the quotient of [`thinning`]). m ≤ 1/Δα < 2^32 for t ≥ step, so it
+    /// converts to 32 bits exactly; a shorter t (only the end of a ray barely past its centre)
+    /// (a scan end close to the centre) saturates to u32::MAX, which, like the exact m, divides
+    /// no ray index but 0.
     #[inline]
     fn sampled(&self, t: f64) -> bool {
-        let thin = thinning(self.step, t, self.ray_spacing);
-        match (u32::try_from(self.ray), u32::try_from(thin)) {
-            (Ok(k), Ok(m)) => k % m == 0,
-            _ => self.ray % thin == 0,
+        let q = self.step / (t * self.ray_spacing);
+        // ⌊q⌋ ≤ 1: every ray, without the conversion and the remainder.
+        if q < 2.0 {
+            return true;
+        }
+        let m = q as u32;
+        match u32::try_from(self.ray) {
+            Ok(k) => k % m == 0,
+            Err(_) => self.ray % m as usize == 0,
         }
     }
 }
