@@ -140,9 +140,8 @@ fn thinning(step: f64, t: f64, ray_spacing: f64) -> usize {
 impl Scan<'_> {
     /// Whether this ray is sampled at distance `t`: every m-th ray, m = ⌊q⌋ ≥ 1 with
     /// q = step/(t·Δα) (the quotient of [`thinning`]). m ≤ 1/Δα < 2^32 for t ≥ step, so it
-    /// converts to 32 bits exactly; a shorter t (only the end of a ray barely past its centre)
-    /// (a scan end close to the centre) saturates to u32::MAX, which, like the exact m, divides
-    /// no ray index but 0.
+    /// converts to 32 bits exactly; a shorter t (a scan end close to the centre) saturates to
+    /// u32::MAX, which, like the exact m, divides no ray index but 0.
     #[inline]
     fn sampled(&self, t: f64) -> bool {
         let q = self.step / (t * self.ray_spacing);

@@ -275,7 +275,9 @@ pub(crate) fn trace(
         let y = center[1] + hit.t * dir[1];
         boundary.push(BoundaryPoint {
             azimuth: libm::atan2(y, x),
-            tilt: x.hypot(y),
+            // |(x, y)| by a root (correctly rounded everywhere, so native and wasm agree; no
+            // overflow or underflow to guard against with |(x, y)| ≤ π).
+            tilt: (x * x + y * y).sqrt(),
             x,
             y,
             bound_by: hit.bound_by,
