@@ -198,13 +198,13 @@ pub(crate) fn trace(
                 raw = ray_polygon(center, *dir, &extrapolated, k);
                 let guess = raw.map(|g| match (drift, drift2) {
                     (Some((e, by)), d2) if by == key => {
-                        let smooth = d2.is_some_and(|(e2, by2)| {
+                        let smooth = d2.filter(|&(e2, by2)| {
                             by2 == key && (e - e2).abs() <= SMOOTH * e.abs().max(tolerance)
                         });
-                        if smooth || e.abs() <= DRIFT_CAP * tolerance {
-                            (g + e).max(0.0)
-                        } else {
-                            g
+                        match smooth {
+                            Some((e2, _)) => (g + 2.0 * e - e2).max(0.0),
+                            None if e.abs() <= DRIFT_CAP * tolerance => (g + e).max(0.0),
+                            None => g,
                         }
                     }
                     _ => g,
