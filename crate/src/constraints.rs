@@ -330,9 +330,18 @@ impl PoseChecker {
         if !reaches {
             return None;
         }
-        let qc = q.clamp(-1.0, 1.0);
-        let sb = (1.0 - qc * qc).sqrt();
-        let (c, s) = ((a * qc + b * sb) * inv_n, (b * qc - a * sb) * inv_n);
+        // cos θ = (a k + b h)/n², sin θ = (b k − a h)/n², h = √(n² − k²) (k clamped to ±n
+        // at a tangent reach): one root on the way to the joint instead of a root, a division
+        // and a root (the reach test above keeps its own q = k/n).
+        let n2 = a * a + b * b;
+        let h2 = n2 - k * k;
+        let (kc, h) = if h2 > 0.0 {
+            (k, h2.sqrt())
+        } else {
+            (n.copysign(k), 0.0)
+        };
+        let inv_n2 = 1.0 / n2;
+        let (c, s) = ((a * kc + b * h) * inv_n2, (b * kc - a * h) * inv_n2);
         Some(LegPose::new(leg, normal, tip, dv, (a, b), (c, s)))
     }
 
