@@ -171,12 +171,7 @@ pub(crate) fn trace(
     };
     for (k, dir) in dirs.iter().enumerate() {
         let key = match warm {
-            // The previous slice's constraint on this ray, unless the previous ray, which
-            // had the same one there, is now stopped by another: a constraint taking over.
-            Some(w) => {
-                let old = w.previous[k].bound_by;
-                old
-            }
+            Some(w) => w.previous[k].bound_by,
             None => boundary.last().and_then(|b| b.bound_by),
         };
         let t_max = Ray::length_to_cap(center, *dir);
