@@ -12,6 +12,9 @@ use std::f64::consts::PI;
 /// The largest correction of a warm start by the previous ray's error, in tolerances (larger
 /// errors are corners, where the boundary's shape changes, not drift).
 const DRIFT_CAP: f64 = 32.0;
+/// A larger correction is applied when the two previous rays' errors agree to this fraction
+/// (a smooth drift, e.g. a slice extrapolated from one or two slices).
+const SMOOTH: f64 = 0.25;
 
 /// Where the ray from `c` along `d` crosses the closed polygon `poly`, searching the edges
 /// outward from edge `k` (the ray's own index, where it crosses when the centre has moved
@@ -146,6 +149,8 @@ pub(crate) fn trace(
     // stopped it: the extrapolation's error varies slowly from ray to ray along one
     // constraint, so it corrects the next guess.
     let mut drift: Option<(f64, Option<Constraint>)> = None;
+    // The drift of the ray before that (to tell a smooth drift from a corner).
+    let mut drift2: Option<(f64, Option<Constraint>)> = None;
     let ray_spacing = 2.0 * PI / n as f64;
     // No ray is longer than the diameter of the disc tilt ≤ π.
     let inside = ScanTable::new(scan_step, ray_spacing, 2.0 * PI);
@@ -187,9 +192,16 @@ pub(crate) fn trace(
             Some(w) => {
                 let s = w.memos[0].map_or(f64::NAN, |m| m[k].slope);
                 raw = ray_polygon(center, *dir, &extrapolated, k);
-                let guess = raw.map(|g| match drift {
-                    Some((e, by)) if by == key && e.abs() <= DRIFT_CAP * tolerance => {
-                        (g + e).max(0.0)
+                let guess = raw.map(|g| match (drift, drift2) {
+                    (Some((e, by)), d2) if by == key => {
+                        let smooth = d2.filter(|&(e2, by2)| {
+                            by2 == key && (e - e2).abs() <= SMOOTH * e.abs().max(tolerance)
+                        });
+                        match smooth {
+                            Some((e2, _)) => (g + 2.0 * e - e2).max(0.0),
+                            None if e.abs() <= DRIFT_CAP * tolerance => (g + e).max(0.0),
+                            None => g,
+                        }
                     }
                     _ => g,
                 });
@@ -243,6 +255,7 @@ pub(crate) fn trace(
         if hit.slope.is_some() {
             running_slope = hit.slope;
         }
+        drift2 = drift;
         drift = match (warm, raw) {
             (Some(_), Some(g)) if hit.star => Some((hit.root - g, hit.bound_by)),
             _ => None,
@@ -258,12 +271,14 @@ pub(crate) fn trace(
         let y = center[1] + hit.t * dir[1];
         boundary.push(BoundaryPoint {
             azimuth: math::atan2(y, x),
-            tilt: math::hypot(x, y),
+            // |(x, y)| by a root (correctly rounded everywhere, so native and wasm agree; no
+            // overflow or underflow to guard against with |(x, y)| ≤ π).
+            tilt: (x * x + y * y).sqrt(),
             x,
             y,
             bound_by: hit.bound_by,
         });
-        joints.push(hit.point.theta().unwrap_or([f64::NAN; 3]));
+        joints.push(hit.joints.map_or([f64::NAN; 3], |j| j.theta()));
     }
     let (area, centroid) = area_centroid(&boundary);
     let slice = Slice {
