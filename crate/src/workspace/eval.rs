@@ -21,20 +21,78 @@ thread_local! {
 /// constraint holds), and the joints when both legs reach.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Point {
-    pub violations: Violations,
-    pub margin: f64,
-    slacks: [f64; Constraint::ALL.len()],
+    guide: Guide,
     joints: Option<JointTrig>,
 }
 
+/// What a ray's search reads of an evaluated point: its verdict, margin and slacks (120
+/// bytes, copied inline where the whole point would take a memcpy call).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Guide {
+    pub violations: Violations,
+    pub margin: f64,
+    slacks: [f64; Constraint::ALL.len()],
+}
+
+impl Guide {
+    pub fn valid(&self) -> bool {
+        self.violations.is_empty()
+    }
+
+    /// The slack of `key` when evaluated, else the margin: the function a ray's search
+    /// follows (one constraint's slack is smooth where the minimum of all has kinks).
+    #[inline]
+    pub fn slack(&self, key: Option<Constraint>) -> f64 {
+        match key.map(|c| self.slacks[c.code() as usize]) {
+            Some(s) if s.is_finite() => s,
+            _ => self.margin,
+        }
+    }
+}
+
 impl Point {
+    #[inline(always)]
+    fn new(
+        violations: Violations,
+        margin: f64,
+        slacks: [f64; Constraint::ALL.len()],
+        joints: Option<JointTrig>,
+    ) -> Self {
+        Point {
+            guide: Guide {
+                violations,
+                margin,
+                slacks,
+            },
+            joints,
+        }
+    }
+
+    /// The verdict, margin and slacks.
+    #[inline(always)]
+    pub fn guide(&self) -> Guide {
+        self.guide
+    }
+
+    /// [`Point::guide`] by reference.
+    #[inline(always)]
+    pub fn guide_ref(&self) -> &Guide {
+        &self.guide
+    }
+
+    /// The broken constraints.
+    #[inline(always)]
+    pub fn violations(&self) -> Violations {
+        self.guide.violations
+    }
+
     /// θ1, θ2, θ3 in the home working mode (None when a leg cannot reach).
     pub fn theta(&self) -> Option<[f64; 3]> {
         self.joints.map(|j| j.theta())
     }
 
     pub fn valid(&self) -> bool {
-        self.violations.is_empty()
+        self.guide.valid()
     }
 
     /// cos/sin of the joints (None when a leg cannot reach).
@@ -47,10 +105,7 @@ impl Point {
     /// follows (one constraint's slack is smooth where the minimum of all has kinks).
     #[inline]
     pub fn slack(&self, key: Option<Constraint>) -> f64 {
-        match key.map(|c| self.slacks[c.code() as usize]) {
-            Some(s) if s.is_finite() => s,
-            _ => self.margin,
-        }
+        self.guide.slack(key)
     }
 }
 
@@ -174,12 +229,12 @@ impl Evaluator {
             c.set(n);
         });
         let e = self.checker.home::<false, true>(&self.rotation(x, y));
-        Point {
-            violations: e.evaluation.violations,
-            margin: e.evaluation.margin,
-            slacks: e.evaluation.slacks,
-            joints: e.joints,
-        }
+        Point::new(
+            e.evaluation.violations,
+            e.evaluation.margin,
+            e.evaluation.slacks,
+            e.joints,
+        )
     }
 
     /// Whether the polar point (x, y) is valid: the verdict alone (the star-shape scan), the
@@ -213,12 +268,12 @@ impl Evaluator {
         } else {
             self.checker.home::<false, false>(&self.rotation(x, y))
         };
-        Point {
-            violations: e.evaluation.violations,
-            margin: e.evaluation.margin,
-            slacks: e.evaluation.slacks,
-            joints: e.joints,
-        }
+        Point::new(
+            e.evaluation.violations,
+            e.evaluation.margin,
+            e.evaluation.slacks,
+            e.joints,
+        )
     }
 }
 
@@ -271,7 +326,7 @@ mod tests {
                 assert!((ev.rotation(x, y) - r.matrix()).abs().max() < 1e-14);
                 let (theta, v) = checker.inverse_home(&r);
                 let p = ev.eval::<true>(x, y);
-                assert_eq!(p.violations, v, "{preset} ({x}, {y}) at {torsion}");
+                assert_eq!(p.violations(), v, "{preset} ({x}, {y}) at {torsion}");
                 assert_eq!(p.theta().is_some(), theta.is_some());
                 if let (Some(a), Some(b)) = (p.theta(), theta) {
                     assert!((0..3).all(|i| (a[i] - b[i]).abs() < 1e-12));
@@ -279,13 +334,13 @@ mod tests {
                 // The partial check agrees on validity and finds the first broken constraint.
                 let q = ev.eval::<false>(x, y);
                 assert_eq!(q.valid(), v.is_empty());
-                assert_eq!(q.violations.first(), v.first());
+                assert_eq!(q.violations().first(), v.first());
                 // The verdict alone (either leg checked before the other is solved) agrees too.
                 assert_eq!(ev.valid(x, y, 0), v.is_empty());
                 assert_eq!(ev.valid(x, y, 1), v.is_empty());
                 // Slack signs match the verdicts.
                 for c in Constraint::ALL {
-                    let s = p.slacks[c.code() as usize];
+                    let s = p.guide.slacks[c.code() as usize];
                     if s.is_finite() && s.abs() > 1e-9 {
                         assert_eq!(s < 0.0, v.contains(c), "{c} slack {s}");
                     }

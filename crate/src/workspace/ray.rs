@@ -3,7 +3,7 @@
 //! broken", by bisection-safeguarded regula falsi instead of a fixed march), and the coarse scan
 //! that detects a ray leaving and re-entering the valid set.
 
-use super::eval::{Evaluator, Point};
+use super::eval::{Evaluator, Guide, Point};
 use crate::leg::JointTrig;
 use crate::violations::{Constraint, Violations};
 use std::f64::consts::PI;
@@ -48,17 +48,38 @@ struct Hi {
     f_key: f64,
 }
 
-/// A valid end (t, margin, evaluation) and an invalid one.
+/// A valid end (t, its signed slack, what the search reads of its evaluation) and an invalid
+/// one.
 struct Bracket {
-    lo: (f64, f64, Point),
+    lo: Lo,
     hi: Option<Hi>,
     /// +1 when the valid end was found last, −1 when the invalid one was.
     last: i8,
 }
 
+/// A bracket's valid end: t, its signed slack, the verdict and slacks the search reads, and
+/// the joints (kept apart from the ~180-byte point: two short copies instead of a memcpy
+/// call on every valid trial).
+#[derive(Clone, Copy, Debug)]
+struct Lo(f64, f64, Guide, Option<JointTrig>);
+
+impl Lo {
+    #[inline(always)]
+    fn new(t: f64, f: f64, p: &Point) -> Self {
+        Lo(t, f, p.guide(), p.joints())
+    }
+}
+
 /// The margin clamped to the side its validity says (the margin only guides the search;
 /// validity is decided by the violations).
+#[inline(always)]
 fn signed(p: &Point, key: Option<Constraint>) -> f64 {
+    signed_guide(p.guide_ref(), key)
+}
+
+/// [`signed`] of what a point's guide keeps.
+#[inline(always)]
+fn signed_guide(p: &Guide, key: Option<Constraint>) -> f64 {
     let f = p.slack(key);
     if p.valid() {
         f.max(f64::MIN_POSITIVE)
@@ -174,12 +195,12 @@ impl Ray<'_> {
     fn hi(&self, t: f64, q: &Point) -> Hi {
         let key = self
             .key
-            .filter(|k| q.violations.contains(*k))
-            .or(q.violations.first());
+            .filter(|k| q.violations().contains(*k))
+            .or(q.violations().first());
         Hi {
             t,
             f: signed(q, self.key),
-            violations: q.violations,
+            violations: q.violations(),
             key,
             f_key: signed(q, key),
         }
@@ -213,7 +234,7 @@ impl Ray<'_> {
     /// A fixed march from `from` (valid, evaluated as `p`) by `step` until the first invalid
     /// point or the cap: the paper's "increasing the polar radius" with a coarse step.
     fn march(&self, from: f64, p: Point, step: f64) -> Bracket {
-        let mut lo = (from, signed(&p, self.key), p);
+        let mut lo = Lo::new(from, signed(&p, self.key), &p);
         loop {
             if lo.0 >= self.t_max {
                 return Bracket {
@@ -231,7 +252,7 @@ impl Ray<'_> {
                     last: -1,
                 };
             }
-            lo = (x, signed(&q, self.key), q);
+            lo = Lo::new(x, signed(&q, self.key), &q);
         }
     }
 
@@ -252,7 +273,7 @@ impl Ray<'_> {
         let p = self.at(g);
         let mut step = self.predicted(p.slack(self.key), slope);
         if p.valid() {
-            let mut lo = (g, signed(&p, self.key), p);
+            let mut lo = Lo::new(g, signed(&p, self.key), &p);
             loop {
                 if lo.0 >= self.t_max {
                     return Bracket {
@@ -279,7 +300,7 @@ impl Ray<'_> {
                         Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
                     )
                     .max(2.0 * step);
-                lo = (x, f, q);
+                lo = Lo::new(x, f, &q);
             }
         }
         let mut hi = self.hi(g, &p);
@@ -287,7 +308,7 @@ impl Ray<'_> {
             let x = hi.t - step;
             if x <= 0.0 {
                 return Bracket {
-                    lo: (0.0, signed(&center, self.key), center),
+                    lo: Lo::new(0.0, signed(&center, self.key), &center),
                     hi: Some(hi),
                     last: 1,
                 };
@@ -295,7 +316,7 @@ impl Ray<'_> {
             let q = self.at(x);
             if q.valid() {
                 return Bracket {
-                    lo: (x, signed(&q, self.key), q),
+                    lo: Lo::new(x, signed(&q, self.key), &q),
                     hi: Some(hi),
                     last: 1,
                 };
@@ -320,16 +341,16 @@ impl Ray<'_> {
     #[inline(always)]
     fn refine(
         &self,
-        lo: (f64, f64, Point),
+        lo: Lo,
         hi: Hi,
         mut last: i8,
-    ) -> (f64, Point, f64, Violations, f64, f64) {
-        let (mut lo_t, _, mut plo) = lo;
+    ) -> (f64, Option<JointTrig>, f64, Violations, f64, f64) {
+        let Lo(mut lo_t, _, mut plo, mut jlo) = lo;
         let (mut hi_t, mut vhi) = (hi.t, hi.violations);
         let tol = self.tolerance;
         // Follow the slack of what breaks at the invalid end (it changes at corners).
         let mut key = hi.key;
-        let (mut flo, mut fhi) = (signed(&plo, key), hi.f_key);
+        let (mut flo, mut fhi) = (signed_guide(&plo, key), hi.f_key);
         // The ends' signed slacks of `key` without the Illinois weights.
         let (mut raw_lo, mut raw_hi) = (flo, fhi);
         let mut same = 0;
@@ -361,13 +382,13 @@ impl Ray<'_> {
             }
             last = side;
             if side > 0 {
-                (lo_t, plo, flo) = (x, q, signed(&q, key));
+                (lo_t, plo, jlo, flo) = (x, q.guide(), q.joints(), signed(&q, key));
                 raw_lo = flo;
             } else {
-                (hi_t, vhi) = (x, q.violations);
-                if !key.is_some_and(|k| q.violations.contains(k)) {
-                    key = q.violations.first();
-                    flo = signed(&plo, key);
+                (hi_t, vhi) = (x, q.violations());
+                if !key.is_some_and(|k| q.violations().contains(k)) {
+                    key = q.violations().first();
+                    flo = signed_guide(&plo, key);
                     raw_lo = flo;
                     same = 0;
                 }
@@ -380,7 +401,7 @@ impl Ray<'_> {
         // The secant root inside the final bracket: far more accurate than either end, it is
         // what the next slices extrapolate from.
         let root = lo_t + (hi_t - lo_t) * (flo / (flo - fhi)).clamp(0.0, 1.0);
-        (lo_t, plo, hi_t, vhi, slope, root)
+        (lo_t, jlo, hi_t, vhi, slope, root)
     }
 
     /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
@@ -440,7 +461,7 @@ impl Ray<'_> {
                 let p = if prev > 0.0 { self.at(prev) } else { center };
                 let q = self.at(t);
                 let b = Bracket {
-                    lo: (prev, signed(&p, self.key), p),
+                    lo: Lo::new(prev, signed(&p, self.key), &p),
                     hi: Some(self.hi(t, &q)),
                     last: -1,
                 };
@@ -476,17 +497,17 @@ impl Ray<'_> {
             None => RayHit {
                 t: b.lo.0,
                 root: b.lo.0,
-                joints: b.lo.2.joints(),
+                joints: b.lo.3,
                 bound_by: None,
                 slope: None,
                 star: true,
             },
             Some(hi) => {
-                let (t, point, _, vhi, slope, root) = self.refine(b.lo, hi, b.last);
+                let (t, joints, _, vhi, slope, root) = self.refine(b.lo, hi, b.last);
                 RayHit {
                     t,
                     root,
-                    joints: point.joints(),
+                    joints,
                     bound_by: vhi.first(),
                     slope: (slope.is_finite() && slope > 0.0).then_some(slope),
                     star: true,
