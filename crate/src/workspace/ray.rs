@@ -233,8 +233,8 @@ impl Ray<'_> {
 
     /// A fixed march from `from` (valid, evaluated as `p`) by `step` until the first invalid
     /// point or the cap: the paper's "increasing the polar radius" with a coarse step.
-    fn march(&self, from: f64, p: Point, step: f64) -> Bracket {
-        let mut lo = Lo::new(from, signed(&p, self.key), &p);
+    fn march(&self, from: f64, p: &Point, step: f64) -> Bracket {
+        let mut lo = Lo::new(from, signed(p, self.key), p);
         loop {
             if lo.0 >= self.t_max {
                 return Bracket {
@@ -265,7 +265,7 @@ impl Ray<'_> {
     /// A bracket near `guess` (an estimate of the boundary): first a point [`AIM`] tolerance
     /// inside it, then walk outward from it if valid, inward if not, with steps the margin
     /// predicts (aimed [`AIM`] past the boundary), doubling when a prediction falls short.
-    fn bracket(&self, guess: f64, slope: Option<f64>, center: Point) -> Bracket {
+    fn bracket(&self, guess: f64, slope: Option<f64>, center: &Point) -> Bracket {
         let g = guess.min(self.t_max);
         if !(g > 0.0) {
             return self.march(0.0, center, COLD_STEP);
@@ -308,7 +308,7 @@ impl Ray<'_> {
             let x = hi.t - step;
             if x <= 0.0 {
                 return Bracket {
-                    lo: Lo::new(0.0, signed(&center, self.key), &center),
+                    lo: Lo::new(0.0, signed(center, self.key), center),
                     hi: Some(hi),
                     last: 1,
                 };
@@ -416,7 +416,7 @@ impl Ray<'_> {
         &self,
         guess: Option<f64>,
         slope: Option<f64>,
-        center: Point,
+        center: &Point,
         scan: Scan<'_>,
     ) -> RayHit {
         let b = match guess {
@@ -458,7 +458,7 @@ impl Ray<'_> {
                 }
             }
             if let Some(t) = exit {
-                let p = if prev > 0.0 { self.at(prev) } else { center };
+                let p = if prev > 0.0 { self.at(prev) } else { *center };
                 let q = self.at(t);
                 let b = Bracket {
                     lo: Lo::new(prev, signed(&p, self.key), &p),

@@ -239,7 +239,7 @@ pub(crate) fn trace(
         };
         #[cfg(test)]
         let before = super::eval::EVALS.with(|c| c.get());
-        let hit = ray.hit(guess, slope, center_point, scan);
+        let hit = ray.hit(guess, slope, &center_point, scan);
         #[cfg(test)]
         {
             let after = super::eval::EVALS.with(|c| c.get());
