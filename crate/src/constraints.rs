@@ -188,10 +188,10 @@ impl PoseChecker {
     /// The check of legs already known to close: the one implementation of every constraint
     /// (docs/design.md, "Mechanical constraints"), written on cos/sin of the joints and on each
     /// leg's frame (u_i, v_i, i_i) so that the hot paths need no trigonometry. With `FULL` every
-    /// constraint is checked and the margin is the smallest normalised slack; without it the
-    /// check stops at the first broken constraint (for validity scans). With `EXACT` every
-    /// evaluated slack is exact; without it (verdicts only) the rod–rod slack is a lower bound
-    /// when the rods are clearly apart.
+    /// constraint is checked; without it the check stops at the first broken constraint (for
+    /// validity scans). With `EXACT` every evaluated slack is recorded exactly (the margin, the
+    /// smallest of them, is [`Evaluation::smallest`], left to whoever needs it); without it
+    /// (verdicts only) the rod–rod slack is a lower bound when the rods are clearly apart.
     ///
     /// In the crank frame of leg i, with d = C_i − A_i, a = d·u_i, b = d·v_i, e = d·i_i and
     /// l̂_i = cos θ u_i + sin θ v_i: (i_i × l_i)·r_i = L_i (b cos θ − a sin θ) (the working
@@ -361,7 +361,9 @@ impl PoseChecker {
     /// ```
     #[inline]
     pub fn evaluate_home<const FULL: bool>(&self, m: &Matrix3<f64>) -> HomeEvaluation {
-        self.home::<FULL, true>(m)
+        let mut e = self.home::<FULL, true>(m);
+        e.evaluation.margin = Evaluation::smallest(&e.evaluation.slacks);
+        e
     }
 
     /// Whether orientation `m` is valid in the home working mode: the verdict of
@@ -396,7 +398,9 @@ impl PoseChecker {
             .is_empty()
     }
 
-    /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only.
+    /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only, its
+    /// margin left uncomputed (infinite): [`Evaluation::smallest`] of the slacks gives it, and
+    /// the workspace's searches need it only where their key's slack was not evaluated.
     /// Inlined into each caller natively (the workspace's trials, about 1 % of its time); only
     /// a hint in wasm, where the copies would cost 4 KB of the gzipped package.
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
@@ -496,7 +500,15 @@ pub struct Evaluation {
 }
 
 impl Evaluation {
-    /// Records one constraint (its slack only with `EXACT`: verdicts alone need none);
+    /// The smallest of `slacks` that were evaluated (NaN entries are skipped), taken in check
+    /// order: the margin.
+    #[inline]
+    pub(crate) fn smallest(slacks: &[f64; Constraint::ALL.len()]) -> f64 {
+        slacks.iter().fold(f64::INFINITY, |m, &s| m.min(s))
+    }
+
+    /// Records one constraint (its slack only with `EXACT`: verdicts alone need none; the
+    /// margin is [`Evaluation::smallest`] of the slacks, computed by whoever needs it);
     /// returns false when the check should stop here.
     #[inline]
     fn record<const FULL: bool, const EXACT: bool>(
@@ -506,7 +518,6 @@ impl Evaluation {
         slack: f64,
     ) -> bool {
         if EXACT {
-            self.margin = self.margin.min(slack);
             self.slacks[c as usize] = slack;
         }
         if !ok {

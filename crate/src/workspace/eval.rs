@@ -3,7 +3,7 @@
 //! then [`PoseChecker::evaluate_home`] (the home-working-mode inverse and every check, on
 //! cos/sin of the joints).
 
-use crate::constraints::PoseChecker;
+use crate::constraints::{Evaluation, HomeEvaluation, PoseChecker};
 use crate::design::Design;
 use crate::leg::JointTrig;
 use crate::limits::Limits;
@@ -17,7 +17,7 @@ thread_local! {
     pub(crate) static EVALS: std::cell::Cell<[u64; 2]> = const { std::cell::Cell::new([0; 2]) };
 }
 
-/// One evaluated point: violations, margin and per-constraint slacks (normalised, ≥ 0 where a
+/// One evaluated point: violations and per-constraint slacks (normalised, ≥ 0 where a
 /// constraint holds), and the joints when both legs reach.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Point {
@@ -25,12 +25,11 @@ pub(crate) struct Point {
     joints: Option<JointTrig>,
 }
 
-/// What a ray's search reads of an evaluated point: its verdict, margin and slacks (120
-/// bytes, copied inline where the whole point would take a memcpy call).
+/// What a ray's search reads of an evaluated point: its verdict and slacks (112 bytes, copied
+/// inline where the whole point would take a memcpy call).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Guide {
     pub violations: Violations,
-    pub margin: f64,
     slacks: [f64; Constraint::ALL.len()],
 }
 
@@ -39,36 +38,31 @@ impl Guide {
         self.violations.is_empty()
     }
 
-    /// The slack of `key` when evaluated, else the margin: the function a ray's search
+    /// The slack of `key` when evaluated, else the margin (the smallest evaluated slack,
+    /// computed only here: a key's slack is nearly always there): the function a ray's search
     /// follows (one constraint's slack is smooth where the minimum of all has kinks).
     #[inline]
     pub fn slack(&self, key: Option<Constraint>) -> f64 {
         match key.map(|c| self.slacks[c.code() as usize]) {
             Some(s) if s.is_finite() => s,
-            _ => self.margin,
+            _ => Evaluation::smallest(&self.slacks),
         }
     }
 }
 
 impl Point {
     #[inline(always)]
-    fn new(
-        violations: Violations,
-        margin: f64,
-        slacks: [f64; Constraint::ALL.len()],
-        joints: Option<JointTrig>,
-    ) -> Self {
+    fn new(e: &HomeEvaluation) -> Self {
         Point {
             guide: Guide {
-                violations,
-                margin,
-                slacks,
+                violations: e.evaluation.violations,
+                slacks: e.evaluation.slacks,
             },
-            joints,
+            joints: e.joints,
         }
     }
 
-    /// The verdict, margin and slacks.
+    /// The verdict and slacks.
     #[inline(always)]
     pub fn guide(&self) -> Guide {
         self.guide
@@ -229,12 +223,7 @@ impl Evaluator {
             c.set(n);
         });
         let e = self.checker.home::<false, true>(&self.rotation(x, y));
-        Point::new(
-            e.evaluation.violations,
-            e.evaluation.margin,
-            e.evaluation.slacks,
-            e.joints,
-        )
+        Point::new(&e)
     }
 
     /// Whether the polar point (x, y) is valid: the verdict alone (the star-shape scan), the
@@ -268,12 +257,7 @@ impl Evaluator {
         } else {
             self.checker.home::<false, false>(&self.rotation(x, y))
         };
-        Point::new(
-            e.evaluation.violations,
-            e.evaluation.margin,
-            e.evaluation.slacks,
-            e.joints,
-        )
+        Point::new(&e)
     }
 }
 

@@ -141,7 +141,7 @@ pub(crate) fn trace(
     } = *tracer;
     let n = dirs.len();
     let mut boundary: Vec<BoundaryPoint> = Vec::with_capacity(n);
-    let mut joints = Vec::with_capacity(n);
+    let mut trig = Vec::with_capacity(n);
     let mut memos = Vec::with_capacity(n);
     let mut non_star_rays = Vec::new();
     let mut running_slope: Option<f64> = None;
@@ -270,7 +270,8 @@ pub(crate) fn trace(
         let x = center[0] + hit.t * dir[0];
         let y = center[1] + hit.t * dir[1];
         boundary.push(BoundaryPoint {
-            azimuth: math::atan2(y, x),
+            // Set below, with the joints' angles.
+            azimuth: f64::NAN,
             // |(x, y)| by a root (correctly rounded everywhere, so native and wasm agree; no
             // overflow or underflow to guard against with |(x, y)| ≤ π).
             tilt: (x * x + y * y).sqrt(),
@@ -278,7 +279,17 @@ pub(crate) fn trace(
             y,
             bound_by: hit.bound_by,
         });
-        joints.push(hit.joints.map_or([f64::NAN; 3], |j| j.theta()));
+        trig.push(hit.joints);
+    }
+    // The angles of every ray at once, after the searches: four atan2 per point, independent
+    // of each other and of the next ray's search, overlap here where inside the ray loop each
+    // waited on its division and polynomial.
+    let joints: Vec<[f64; 3]> = trig
+        .iter()
+        .map(|j| j.map_or([f64::NAN; 3], |j| j.theta()))
+        .collect();
+    for p in &mut boundary {
+        p.azimuth = math::atan2(p.y, p.x);
     }
     let (area, centroid) = area_centroid(&boundary);
     let slice = Slice {
