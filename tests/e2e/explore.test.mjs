@@ -330,6 +330,12 @@ test("Compare: three preset rows whose torsion ranges are the 3D workspace's; a 
   await page.waitForSelector("body[data-sweep='done']", { timeout: 120000 });
   assert.ok(Number(await page.getAttribute("#sweep-chart", "data-points")) >= 2);
   assert.equal((await page.locator("#sweep-chart polyline").count()) >= 1, true);
+  // Each axis's tick labels share one number of decimals (they read 0.00 beside 50000).
+  for (const axis of ["x", "y"]) {
+    const labels = await page.locator(`#sweep-chart text.tick-${axis}`).allTextContents();
+    const decimals = new Set(labels.map((t) => (t.split(".")[1] ?? "").length));
+    assert.ok(labels.length >= 2 && decimals.size === 1, `${axis} ticks: ${labels.join(", ")}`);
+  }
   assert.ok(Number(await page.getAttribute("#sweep-chart", "data-gaps")) >= 1);
   assert.match(await page.textContent("#sweep-gaps"), /gap at c = -3(\.00)?: legs\[0\]/);
   const curve = await page.getAttribute("#sweep-chart", "data-points");

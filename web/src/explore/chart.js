@@ -23,6 +23,20 @@ export function ticks(lo, hi) {
   return out;
 }
 
+/**
+ * The labels of an axis's ticks (from {@link ticks}): every one with the decimals the step
+ * between them needs, so that an axis reads 0, 50000, 100000 or -1.4, -1.2, -1.0, not a mix of
+ * 0.00, 50000, -1.40 and -0.800.
+ */
+export function tickLabels(values) {
+  const step = values.length > 1 ? Math.abs(values[1] - values[0]) : Math.abs(values[0] ?? 0) || 1;
+  let decimals = Math.min(10, Math.max(0, -Math.floor(Math.log10(step) + 1e-9)));
+  // A step such as 0.25 needs more than its leading digit's place.
+  const off = (d) => Math.abs(step * 10 ** d - Math.round(step * 10 ** d));
+  while (decimals < 10 && off(decimals) > 1e-6 * step * 10 ** decimals) decimals += 1;
+  return values.map((v) => v.toFixed(decimals));
+}
+
 /** A number with about four significant digits (no exponent for the page's magnitudes). */
 export function num(v) {
   if (v === null || v === undefined || Number.isNaN(v)) return "—";

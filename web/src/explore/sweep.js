@@ -7,7 +7,7 @@
 // step's design and limits.
 
 import * as api from "./api.js";
-import { num, svgEl, ticks } from "./chart.js";
+import { num, svgEl, tickLabels, ticks } from "./chart.js";
 
 const H = 300;
 const PAD = { left: 64, right: 16, top: 16, bottom: 44 };
@@ -273,22 +273,36 @@ export class SweepPanel {
       { d: `M${PAD.left} ${PAD.top}V${H - PAD.bottom}H${W - PAD.right}`, fill: "none", ...axis },
       svg,
     );
-    for (const t of ticks(x0, x1)) {
-      svgEl("path", { d: `M${X(t)} ${H - PAD.bottom}v5`, ...axis }, svg);
+    const xTicks = ticks(x0, x1);
+    tickLabels(xTicks).forEach((label, i) => {
+      svgEl("path", { d: `M${X(xTicks[i])} ${H - PAD.bottom}v5`, ...axis }, svg);
       svgEl(
         "text",
-        { x: X(t), y: H - PAD.bottom + 18, "font-size": 13, "text-anchor": "middle" },
+        {
+          class: "tick-x",
+          x: X(xTicks[i]),
+          y: H - PAD.bottom + 18,
+          "font-size": 13,
+          "text-anchor": "middle",
+        },
         svg,
-      ).textContent = num(t);
-    }
-    for (const t of ticks(y0, y1)) {
-      svgEl("path", { d: `M${PAD.left - 5} ${Y(t)}h5`, ...axis }, svg);
+      ).textContent = label;
+    });
+    const yTicks = ticks(y0, y1);
+    tickLabels(yTicks).forEach((label, i) => {
+      svgEl("path", { d: `M${PAD.left - 5} ${Y(yTicks[i])}h5`, ...axis }, svg);
       svgEl(
         "text",
-        { x: PAD.left - 8, y: Y(t) + 4, "font-size": 13, "text-anchor": "end" },
+        {
+          class: "tick-y",
+          x: PAD.left - 8,
+          y: Y(yTicks[i]) + 4,
+          "font-size": 13,
+          "text-anchor": "end",
+        },
         svg,
-      ).textContent = num(t);
-    }
+      ).textContent = label;
+    });
     svgEl(
       "text",
       { x: (PAD.left + W - PAD.right) / 2, y: H - 6, "font-size": 13, "text-anchor": "middle" },
