@@ -19,6 +19,7 @@ import {
 import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import { RenderLoop } from "./render-loop.js";
 import { createViewport, fitToBox } from "./scene.js";
+import { niceStep, tickLabels } from "./ticks.js";
 
 /** The axes of each surface (degrees), x red, y green, z blue as on the page's other views. */
 export const AXIS_NAMES = {
@@ -42,11 +43,7 @@ export const STANDARD_VIEWS = {
 };
 
 /** A tick step of about `span`/6 from 1, 2, 5 × 10ⁿ. */
-function tickStep(span) {
-  const raw = span / 6;
-  const p = 10 ** Math.floor(Math.log10(raw));
-  return [1, 2, 5, 10].map((m) => m * p).find((m) => m >= raw) ?? 10 * p;
-}
+const tickStep = (span) => niceStep(span / 6);
 
 /** What the axes drawn for a box depend on: the kind and each axis' ticks. */
 function axesKey(box, kind) {
@@ -252,11 +249,12 @@ export class SpaceView {
         new LineBasicMaterial({ color: AXIS_COLORS[a], depthTest: false, transparent: true }),
       );
       line.renderOrder = 8;
-      for (const t of ticks) {
+      const labels = tickLabels(ticks);
+      for (const [i, t] of ticks.entries()) {
         if (t === 0 && a > 0) continue; // one "0" at the origin
         line.add(
           this.label(
-            `${t}`,
+            labels[i],
             at(
               t,
               across.map((c) => 3 * c),

@@ -6,8 +6,9 @@
 // design cannot be built shown as gaps with their reason; a click on a point loads that
 // step's design and limits.
 
+import { tickLabels, ticks } from "../ticks.js";
 import * as api from "./api.js";
-import { num, svgEl, tickLabels, ticks } from "./chart.js";
+import { num, svgEl } from "./chart.js";
 
 const H = 300;
 const PAD = { left: 64, right: 16, top: 16, bottom: 44 };
