@@ -54,10 +54,11 @@ fn evaluations_per_ray_at_paper_resolution() {
             // (parallel actuators, default limits) took 2.78 before the warm starts were
             // corrected ray by ray and the trials stopped at the first broken constraint,
             // 2.54 before slice 0's memos were seen from the next slices' centre, 2.37 before
-            // the warm starts followed a smooth drift past its cap, linearly (2.31).
+            // the warm starts followed a smooth drift past its cap, linearly, 2.316 before a
+            // ray followed its neighbour's change of constraint at a takeover front (2.222).
             assert!(full < 3.0 && full_ns <= full, "{preset} {name}: {full}");
             if preset == Preset::ParallelActuators && name == "default" {
-                assert!(full < 2.34 && partial < 2.0, "{full} + {partial}");
+                assert!(full < 2.26 && partial < 2.0, "{full} + {partial}");
             }
         }
     }

@@ -151,6 +151,8 @@ pub(crate) fn trace(
     let mut drift: Option<(f64, Option<Constraint>)> = None;
     // The drift of the ray before that (to tell a smooth drift from a corner).
     let mut drift2: Option<(f64, Option<Constraint>)> = None;
+    // The previous ray's change of constraint since the previous slice (from, to), if any.
+    let mut takeover: Option<(Option<Constraint>, Option<Constraint>)> = None;
     let ray_spacing = 2.0 * PI / n as f64;
     // No ray is longer than the diameter of the disc tilt ≤ π.
     let inside = ScanTable::new(scan_step, ray_spacing, 2.0 * PI);
@@ -172,7 +174,15 @@ pub(crate) fn trace(
     };
     for (k, dir) in dirs.iter().enumerate() {
         let key = match warm {
-            Some(w) => w.previous[k].bound_by,
+            Some(w) => {
+                let was = w.previous[k].bound_by;
+                // A takeover front: where the previous ray's constraint gave way to another
+                // since the previous slice, this ray's most likely does too.
+                match takeover {
+                    Some((from, to)) if from == was => to,
+                    _ => was,
+                }
+            }
             None => boundary.last().and_then(|b| b.bound_by),
         };
         let t_max = Ray::length_to_cap(center, *dir);
@@ -207,7 +217,7 @@ pub(crate) fn trace(
                 });
                 (
                     guess,
-                    if s.is_finite() {
+                    if s.is_finite() && key == w.previous[k].bound_by {
                         Some(s)
                     } else {
                         running_slope
@@ -255,6 +265,9 @@ pub(crate) fn trace(
         if hit.slope.is_some() {
             running_slope = hit.slope;
         }
+        takeover = warm
+            .map(|w| (w.previous[k].bound_by, hit.bound_by))
+            .filter(|(was, by)| was != by && hit.star);
         drift2 = drift;
         drift = match (warm, raw) {
             (Some(_), Some(g)) if hit.star => Some((hit.root - g, hit.bound_by)),
