@@ -274,36 +274,26 @@ export class SweepPanel {
       { d: `M${PAD.left} ${PAD.top}V${H - PAD.bottom}H${W - PAD.right}`, fill: "none", ...axis },
       svg,
     );
-    const xTicks = ticks(x0, x1);
-    tickLabels(xTicks).forEach((label, i) => {
-      svgEl("path", { d: `M${X(xTicks[i])} ${H - PAD.bottom}v5`, ...axis }, svg);
-      svgEl(
-        "text",
-        {
-          class: "tick-x",
-          x: X(xTicks[i]),
-          y: H - PAD.bottom + 18,
-          "font-size": 13,
-          "text-anchor": "middle",
-        },
-        svg,
-      ).textContent = label;
-    });
-    const yTicks = ticks(y0, y1);
-    tickLabels(yTicks).forEach((label, i) => {
-      svgEl("path", { d: `M${PAD.left - 5} ${Y(yTicks[i])}h5`, ...axis }, svg);
-      svgEl(
-        "text",
-        {
-          class: "tick-y",
-          x: PAD.left - 8,
-          y: Y(yTicks[i]) + 4,
-          "font-size": 13,
-          "text-anchor": "end",
-        },
-        svg,
-      ).textContent = label;
-    });
+    // One axis's ticks: a mark and its label at each, `place` saying where for tick value t.
+    const drawTicks = (values, cls, place) =>
+      tickLabels(values).forEach((label, i) => {
+        const { mark, x, y, anchor } = place(values[i]);
+        svgEl("path", { d: mark, ...axis }, svg);
+        const text = { class: cls, x, y, "font-size": 13, "text-anchor": anchor };
+        svgEl("text", text, svg).textContent = label;
+      });
+    drawTicks(ticks(x0, x1), "tick-x", (t) => ({
+      mark: `M${X(t)} ${H - PAD.bottom}v5`,
+      x: X(t),
+      y: H - PAD.bottom + 18,
+      anchor: "middle",
+    }));
+    drawTicks(ticks(y0, y1), "tick-y", (t) => ({
+      mark: `M${PAD.left - 5} ${Y(t)}h5`,
+      x: PAD.left - 8,
+      y: Y(t) + 4,
+      anchor: "end",
+    }));
     svgEl(
       "text",
       { x: (PAD.left + W - PAD.right) / 2, y: H - 6, "font-size": 13, "text-anchor": "middle" },
