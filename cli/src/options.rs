@@ -67,8 +67,9 @@ pub struct CommonArgs {
     #[arg(long, global = true)]
     pub pretty: bool,
 
-    /// Work budget of workspace, surface, map and swim: pose checks plus output numbers, in
-    /// [1, 1e12]; a job whose estimate is over it is refused before it starts [default: 1e8]
+    /// Work budget of workspace, surface, map, swim, compare, sweep and optimize: pose checks
+    /// plus output numbers, in [1, 1e12]; a job whose estimate is over it is refused before it
+    /// starts [default: 1e8]
     #[arg(long, global = true, value_name = "UNITS", value_parser = parse_finite,
           allow_hyphen_values = true)]
     pub max_work: Option<f64>,

@@ -240,7 +240,8 @@ fn refused(args: &[&str], flag: &str) {
     assert_eq!(run.stdout, "", "{args:?}");
     assert_eq!(run.stderr.lines().count(), 1, "{}", run.stderr);
     assert!(
-        run.stderr.starts_with(&format!("error: {flag}")),
+        // The flag and its colon: `--tolerance` is not `--tolerance-deg`.
+        run.stderr.starts_with(&format!("error: {flag}:")),
         "{args:?}: {}",
         run.stderr
     );
@@ -376,6 +377,20 @@ fn bad_input_is_one_line_naming_the_flag() {
             "0.9",
         ],
         "--tolerance",
+    );
+    // Below its range too: optimize's own --tolerance, never the resolution's --tolerance-deg.
+    let run = vertebra(&[
+        "optimize",
+        "--bound",
+        "crankLength:0.5:1",
+        "--goal",
+        "volume",
+        "--tolerance",
+        "1e-7",
+    ]);
+    assert_eq!(
+        run.stderr,
+        "error: --tolerance: must be in [1e-6, 0.5], got 1e-7\n"
     );
 }
 

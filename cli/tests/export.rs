@@ -19,7 +19,7 @@ fn rejects(args: &[&str], field: &str) {
     assert_eq!(run.stdout, "");
     assert_eq!(run.stderr.lines().count(), 1, "{:?}", run.stderr);
     assert!(
-        run.stderr.starts_with(&format!("error: {field}")),
+        run.stderr.starts_with(&format!("error: {field}:")),
         "{:?} should name {field}",
         run.stderr
     );

@@ -3,14 +3,10 @@
 
 mod common;
 
+use common::readme;
 use std::path::PathBuf;
 use std::process::Command;
 use vertebra::{Design, DesignSpec, Preset};
-
-fn readme() -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
-    std::fs::read_to_string(path).expect("README.md at the workspace root")
-}
 
 /// The fenced blocks of `lang`, as lists of lines.
 fn blocks(text: &str, lang: &str) -> Vec<Vec<String>> {
@@ -131,41 +127,12 @@ fn readme_examples_print_what_the_readme_shows() {
     }
 }
 
-/// A printed line equals the README's: JSON lines number for number to 1e-12 (the last bit of a
-/// float depends on the build: optimisation level, libm), anything else exactly.
+/// A printed line equals the README's to the last character: the core computes the same bits
+/// whatever the build (every transcendental function from the `libm` crate, `crate::math`), so
+/// a number that moved in its last digit is a README that was not refreshed, or a build that
+/// no longer computes what the others do.
 fn same_output(got: &str, want: &str, what: &str) {
-    match (
-        serde_json::from_str::<serde_json::Value>(got),
-        serde_json::from_str::<serde_json::Value>(want),
-    ) {
-        (Ok(g), Ok(w)) => same_json(&g, &w, what),
-        _ => assert_eq!(got, want, "{what}"),
-    }
-}
-
-fn same_json(got: &serde_json::Value, want: &serde_json::Value, what: &str) {
-    use serde_json::Value;
-    match (got, want) {
-        (Value::Number(a), Value::Number(b)) => {
-            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            assert!(
-                (a - b).abs() <= 1e-12 * b.abs().max(1.0),
-                "{what}: {a} vs {b}"
-            );
-        }
-        (Value::Array(a), Value::Array(b)) => {
-            assert_eq!(a.len(), b.len(), "{what}");
-            a.iter().zip(b).for_each(|(x, y)| same_json(x, y, what));
-        }
-        (Value::Object(a), Value::Object(b)) => {
-            let keys = |o: &serde_json::Map<String, Value>| o.keys().cloned().collect::<Vec<_>>();
-            assert_eq!(keys(a), keys(b), "{what}");
-            a.values()
-                .zip(b.values())
-                .for_each(|(x, y)| same_json(x, y, what));
-        }
-        _ => assert_eq!(got, want, "{what}"),
-    }
+    assert_eq!(got, want, "{what}");
 }
 
 /// Runs `vertebra ARGS`: the printed lines (stdout then stderr) and the exit status.

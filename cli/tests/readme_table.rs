@@ -4,7 +4,6 @@
 mod common;
 
 use serde_json::Value;
-use std::path::PathBuf;
 
 /// Degrees with one decimal and a true minus sign.
 fn deg1(rad: f64) -> String {
@@ -81,8 +80,7 @@ fn readme_comparison_table_is_what_compare_prints() {
     let json: Value = serde_json::from_str(&run.stdout).unwrap();
     let rows: Vec<String> = json["rows"].as_array().unwrap().iter().map(row).collect();
     assert_eq!(rows.len(), 3);
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
-    let readme = std::fs::read_to_string(path).unwrap();
+    let readme = common::readme();
     let shown: Vec<&str> = readme
         .lines()
         .skip_while(|l| !l.starts_with("With the default limits and resolution"))

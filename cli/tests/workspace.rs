@@ -186,7 +186,7 @@ fn bad_options_exit_2_naming_the_flag() {
         assert_eq!(run.code, 2, "{args:?}");
         assert!(run.stdout.is_empty());
         assert!(
-            run.stderr.starts_with(&format!("error: {flag}")),
+            run.stderr.starts_with(&format!("error: {flag}:")),
             "{args:?}: {}",
             run.stderr
         );

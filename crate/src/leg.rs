@@ -168,7 +168,7 @@ impl JointTrig {
     /// assert!((j.theta()[1] - 0.5).abs() < 1e-15);
     /// ```
     pub fn from_theta(theta: [f64; 3]) -> Self {
-        let sc = theta.map(f64::sin_cos);
+        let sc = theta.map(math::sincos);
         JointTrig {
             cos: sc.map(|x| x.1),
             sin: sc.map(|x| x.0),

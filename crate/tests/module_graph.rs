@@ -191,6 +191,29 @@ const NALGEBRA_TRIG: [&str; 6] = [
     "slerp(",
 ];
 
+/// Whether `line` names std's `f64::name` (or `f32::name`) as a path: followed by anything but
+/// another identifier character (`f64::sin` is not `f64::sinh`).
+fn std_path_call(line: &str, name: &str) -> bool {
+    ["f64::", "f32::"].iter().any(|ty| {
+        let pat = format!("{ty}{name}");
+        line.match_indices(&pat).any(|(i, _)| {
+            !line[i + pat.len()..].starts_with(|c: char| c.is_alphanumeric() || c == '_')
+        })
+    })
+}
+
+#[test]
+fn std_path_calls_are_recognised() {
+    assert!(std_path_call(
+        "let sc = theta.map(f64::sin_cos);",
+        "sin_cos"
+    ));
+    assert!(std_path_call("f64::sin(x)", "sin"));
+    assert!(!std_path_call("f64::sinh(x)", "sin"));
+    assert!(!std_path_call("use std::f64::consts::PI;", "cos"));
+    assert!(!std_path_call("math::sincos(x)", "sin_cos"));
+}
+
 #[test]
 fn no_platform_transcendental_outside_math() {
     let src = src();
@@ -207,6 +230,12 @@ fn no_platform_transcendental_outside_math() {
             for pat in STD_TRANSCENDENTALS.iter().chain(&NALGEBRA_TRIG) {
                 if line.contains(pat) {
                     found.push(format!("{rel}:{}: {pat} in `{}`", n + 1, line.trim()));
+                }
+            }
+            // The same functions named as paths (`theta.map(f64::sin_cos)`, `f64::sin(x)`).
+            for name in STD_TRANSCENDENTALS.map(|m| &m[1..m.len() - 1]) {
+                if std_path_call(line, name) {
+                    found.push(format!("{rel}:{}: f64::{name} in `{}`", n + 1, line.trim()));
                 }
             }
         }

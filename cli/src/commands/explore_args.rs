@@ -49,17 +49,21 @@ pub struct ExploreArgs {
 /// The defaults of the explorations: 2°, 0.01°, no star scan, 10°, 180°, 90 rays.
 const DEFAULTS: ([f64; 5], usize) = ([2.0, 0.01, 0.0, 10.0, 180.0], 90);
 
-/// The flag of a core field of `ExploreOptions` or of the job (`extra`: the command's own
-/// fields and flags).
+/// The flag of a core field of `ExploreOptions` (`workspace.*`: each design's resolution) or
+/// of the job (`extra`: the command's own fields and flags, found before the resolution's:
+/// `optimize`'s `tolerance` is its own `--tolerance`, not the workspace's `--tolerance-deg`).
 pub fn flag_of(field: &str, extra: &[(&str, &str)]) -> String {
-    let f = field.strip_prefix("workspace.").unwrap_or(field);
-    let known = match f {
-        "radialSamples" => Some("--radial-samples"),
-        _ => resolution_flag(f).or_else(|| {
-            extra
-                .iter()
-                .find(|(_, core)| *core == f)
-                .map(|(flag, _)| *flag)
+    let own = || {
+        extra
+            .iter()
+            .find(|(_, core)| *core == field)
+            .map(|(flag, _)| *flag)
+    };
+    let known = match field.strip_prefix("workspace.") {
+        Some(f) => resolution_flag(f),
+        None => own().or_else(|| match field {
+            "radialSamples" => Some("--radial-samples"),
+            f => resolution_flag(f),
         }),
     };
     known.map_or_else(|| field.to_string(), str::to_string)

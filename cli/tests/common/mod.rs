@@ -113,3 +113,9 @@ pub fn temp_file(name: &str, text: &str) -> String {
     std::fs::write(&path, text).expect("temp file written");
     path.to_string_lossy().into_owned()
 }
+
+/// README.md at the workspace root.
+pub fn readme() -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
+    std::fs::read_to_string(path).expect("README.md at the workspace root")
+}
