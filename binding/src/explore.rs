@@ -132,15 +132,8 @@ design_exports! {
             match f.call1(&JsValue::NULL, &arg) {
                 Ok(r) => r.as_bool() != Some(false),
                 Err(e) => {
-                    let text = e
-                        .dyn_ref::<js_sys::Error>()
-                        .map(|e| String::from(e.message()))
-                        .or_else(|| e.as_string())
-                        .unwrap_or_else(|| "it threw".into());
-                    thrown = Some(format!(
-                        "onStep: {}",
-                        text.chars().take(200).collect::<String>()
-                    ));
+                    // Described without running its code (a `message` getter may throw too).
+                    thrown = Some(format!("onStep: {}", super::read::describe(&e)));
                     false
                 }
             }

@@ -7,11 +7,9 @@
 //! The layouts are `FlatLayouts` in the package's `.d.ts` (the TypeScript section below).
 
 use super::handle::DesignHandle;
-use super::{core_error, to_js};
-use js_sys::Float64Array;
+use super::{core_error, to_js, typed};
 use vertebra::{Limits, Rotation, Vec3, Violations, YawPitchRoll};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 /// Numbers per inverse or direct solution.
 pub const SOLUTION_STRIDE: usize = 7;
@@ -41,24 +39,42 @@ export type FlatLayouts = {
 };
 "#;
 
-/// Argument `arg`: a `Float64Array` of exactly `N` finite numbers, copied out.
+/// Argument `arg`: a `Float64Array` of exactly `N` finite numbers, copied out (by
+/// [`super::typed`]: none of the argument's own code runs).
 pub(crate) fn read<const N: usize>(value: &JsValue, arg: &str) -> Result<[f64; N], JsError> {
-    let a = value
-        .dyn_ref::<Float64Array>()
-        .filter(|a| a.length() as usize == N)
-        .ok_or_else(|| JsError::new(&format!("{arg}: must be a Float64Array of {N} numbers")))?;
     let mut v = [0.0; N];
-    a.copy_to(&mut v);
+    if !(typed::is_f64_array(value, N) && typed::read_into(value, &mut v)) {
+        return Err(JsError::new(&format!(
+            "{arg}: must be a Float64Array of {N} numbers"
+        )));
+    }
     super::all_finite(&v, arg)?;
     Ok(v)
 }
 
+/// The caller's output array, checked to be a `Float64Array` of the length written.
+pub(crate) struct Output<'a>(&'a JsValue);
+
+impl Output<'_> {
+    /// Writes `values` (as many as the array holds) into the caller's array.
+    pub(crate) fn write(&self, values: &[f64]) -> Result<(), JsError> {
+        if typed::write_from(self.0, values) {
+            Ok(())
+        } else {
+            Err(JsError::new("out: could not be written"))
+        }
+    }
+}
+
 /// The caller's output array: a `Float64Array` of exactly `n` numbers.
-pub(crate) fn output(value: &JsValue, n: usize) -> Result<&Float64Array, JsError> {
-    value
-        .dyn_ref::<Float64Array>()
-        .filter(|a| a.length() as usize == n)
-        .ok_or_else(|| JsError::new(&format!("out: must be a Float64Array of {n} numbers")))
+pub(crate) fn output(value: &JsValue, n: usize) -> Result<Output<'_>, JsError> {
+    if typed::is_f64_array(value, n) {
+        Ok(Output(value))
+    } else {
+        Err(JsError::new(&format!(
+            "out: must be a Float64Array of {n} numbers"
+        )))
+    }
 }
 
 /// Flat limits (5 numbers), validated.
@@ -109,17 +125,17 @@ fn flag(b: bool) -> f64 {
 /// Up to 4 solutions written into the caller's array, 7 numbers each (the rows after them
 /// zeros); returns how many.
 fn solutions_into(
-    target: &Float64Array,
+    target: &Output<'_>,
     rows: impl Iterator<Item = [f64; SOLUTION_STRIDE]>,
-) -> u32 {
+) -> Result<u32, JsError> {
     let mut out = [0.0; 4 * SOLUTION_STRIDE];
     let mut n = 0;
     for (slot, row) in out.chunks_exact_mut(SOLUTION_STRIDE).zip(rows) {
         slot.copy_from_slice(&row);
         n += 1;
     }
-    target.copy_from(&out);
-    n
+    target.write(&out)?;
+    Ok(n)
 }
 
 /// `limits` (as `validateLimits` takes them) as the flat array of 5 the per-frame methods take.
@@ -179,14 +195,14 @@ impl DesignHandle {
         let target = output(&out, 4 * SOLUTION_STRIDE)?;
         let s =
             vertebra::inverse_kinematics(&self.design, &l, &r).map_err(|e| core_error(e, "ypr"))?;
-        Ok(solutions_into(
-            target,
+        solutions_into(
+            &target,
             s.iter().map(|s| {
                 let [t1, t2, t3] = s.theta;
                 let [m1, m2] = s.working_mode.map(f64::from);
                 [t1, t2, t3, m1, m2, flag(s.valid), bits(s.violations)]
             }),
-        ))
+        )
     }
 
     /// `directKinematics` without objects: `limits` (5) and `theta` (3) flat, the solutions
@@ -203,8 +219,8 @@ impl DesignHandle {
         let t = read::<3>(&theta, "theta")?;
         let target = output(&out, 4 * SOLUTION_STRIDE)?;
         let s = vertebra::direct_kinematics(&self.design, &l, t).map_err(super::js_error)?;
-        Ok(solutions_into(
-            target,
+        solutions_into(
+            &target,
             s.iter().map(|s| {
                 let YawPitchRoll { yaw, pitch, roll } = s.orientation;
                 let mode = f64::from(s.assembly_mode);
@@ -218,7 +234,7 @@ impl DesignHandle {
                     bits(s.violations),
                 ]
             }),
-        ))
+        )
     }
 
     /// `checkPose` without objects: `limits` (5) and `pose` (6: yaw, pitch, roll, θ1, θ2, θ3)
@@ -260,7 +276,7 @@ impl DesignHandle {
             write(&mut out, &mut at, &row);
         }
         debug_assert_eq!(at, GEOMETRY_LEN);
-        target.copy_from(&out);
+        target.write(&out)?;
         Ok(())
     }
 }
@@ -310,7 +326,7 @@ impl DesignHandle {
         );
         vecs(&mut out, &mut at, &g.knee_cone_axes);
         debug_assert_eq!(at, READOUTS_LEN);
-        target.copy_from(&out);
+        target.write(&out)?;
         Ok(())
     }
 
@@ -328,7 +344,7 @@ impl DesignHandle {
         let r = vertebra::TiltTorsion::new(azimuth, tilt, torsion)
             .to_rotation(&self.design.home_rotation());
         let o = YawPitchRoll::from_rotation(&r);
-        target.copy_from(&[o.yaw, o.pitch, o.roll]);
+        target.write(&[o.yaw, o.pitch, o.roll])?;
         Ok(())
     }
 }

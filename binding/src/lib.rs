@@ -32,6 +32,7 @@ mod nearest;
 mod plain;
 mod read;
 mod swim;
+mod typed;
 pub mod types;
 mod workspace;
 pub mod workspace_types;
@@ -70,7 +71,7 @@ fn join(parent: &str, path: &str) -> String {
 
 /// A core error as a JS `Error`, its field path prefixed with the argument's name.
 pub(crate) fn core_error(e: VertebraError, arg: &str) -> JsError {
-    JsError::new(&e.within(arg).to_string())
+    JsError::new(&read::escape(&e.within(arg).to_string()))
 }
 
 /// A core error as a JS `Error` whose field may already name an argument (one of `args`:
@@ -99,7 +100,8 @@ pub(crate) fn parse_given<T: DeserializeOwned>(
     let plain = read::read(value, arg).map_err(|m| JsError::new(&m))?;
     let t = serde_path_to_error::deserialize(&plain).map_err(|e| {
         let path = join(arg, &e.path().to_string());
-        JsError::new(&format!("{path}: {}", e.into_inner()))
+        // serde quotes the value it refused (`unknown variant …`): escaped, one line.
+        JsError::new(&read::escape(&format!("{path}: {}", e.into_inner())))
     })?;
     Ok((t, plain.keys()))
 }
@@ -128,7 +130,7 @@ pub(crate) fn valid_or_default<T: DeserializeOwned + Default>(
 
 /// A core error as a JS `Error`, its message as the core words it (its field as it is).
 pub(crate) fn js_error(e: VertebraError) -> JsError {
-    JsError::new(&e.to_string())
+    JsError::new(&read::escape(&e.to_string()))
 }
 
 /// A finite number argument.

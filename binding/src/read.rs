@@ -233,6 +233,13 @@ impl Reader {
             // Object.keys returns a fresh array of strings: reading it cannot run user code.
             let key = keys.get(i);
             let name = key_name(&key);
+            if name == "__wbg_ptr" {
+                // A wasm-bindgen class instance (its one own key): a handle, not its data.
+                return Err(self.fail(
+                    "a handle (Design, Workspace, Eel), not plain data: pass a Design's \
+                     spec() here, or call the handle's own method",
+                ));
+            }
             if len > 0 {
                 self.path.push('.');
             }
@@ -261,21 +268,9 @@ fn key_name(key: &JsValue) -> String {
     escape(&String::from(s))
 }
 
-/// `s` with control characters escaped (`\n`, `\u{1b}`): one line, no terminal escapes.
-pub(crate) fn escape(s: &str) -> String {
-    if !s.chars().any(char::is_control) {
-        return s.to_string();
-    }
-    s.chars()
-        .map(|c| {
-            if c.is_control() {
-                c.escape_default().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
-}
+/// `s` with control and bidirectional-format characters escaped (`\n`, `\u{1b}`,
+/// `\u{202e}`): one line, no terminal escapes ([`vertebra::message_text`]).
+pub(crate) use vertebra::message_text as escape;
 
 /// `s` cut to [`MAX_MESSAGE`] characters and escaped, in quotes.
 pub(crate) fn quoted(s: &str) -> String {
@@ -312,12 +307,10 @@ pub(crate) fn describe(thrown: &JsValue) -> String {
         return "a Symbol was thrown".into();
     }
     if thrown.is_object() || thrown.is_function() {
-        if let Ok(m) = reflect_get(thrown, &JsValue::from_str("message")) {
-            if let Some(s) = text(&m) {
-                return s;
-            }
-        }
-        return "an exception that is not an Error".into();
+        return match reflect_get(thrown, &JsValue::from_str("message")) {
+            Ok(m) => text(&m).unwrap_or_else(|| "an exception without a message".into()),
+            Err(_) => "an exception whose message could not be read".into(),
+        };
     }
     format!(
         "a {} was thrown",

@@ -99,7 +99,9 @@ impl WorkspaceHandle {
             return Err(JsError::new(&format!("ms: must be at least 0, got {ms}")));
         }
         let clock = super::clock::Clock::global()?;
-        let end = clock.now() + ms;
+        let end = clock.now().ok_or_else(|| {
+            JsError::new("performance.now: threw or gave no finite number of milliseconds")
+        })? + ms;
         let mut state = self.state()?;
         let mut slices = Vec::new();
         if let Some(b) = state.builder.as_mut() {
@@ -111,7 +113,9 @@ impl WorkspaceHandle {
                         break;
                     }
                 }
-                if clock.now() >= end {
+                // A clock that fails once slices are made ends the time slice: they are
+                // returned, never lost with an error.
+                if clock.now().map_or(true, |t| t >= end) {
                     break;
                 }
             }

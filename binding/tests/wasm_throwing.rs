@@ -48,7 +48,7 @@ const THROWERS: [(&str, &str); 6] = [
     ),
     (
         "return { yaw: 1, pitch: 0, get roll() { throw { toString() { throw 1; } }; } }",
-        "ypr.roll: could not be read: an exception that is not an Error",
+        "ypr.roll: could not be read: an exception without a message",
     ),
 ];
 

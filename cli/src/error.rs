@@ -207,25 +207,9 @@ fn flag_name(s: &str) -> String {
     s.split_whitespace().next().unwrap_or(s).to_string()
 }
 
-/// Control characters (newlines, escapes, …) as `\n`, `\u{1b}`: an error is one line that
-/// cannot drive a terminal.
-pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '\n' => out.push_str("\\n"),
-            '\r' => out.push_str("\\r"),
-            '\t' => out.push_str("\\t"),
-            c if c.is_control()
-                || matches!(c, '\u{2028}' | '\u{2029}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}') =>
-            {
-                out.push_str(&format!("\\u{{{:x}}}", c as u32));
-            }
-            c => out.push(c),
-        }
-    }
-    out
-}
+/// Control and bidirectional-format characters escaped (`\n`, `\u{1b}`, `\u{202e}`): an
+/// error is one line that cannot drive a terminal (the core's [`vertebra::message_text`]).
+pub use vertebra::message_text as escape;
 
 /// At most `max` characters, `…` marking a cut.
 pub fn truncate(s: &str, max: usize) -> String {

@@ -295,3 +295,39 @@ pub fn number(x: f64) -> String {
         format!("{x}")
     }
 }
+
+/// `s` as an error message may quote it: one line that cannot drive a terminal or reorder the
+/// text around it. Newlines, carriage returns and tabs become `\n`, `\r`, `\t`; other control
+/// characters, the line and paragraph separators and the bidirectional formatting characters
+/// (U+200E, U+200F, U+202A–U+202E, U+2066–U+2069) become `\u{…}`. What the CLI's and the wasm
+/// binding's messages quote of their input (a key, a value, a name) goes through here.
+///
+/// ```
+/// assert_eq!(vertebra::message_text("a\nb\u{1b}[2J"), "a\\nb\\u{1b}[2J");
+/// assert_eq!(vertebra::message_text("x\u{202e}y"), "x\\u{202e}y");
+/// assert_eq!(vertebra::message_text("θ1 ≥ 0"), "θ1 ≥ 0");
+/// ```
+pub fn message_text(s: &str) -> String {
+    let special = |c: char| {
+        c.is_control()
+            || matches!(
+                c,
+                '\u{2028}' | '\u{2029}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}'
+                    | '\u{2066}'..='\u{2069}'
+            )
+    };
+    if !s.chars().any(special) {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        match c {
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if special(c) => out.push_str(&format!("\\u{{{:x}}}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out
+}

@@ -63,7 +63,7 @@ mod ts;
 
 pub use constraints::{check_pose, Evaluation, HomeEvaluation, PoseChecker, WORKING_MODE_EPS};
 pub use design::{Design, DesignSpec};
-pub use error::VertebraError;
+pub use error::{message_text, VertebraError};
 pub use geometry::{pose_geometry, pose_geometry_with_limits, PoseGeometry};
 pub use jacobian::{
     a_and_b, angular_velocity, condition_number, jacobians, joint_velocities, Jacobians,

@@ -191,3 +191,27 @@ test("bad workspace arguments name the field", () => {
   throwsField(() => w.stlBinary({}), "surface:");
   w.free();
 });
+
+test("messages quote input as one escaped line, once, and say what a handle passed as data is", () => {
+  const e = thrown(() => v.presetDesign("x\u001b[2J\r\nfake\u202eevil"));
+  assert.match(e.message, /^name: unknown variant `x\\u\{1b\}\[2J\\r\\nfake\\u\{202e\}evil`/);
+  const raw = (m) => [...m].some((c) => c.charCodeAt(0) < 0x20 || c === "\u202e");
+  assert.ok(!raw(e.message), e.message);
+  const key = thrown(() => v.validateLimits({ "cone\u202eLimit": 1 }));
+  assert.ok(!raw(key.message), key.message);
+  // The parameter's field once, wherever it sits.
+  assert.match(
+    thrown(() => v.sweepPoint(design, limits, "nope", 1)).message,
+    /^param: unknown value `nope`, expected one of a, b, c,/,
+  );
+  assert.match(
+    thrown(() => v.sweepPlan(design, limits, { param: "nope", from: 0, to: 1, steps: 2 })).message,
+    /^spec\.param: unknown value `nope`/,
+  );
+  const handle = new v.Design(design);
+  assert.equal(
+    thrown(() => v.designMetrics(handle, limits)).message,
+    "design: a handle (Design, Workspace, Eel), not plain data: pass a Design's spec() here, or call the handle's own method",
+  );
+  handle.free();
+});

@@ -207,7 +207,7 @@ impl EelHandle {
     ) -> Result<u32, JsError> {
         let t = time(&t)?;
         let target = super::flat::output(&out, self.body.vertebrae * EEL_STRIDE)?;
-        target.copy_from(&rows(&self.checker, &self.gait, &self.body, t));
+        target.write(&rows(&self.checker, &self.gait, &self.body, t))?;
         Ok(self.body.vertebrae as u32)
     }
 

@@ -25,8 +25,8 @@ use std::str::FromStr;
 /// assert!(Param::ALL.iter().all(|p| p.to_string().parse::<Param>() == Ok(*p)));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(try_from = "String", into = "String"))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(into = "String"))]
 pub enum Param {
     /// Pivot coordinate `axis` (0: a = x, 1: b = y, 2: c = z) of leg `leg` (0 or 1), or of both
     /// legs mirrored through x = 0 (`None`).
@@ -219,6 +219,26 @@ impl TryFrom<String> for Param {
     type Error = VertebraError;
     fn try_from(s: String) -> Result<Self, Self::Error> {
         s.parse()
+    }
+}
+
+/// A name, as [`FromStr`] reads it; the error is the reason alone (`unknown value …`), where
+/// the name was being the deserializer's to say (`spec.param: unknown value …`, not
+/// `spec.param: param: …`).
+///
+/// ```
+/// use vertebra::explore::Param;
+/// let p: Param = serde_json::from_str("\"leg1.c\"").unwrap();
+/// assert_eq!(p, Param::Pivot { leg: Some(0), axis: 2 });
+/// let e = serde_json::from_str::<Param>("\"nope\"").unwrap_err().to_string();
+/// assert!(e.starts_with("unknown value `nope`, expected one of a, b, c"), "{e}");
+/// ```
+#[cfg(feature = "serde")]
+impl<'de> serde::Deserialize<'de> for Param {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse()
+            .map_err(|e: VertebraError| serde::de::Error::custom(e.reason()))
     }
 }
 
