@@ -22,6 +22,7 @@ import {
   parseDesignFile,
   parseStore,
   storeText,
+  unusedName,
 } from "../../web/src/explore/saved-store.js";
 import { cliJson, vertebra as v } from "./helpers.mjs";
 
@@ -270,4 +271,53 @@ test("the sweep around a saved design is `vertebra sweep --design-file` its file
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
+});
+
+test("a name made free keeps within MAX_NAME; long input is refused before work", () => {
+  const long = "n".repeat(60);
+  const taken = new Set([long]);
+  const next = unusedName(long, (n) => taken.has(n));
+  assert.equal(next, `${"n".repeat(58)} 2`);
+  assert.equal(cleanName(next), next);
+  for (let k = 2; k < 12; k++) taken.add(unusedName(long, (n) => taken.has(n)));
+  assert.ok([...taken].every((n) => cleanName(n) === n && [...n].length <= 60));
+  assert.equal(
+    unusedName("free", () => false),
+    "free",
+  );
+  const t = performance.now();
+  assert.throws(() => cleanName("x".repeat(50_000_000)), /^Error: name: at most 60 characters$/);
+  assert.ok(fileName("x".repeat(50_000_000)).length < 300);
+  assert.ok(performance.now() - t < 2000, "bounded work");
+  // A long run of blanks inside a short name still cleans.
+  assert.equal(cleanName(`a${" ".repeat(500)}b`), "a b");
+});
+
+test("a polluted Object.prototype is never read as a stored list's or a file's key", () => {
+  const bare = JSON.stringify(v.presetDesign("parallel-axes"));
+  const keys = ["format", "version", "designs", "limits", "workspace", "name"];
+  const values = {
+    format: FORMAT,
+    version: 1,
+    designs: [],
+    limits: { coneLimit: 9 },
+    workspace: { rays: 3 },
+    name: 7,
+  };
+  try {
+    for (const k of keys) Object.prototype[k] = values[k];
+    const f = parseDesignFile(bare, check);
+    assert.deepEqual([f.name, f.limits, f.workspace], [null, null, null]);
+    assert.deepEqual(parseStore("{}", check).entries, []);
+    assert.match(parseStore("{}", check).problem, /not \{version: 1, designs/);
+    const wrapped = JSON.stringify({ format: FORMAT, design: JSON.parse(bare) });
+    const w = parseDesignFile(wrapped, check);
+    assert.deepEqual([w.name, w.limits, w.workspace], [null, null, null]);
+  } finally {
+    for (const k of keys) delete Object.prototype[k];
+  }
+  assert.throws(
+    () => parseDesignFile(`{"format":"${FORMAT}","design":${bare},"__proto__":{}}`, check),
+    /^Error: design file __proto__: unknown key$/,
+  );
 });

@@ -65,3 +65,31 @@ test("plain designs are cached: the same handle again, the oldest freed past eig
   }
   assert.ok(freed >= before + 2, `evicted handles are freed (${freed - before})`);
 });
+
+test("the cache key is the design the handle holds: toJSON or a changing getter cannot mix them", () => {
+  const coarse = { workspace: { rays: 12, torsionStep: 0.3 }, radialSamples: 1 };
+  const volume = (d) => api.designMetrics(d, limits, coarse).volume;
+  const other = v.presetDesign("orthogonal-axes");
+  const [mine, theirs] = [spec, other].map((d) => v.designMetrics(d, limits, coarse).volume);
+  assert.notEqual(mine, theirs);
+  // A spec whose JSON is another design's: measured as its JSON says, under that JSON's key.
+  const disguised = structuredClone(spec);
+  Object.defineProperty(disguised, "toJSON", { value: () => other });
+  assert.equal(volume(disguised), theirs);
+  assert.equal(volume(other), theirs);
+  assert.equal(volume(spec), mine);
+  // Legs that differ on every read: the handle holds what JSON.stringify read.
+  let reads = 0;
+  const shifty = {
+    get legs() {
+      return reads++ % 2 ? spec.legs : other.legs;
+    },
+    home: other.home,
+  };
+  assert.equal(volume(shifty), theirs);
+  assert.equal(volume(spec), mine);
+  assert.equal(volume(other), theirs);
+  // A NaN is named as a NaN (JSON would write null), and nothing is cached for it.
+  const nan = { ...spec, legs: [{ ...spec.legs[0], crankLength: Number.NaN }, spec.legs[1]] };
+  assert.throws(() => volume(nan), /^Error: design\.legs\[0\]\.crankLength: .*finite/);
+});

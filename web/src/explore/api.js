@@ -49,9 +49,12 @@ const HANDLES = 8;
 const handles = new Map();
 /**
  * `use(handle)` with the handle of a design spec (validated the first time: an invalid one
- * throws, naming the field), cached by the spec's JSON. A spec JSON.stringify cannot write
- * (a getter that throws, a BigInt, a cycle) is read by the core's bounded reader instead, which
- * names the field it cannot read; valid after all, its handle serves this one call and is freed.
+ * throws, naming the field), cached by the spec's JSON. The spec is read once, by
+ * JSON.stringify, and the handle is made from that JSON's plain copy, so the cache key is the
+ * design the handle holds (a `toJSON` or a getter that answers differently on each read cannot
+ * file one design under another's key). A spec JSON.stringify cannot write (a getter that
+ * throws, a BigInt, a cycle) is read by the core's bounded reader instead, which names the
+ * field it cannot read; valid after all, its handle serves this one call and is freed.
  * @template T
  * @param {import("vertebra-wasm").DesignSpec} design
  * @param {(handle: import("vertebra-wasm").Design) => T} use
@@ -62,18 +65,20 @@ export function withHandle(design, use) {
   try {
     key = JSON.stringify(design);
   } catch {
-    const once = new wasm.Design(design);
-    try {
-      return use(once);
-    } finally {
-      once.free();
-    }
+    key = undefined;
   }
+  if (key === undefined) return once(design, use);
   let handle = handles.get(key);
   if (handle) {
     handles.delete(key);
   } else {
-    handle = new wasm.Design(design);
+    try {
+      handle = new wasm.Design(JSON.parse(key));
+    } catch {
+      // JSON's copy refused: the spec itself names its field (a NaN, which JSON writes as
+      // null), or, valid after all (a toJSON of its own), serves this one call.
+      return once(design, use);
+    }
     if (handles.size >= HANDLES) {
       const [oldest, old] = handles.entries().next().value;
       handles.delete(oldest);
@@ -82,6 +87,16 @@ export function withHandle(design, use) {
   }
   handles.set(key, handle);
   return use(handle);
+}
+
+/** `use(handle)` with a handle made for this one call, then freed. */
+function once(design, use) {
+  const handle = new wasm.Design(design);
+  try {
+    return use(handle);
+  } finally {
+    handle.free();
+  }
 }
 
 export const designMetrics = (design, limits, options) =>

@@ -54,6 +54,9 @@ export function oneLine(text) {
  */
 export function cleanName(raw) {
   if (typeof raw !== "string") throw new Error("name: must be text");
+  // Bounded before any work on it: more than this cannot clean down to MAX_NAME characters
+  // but as runs of blanks, which a name does not need.
+  if (raw.length > 16 * MAX_NAME) throw new Error(`name: at most ${MAX_NAME} characters`);
   // biome-ignore lint/suspicious/noControlCharactersInRegex: they are removed from names.
   const name = raw.replace(/[\u0000-\u001f\u007f-\u009f\s]+/g, " ").trim();
   if (!name) throw new Error("name: must not be empty");
@@ -62,6 +65,34 @@ export function cleanName(raw) {
     throw new Error(`name: “${name}” is a row of the table already`);
   return name;
 }
+
+/**
+ * A name not taken yet: `stem`, else `stem 2`, `stem 3`…, the stem cut so that each stays within
+ * MAX_NAME characters (what cleanName keeps).
+ * @param {string} stem @param {(name: string) => boolean} taken
+ */
+export function unusedName(stem, taken) {
+  let name = stem;
+  for (let k = 2; taken(name); k++) {
+    const suffix = ` ${k}`;
+    name = `${[...stem]
+      .slice(0, MAX_NAME - suffix.length)
+      .join("")
+      .trimEnd()}${suffix}`;
+  }
+  return name;
+}
+
+/**
+ * JSON.parse with every object's prototype null: a key the text lacks reads as undefined even
+ * where Object.prototype has been given one (outside input never reads a polluted prototype;
+ * a `__proto__` key stays an own key, refused as unknown).
+ * @param {string} text
+ */
+const parseJson = (text) =>
+  JSON.parse(text, (_, v) =>
+    v && typeof v === "object" && !Array.isArray(v) ? Object.assign(Object.create(null), v) : v,
+  );
 
 /** An Error's message. @param {unknown} e */
 const why = (e) => oneLine(/** @type {any} */ (e)?.message ?? e);
@@ -99,7 +130,7 @@ export function parseStore(text, check) {
     return none(`the stored text has ${text.length} characters, over ${MAX_STORE_CHARS}`);
   let doc;
   try {
-    doc = JSON.parse(text);
+    doc = parseJson(text);
   } catch {
     return none("the stored text is not JSON");
   }
@@ -193,7 +224,7 @@ export function parseDesignFile(text, check) {
   if (text.length > MAX_FILE_BYTES) throw new Error("design file: over 1 MiB");
   let doc;
   try {
-    doc = JSON.parse(text);
+    doc = parseJson(text);
   } catch (e) {
     throw new Error(`design file: not valid JSON (${why(e)})`);
   }
@@ -249,7 +280,7 @@ export function parseDesignFile(text, check) {
       if (typeof v !== "number" || !Number.isFinite(v) || (k === "rays" && !Number.isInteger(v)))
         throw new Error(`design file workspace.${k}: must be a finite number`);
     }
-    workspace = w;
+    workspace = { ...w };
   }
   return { name: doc.name ?? null, design, limits, workspace };
 }
@@ -260,10 +291,16 @@ export const isPageResolution = (w) =>
 
 /** A file name for a saved design's design file: its name, letters, digits, `.`, `-`, `_` kept. @param {string} name */
 export const fileName = (name) =>
-  `${name.replace(/[^\p{L}\p{N}._-]+/gu, "-").replace(/^[-.]+|-+$/g, "") || "design"}.json`;
+  `${
+    name
+      .slice(0, 4 * MAX_NAME)
+      .replace(/[^\p{L}\p{N}._-]+/gu, "-")
+      .replace(/^[-.]+|-+$/g, "") || "design"
+  }.json`;
 
 /** A file name's design name (the extension dropped). @param {string} file */
-export const nameOfFile = (file) => file.replace(/\.json$/i, "").slice(0, MAX_NAME);
+export const nameOfFile = (file) =>
+  [...file.slice(0, 4 * MAX_NAME).replace(/\.json$/i, "")].slice(0, MAX_NAME).join("");
 
 /**
  * The `vertebra compare` command that measures a saved design's design file as the Compare

@@ -23,6 +23,7 @@ import {
   parseStore,
   STORAGE_KEY,
   storeText,
+  unusedName,
 } from "./saved-store.js";
 
 /** @typedef {import("./saved-store.js").Saved} Saved */
@@ -107,11 +108,9 @@ export class SavedStore {
     this.commit(this.entries.filter((e) => e.name !== name));
   }
 
-  /** A name not used yet: `stem`, else `stem 2`, `stem 3`… @param {string} stem */
+  /** A name not used yet (saved-store.js unusedName). @param {string} stem */
   freeName(stem) {
-    let name = stem;
-    for (let k = 2; this.find(name); k++) name = `${stem} ${k}`;
-    return name;
+    return unusedName(stem, (name) => Boolean(this.find(name)));
   }
 }
 
