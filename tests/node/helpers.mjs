@@ -71,3 +71,14 @@ export function thrown(f) {
   }
   throw new Error("expected an Error, the call returned");
 }
+
+/** Runs `f` with globalThis.performance replaced by `fake`. */
+export function withPerformance(fake, f) {
+  const saved = Object.getOwnPropertyDescriptor(globalThis, "performance");
+  Object.defineProperty(globalThis, "performance", { value: fake, configurable: true });
+  try {
+    return f();
+  } finally {
+    Object.defineProperty(globalThis, "performance", saved);
+  }
+}

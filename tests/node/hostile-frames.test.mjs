@@ -7,7 +7,7 @@
 // checked to still work.
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { thrown, vertebra as v } from "./helpers.mjs";
+import { thrown, vertebra as v, withPerformance } from "./helpers.mjs";
 
 const design = v.presetDesign("parallel-actuators");
 const limits = v.defaultLimits();
@@ -99,17 +99,6 @@ test("Eel.frameInto writes into a subclass whose set throws, refuses a Proxy", (
   }
   healthy(eel);
 });
-
-/** Runs `f` with globalThis.performance replaced by `fake`. */
-function withPerformance(fake, f) {
-  const saved = Object.getOwnPropertyDescriptor(globalThis, "performance");
-  Object.defineProperty(globalThis, "performance", { value: fake, configurable: true });
-  try {
-    return f();
-  } finally {
-    Object.defineProperty(globalThis, "performance", saved);
-  }
-}
 
 test("stepFor: a clock that throws at once is one Error; later, it ends the time slice", () => {
   const options = { rays: 8, torsionStep: 0.2 };

@@ -3,22 +3,11 @@
 // 1 ms per reading makes the count exact; the slices are the ones step() gives, in order.
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { vertebra as v } from "./helpers.mjs";
+import { vertebra as v, withPerformance } from "./helpers.mjs";
 
 const design = v.presetDesign("parallel-actuators");
 const limits = v.defaultLimits();
 const options = { rays: 36, torsionStep: 0.1 };
-
-/** Runs `f` with globalThis.performance replaced by `fake`. */
-function withPerformance(fake, f) {
-  const saved = Object.getOwnPropertyDescriptor(globalThis, "performance");
-  Object.defineProperty(globalThis, "performance", { value: fake, configurable: true });
-  try {
-    return f();
-  } finally {
-    Object.defineProperty(globalThis, "performance", saved);
-  }
-}
 
 test("stepFor reads globalThis.performance: a 3 ms budget at 1 ms per reading is 3 slices", () => {
   const w = new v.Workspace(design, limits, options);
