@@ -4,6 +4,7 @@
 # package built first (scripts/build-wasm.sh; scripts/test.sh runs this after test-wasm.sh).
 # web/tsconfig.json checks the page (DOM globals), web/tsconfig.worker.json the workspace worker
 # and what it imports (a worker's globals); the package's path is the one `paths` entry there.
+# tests/types checks the node package's d.ts itself under --strict, as a TypeScript user would.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,4 +24,6 @@ log "tsc -p web/tsconfig.json"
 web/node_modules/.bin/tsc -p web/tsconfig.json
 log "tsc -p web/tsconfig.worker.json"
 web/node_modules/.bin/tsc -p web/tsconfig.worker.json
-log "the page's JS matches vertebra.d.ts"
+log "tsc -p tests/types/tsconfig.json (a strict TypeScript user of the node package)"
+web/node_modules/.bin/tsc -p tests/types/tsconfig.json
+log "the page's JS and a strict TypeScript user match vertebra.d.ts"

@@ -7,7 +7,7 @@
 //
 //   node scripts/wasm-entry.mjs binding/pkg-web web
 //   node scripts/wasm-entry.mjs binding/pkg-node nodejs
-import { existsSync, readFileSync, renameSync, writeFileSync } from "node:fs";
+import { existsSync, readdirSync, readFileSync, renameSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 
 const [dir, target] = process.argv.slice(2);
@@ -49,14 +49,34 @@ if (target === "web") {
     "",
   ].join("\n");
 } else {
+  // Node's ESM loader takes a CommonJS module's named exports from the assignments it can
+  // see, never from a computed object: the annotation (never run) names them, so that
+  // `import { presetDesign } from "vertebra-wasm"` works as the .d.ts says.
+  const names = [...generated.matchAll(/^exports\.(\w+) =/gm)].map((m) => m[1]).sort();
   text = [
     "// The package's entry: the glue (vertebra_glue.js) with brand-checked classes.",
     '"use strict";',
     "",
     brand,
     'module.exports = wrapModule(require("./vertebra_glue.js"));',
+    `0 && (module.exports = { ${names.join(", ")} });`,
     "",
   ].join("\n");
+  // The glue require()s the binding's inline JS, which wasm-bindgen writes as ES modules:
+  // rewritten as CommonJS, so the package loads on a node without require(esm) too.
+  const snippets = join(dir, "snippets");
+  for (const file of existsSync(snippets) ? readdirSync(snippets, { recursive: true }) : []) {
+    if (!String(file).endsWith(".js")) continue;
+    const path = join(snippets, String(file));
+    const js = readFileSync(path, "utf8");
+    const exported = [...js.matchAll(/^export function (\w+)/gm)].map((m) => m[1]);
+    if (/^export (?!function )/m.test(js)) {
+      console.error(`${path}: only \`export function\` can be rewritten as CommonJS`);
+      process.exit(1);
+    }
+    const cjs = js.replace(/^export function /gm, "function ");
+    writeFileSync(path, `"use strict";\n${cjs}\nmodule.exports = { ${exported.join(", ")} };\n`);
+  }
 }
 writeFileSync(entry, text);
 
@@ -66,6 +86,9 @@ if (existsSync(pkgPath)) {
   pkg.files = [...new Set([...(pkg.files ?? []), "vertebra.js", "vertebra_glue.js", "vertebra.d.ts"])];
   pkg.main = "vertebra.js";
   if (target === "web") pkg.module = "vertebra.js";
+  // Node 20 and later (the package's own tests run on 20): older releases are past their end
+  // of life.
+  if (target === "nodejs") pkg.engines = { node: ">=20" };
   pkg.types = "vertebra.d.ts";
   writeFileSync(pkgPath, `${JSON.stringify(pkg, null, 2)}\n`);
 }

@@ -26,7 +26,7 @@ pub fn preset_design(
 
 /// The default mechanical limits (45° cones, 0.2 base clearance, 0.1 rod clearance, 0.05
 /// singularity margin, knee cones not turned).
-#[wasm_bindgen(js_name = defaultLimits, unchecked_return_type = "Limits")]
+#[wasm_bindgen(js_name = defaultLimits, unchecked_return_type = "Required<Limits>")]
 pub fn default_limits() -> Result<JsValue, JsError> {
     to_js(&vertebra::Limits::default())
 }
@@ -34,7 +34,7 @@ pub fn default_limits() -> Result<JsValue, JsError> {
 /// The limits that reproduce the paper's prototype ranges (θ1, θ2 ∈ [−17°, 38°],
 /// θ3 − home ∈ [−35°, 35°]: 37.3° cones, knee cones turned 14.3° towards x = 0; see
 /// `Limits::paper_prototype` in the core and docs/prototype.md).
-#[wasm_bindgen(js_name = paperPrototypeLimits, unchecked_return_type = "Limits")]
+#[wasm_bindgen(js_name = paperPrototypeLimits, unchecked_return_type = "Required<Limits>")]
 pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
     to_js(&vertebra::Limits::paper_prototype())
 }
@@ -42,7 +42,7 @@ pub fn paper_prototype_limits() -> Result<JsValue, JsError> {
 design_free_exports! {
     #[doc = " Validated limits with every field filled in (a missing field takes its default); throws"]
     #[doc = " an `Error` naming the field when one is out of its range (`limits.coneLimit: …`)."]
-    fn validate_limits as validateLimits(limits: "Limits") -> "Limits" {
+    fn validate_limits as validateLimits(limits: "Limits") -> "Required<Limits>" {
         to_js(&super::limits(&limits)?)
     }
 }

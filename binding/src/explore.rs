@@ -20,7 +20,7 @@ fn explore_options(value: &JsValue) -> Result<ExploreOptions, JsError> {
 /// with whether it is a limit or an angle, and every metric's name.
 #[wasm_bindgen(
     js_name = exploreCatalog,
-    unchecked_return_type = "{ options: ExploreOptions; params: { name: string; limit: boolean; angle: boolean }[]; metrics: string[] }"
+    unchecked_return_type = "{ options: ExploreOptions; params: { name: string; limit: boolean; angle: boolean }[]; metrics: Metric[] }"
 )]
 pub fn explore_catalog() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
@@ -103,7 +103,7 @@ design_exports! {
     #[doc = " optimize`), refused when its `maxEvaluations` designs could exceed the work budget."]
     #[doc = " `onStep`, when given, is called with the best point after the start points and after"]
     #[doc = " every iteration; returning `false` stops the search (the result is then `null`), and an"]
-    #[doc = " error it throws stops it and is rethrown."]
+    #[doc = " error it throws stops it: the call then throws an Error `onStep: <its message>`."]
     fn optimize_design as optimizeDesign(
         &self, limits: "Limits", spec: "OptimizeSpec";
         options: "ExploreOptions", on_step: "(step: OptimizeStep) => boolean | void"

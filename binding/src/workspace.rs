@@ -29,7 +29,7 @@ pub(crate) fn workspace_options(
 
 /// The default workspace options: the paper's resolution made finer (1° torsion step, 360
 /// rays, 0.01° tolerance, 2° star-shape scan, torsion up to π).
-#[wasm_bindgen(js_name = defaultWorkspaceOptions, unchecked_return_type = "WorkspaceOptions")]
+#[wasm_bindgen(js_name = defaultWorkspaceOptions, unchecked_return_type = "Required<WorkspaceOptions>")]
 pub fn default_workspace_options() -> Result<JsValue, JsError> {
     to_js(&ws::WorkspaceOptions::default())
 }

@@ -96,6 +96,7 @@ pub struct WorkspaceData {
     #[tsify(type = "Vec3")]
     pub home_joints: [f64; 3],
     /// The options used (all fields filled in).
+    #[tsify(type = "Required<WorkspaceOptions>")]
     pub options: WorkspaceOptions,
 }
 

@@ -49,15 +49,15 @@ pub struct Jacobians {
     pub det_a: f64,
     /// det B.
     pub det_b: f64,
-    /// κ(A) = σ_max / σ_min (2-norm); infinite when singular.
+    /// κ(A) = σ_max / σ_min (2-norm); infinite when singular (null in JSON).
     #[cfg_attr(feature = "serde", serde(serialize_with = "finite_or_null"))]
     #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_a: f64,
-    /// κ(B).
+    /// κ(B); infinite when singular (null in JSON).
     #[cfg_attr(feature = "serde", serde(serialize_with = "finite_or_null"))]
     #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_b: f64,
-    /// κ(J⁻¹); infinite at either singularity.
+    /// κ(J⁻¹); infinite at either singularity (null in JSON).
     #[cfg_attr(feature = "serde", serde(serialize_with = "finite_or_null"))]
     #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub cond_j_inv: f64,

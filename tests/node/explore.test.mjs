@@ -3,14 +3,17 @@
 // errors naming the field.
 import assert from "node:assert/strict";
 import { test } from "node:test";
-import { vertebra as v } from "./helpers.mjs";
+import { cliJson, vertebra as v } from "./helpers.mjs";
 
 const design = v.presetDesign("parallel-actuators");
 const limits = v.defaultLimits();
 const coarse = { workspace: { rays: 24, torsionStep: (5 * Math.PI) / 180 }, radialSamples: 2 };
 
 test("designMetrics at the workspace's resolution has its torsion and joint ranges", () => {
-  const m = v.designMetrics(design, limits, { workspace: {}, maxWork: 1e9 });
+  const m = v.designMetrics(design, limits, {
+    workspace: v.defaultWorkspaceOptions(),
+    maxWork: 1e9,
+  });
   const w = v.computeWorkspace(design, limits);
   assert.deepEqual(m.torsionRange, w.torsionRange);
   assert.deepEqual(m.jointRanges, w.jointRanges);
@@ -24,6 +27,16 @@ test("designMetrics at the workspace's resolution has its torsion and joint rang
   assert.ok(c.params.some((p) => p.name === "coneLimit" && p.limit && p.angle));
   assert.ok(c.params.some((p) => p.name === "leg2.c" && !p.limit));
   assert.deepEqual(c.metrics.slice(0, 2), ["torsionRange", "volume"]);
+});
+
+test("a workspace's missing fields are the explorations' defaults, as the CLI's flags are", () => {
+  const defaults = v.exploreCatalog().options.workspace;
+  const m = (o) => v.designMetrics(design, limits, o);
+  assert.deepEqual(m({ workspace: {} }), m({}));
+  assert.deepEqual(m({ workspace: { rays: 24 } }), m({ workspace: { ...defaults, rays: 24 } }));
+  const cli = cliJson(["compare", "--rays", "24"]).rows[0];
+  assert.equal(cli.name, "parallel-actuators");
+  assert.equal(m({ workspace: { rays: 24 } }).volume, cli.volume_rad3);
 });
 
 test("a sweep step is the design measured alone, a leg that cannot reach home is a gap", () => {

@@ -1,6 +1,8 @@
 // The package as shipped: every export is covered by this suite, and the generated TypeScript
 // declarations type every argument and result (no `any`), naming the types the page uses.
 import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { readFileSync } from "node:fs";
 import { test } from "node:test";
 import { declarations, vertebra as v } from "./helpers.mjs";
 
@@ -57,6 +59,45 @@ test("every export of the package is covered by a test", () => {
   const uncovered = names.filter((n) => !covered.has(n) && !swim.includes(n));
   assert.deepEqual(uncovered, []);
   for (const n of covered) assert.ok(n in v, `${n} is not exported`);
+});
+
+test("README.md's list of exports names every export, and nothing the package lacks", () => {
+  const readme = readFileSync(new URL("../../README.md", import.meta.url), "utf8");
+  const at = readme.indexOf("Exports: `");
+  const list = readme.slice(at, readme.indexOf("\n\n", at));
+  const named = new Set([...list.matchAll(/`(\w+)`/g)].map((m) => m[1]));
+  const exports = Object.keys(v).filter((n) => !n.startsWith("__"));
+  assert.deepEqual(
+    exports.filter((n) => !named.has(n)),
+    [],
+    "exports the README does not list",
+  );
+  const methods = [
+    "step",
+    "stepFor",
+    "progress",
+    "result",
+    "jointSpace",
+    "mesh",
+    "displayMeshesDeg",
+    "stl",
+    "obj",
+  ];
+  for (const m of methods) assert.equal(typeof v.Workspace.prototype[m], "function", m);
+  const web = ["initSync", "init"];
+  const unknown = [...named].filter((n) => !(n in v) && !methods.includes(n) && !web.includes(n));
+  assert.deepEqual(unknown, [], "names the README lists that the package lacks");
+});
+
+test("no field of the .d.ts is `T | undefined`: an empty result field is null, so typed", () => {
+  const fields = declarations()
+    .split("\n")
+    .filter((l) => /^\s+\w+\??: .*\| undefined;$/.test(l) && !l.includes("("));
+  assert.deepEqual(fields, []);
+  // As the values say: a Workspace's progress before its first slice.
+  const w = new v.Workspace(v.presetDesign("parallel-actuators"), v.defaultLimits(), { rays: 8 });
+  assert.equal(w.progress().torsion, null);
+  w.free();
 });
 
 test("the .d.ts types every export, generated from the Rust types", () => {
@@ -126,4 +167,24 @@ test("the package's entry is the brand-checked wrapper over the glue, for node a
   assert.throws(() => web.Design.prototype.spec.call({}), TypeError);
   d.free();
   assert.throws(() => d.spec(), /Design was freed/);
+});
+
+test("the node package: named ESM imports, and loading where require() cannot load ES modules", async () => {
+  const entry = new URL("../../binding/pkg-node/vertebra.js", import.meta.url);
+  const esm = await import(entry.href);
+  const names = Object.keys(v).filter((n) => !n.startsWith("__"));
+  for (const n of names) assert.equal(esm[n], v[n], `import { ${n} }`);
+  // A node whose require() cannot load ES modules (as before 20.19) loads it too.
+  const out = execFileSync(
+    process.execPath,
+    [
+      "--no-experimental-require-module",
+      "-e",
+      `console.log(require(${JSON.stringify(entry.pathname)}).presetNames().length)`,
+    ],
+    { encoding: "utf8" },
+  );
+  assert.equal(out.trim(), "3");
+  const pkg = JSON.parse(readFileSync(new URL("package.json", entry), "utf8"));
+  assert.deepEqual(pkg.engines, { node: ">=20" });
 });

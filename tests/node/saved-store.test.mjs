@@ -28,7 +28,7 @@ import { cliJson, vertebra as v } from "./helpers.mjs";
 
 const check = { design: (d) => v.validateDesign(d), limits: (l) => v.validateLimits(l) };
 /** The Compare table's resolution (web/src/explore/api.js COMPARE_OPTIONS). */
-const COMPARE_OPTIONS = { workspace: {}, maxWork: 1e9 };
+const COMPARE_OPTIONS = { workspace: { ...PAGE_RESOLUTION }, maxWork: 1e9 };
 
 const longer = () => {
   const d = v.presetDesign("parallel-axes");

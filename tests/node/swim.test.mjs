@@ -312,7 +312,7 @@ test("defaults round-trip and the types are declared", () => {
   for (const s of [
     "export function swim(",
     "export function swimFrame(",
-    "export function defaultGait(): Gait",
+    "export function defaultGait(): Required<Gait>",
     "export interface SwimFrame",
     "export interface FeasibilityReport",
     'export type SwimDirection = "forward" | "backward"',

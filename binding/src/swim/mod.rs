@@ -57,13 +57,13 @@ pub(crate) fn options(
 
 /// The default gait: 1 Hz, wavelength 0.6 body lengths, 20° tail amplitude, envelope growth 2,
 /// forward, no dive, roll compensation on.
-#[wasm_bindgen(js_name = defaultGait, unchecked_return_type = "Gait")]
+#[wasm_bindgen(js_name = defaultGait, unchecked_return_type = "Required<Gait>")]
 pub fn default_gait() -> Result<JsValue, JsError> {
     to_js(&core::Gait::default())
 }
 
 /// The default body: the prototype's 10 vertebrae 0.1 m apart, 0.25 m head, 0.35 m tail.
-#[wasm_bindgen(js_name = defaultBody, unchecked_return_type = "Body")]
+#[wasm_bindgen(js_name = defaultBody, unchecked_return_type = "Required<Body>")]
 pub fn default_body() -> Result<JsValue, JsError> {
     to_js(&core::Body::default())
 }

@@ -57,10 +57,16 @@ pub struct DesignMetrics {
     /// The fraction of SO(3) it covers by the Haar measure, sin(tilt)/tilt dx dy dψ / (8π²).
     pub so3_fraction: f64,
     /// [min, max] of θ1, θ2, θ3 ([`Workspace::joint_ranges`]).
-    #[cfg_attr(feature = "ts", tsify(type = "[number, number][] | null"))]
+    #[cfg_attr(
+        feature = "ts",
+        tsify(type = "[[number, number], [number, number], [number, number]] | null")
+    )]
     pub joint_ranges: Option<[[f64; 2]; 3]>,
     /// The same relative to home ([`Workspace::joint_ranges_from_home`]).
-    #[cfg_attr(feature = "ts", tsify(type = "[number, number][] | null"))]
+    #[cfg_attr(
+        feature = "ts",
+        tsify(type = "[[number, number], [number, number], [number, number]] | null")
+    )]
     pub joint_ranges_from_home: Option<[[f64; 2]; 3]>,
     /// The weighted mean of 1/κ(J⁻¹) over the interior samples (1: isotropic).
     #[cfg_attr(feature = "ts", tsify(type = "number | null"))]

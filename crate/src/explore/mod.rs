@@ -61,6 +61,11 @@ use crate::workspace::WorkspaceOptions;
 /// assert!((o.workspace.torsion_step.to_degrees() - 2.0).abs() < 1e-12);
 /// let bad = ExploreOptions { radial_samples: 0, ..o };
 /// assert_eq!(bad.validate().unwrap_err().field(), "radialSamples");
+/// // Read from JSON, a workspace's missing fields are the exploration's defaults.
+/// let given: ExploreOptions = serde_json::from_str(r#"{"workspace": {"rays": 24}}"#).unwrap();
+/// assert_eq!(given.workspace, vertebra::workspace::WorkspaceOptions { rays: 24, ..o.workspace });
+/// let empty: ExploreOptions = serde_json::from_str(r#"{"workspace": {}}"#).unwrap();
+/// assert_eq!(empty, o);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -70,9 +75,12 @@ use crate::workspace::WorkspaceOptions;
 )]
 #[cfg_attr(feature = "ts", derive(tsify::Tsify))]
 pub struct ExploreOptions {
-    /// The resolution of each design's workspace (missing fields take
-    /// [`WorkspaceOptions::default`]'s values).
+    /// The resolution of each design's workspace. Missing fields take the exploration's
+    /// defaults (90 rays, 2°, the star-shape scan off, the rest [`WorkspaceOptions::default`]'s),
+    /// whether the whole object or some of its fields are missing: `{rays: 24}` is 24 rays at
+    /// 2°, as `vertebra compare --rays 24` is.
     #[cfg_attr(feature = "ts", tsify(optional))]
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "workspace_over_defaults"))]
     pub workspace: WorkspaceOptions,
     /// Interior samples per ray of each slice for the dexterity and det A measures, 1 to 64
     /// (docs/design.md, "Exploring designs").
@@ -100,6 +108,35 @@ impl Default for ExploreOptions {
             max_work: DEFAULT_MAX_WORK,
         }
     }
+}
+
+/// `ExploreOptions::workspace` as given, its missing fields from [`ExploreOptions::default`].
+#[cfg(feature = "serde")]
+fn workspace_over_defaults<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<WorkspaceOptions, D::Error> {
+    #[derive(serde::Deserialize)]
+    #[serde(rename_all = "camelCase", deny_unknown_fields)]
+    struct Given {
+        torsion_step: Option<f64>,
+        rays: Option<usize>,
+        tolerance: Option<f64>,
+        star_scan_step: Option<f64>,
+        star_scan_extent: Option<f64>,
+        max_torsion: Option<f64>,
+        max_work: Option<f64>,
+    }
+    let g = <Given as serde::Deserialize>::deserialize(d)?;
+    let b = ExploreOptions::default().workspace;
+    Ok(WorkspaceOptions {
+        torsion_step: g.torsion_step.unwrap_or(b.torsion_step),
+        rays: g.rays.unwrap_or(b.rays),
+        tolerance: g.tolerance.unwrap_or(b.tolerance),
+        star_scan_step: g.star_scan_step.unwrap_or(b.star_scan_step),
+        star_scan_extent: g.star_scan_extent.unwrap_or(b.star_scan_extent),
+        max_torsion: g.max_torsion.unwrap_or(b.max_torsion),
+        max_work: g.max_work.unwrap_or(b.max_work),
+    })
 }
 
 impl ExploreOptions {

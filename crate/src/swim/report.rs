@@ -24,6 +24,7 @@ pub struct VertebraReport {
     /// Fraction of the samples that are invalid.
     pub invalid_fraction: f64,
     /// The smallest signed distance to the boundary (radians; negative: how far out it went).
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub worst_distance: Option<f64>,
     /// Every constraint broken at some sample.
     #[cfg_attr(feature = "ts", tsify(type = "ConstraintName[]"))]
@@ -64,12 +65,14 @@ pub struct EnvelopeReport {
     /// Fraction of the grid poses that are valid.
     pub valid_fraction: f64,
     /// The first invalid grid pose (eel yaw, pitch, roll) and what it breaks.
+    #[cfg_attr(feature = "ts", tsify(type = "EnvelopeFailure | null"))]
     pub first_invalid: Option<EnvelopeFailure>,
     /// The largest fraction s ∈ [0, 1] of the envelope that fits (to 1e-4): every pose of the
     /// same grid over the box scaled by s is valid. 1 when it fits, 0 when home is invalid.
     pub scale: f64,
     /// The binding constraint: the first invalid grid pose of the box scaled just past
     /// `scale` (by 1e-4) and what it breaks; `None` when the whole envelope fits.
+    #[cfg_attr(feature = "ts", tsify(type = "EnvelopeFailure | null"))]
     pub binding: Option<EnvelopeFailure>,
     /// The eel yaw allowed on each side with pitch = roll = 0, [negative side, positive side]
     /// (radians, to 0.01°, searched to ±π/2 in 0.1° steps from 0): where the knee clearance
@@ -98,6 +101,7 @@ pub struct FeasibilityReport {
     /// The largest tail amplitude (radians, to 0.01°, at most π/2) for which this gait, all
     /// else equal, keeps every vertebra valid over one cycle; `None` when even a zero amplitude
     /// is infeasible (a dive pitch outside the workspace, say).
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub max_tail_amplitude: Option<f64>,
     /// The paper's ±30°/±15°/±4° envelope.
     pub paper_envelope: EnvelopeReport,

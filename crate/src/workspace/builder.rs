@@ -26,7 +26,8 @@ pub struct Progress {
     pub slices: usize,
     /// The most slices there can be (2·⌊max_torsion/step⌋ + 1).
     pub max_slices: usize,
-    /// The torsion of the last slice computed.
+    /// The torsion of the last slice computed (null before the first).
+    #[cfg_attr(feature = "ts", tsify(type = "number | null"))]
     pub torsion: Option<f64>,
     /// True when the sweep is over.
     pub done: bool,

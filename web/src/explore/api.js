@@ -7,6 +7,7 @@
 import init, * as wasm from "vertebra-wasm";
 // Degrees at the edges, by the facade's one conversion (kinematics/wasm.js brings no three.js).
 import { DEG_VOLUME, toDeg, toRad } from "../kinematics/wasm.js";
+import { PAGE_RESOLUTION } from "./saved-store.js";
 
 let ready = null;
 /** Instantiates the wasm module once (in the page it is already; in a worker, here). */
@@ -16,10 +17,12 @@ export function load() {
 }
 
 /**
- * The comparison's resolution: the 3D workspace view's (the core's default workspace options:
- * 360 rays, 1° slices), so its torsion and joint ranges are the ones that view shows.
+ * The comparison's resolution: the 3D workspace view's (the paper's: 360 rays, 1° slices, the
+ * star-shape scan on, saved-store.js PAGE_RESOLUTION), so its torsion and joint ranges are the
+ * ones that view shows. Spelled out: a workspace's missing fields would be the explorations'
+ * coarser defaults.
  */
-export const COMPARE_OPTIONS = { workspace: {}, maxWork: 1e9 };
+export const COMPARE_OPTIONS = { workspace: { ...PAGE_RESOLUTION }, maxWork: 1e9 };
 /** Sweeps and the search measure each design as `vertebra sweep`/`optimize` do by default. */
 export const SWEEP_OPTIONS = {};
 /** The search's budget: its `maxEvaluations` designs at the default resolution. */
