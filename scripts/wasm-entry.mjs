@@ -3,7 +3,8 @@
 // each build): the generated glue moves to vertebra_glue.js and vertebra.js becomes the entry of
 // binding/src/entry/brand.js, which re-exports the glue's functions and wraps its classes with
 // brand checks (a method called on a foreign `this` or after free() throws an Error naming the
-// class). vertebra.d.ts stays as generated: the entry has exactly the glue's exports.
+// class). vertebra.d.ts keeps the generated declarations (the entry has exactly the glue's
+// exports), its docs without their Rust examples.
 //
 //   node scripts/wasm-entry.mjs binding/pkg-web web
 //   node scripts/wasm-entry.mjs binding/pkg-node nodejs
@@ -79,6 +80,17 @@ if (target === "web") {
   }
 }
 writeFileSync(entry, text);
+
+// The declarations' docs come from the Rust docs: their Rust examples (doc tests, fenced) are
+// dropped and Rust's `None` is written as the `null` a JS caller receives.
+const dtsPath = join(dir, "vertebra.d.ts");
+if (existsSync(dtsPath)) {
+  const dts = readFileSync(dtsPath, "utf8")
+    .replace(/^(\s*)\* ```[^\n]*\n(?:\1\*(?: [^\n]*)?\n)*?\1\* ```\n/gm, "")
+    .replace(/^(\s*)\*\n\1\*\//gm, "$1*/")
+    .replace(/`None`/g, "`null`");
+  writeFileSync(dtsPath, dts);
+}
 
 const pkgPath = join(dir, "package.json");
 if (existsSync(pkgPath)) {

@@ -14,6 +14,14 @@ test("no doc line of the .d.ts starts with a raw-string prefix", () => {
   assert.deepEqual(raw, []);
 });
 
+test("the docs speak JS: no Rust examples (doc tests) and no Rust `None`", () => {
+  assert.ok(!text.includes("```"), "a fenced Rust example is left");
+  assert.ok(!/`None`/.test(text), "`None` where JS gets null");
+  assert.ok(!/^\s*\*\n\s*\*\//m.test(text), "a blank line closing a doc");
+  // The prose around a dropped example stays.
+  assert.match(text, /How each design of an exploration is measured, and the whole job's budget\./);
+});
+
 test("the macros' free functions and Design methods are documented", () => {
   assert.match(
     text,
