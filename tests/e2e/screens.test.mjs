@@ -92,6 +92,9 @@ function measure(page, { coarse }) {
       ".solutions .solution",
       "input[type='range']",
       "#figure-menu",
+      // A check box's or a radio button's label is its target.
+      "label:has(> input[type='checkbox'])",
+      "label:has(> input[type='radio'])",
     ];
     const smallPrimary = [];
     if (coarse) {

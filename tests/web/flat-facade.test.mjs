@@ -255,3 +255,13 @@ test("limits set directly (as the worker does) reach the flat path", () => {
     ),
   );
 });
+
+test("a plot zoomed out past the tilt cap (a pose tilted 180°) gets the whole plane's map, no error", () => {
+  kin.usePreset("parallel-actuators");
+  for (const extent of [190, 200, 360]) {
+    const m = kin.torsionMap(0, extent);
+    assert.equal(m.x0, -180 + m.dx / 2, `${extent}°`);
+    assert.ok(m.detA.length === m.nx * m.ny && m.detA.some((x) => !Number.isNaN(x)));
+  }
+  assert.deepEqual(kin.torsionMap(0, 190).detA, kin.torsionMap(0, 180).detA);
+});

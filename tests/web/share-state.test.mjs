@@ -11,6 +11,8 @@ import { crc32, pngTexts, pngWithText, stlWithParams } from "../../web/src/share
 import {
   BY_NAME,
   listsFromSpec,
+  NOTICE_ITEMS,
+  noticeLines,
   PARAMS,
   parseNumber,
   parseState,
@@ -305,4 +307,26 @@ test("STL: the parameters on the solid line, the facets untouched", () => {
     'solid vertebra_workspace {"design":"parallel-axes","limits":{"coneLimitDeg":40}}',
   );
   assert.equal(rest.join("\n"), stl.split("\n").slice(1).join("\n"));
+});
+
+test("the notice of rejected parameters: bidi and control characters visible, a bounded list", () => {
+  const { rejected } = parseState("?tab=%E2%80%AEcompare&%E2%80%AEyaw=1&roll=%1B%5B2J");
+  const lines = noticeLines(rejected);
+  const text = [lines.title, ...lines.items.flatMap((i) => [i.code, i.reason])].join("\n");
+  const hidden = [...text].filter(
+    (c) => /[\u202a-\u202e\u2066-\u2069]/.test(c) || (c.charCodeAt(0) < 0x20 && c !== "\n"),
+  );
+  assert.deepEqual(hidden, []);
+  assert.ok(text.includes("\\u{202e}compare"), text);
+  // Thousands of unknown parameters: the first few listed, the rest counted.
+  const many = parseState(`?${Array.from({ length: 2000 }, (_, k) => `p${k}=${k}`).join("&")}`);
+  const m = noticeLines(many.rejected);
+  assert.equal(m.items.length, NOTICE_ITEMS);
+  assert.equal(m.more + NOTICE_ITEMS, many.rejected.length);
+  assert.match(m.title, /^\d+ link parameters were not used/);
+  // Long names and values are cut.
+  const long = noticeLines([
+    { name: "n".repeat(1000), value: "v".repeat(1000), reason: "r".repeat(1000) },
+  ]);
+  assert.ok(long.items[0].code.length < 100 && long.items[0].reason.length < 310);
 });

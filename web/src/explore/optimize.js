@@ -74,6 +74,8 @@ export class OptimizePanel {
     this.pool.cancel();
     this.el.cancel.disabled = true;
     this.el.status.textContent = why;
+    // No longer running (an error marks it failed after this).
+    document.body.dataset.optimize = "cancelled";
   }
 
   run() {

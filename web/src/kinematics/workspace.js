@@ -119,10 +119,13 @@ export function slice(kin, torsionDeg, centerDeg, options) {
 
 /**
  * The per-cell map of one torsion plane, degrees: det A and 1/κ(J⁻¹) (NaN where a leg cannot
- * reach), cells centred at (x0 + i·dx, y0 + j·dy), row-major with y growing with the row.
- * @param {Kinematics} kin @param {number} torsionDeg @param {number} extentDeg @param {number} resolution
+ * reach), cells centred at (x0 + i·dx, y0 + j·dy), row-major with y growing with the row. The
+ * extent is at most 180° (the tilt cap: the core's range, a plot that zooms out past it to show
+ * a large tilt gets the whole plane).
+ * @param {Kinematics} kin @param {number} torsionDeg @param {number} plotExtentDeg @param {number} resolution
  */
-export function torsionMap(kin, torsionDeg, extentDeg, resolution) {
+export function torsionMap(kin, torsionDeg, plotExtentDeg, resolution) {
+  const extentDeg = Math.min(plotExtentDeg, 180);
   const m = kin.handle.torsionMap(kin.limits, toRad(torsionDeg), {
     resolution,
     extent: toRad(extentDeg),
@@ -148,14 +151,15 @@ export function torsionMap(kin, torsionDeg, extentDeg, resolution) {
 
 /**
  * The singularity loci of one torsion plane on the map's grid, degrees: det A = 0 and
- * det B = 0 (B₁₁ = 0, B₂₂ = 0 as polylines of [x, y], cos pitch = 0 as points).
+ * det B = 0 (B₁₁ = 0, B₂₂ = 0 as polylines of [x, y], cos pitch = 0 as points); the extent
+ * at most 180°, as torsionMap's.
  * @param {Kinematics} kin @param {number} torsionDeg @param {number} extentDeg @param {number} resolution
  * @returns {LociUi}
  */
 export function singularLoci(kin, torsionDeg, extentDeg, resolution) {
   const l = kin.handle.singularLoci(kin.limits, toRad(torsionDeg), {
     resolution,
-    extent: toRad(extentDeg),
+    extent: toRad(Math.min(extentDeg, 180)),
     center: [0, 0],
   });
   /** @param {Point2[][]} ls */

@@ -10,6 +10,7 @@ import { addMjcfExports } from "./mjcf-export.js";
 import {
   LIMIT_KEYS,
   listsFromSpec,
+  noticeLines,
   PARAMS,
   POSE_GROUPS,
   parseState,
@@ -337,14 +338,20 @@ class Share {
     box.setAttribute("role", "alert");
     box.dataset.rejected = this.rejected.map((r) => r.name).join(",");
     box.hidden = this.rejected.length === 0;
+    const lines = noticeLines(this.rejected);
     const title = document.createElement("p");
-    title.textContent = `${this.rejected.length} link parameter${this.rejected.length === 1 ? " was" : "s were"} not used; the defaults apply instead:`;
+    title.textContent = lines.title;
     const list = document.createElement("ul");
-    for (const r of this.rejected) {
+    for (const r of lines.items) {
       const li = document.createElement("li");
       const code = document.createElement("code");
-      code.textContent = `${r.name}=${r.value}`;
+      code.textContent = r.code;
       li.append(code, document.createTextNode(` — ${r.reason}`));
+      list.append(li);
+    }
+    if (lines.more) {
+      const li = document.createElement("li");
+      li.textContent = `and ${lines.more} more`;
       list.append(li);
     }
     const close = Object.assign(document.createElement("button"), {

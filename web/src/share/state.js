@@ -296,6 +296,36 @@ export function parseValue(p, text) {
 /** At most `n` characters of a rejected value, for the notice (shown as text, never as HTML). */
 export const shorten = (text, n = 40) => (text.length > n ? `${text.slice(0, n)}…` : text);
 
+// biome-ignore lint/suspicious/noControlCharactersInRegex: escaping them is the point.
+const INVISIBLE = /[\u0000-\u001f\u007f-\u009f\u061c\u200e\u200f\u2028-\u202e\u2066-\u2069]/g;
+/**
+ * `text` as the notice may show it: control and bidirectional-formatting characters written
+ * as `\u{…}` (a U+202E in a link must not reverse the page's own words around it).
+ * @param {string} text
+ */
+export const visible = (text) =>
+  text.replace(INVISIBLE, (c) => `\\u{${c.charCodeAt(0).toString(16)}}`);
+
+/** The most rejected parameters the notice lists one by one. */
+export const NOTICE_ITEMS = 8;
+
+/**
+ * What the notice of rejected parameters says: its title, one line per parameter (at most
+ * NOTICE_ITEMS, each name, value and reason made visible), and how many more were rejected.
+ * @param {{name: string, value: string, reason: string}[]} rejected
+ */
+export function noticeLines(rejected) {
+  const n = rejected.length;
+  return {
+    title: `${n} link parameter${n === 1 ? " was" : "s were"} not used; the defaults apply instead:`,
+    items: rejected.slice(0, NOTICE_ITEMS).map((r) => ({
+      code: visible(`${shorten(r.name)}=${shorten(r.value)}`),
+      reason: visible(shorten(r.reason, 300)),
+    })),
+    more: Math.max(0, n - NOTICE_ITEMS),
+  };
+}
+
 /**
  * Parses a query string. Returns {values, given, rejected}: `values` holds every parameter
  * (given or default), `given` the names actually accepted from the URL, `rejected` a list of
