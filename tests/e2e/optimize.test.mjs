@@ -19,6 +19,14 @@ test("Compare: a search finds, shows and loads a design; a cancelled one stops",
     viewport: { width: 1366, height: 768 },
   });
   await page.waitForSelector("body[data-compare='done']", { timeout: 120000 });
+  // A second parameter chosen gets a first range around its current value (the sweep's).
+  await page.selectOption("#opt-param-1", "rodLength");
+  const [lo, hi] = [
+    Number(await page.inputValue("#opt-min-1")),
+    Number(await page.inputValue("#opt-max-1")),
+  ];
+  assert.ok(lo < 1 && 1 < hi, `${lo} … ${hi} around the rods' length 1`);
+  await page.selectOption("#opt-param-1", "");
   await page.selectOption("#opt-param-0", "coneLimit");
   await page.fill("#opt-min-0", "40");
   await page.fill("#opt-max-0", "50");

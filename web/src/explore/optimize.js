@@ -6,6 +6,7 @@
 
 import * as api from "./api.js";
 import { num } from "./chart.js";
+import { defaultRange, round } from "./sweep.js";
 
 const GOALS = ["torsionRange", "volume", "meanDexterity", "envelopeMargin", "minAbsDetA"];
 
@@ -62,12 +63,24 @@ export class OptimizePanel {
     this.el.bounds[0].param.value = "coneLimit";
     this.el.bounds[0].min.value = "30";
     this.el.bounds[0].max.value = "60";
+    for (const b of this.el.bounds) b.param.addEventListener("change", () => this.firstRange(b));
     this.el.run.addEventListener("click", () => this.run());
     this.el.cancel.addEventListener("click", () => this.stop("cancelled"));
     this.el.load.addEventListener("click", () => {
       const f = this.found;
       if (f?.design) this.app.loadDesign(f.design, f.limits);
     });
+  }
+
+  /** A newly chosen parameter's bounds: a first range around its current value (as a sweep's). */
+  firstRange(b) {
+    const p = this.params.find((q) => q.name === b.param.value);
+    if (!p) return;
+    const { kin } = this.app;
+    const plan = api.sweepPlan(kin.design, kin.limits, { param: p.name, from: 0, to: 0, steps: 1 });
+    const [lo, hi] = defaultRange(p, api.paramToUi(p, plan.baseValue));
+    b.min.value = String(round(lo));
+    b.max.value = String(round(hi));
   }
 
   stop(why) {

@@ -13,8 +13,8 @@ import { num, svgEl } from "./chart.js";
 const H = 300;
 const PAD = { left: 64, right: 16, top: 16, bottom: 44 };
 
-/** A first range for a parameter around its current value (page units). */
-function defaultRange(param, v) {
+/** A first range for a parameter around its current value (page units; the search's too). */
+export function defaultRange(param, v) {
   if (param.name === "coneLimit") return [Math.max(5, v - 20), Math.min(90, v + 20)];
   if (param.name === "kneeConeRotation") return [-30, 30];
   if (param.name === "singularityMargin") return [0, 0.2];
@@ -24,7 +24,7 @@ function defaultRange(param, v) {
   return [v * 0.7, v * 1.3];
 }
 
-const round = (v) => Number(v.toPrecision(4));
+export const round = (v) => Number(v.toPrecision(4));
 
 /** The base-design choice's value of the current design. */
 const CURRENT = "current";
