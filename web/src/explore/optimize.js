@@ -6,7 +6,7 @@
 
 import * as api from "./api.js";
 import { num } from "./chart.js";
-import { defaultRange, round } from "./sweep.js";
+import { firstRange } from "./sweep.js";
 
 const GOALS = ["torsionRange", "volume", "meanDexterity", "envelopeMargin", "minAbsDetA"];
 
@@ -77,10 +77,9 @@ export class OptimizePanel {
     const p = this.params.find((q) => q.name === b.param.value);
     if (!p) return;
     const { kin } = this.app;
-    const plan = api.sweepPlan(kin.design, kin.limits, { param: p.name, from: 0, to: 0, steps: 1 });
-    const [lo, hi] = defaultRange(p, api.paramToUi(p, plan.baseValue));
-    b.min.value = String(round(lo));
-    b.max.value = String(round(hi));
+    const [lo, hi] = firstRange(kin.design, kin.limits, p);
+    b.min.value = String(lo);
+    b.max.value = String(hi);
   }
 
   stop(why) {

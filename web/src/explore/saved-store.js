@@ -7,6 +7,7 @@
 // the node tests run this module against the nodejs package (tests/node/saved-store.test.mjs).
 
 import { DEG } from "../kinematics/units.js";
+import { visible } from "../text.js";
 
 /** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
@@ -32,7 +33,7 @@ const MAX_MESSAGE = 240;
 /** The Compare table's other rows' names, which a saved design may not take. */
 const RESERVED = ["parallel-actuators", "parallel-axes", "orthogonal-axes", "custom (current)"];
 
-/** One line of at most MAX_MESSAGE characters, control characters escaped. @param {unknown} text */
+/** One line of at most MAX_MESSAGE characters, what cannot be seen written out (text.js). @param {unknown} text */
 export function oneLine(text) {
   let s;
   try {
@@ -40,10 +41,7 @@ export function oneLine(text) {
   } catch {
     s = "(unreadable)";
   }
-  // biome-ignore lint/suspicious/noControlCharactersInRegex: escaping them is the point.
-  s = s.replace(/[\u0000-\u001f\u007f-\u009f]/g, (c) =>
-    c === "\n" ? "\\n" : `\\u{${c.charCodeAt(0).toString(16)}}`,
-  );
+  s = visible(s);
   return s.length > MAX_MESSAGE ? `${s.slice(0, MAX_MESSAGE - 1)}…` : s;
 }
 

@@ -13,8 +13,8 @@ import { num, svgEl } from "./chart.js";
 const H = 300;
 const PAD = { left: 64, right: 16, top: 16, bottom: 44 };
 
-/** A first range for a parameter around its current value (page units; the search's too). */
-export function defaultRange(param, v) {
+/** A first range for a parameter around its current value (page units). */
+function defaultRange(param, v) {
   if (param.name === "coneLimit") return [Math.max(5, v - 20), Math.min(90, v + 20)];
   if (param.name === "kneeConeRotation") return [-30, 30];
   if (param.name === "singularityMargin") return [0, 0.2];
@@ -24,7 +24,16 @@ export function defaultRange(param, v) {
   return [v * 0.7, v * 1.3];
 }
 
-export const round = (v) => Number(v.toPrecision(4));
+const round = (v) => Number(v.toPrecision(4));
+
+/**
+ * A first [from, to] for parameter `p` around its value in `design` under `limits` (page
+ * units, 4 digits): a sweep's range, and a search's bounds.
+ */
+export function firstRange(design, limits, p) {
+  const plan = api.sweepPlan(design, limits, { param: p.name, from: 0, to: 0, steps: 1 });
+  return defaultRange(p, api.paramToUi(p, plan.baseValue)).map(round);
+}
 
 /** The base-design choice's value of the current design. */
 const CURRENT = "current";
@@ -161,18 +170,11 @@ export class SweepPanel {
     return { design: kin.design, limits: kin.limits, label: "current" };
   }
 
-  /** The parameter's value in the base design, in page units. */
-  baseValue() {
-    const { design, limits } = this.base();
-    const p = this.param();
-    const plan = api.sweepPlan(design, limits, { param: p.name, from: 0, to: 0, steps: 1 });
-    return api.paramToUi(p, plan.baseValue);
-  }
-
   resetRange() {
-    const [lo, hi] = defaultRange(this.param(), this.baseValue());
-    this.el.from.value = String(round(lo));
-    this.el.to.value = String(round(hi));
+    const { design, limits } = this.base();
+    const [lo, hi] = firstRange(design, limits, this.param());
+    this.el.from.value = String(lo);
+    this.el.to.value = String(hi);
   }
 
   cancel(why) {

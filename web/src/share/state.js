@@ -9,6 +9,7 @@
 // reproduces the page's numbers bit for bit.
 
 import { toDeg, toRad } from "../kinematics/units.js";
+import { visible } from "../text.js";
 
 export const PRESETS = ["parallel-actuators", "parallel-axes", "orthogonal-axes"];
 export const TABS = ["polar", "workspace", "joints", "design", "swim", "compare"];
@@ -295,16 +296,6 @@ export function parseValue(p, text) {
 
 /** At most `n` characters of a rejected value, for the notice (shown as text, never as HTML). */
 export const shorten = (text, n = 40) => (text.length > n ? `${text.slice(0, n)}…` : text);
-
-// biome-ignore lint/suspicious/noControlCharactersInRegex: escaping them is the point.
-const INVISIBLE = /[\u0000-\u001f\u007f-\u009f\u061c\u200e\u200f\u2028-\u202e\u2066-\u2069]/g;
-/**
- * `text` as the notice may show it: control and bidirectional-formatting characters written
- * as `\u{…}` (a U+202E in a link must not reverse the page's own words around it).
- * @param {string} text
- */
-export const visible = (text) =>
-  text.replace(INVISIBLE, (c) => `\\u{${c.charCodeAt(0).toString(16)}}`);
 
 /** The most rejected parameters the notice lists one by one. */
 export const NOTICE_ITEMS = 8;
