@@ -41,6 +41,7 @@ mod error;
 mod geometry;
 mod jacobian;
 mod kinematics;
+mod lanes;
 mod leg;
 mod limits;
 mod math;

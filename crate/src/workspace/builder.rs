@@ -2,6 +2,7 @@
 
 use super::eval::Evaluator;
 use super::joints::joint_ranges;
+use super::scan::ScanTable;
 use super::slice::{reproject, trace, RayMemo, Tracer, Warm};
 use super::{Slice, StopReason, Workspace, WorkspaceOptions};
 use crate::design::Design;
@@ -61,6 +62,8 @@ pub struct WorkspaceBuilder {
     down_memos: Vec<Vec<RayMemo>>,
     stop_up: StopReason,
     stop_down: StopReason,
+    /// The star-shape scan's samples of every ray (built once the budget is checked).
+    scan_table: ScanTable,
 }
 
 impl WorkspaceBuilder {
@@ -81,7 +84,7 @@ impl WorkspaceBuilder {
     ) -> Result<Self, VertebraError> {
         let b = Self::prepare(design, limits, options)?;
         b.options.check_budget()?;
-        Ok(b)
+        Ok(b.with_scan_table())
     }
 
     /// [`WorkspaceBuilder::new`] without the budget check (a caller checks its own).
@@ -106,7 +109,24 @@ impl WorkspaceBuilder {
             down_memos: Vec::new(),
             stop_up: StopReason::TorsionLimit,
             stop_down: StopReason::TorsionLimit,
+            scan_table: ScanTable::default(),
         })
+    }
+
+    /// Builds the scan's table (its size grows with the rays: after the budget check).
+    fn with_scan_table(mut self) -> Self {
+        let o = &self.options;
+        if o.star_scan_step > 0.0 {
+            // No ray is longer than the diameter of the disc tilt ≤ π.
+            let spacing = 2.0 * std::f64::consts::PI / o.rays as f64;
+            self.scan_table = ScanTable::new(
+                o.star_scan_step,
+                spacing,
+                2.0 * std::f64::consts::PI,
+                o.rays,
+            );
+        }
+        self
     }
 
     /// How far the sweep has got.
@@ -210,7 +230,7 @@ impl WorkspaceBuilder {
         warm: Option<Warm<'_>>,
     ) -> Option<(Slice, Vec<RayMemo>)> {
         let ev = self.evaluator.with_torsion(torsion);
-        let centre_point = ev.eval::<true>(center[0], center[1]);
+        let centre_point = ev.eval(center[0], center[1]);
         if !centre_point.valid() {
             return None;
         }
@@ -219,8 +239,17 @@ impl WorkspaceBuilder {
             tolerance: self.options.tolerance,
             scan_step: self.options.star_scan_step,
             scan_extent: self.options.star_scan_extent,
+            inside: &self.scan_table,
         };
-        Some(trace(&tracer, &ev, torsion, (center, centre_point), warm))
+        let center = (center, centre_point);
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx") && !baseline() {
+            // SAFETY: AVX is there.
+            return Some(unsafe { super::slice::trace_avx(&tracer, &ev, torsion, center, warm) });
+        }
+        Some(trace::<crate::lanes::F>(
+            &tracer, &ev, torsion, center, warm,
+        ))
     }
 
     /// Runs the sweep to the end and assembles the workspace.
@@ -248,6 +277,21 @@ impl WorkspaceBuilder {
             options: self.options,
         }
     }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Tests set it to trace with two lanes where AVX would give four.
+    pub(crate) static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether to trace with two lanes even where the CPU has AVX (tests compare the two).
+#[cfg(target_arch = "x86_64")]
+fn baseline() -> bool {
+    #[cfg(test)]
+    return BASELINE.with(|b| b.get());
+    #[cfg(not(test))]
+    false
 }
 
 /// The whole workspace (the paper's algorithm, docs/design.md "Workspace"): see
@@ -300,5 +344,7 @@ pub fn compute_slice(
     }
     let b = WorkspaceBuilder::prepare(design, limits, options)?;
     b.options.check_slice_budget()?;
-    Ok(b.trace(torsion, center, None).map(|(s, _)| s))
+    Ok(b.with_scan_table()
+        .trace(torsion, center, None)
+        .map(|(s, _)| s))
 }

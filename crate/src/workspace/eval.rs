@@ -3,8 +3,9 @@
 //! then [`PoseChecker::evaluate_home`] (the home-working-mode inverse and every check, on
 //! cos/sin of the joints).
 
-use crate::constraints::{Evaluation, HomeEvaluation, PoseChecker};
+use crate::constraints::{Columns, Evaluation, HomeEvaluation, PoseChecker};
 use crate::design::Design;
+use crate::lanes::{Lanes, F, LANES};
 use crate::leg::JointTrig;
 use crate::limits::Limits;
 use crate::math;
@@ -13,8 +14,9 @@ use nalgebra::Matrix3;
 
 #[cfg(test)]
 thread_local! {
-    /// Evaluations on this thread so far, full and verdict-only (tests count them).
-    pub(crate) static EVALS: std::cell::Cell<[u64; 2]> = const { std::cell::Cell::new([0; 2]) };
+    /// Evaluations on this thread so far (tests count them): full or trial points,
+    /// verdict-only points (the scan's), and trial rounds (a pair checked at once is one).
+    pub(crate) static EVALS: std::cell::Cell<[u64; 3]> = const { std::cell::Cell::new([0; 3]) };
 }
 
 /// One evaluated point: violations and per-constraint slacks (normalised, ≥ 0 where a
@@ -148,19 +150,29 @@ const VERSINC: [f64; 14] = [
     -3.279889237069838e-30,
 ];
 
-/// (sin θ / θ, (1 − cos θ) / θ²) from θ² (Estrin's scheme on the even series, its depth 4
-/// instead of Horner's 13: no root, division or trigonometric call).
+/// (sin θ / θ, (1 − cos θ) / θ²) from θ², lane by lane (Estrin's scheme on the even series,
+/// its depth 4 instead of Horner's 13: no root, division or trigonometric call).
 #[inline(always)]
-fn sinc_versinc(s: f64) -> (f64, f64) {
+fn sinc_versinc<L: Lanes>(s: L) -> (L, L) {
     let (s2, s4) = (s * s, s * s * (s * s));
     let s8 = s4 * s4;
-    let estrin = |c: &[f64; 14]| {
-        let q = |j: usize| c[2 * j] + c[2 * j + 1] * s;
-        let low = (q(0) + q(1) * s2) + (q(2) + q(3) * s2) * s4;
-        let high = (q(4) + q(5) * s2) + q(6) * s4;
-        low + high * s8
-    };
-    (estrin(&SINC), estrin(&VERSINC))
+    (
+        estrin(&SINC, s, s2, s4, s8),
+        estrin(&VERSINC, s, s2, s4, s8),
+    )
+}
+
+/// Σ c_j s^j by Estrin's scheme, given s², s⁴ and s⁸ (a function, not a closure: a closure
+/// is compiled without its caller's target features, AVX's intrinsics not inlined).
+#[inline(always)]
+fn estrin<L: Lanes>(c: &[f64; 14], s: L, s2: L, s4: L, s8: L) -> L {
+    let mut q = [s; 7];
+    for (j, q) in q.iter_mut().enumerate() {
+        *q = L::splat(c[2 * j]) + L::splat(c[2 * j + 1]) * s;
+    }
+    let low = (q[0] + q[1] * s2) + (q[2] + q[3] * s2) * s4;
+    let high = (q[4] + q[5] * s2) + q[6] * s4;
+    low + high * s8
 }
 
 impl Evaluator {
@@ -194,20 +206,48 @@ impl Evaluator {
     /// division or trigonometric call per point.
     #[inline]
     pub fn rotation(&self, x: f64, y: f64) -> Matrix3<f64> {
+        let [c0, c1, c2] = self
+            .rotation_lanes(F::splat(x), F::splat(y))
+            .map(|c| c.lane(0));
+        Matrix3::from_columns(&[c0, c1, c2])
+    }
+
+    /// [`Evaluator::rotation`] of N polar points, by columns.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    fn rotation_lanes<L: Lanes>(&self, x: L, y: L) -> Columns<L> {
         let s2 = x * x + y * y;
         let (sigma, nu) = sinc_versinc(s2);
-        let cos = 1.0 - nu * s2;
+        let cos = L::splat(1.0) - nu * s2;
         let m = &self.plane;
         let (sx, sy, nx, ny) = (sigma * x, sigma * y, nu * x, nu * y);
-        let mut r = Matrix3::zeros();
-        for j in 0..3 {
-            let (m0, m1, m2) = (m[(0, j)], m[(1, j)], m[(2, j)]);
+        // A loop, not a closure (see `estrin`).
+        let mut columns = [crate::lanes::V3 {
+            x: s2,
+            y: s2,
+            z: s2,
+        }; 3];
+        for (j, c) in columns.iter_mut().enumerate() {
+            let (m0, m1, m2) = (
+                L::splat(m[(0, j)]),
+                L::splat(m[(1, j)]),
+                L::splat(m[(2, j)]),
+            );
             let u = x * m0 + y * m1;
-            r[(0, j)] = m0 + sx * m2 - nx * u;
-            r[(1, j)] = m1 + sy * m2 - ny * u;
-            r[(2, j)] = cos * m2 - sigma * u;
+            *c = crate::lanes::V3 {
+                x: m0 + sx * m2 - nx * u,
+                y: m1 + sy * m2 - ny * u,
+                z: cos * m2 - sigma * u,
+            };
         }
-        r
+        columns
+    }
+
+    /// Whether each polar point (xs[i], ys[i]), i < N, is valid (bit i): the verdicts alone
+    /// (the star-shape scan), N at once.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    pub fn valid_lanes<L: Lanes>(&self, xs: &[f64], ys: &[f64]) -> u32 {
+        self.checker
+            .home_valid_lanes(&self.rotation_lanes(L::load(xs), L::load(ys)))
     }
 
     /// A trial of a ray search at the polar point (x, y): exact slacks of every constraint
@@ -220,44 +260,39 @@ impl Evaluator {
         EVALS.with(|c| {
             let mut n = c.get();
             n[0] += 1;
+            n[2] += 1;
             c.set(n);
         });
         let e = self.checker.home::<false, true>(&self.rotation(x, y));
         Point::new(&e)
     }
 
-    /// Whether the polar point (x, y) is valid: the verdict alone (the star-shape scan), the
-    /// check stopping at the first broken constraint and keeping no slack, leg `first`'s
-    /// constraints (0 or 1) checked first.
+    /// [`Evaluator::trial`] at the polar points (xs[i], ys[i]) at once.
     #[inline]
-    pub fn valid(&self, x: f64, y: f64, first: usize) -> bool {
+    pub fn trial_lanes(&self, xs: [f64; LANES], ys: [f64; LANES]) -> [Point; LANES] {
         #[cfg(test)]
         EVALS.with(|c| {
             let mut n = c.get();
-            n[1] += 1;
+            n[0] += LANES as u64;
+            n[2] += 1;
             c.set(n);
         });
-        self.checker.home_valid(&self.rotation(x, y), first)
+        self.checker
+            .home_lanes(&self.rotation_lanes(F::load(&xs), F::load(&ys)))
+            .map(|e| Point::new(&e))
     }
 
-    /// Evaluates the polar point (x, y); without `FULL` the check stops at the first broken
-    /// constraint (validity scans).
+    /// Evaluates the polar point (x, y) in full: every constraint checked and its exact slack
+    /// (a slice's centre, which guides its rays' searches).
     #[inline]
-    pub fn eval<const FULL: bool>(&self, x: f64, y: f64) -> Point {
+    pub fn eval(&self, x: f64, y: f64) -> Point {
         #[cfg(test)]
         EVALS.with(|c| {
             let mut n = c.get();
-            n[usize::from(!FULL)] += 1;
+            n[0] += 1;
             c.set(n);
         });
-        // A full evaluation guides the ray searches by its exact slacks; a partial one (the
-        // star-shape scan) needs only the verdict.
-        let e = if FULL {
-            self.checker.home::<true, true>(&self.rotation(x, y))
-        } else {
-            self.checker.home::<false, false>(&self.rotation(x, y))
-        };
-        Point::new(&e)
+        Point::new(&self.checker.home::<true, true>(&self.rotation(x, y)))
     }
 }
 
@@ -309,19 +344,29 @@ mod tests {
                 let r = TiltTorsion::from_polar(x, y, torsion).to_rotation(&d.home_rotation());
                 assert!((ev.rotation(x, y) - r.matrix()).abs().max() < 1e-14);
                 let (theta, v) = checker.inverse_home(&r);
-                let p = ev.eval::<true>(x, y);
+                let p = ev.eval(x, y);
                 assert_eq!(p.violations(), v, "{preset} ({x}, {y}) at {torsion}");
                 assert_eq!(p.theta().is_some(), theta.is_some());
                 if let (Some(a), Some(b)) = (p.theta(), theta) {
                     assert!((0..3).all(|i| (a[i] - b[i]).abs() < 1e-12));
                 }
                 // The partial check agrees on validity and finds the first broken constraint.
-                let q = ev.eval::<false>(x, y);
+                let q = ev.trial(x, y);
                 assert_eq!(q.valid(), v.is_empty());
                 assert_eq!(q.violations().first(), v.first());
-                // The verdict alone (either leg checked before the other is solved) agrees too.
-                assert_eq!(ev.valid(x, y, 0), v.is_empty());
-                assert_eq!(ev.valid(x, y, 1), v.is_empty());
+                // So do the verdicts and the trials of two points at once, in either lane.
+                for (i, [xs, ys]) in [[[x, 0.1], [y, -0.2]], [[-0.3, x], [0.2, y]]]
+                    .into_iter()
+                    .enumerate()
+                {
+                    assert_eq!(ev.valid_lanes::<F>(&xs, &ys) >> i & 1 == 1, v.is_empty());
+                    let t = ev.trial_lanes(xs, ys)[i];
+                    let s = ev.trial(x, y);
+                    assert_eq!(t.violations(), s.violations());
+                    assert_eq!(t.joints(), s.joints());
+                    let bits = |p: &Point| p.guide.slacks.map(f64::to_bits);
+                    assert_eq!(bits(&t), bits(&s), "{preset} ({x}, {y}) at {torsion}");
+                }
                 // Slack signs match the verdicts.
                 for c in Constraint::ALL {
                     let s = p.guide.slacks[c.code() as usize];

@@ -35,6 +35,7 @@ mod loci;
 mod map;
 mod mesh;
 mod ray;
+mod scan;
 mod slice;
 
 pub use builder::{compute_slice, compute_workspace, Progress, WorkspaceBuilder};

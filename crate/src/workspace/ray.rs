@@ -4,6 +4,7 @@
 //! that detects a ray leaving and re-entering the valid set.
 
 use super::eval::{Evaluator, Guide, Point};
+use crate::lanes::LANES;
 use crate::leg::JointTrig;
 use crate::violations::{Constraint, Violations};
 use std::f64::consts::PI;
@@ -17,8 +18,13 @@ const MAX_STEP: f64 = PI / 36.0;
 /// both sides of an estimate good to (1 − 2·AIM) tolerance close the bracket.
 const AIM: f64 = 0.25;
 
+/// How far either side of a warm start its first two trials are, in tolerances: the pair
+/// brackets a boundary that far from the guess (nine rays in ten at paper resolution) and is
+/// narrower than the tolerance, so it needs no refinement.
+const PAIR: f64 = 0.45;
+
 /// Where one ray leaves the valid set.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct RayHit {
     /// Distance from the centre of the last valid point found.
     pub t: f64,
@@ -88,96 +94,6 @@ fn signed_guide(p: &Guide, key: Option<Constraint>) -> f64 {
     }
 }
 
-/// Whether `c` is one of leg 2's own constraints.
-fn on_leg2(c: Constraint) -> bool {
-    matches!(
-        c,
-        Constraint::UnreachableLeg2
-            | Constraint::WorkingModeLeg2
-            | Constraint::ConeB2
-            | Constraint::ConeC2
-            | Constraint::BaseB2
-    )
-}
-
-/// The coarse star-shape scan of one ray: its step (0 = off), the ray's index and the angle
-/// between rays.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Scan<'a> {
-    pub step: f64,
-    /// How far beyond the boundary the ray is scanned.
-    pub extent: f64,
-    pub ray: usize,
-    pub ray_spacing: f64,
-    /// The inside samples' distances and thinning, shared by the slice's rays.
-    pub inside: &'a ScanTable,
-}
-
-/// Whether `k` is a multiple of the m of `c` = [`divisor`]`(m)`: one multiplication instead of a
-/// division (D. Lemire, "Faster remainder by direct computation", 2019).
-#[inline]
-fn divides(c: u64, k: u32) -> bool {
-    u64::from(k).wrapping_mul(c) <= c.wrapping_sub(1)
-}
-
-/// The constant of [`divides`] for m ≥ 1 (m past 32 bits divides only k = 0, as c = 1 says).
-fn divisor(m: usize) -> u64 {
-    match u32::try_from(m) {
-        Ok(m) => (u64::MAX / u64::from(m)).wrapping_add(1),
-        Err(_) => 1,
-    }
-}
-
-/// The inside samples of every ray of a slice: distances t = step, 2·step, … (accumulated as
-/// the scan does) with the [`divisor`] of their thinning m = ⌊step/(t·Δα)⌋ ≥ 1, up to
-/// [`ScanTable::LEN`] of them (the scan computes farther ones itself).
-#[derive(Clone, Debug, Default)]
-pub(crate) struct ScanTable {
-    samples: Vec<(f64, u64)>,
-}
-
-impl ScanTable {
-    const LEN: usize = 1024;
-
-    /// The table for `step` (> 0) and ray spacing Δα, for rays up to `t_max` long.
-    pub fn new(step: f64, ray_spacing: f64, t_max: f64) -> Self {
-        let mut samples = Vec::new();
-        let mut t = step;
-        while step > 0.0 && t < t_max && samples.len() < Self::LEN {
-            samples.push((t, divisor(thinning(step, t, ray_spacing))));
-            t += step;
-        }
-        ScanTable { samples }
-    }
-}
-
-/// Every m-th ray is sampled at distance t, m = ⌊step/(t·Δα)⌋ ≥ 1, so that the samples are
-/// about `step` apart in the plane.
-#[inline]
-fn thinning(step: f64, t: f64, ray_spacing: f64) -> usize {
-    ((step / (t * ray_spacing)) as usize).max(1)
-}
-
-impl Scan<'_> {
-    /// Whether this ray is sampled at distance `t`: every m-th ray, m = ⌊q⌋ ≥ 1 with
-    /// q = step/(t·Δα) (the quotient of [`thinning`]). m ≤ 1/Δα < 2^32 for t ≥ step, so it
-    /// converts to 32 bits exactly; a shorter t (a scan end close to the centre) saturates to
-    /// u32::MAX, which, like the exact m, divides no ray index but 0.
-    #[inline]
-    fn sampled(&self, t: f64) -> bool {
-        let q = self.step / (t * self.ray_spacing);
-        // ⌊q⌋ ≤ 1: every ray, without the conversion and the remainder.
-        if q < 2.0 {
-            return true;
-        }
-        let m = q as u32;
-        match u32::try_from(self.ray) {
-            Ok(k) => k % m == 0,
-            Err(_) => self.ray % m as usize == 0,
-        }
-    }
-}
-
 /// One ray of one slice: points centre + t·(dx, dy), 0 ≤ t ≤ t_max.
 pub(crate) struct Ray<'a> {
     pub ev: &'a Evaluator,
@@ -214,14 +130,13 @@ impl Ray<'_> {
         )
     }
 
-    /// The verdict at `t`, leg `first`'s constraints checked first.
+    /// The trials at distances `t`, checked at once.
     #[inline]
-    fn valid_at(&self, t: f64, first: usize) -> bool {
-        self.ev.valid(
-            self.center[0] + t * self.dir[0],
-            self.center[1] + t * self.dir[1],
-            first,
-        )
+    fn at_lanes(&self, t: [f64; LANES]) -> [Point; LANES] {
+        let [cx, cy] = self.center;
+        let [dx, dy] = self.dir;
+        self.ev
+            .trial_lanes(t.map(|t| cx + t * dx), t.map(|t| cy + t * dy))
     }
 
     /// The ray length from `center` to the circle tilt = π (|center| ≤ π).
@@ -234,7 +149,60 @@ impl Ray<'_> {
     /// A fixed march from `from` (valid, evaluated as `p`) by `step` until the first invalid
     /// point or the cap: the paper's "increasing the polar radius" with a coarse step.
     fn march(&self, from: f64, p: &Point, step: f64) -> Bracket {
-        let mut lo = Lo::new(from, signed(p, self.key), p);
+        self.walk_out(Lo::new(from, signed(p, self.key), p), step, None, false)
+    }
+
+    /// The step the margin `f` predicts to the boundary, [`AIM`] tolerance past it.
+    fn predicted(&self, f: f64, slope: Option<f64>) -> f64 {
+        let guess = slope.map_or(4.0 * self.tolerance, |s| f.abs() / s);
+        (guess + AIM * self.tolerance).clamp(AIM * self.tolerance, MAX_STEP)
+    }
+
+    /// A bracket near `guess` (an estimate of the boundary): first two points [`PAIR`]
+    /// tolerance either side of it, checked at once (a guess that good closes the bracket),
+    /// else one point at it; then walk outward from the outer valid point, or inward from the
+    /// inner invalid one, with steps the margin predicts (aimed [`AIM`] past the boundary),
+    /// doubling when a prediction falls short.
+    fn bracket(&self, guess: f64, slope: Option<f64>, center: &Point) -> Bracket {
+        let g = guess.min(self.t_max);
+        if !(g > 0.0) {
+            return self.march(0.0, center, COLD_STEP);
+        }
+        let half = PAIR * self.tolerance;
+        let (a, b) = (g - half, (g + half).min(self.t_max));
+        if a > 0.0 {
+            let [p, q] = self.at_lanes([a, b]);
+            let (fp, fq) = (signed(&p, self.key), signed(&q, self.key));
+            let local = Some(((fp - fq) / (b - a)).abs())
+                .filter(|s| s.is_finite() && *s > 0.0)
+                .or(slope);
+            return match (p.valid(), q.valid()) {
+                (true, false) => Bracket {
+                    lo: Lo::new(a, fp, &p),
+                    hi: Some(self.hi(b, &q)),
+                    last: -1,
+                },
+                (true, true) => {
+                    self.walk_out(Lo::new(b, fq, &q), self.predicted(fq, local), slope, true)
+                }
+                // The first exit is inside the pair (or before it).
+                (false, _) => {
+                    self.walk_in(self.hi(a, &p), self.predicted(fp, local), slope, center)
+                }
+            };
+        }
+        let p = self.at(g);
+        let step = self.predicted(p.slack(self.key), slope);
+        if p.valid() {
+            self.walk_out(Lo::new(g, signed(&p, self.key), &p), step, slope, true)
+        } else {
+            self.walk_in(self.hi(g, &p), step, slope, center)
+        }
+    }
+
+    /// The bracket walking outward from the valid `lo` by `step`; with `grow`, the steps then
+    /// predicted by the last two points' slope (a secant step, at least doubling).
+    fn walk_out(&self, mut lo: Lo, mut step: f64, slope: Option<f64>, grow: bool) -> Bracket {
         loop {
             if lo.0 >= self.t_max {
                 return Bracket {
@@ -252,47 +220,8 @@ impl Ray<'_> {
                     last: -1,
                 };
             }
-            lo = Lo::new(x, signed(&q, self.key), &q);
-        }
-    }
-
-    /// The step the margin `f` predicts to the boundary, [`AIM`] tolerance past it.
-    fn predicted(&self, f: f64, slope: Option<f64>) -> f64 {
-        let guess = slope.map_or(4.0 * self.tolerance, |s| f.abs() / s);
-        (guess + AIM * self.tolerance).clamp(AIM * self.tolerance, MAX_STEP)
-    }
-
-    /// A bracket near `guess` (an estimate of the boundary): first a point [`AIM`] tolerance
-    /// inside it, then walk outward from it if valid, inward if not, with steps the margin
-    /// predicts (aimed [`AIM`] past the boundary), doubling when a prediction falls short.
-    fn bracket(&self, guess: f64, slope: Option<f64>, center: &Point) -> Bracket {
-        let g = guess.min(self.t_max);
-        if !(g > 0.0) {
-            return self.march(0.0, center, COLD_STEP);
-        }
-        let p = self.at(g);
-        let mut step = self.predicted(p.slack(self.key), slope);
-        if p.valid() {
-            let mut lo = Lo::new(g, signed(&p, self.key), &p);
-            loop {
-                if lo.0 >= self.t_max {
-                    return Bracket {
-                        lo,
-                        hi: None,
-                        last: 1,
-                    };
-                }
-                let x = (lo.0 + step).min(self.t_max);
-                let q = self.at(x);
-                if !q.valid() {
-                    return Bracket {
-                        lo,
-                        hi: Some(self.hi(x, &q)),
-                        last: -1,
-                    };
-                }
-                // The last two points measure the slope: a secant step, at least doubling.
-                let f = signed(&q, self.key);
+            let f = signed(&q, self.key);
+            if grow {
                 let local = ((lo.1 - f) / (x - lo.0)).abs();
                 step = self
                     .predicted(
@@ -300,10 +229,14 @@ impl Ray<'_> {
                         Some(local).filter(|s| s.is_finite() && *s > 0.0).or(slope),
                     )
                     .max(2.0 * step);
-                lo = Lo::new(x, f, &q);
             }
+            lo = Lo::new(x, f, &q);
         }
-        let mut hi = self.hi(g, &p);
+    }
+
+    /// The bracket walking inward from the invalid `hi` by `step` (to the centre at most),
+    /// as [`Ray::walk_out`].
+    fn walk_in(&self, mut hi: Hi, mut step: f64, slope: Option<f64>, center: &Point) -> Bracket {
         loop {
             let x = hi.t - step;
             if x <= 0.0 {
@@ -404,90 +337,28 @@ impl Ray<'_> {
         (lo_t, jlo, hi_t, vhi, slope, root)
     }
 
-    /// The boundary of this ray: the first exit from the valid set, refined to the tolerance,
-    /// starting from `guess` (or a cold march), then, if `scan.step` > 0, the coarse scan of
-    /// the whole ray (centre to the cap) that checks the slice is star-shaped along it: a valid
-    /// sample beyond the boundary means the ray re-enters; an invalid sample before it means
-    /// the warm start found a later exit, and the first one is refined instead. Inside, the
-    /// ray is sampled only where the rays are farther apart than the step (every m-th ray at
-    /// distance t, m = ⌊step/(t·Δα)⌋), so the samples are about `step` apart in the plane;
-    /// outside likewise, up to `scan.extent` beyond the boundary.
-    pub fn hit(
-        &self,
-        guess: Option<f64>,
-        slope: Option<f64>,
-        center: &Point,
-        scan: Scan<'_>,
-    ) -> RayHit {
+    /// The boundary of this ray: its first exit from the valid set found from `guess` (or a
+    /// cold march) and refined to the tolerance. The coarse scan ([`super::scan`]) then checks
+    /// that the ray leaves the valid set only there.
+    pub fn search(&self, guess: Option<f64>, slope: Option<f64>, center: &Point) -> RayHit {
         let b = match guess {
             Some(g) => self.bracket(g, slope, center),
             None => self.march(0.0, center, COLD_STEP),
         };
-        let mut hit = self.finish(b);
-        let step = scan.step;
-        if step > 0.0 {
-            // The first invalid inside sample, and the last valid one before it.
-            let mut prev = 0.0;
-            let mut exit = None;
-            let table = &scan.inside.samples;
-            let k = u32::try_from(scan.ray).ok();
-            let mut t = step;
-            for &(x, c) in table {
-                if !(x < hit.t) {
-                    break;
-                }
-                if k.map_or_else(|| scan.sampled(x), |k| divides(c, k)) {
-                    if !self.valid_at(x, 0) {
-                        exit = Some(x);
-                        break;
-                    }
-                    prev = x;
-                }
-                t = x + step;
-            }
-            if exit.is_none() && table.len() == ScanTable::LEN {
-                while t < hit.t {
-                    if scan.sampled(t) {
-                        if !self.valid_at(t, 0) {
-                            exit = Some(t);
-                            break;
-                        }
-                        prev = t;
-                    }
-                    t += step;
-                }
-            }
-            if let Some(t) = exit {
-                let p = if prev > 0.0 { self.at(prev) } else { *center };
-                let q = self.at(t);
-                let b = Bracket {
-                    lo: Lo::new(prev, signed(&p, self.key), &p),
-                    hi: Some(self.hi(t, &q)),
-                    last: -1,
-                };
-                hit = self.finish(b);
-                hit.star = false;
-                return hit;
-            }
-            if let Some(by) = hit.bound_by {
-                // Past the boundary, the leg whose constraint stopped the ray most likely
-                // breaks first.
-                let first = usize::from(on_leg2(by));
-                let end = (hit.t + scan.extent).min(self.t_max);
-                let mut t = hit.t + self.tolerance + step;
-                while t < end + step {
-                    let x = t.min(end);
-                    if scan.sampled(x) && self.valid_at(x, first) {
-                        hit.star = false;
-                        break;
-                    }
-                    if x >= end {
-                        break;
-                    }
-                    t = x + step;
-                }
-            }
-        }
+        self.finish(b)
+    }
+
+    /// The boundary refined between the valid distance `prev` (0: the centre) and the invalid
+    /// `t`: the first exit where the scan found one before the search's; not star-shaped.
+    pub fn first_exit(&self, prev: f64, t: f64, center: &Point) -> RayHit {
+        let p = if prev > 0.0 { self.at(prev) } else { *center };
+        let q = self.at(t);
+        let mut hit = self.finish(Bracket {
+            lo: Lo::new(prev, signed(&p, self.key), &p),
+            hi: Some(self.hi(t, &q)),
+            last: -1,
+        });
+        hit.star = false;
         hit
     }
 
@@ -512,26 +383,6 @@ impl Ray<'_> {
                     slope: (slope.is_finite() && slope > 0.0).then_some(slope),
                     star: true,
                 }
-            }
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn divides_is_the_remainder_test() {
-        // m past 32 bits only where usize has them (not on wasm32).
-        let past_32_bits = 1usize.checked_shl(40).filter(|&m| m > 0);
-        for m in (1..200)
-            .chain([1 << 20, u32::MAX as usize])
-            .chain(past_32_bits)
-        {
-            let c = divisor(m);
-            for k in (0..1000u32).chain([u32::MAX - 1, u32::MAX]) {
-                assert_eq!(divides(c, k), k as usize % m == 0, "{k} % {m}");
             }
         }
     }

@@ -3,9 +3,11 @@
 //! next slice's centre).
 
 use super::eval::{Evaluator, Point};
-use super::ray::{Ray, Scan, ScanTable};
+use super::ray::{Ray, RayHit};
+use super::scan::{Found, Queue, Scan, ScanTable};
 use super::{BoundaryPoint, Slice};
-use crate::math;
+use crate::lanes::Lanes;
+use crate::leg::JointTrig;
 use crate::violations::Constraint;
 use std::f64::consts::PI;
 
@@ -72,8 +74,8 @@ pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
 #[cfg(test)]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RayStat {
-    /// Search trials (full or first-broken evaluations).
-    pub full: u32,
+    /// Sequential search trials (a pair checked at once is one).
+    pub rounds: u32,
     /// (guess − root) / tolerance, NaN without a guess.
     pub guess_error: f64,
     pub warm: bool,
@@ -122,11 +124,180 @@ pub(crate) struct Tracer<'a> {
     pub tolerance: f64,
     pub scan_step: f64,
     pub scan_extent: f64,
+    /// The scan's inside samples of every ray.
+    pub inside: &'a ScanTable,
+}
+
+/// What a slice's rays hand on from one ray to the next: the last known margin slope, the
+/// warm starts' errors and a takeover front.
+#[derive(Clone, Copy, Debug, Default)]
+struct Trail {
+    running_slope: Option<f64>,
+    /// The previous ray's warm-start error (its root minus its guess) and the constraint that
+    /// stopped it: the extrapolation's error varies slowly from ray to ray along one
+    /// constraint, so it corrects the next guess.
+    drift: Option<(f64, Option<Constraint>)>,
+    /// The drift of the ray before that (to tell a smooth drift from a corner).
+    drift2: Option<(f64, Option<Constraint>)>,
+    /// The previous ray's change of constraint since the previous slice (from, to), if any.
+    takeover: Option<(Option<Constraint>, Option<Constraint>)>,
+}
+
+/// A slice being traced: what its rays read, and what they have found so far.
+struct Trace<'a> {
+    dirs: &'a [[f64; 2]],
+    tolerance: f64,
+    ev: &'a Evaluator,
+    center: [f64; 2],
+    warm: Option<Warm<'a>>,
+    /// The previous slices' boundaries extrapolated (linearly or quadratically) in torsion,
+    /// ray by ray: the warm start is where each ray crosses that polygon.
+    extrapolated: Vec<[f64; 2]>,
+    trail: Trail,
+    boundary: Vec<BoundaryPoint>,
+    trig: Vec<Option<JointTrig>>,
+    memos: Vec<RayMemo>,
+    non_star_rays: Vec<usize>,
+}
+
+/// Ray `k` aimed: the ray, its warm start (guess and slope) and the guess before the drift's
+/// correction.
+type Aimed<'a> = (Ray<'a>, Option<f64>, Option<f64>, Option<f64>);
+
+impl<'a> Trace<'a> {
+    /// Ray `k` with the constraint expected to stop it and its warm start.
+    fn aim(&self, k: usize) -> Aimed<'a> {
+        let (center, dir, tolerance) = (self.center, self.dirs[k], self.tolerance);
+        let Trail {
+            running_slope,
+            drift,
+            drift2,
+            takeover,
+        } = self.trail;
+        let boundary = &self.boundary;
+        let key = match self.warm {
+            Some(w) => {
+                let was = w.previous[k].bound_by;
+                // A takeover front: where the previous ray's constraint gave way to another
+                // since the previous slice, this ray's most likely does too.
+                match takeover {
+                    Some((from, to)) if from == was => to,
+                    _ => was,
+                }
+            }
+            None => boundary.last().and_then(|b| b.bound_by),
+        };
+        let ray = Ray {
+            ev: self.ev,
+            center,
+            dir,
+            t_max: Ray::length_to_cap(center, dir),
+            tolerance,
+            key,
+        };
+        // Warm start: the previous slices' points on this ray, extrapolated linearly in
+        // torsion and projected on the ray; cold: the previous rays' distances, extrapolated.
+        let project = |p: [f64; 2]| (p[0] - center[0]) * dir[0] + (p[1] - center[1]) * dir[1];
+        match self.warm {
+            Some(w) => {
+                let s = w.memos[0].map_or(f64::NAN, |m| m[k].slope);
+                let raw = ray_polygon(center, dir, &self.extrapolated, k);
+                let guess = raw.map(|g| match (drift, drift2) {
+                    (Some((e, by)), d2) if by == key => {
+                        let smooth = d2.filter(|&(e2, by2)| {
+                            by2 == key && (e - e2).abs() <= SMOOTH * e.abs().max(tolerance)
+                        });
+                        match smooth {
+                            Some((e2, _)) => (g + 2.0 * e - e2).max(0.0),
+                            None if e.abs() <= DRIFT_CAP * tolerance => (g + e).max(0.0),
+                            None => g,
+                        }
+                    }
+                    _ => g,
+                });
+                let slope = if s.is_finite() && key == w.previous[k].bound_by {
+                    Some(s)
+                } else {
+                    running_slope
+                };
+                (ray, guess, slope, raw)
+            }
+            None => {
+                let guess = match boundary.len() {
+                    0 => None,
+                    1 => Some(project([boundary[0].x, boundary[0].y])),
+                    m => {
+                        let (a, b) = (&boundary[m - 1], &boundary[m - 2]);
+                        let dirs = self.dirs;
+                        let ta =
+                            (a.x - center[0]) * dirs[m - 1][0] + (a.y - center[1]) * dirs[m - 1][1];
+                        let tb =
+                            (b.x - center[0]) * dirs[m - 2][0] + (b.y - center[1]) * dirs[m - 2][1];
+                        Some(2.0 * ta - tb)
+                    }
+                };
+                (ray, guess, running_slope, None)
+            }
+        }
+    }
+
+    /// Records ray `k`'s boundary `hit` (`raw`: its guess before the drift's correction) and
+    /// hands on what the next ray reads.
+    fn record(&mut self, k: usize, raw: Option<f64>, hit: RayHit) {
+        let (center, dir) = (self.center, self.dirs[k]);
+        let trail = &mut self.trail;
+        if hit.slope.is_some() {
+            trail.running_slope = hit.slope;
+        }
+        trail.takeover = self
+            .warm
+            .map(|w| (w.previous[k].bound_by, hit.bound_by))
+            .filter(|(was, by)| was != by && hit.star);
+        trail.drift2 = trail.drift;
+        trail.drift = match (self.warm, raw) {
+            (Some(_), Some(g)) if hit.star => Some((hit.root - g, hit.bound_by)),
+            _ => None,
+        };
+        self.memos.push(RayMemo {
+            root: [center[0] + hit.root * dir[0], center[1] + hit.root * dir[1]],
+            slope: hit.slope.unwrap_or(f64::NAN),
+        });
+        if !hit.star {
+            self.non_star_rays.push(k);
+        }
+        let x = center[0] + hit.t * dir[0];
+        let y = center[1] + hit.t * dir[1];
+        self.boundary.push(BoundaryPoint {
+            // Set below, with the joints' angles.
+            azimuth: f64::NAN,
+            // |(x, y)| by a root (correctly rounded everywhere, so native and wasm agree; no
+            // overflow or underflow to guard against with |(x, y)| ≤ π).
+            tilt: (x * x + y * y).sqrt(),
+            x,
+            y,
+            bound_by: hit.bound_by,
+        });
+        self.trig.push(hit.joints);
+    }
+
+    /// Forgets rays `k` and after, and restores the trail they started from.
+    fn undo(&mut self, k: usize, trail: Trail) {
+        self.boundary.truncate(k);
+        self.trig.truncate(k);
+        self.memos.truncate(k);
+        self.non_star_rays.retain(|&r| r < k);
+        self.trail = trail;
+    }
 }
 
 /// Traces the slice at the evaluator's torsion from `center` (valid, evaluated as
-/// `center_point`); returns it with its rays' memos, the next slices' warm start.
-pub(crate) fn trace(
+/// `center_point`); returns it with its rays' memos, the next slices' warm start. The rays are
+/// searched a window at a time, then the window's coarse scans run together: at the first ray
+/// whose scan finds something, its boundary is corrected and the rays after it are searched
+/// again (the same result as scanning each ray before searching the next). The scan checks
+/// its samples `L::N` at a time.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+pub(crate) fn trace<L: Lanes>(
     tracer: &Tracer<'_>,
     ev: &Evaluator,
     torsion: f64,
@@ -138,26 +309,10 @@ pub(crate) fn trace(
         tolerance,
         scan_step,
         scan_extent,
+        ..
     } = *tracer;
     let n = dirs.len();
-    let mut boundary: Vec<BoundaryPoint> = Vec::with_capacity(n);
-    let mut trig = Vec::with_capacity(n);
-    let mut memos = Vec::with_capacity(n);
-    let mut non_star_rays = Vec::new();
-    let mut running_slope: Option<f64> = None;
-    // The previous ray's warm-start error (its root minus its guess) and the constraint that
-    // stopped it: the extrapolation's error varies slowly from ray to ray along one
-    // constraint, so it corrects the next guess.
-    let mut drift: Option<(f64, Option<Constraint>)> = None;
-    // The drift of the ray before that (to tell a smooth drift from a corner).
-    let mut drift2: Option<(f64, Option<Constraint>)> = None;
-    // The previous ray's change of constraint since the previous slice (from, to), if any.
-    let mut takeover: Option<(Option<Constraint>, Option<Constraint>)> = None;
     let ray_spacing = 2.0 * PI / n as f64;
-    // No ray is longer than the diameter of the disc tilt ≤ π.
-    let inside = ScanTable::new(scan_step, ray_spacing, 2.0 * PI);
-    // The previous slices' boundaries extrapolated (linearly or quadratically) in torsion,
-    // ray by ray: the warm start is where each ray crosses that polygon.
     let extrapolated: Vec<[f64; 2]> = match warm {
         None => Vec::new(),
         Some(w) => (0..n)
@@ -172,137 +327,113 @@ pub(crate) fn trace(
             })
             .collect(),
     };
-    for (k, dir) in dirs.iter().enumerate() {
-        let key = match warm {
-            Some(w) => {
-                let was = w.previous[k].bound_by;
-                // A takeover front: where the previous ray's constraint gave way to another
-                // since the previous slice, this ray's most likely does too.
-                match takeover {
-                    Some((from, to)) if from == was => to,
-                    _ => was,
-                }
-            }
-            None => boundary.last().and_then(|b| b.bound_by),
-        };
-        let t_max = Ray::length_to_cap(center, *dir);
-        let ray = Ray {
-            ev,
-            center,
-            dir: *dir,
-            t_max,
-            tolerance,
-            key,
-        };
-        // Warm start: the previous slices' points on this ray, extrapolated linearly in
-        // torsion and projected on the ray; cold: the previous rays' distances, extrapolated.
-        let project = |p: [f64; 2]| (p[0] - center[0]) * dir[0] + (p[1] - center[1]) * dir[1];
-        let mut raw = None;
-        let (guess, slope) = match warm {
-            Some(w) => {
-                let s = w.memos[0].map_or(f64::NAN, |m| m[k].slope);
-                raw = ray_polygon(center, *dir, &extrapolated, k);
-                let guess = raw.map(|g| match (drift, drift2) {
-                    (Some((e, by)), d2) if by == key => {
-                        let smooth = d2.filter(|&(e2, by2)| {
-                            by2 == key && (e - e2).abs() <= SMOOTH * e.abs().max(tolerance)
-                        });
-                        match smooth {
-                            Some((e2, _)) => (g + 2.0 * e - e2).max(0.0),
-                            None if e.abs() <= DRIFT_CAP * tolerance => (g + e).max(0.0),
-                            None => g,
-                        }
-                    }
-                    _ => g,
-                });
-                (
-                    guess,
-                    if s.is_finite() && key == w.previous[k].bound_by {
-                        Some(s)
-                    } else {
-                        running_slope
-                    },
-                )
-            }
-            None => {
-                let guess = match boundary.len() {
-                    0 => None,
-                    1 => Some(project([boundary[0].x, boundary[0].y])),
-                    m => {
-                        let (a, b) = (&boundary[m - 1], &boundary[m - 2]);
-                        let ta =
-                            (a.x - center[0]) * dirs[m - 1][0] + (a.y - center[1]) * dirs[m - 1][1];
-                        let tb =
-                            (b.x - center[0]) * dirs[m - 2][0] + (b.y - center[1]) * dirs[m - 2][1];
-                        Some(2.0 * ta - tb)
-                    }
-                };
-                (guess, running_slope)
-            }
-        };
-        let scan = Scan {
-            step: scan_step,
-            extent: scan_extent,
-            ray: k,
-            ray_spacing,
-            inside: &inside,
-        };
-        #[cfg(test)]
-        let before = super::eval::EVALS.with(|c| c.get());
-        let hit = ray.hit(guess, slope, &center_point, scan);
-        #[cfg(test)]
-        {
-            let after = super::eval::EVALS.with(|c| c.get());
-            let err = guess.map_or(f64::NAN, |g| (g - hit.root) / tolerance);
+    let mut tr = Trace {
+        dirs,
+        tolerance,
+        ev,
+        center,
+        warm,
+        extrapolated,
+        trail: Trail::default(),
+        boundary: Vec::with_capacity(n),
+        trig: Vec::with_capacity(n),
+        memos: Vec::with_capacity(n),
+        non_star_rays: Vec::new(),
+    };
+    // Each ray's scan samples are checked a chunk at a time as the next rays are searched (the
+    // checks' arithmetic overlaps the searches' chains of dependent steps). At the first
+    // finding, the rays after its ray are forgotten and searched again.
+    let mut queue = Queue::default();
+    let mut snapshots: Vec<(Trail, Option<f64>, RayHit)> = Vec::with_capacity(n);
+    let mut checked = 0;
+    #[cfg(test)]
+    let stats_base = RAYS.with(|r| r.borrow().len());
+    let mut k = 0;
+    loop {
+        if k < n {
+            let trail = tr.trail;
+            let (ray, guess, slope, raw) = tr.aim(k);
+            #[cfg(test)]
+            let before = super::eval::EVALS.with(|c| c.get());
+            let hit = ray.search(guess, slope, &center_point);
+            #[cfg(test)]
             RAYS.with(|r| {
+                let after = super::eval::EVALS.with(|c| c.get());
                 r.borrow_mut().push(RayStat {
-                    full: (after[0] - before[0]) as u32,
-                    guess_error: err,
+                    rounds: (after[2] - before[2]) as u32,
+                    guess_error: guess.map_or(f64::NAN, |g| (g - hit.root) / tolerance),
                     warm: warm.is_some(),
-                })
+                });
             });
+            if scan_step > 0.0 {
+                let scan = Scan {
+                    step: scan_step,
+                    extent: scan_extent,
+                    ray: k,
+                    ray_spacing,
+                    inside: tracer.inside,
+                };
+                queue.push(k, &ray, &hit, &scan);
+            }
+            snapshots.truncate(k);
+            snapshots.push((trail, raw, hit));
+            tr.record(k, raw, hit);
+            k += 1;
         }
-        if hit.slope.is_some() {
-            running_slope = hit.slope;
-        }
-        takeover = warm
-            .map(|w| (w.previous[k].bound_by, hit.bound_by))
-            .filter(|(was, by)| was != by && hit.star);
-        drift2 = drift;
-        drift = match (warm, raw) {
-            (Some(_), Some(g)) if hit.star => Some((hit.root - g, hit.bound_by)),
-            _ => None,
+        // Whole chunks while rays remain to be searched, then the rest.
+        let pending = queue.len() - checked;
+        let upto = if k < n {
+            queue.len() - pending % L::N
+        } else {
+            queue.len()
         };
-        memos.push(RayMemo {
-            root: [center[0] + hit.root * dir[0], center[1] + hit.root * dir[1]],
-            slope: hit.slope.unwrap_or(f64::NAN),
-        });
-        if !hit.star {
-            non_star_rays.push(k);
-        }
-        let x = center[0] + hit.t * dir[0];
-        let y = center[1] + hit.t * dir[1];
-        boundary.push(BoundaryPoint {
-            // Set below, with the joints' angles.
-            azimuth: f64::NAN,
-            // |(x, y)| by a root (correctly rounded everywhere, so native and wasm agree; no
-            // overflow or underflow to guard against with |(x, y)| ≤ π).
-            tilt: (x * x + y * y).sqrt(),
-            x,
-            y,
-            bound_by: hit.bound_by,
-        });
-        trig.push(hit.joints);
+        let Some((j, found)) = queue.first_finding::<L>(checked..upto, ev) else {
+            checked = upto;
+            if k >= n {
+                break;
+            }
+            continue;
+        };
+        // The first finding: ray j's boundary corrected, the rays after it searched again.
+        let (trail, raw, hit) = snapshots[j];
+        tr.undo(j, trail);
+        queue.forget_from(j);
+        checked = queue.len();
+        #[cfg(test)]
+        RAYS.with(|r| r.borrow_mut().truncate(stats_base + j + 1));
+        let hit = match found {
+            Found::Exit { prev, t } => tr.aim(j).0.first_exit(prev, t, &center_point),
+            Found::Reenters => RayHit { star: false, ..hit },
+        };
+        tr.record(j, raw, hit);
+        k = j + 1;
     }
-    // The angles of every ray at once, after the searches: four atan2 per point, independent
-    // of each other and of the next ray's search, overlap here where inside the ray loop each
-    // waited on its division and polynomial.
-    let joints: Vec<[f64; 3]> = trig
-        .iter()
-        .map(|j| j.map_or([f64::NAN; 3], |j| j.theta()))
-        .collect();
-    for p in &mut boundary {
-        p.azimuth = math::atan2(p.y, p.x);
+    let Trace {
+        mut boundary,
+        trig,
+        memos,
+        non_star_rays,
+        ..
+    } = tr;
+    // The angles of every ray at once, after the searches (independent of each other and of
+    // the next ray's search), `L::N` at a time: each ray's three joints (none where a leg
+    // cannot reach: NaN) and its azimuth.
+    let (mut ys, mut xs) = (Vec::with_capacity(4 * n), Vec::with_capacity(4 * n));
+    for (j, p) in trig.iter().zip(&boundary) {
+        let (sin, cos) = j.map_or(([0.0; 3], [1.0; 3]), |j| (j.sin, j.cos));
+        ys.extend_from_slice(&[sin[0], sin[1], sin[2], p.y]);
+        xs.extend_from_slice(&[cos[0], cos[1], cos[2], p.x]);
+    }
+    let mut angles = vec![0.0; ys.len()];
+    crate::lanes::atan2_all::<L>(&ys, &xs, &mut angles);
+    let mut joints: Vec<[f64; 3]> = Vec::with_capacity(n);
+    for ((j, p), a) in trig.iter().zip(&mut boundary).zip(angles.chunks_exact(4)) {
+        joints.push(if j.is_some() {
+            [a[0], a[1], a[2]]
+        } else {
+            [f64::NAN; 3]
+        });
+        p.azimuth = a[3];
     }
     let (area, centroid) = area_centroid(&boundary);
     let slice = Slice {
@@ -317,4 +448,21 @@ pub(crate) fn trace(
         centroid,
     };
     (slice, memos)
+}
+
+/// [`trace`] compiled for CPUs with AVX, its scan four samples at a time.
+///
+/// # Safety
+///
+/// Only where `is_x86_feature_detected!("avx")`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+pub(crate) unsafe fn trace_avx(
+    tracer: &Tracer<'_>,
+    ev: &Evaluator,
+    torsion: f64,
+    center: ([f64; 2], Point),
+    warm: Option<Warm<'_>>,
+) -> (Slice, Vec<RayMemo>) {
+    trace::<crate::lanes::F4>(tracer, ev, torsion, center, warm)
 }
