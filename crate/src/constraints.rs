@@ -369,6 +369,41 @@ impl PoseChecker {
         e
     }
 
+    /// Whether orientation `m` is valid in the home working mode: the verdict of
+    /// [`PoseChecker::home`] alone, kept free of every slack and joint, with leg `first`'s
+    /// constraints (0 or 1) checked before the other leg is solved (any order gives the same
+    /// verdict; a pose that breaks one of the first leg's needs no other leg). The star-shape
+    /// scan's verdicts in wasm, where the lanes are the scalar code without its early exits;
+    /// natively the lanes' (a test compares the two).
+    #[cfg(any(target_arch = "wasm32", test))]
+    #[inline]
+    pub(crate) fn home_valid(&self, m: &Matrix3<f64>, first: usize) -> bool {
+        let mut out = Evaluation {
+            violations: Violations::EMPTY,
+            margin: f64::INFINITY,
+            slacks: [f64::NAN; Constraint::ALL.len()],
+        };
+        let mut stop = false;
+        let z_m = Vec3::new(m[(0, 2)], m[(1, 2)], m[(2, 2)]);
+        let (i, j) = if first == 1 { (1, 0) } else { (0, 1) };
+        let Some(a) = self.home_leg::<false, false>(i, m, &mut out, &mut stop) else {
+            return false;
+        };
+        if !self.leg_check::<false, false>(i, &a, &z_m, &mut out) {
+            return false;
+        }
+        let Some(b) = self.home_leg::<false, false>(j, m, &mut out, &mut stop) else {
+            return false;
+        };
+        if !self.leg_check::<false, false>(j, &b, &z_m, &mut out) {
+            return false;
+        }
+        let legs = if i == 0 { [a, b] } else { [b, a] };
+        self.past_legs::<false, false>(m, yaw_trig(m), &legs, out)
+            .violations
+            .is_empty()
+    }
+
     /// [`PoseChecker::evaluate_home`], with exact slacks or (without `EXACT`) verdicts only, its
     /// margin left uncomputed (infinite): [`Evaluation::smallest`] of the slacks gives it, and
     /// the workspace's searches need it only where their key's slack was not evaluated.

@@ -22,6 +22,9 @@ pub(crate) use x86::{F, F4};
 /// The number of lanes of [`F`].
 pub(crate) const LANES: usize = 2;
 
+/// The most lanes of any [`Lanes`].
+pub(crate) const MAX_LANES: usize = 4;
+
 /// f64 lanes: [`F`] (two), or natively on a CPU with AVX [`F4`] (four).
 pub(crate) trait Lanes:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
@@ -67,6 +70,80 @@ pub(crate) trait LaneMask: Copy {
     fn bits(self) -> u32;
     /// The same mask with lane `i` set to `v`.
     fn with(self, i: usize, v: bool) -> Self;
+}
+
+/// One lane: the scalar code itself (the workspace's scalar rotation is its lanes' rotation
+/// with N = 1).
+impl Lanes for f64 {
+    type Mask = bool;
+    const N: usize = 1;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn load(l: &[f64]) -> Self {
+        l[0]
+    }
+    #[inline(always)]
+    fn get(self, _: usize) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[0] = self;
+    }
+    #[inline(always)]
+    fn div(self, d: Self) -> Self {
+        self / d
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> bool {
+        self > o
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> bool {
+        self >= o
+    }
+    #[inline(always)]
+    fn select(m: bool, then: Self, otherwise: Self) -> Self {
+        if m {
+            then
+        } else {
+            otherwise
+        }
+    }
+}
+
+impl LaneMask for bool {
+    #[inline(always)]
+    fn and(self, o: Self) -> Self {
+        self & o
+    }
+    #[inline(always)]
+    fn or(self, o: Self) -> Self {
+        self | o
+    }
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        u32::from(self)
+    }
+    #[inline(always)]
+    fn with(self, _: usize, v: bool) -> Self {
+        v
+    }
 }
 
 /// A 3-vector of lanes, with nalgebra's `Vector3<f64>` operations in its order of operations

@@ -49,6 +49,13 @@ const AT: [f64; 11] = [
 pub(crate) fn atan2_all<L: Lanes>(y: &[f64], x: &[f64], out: &mut [f64]) {
     let n = y.len().min(x.len()).min(out.len());
     let mut i = 0;
+    // In wasm the lanes are the scalar code: libm's own function is as fast there.
+    if cfg!(target_arch = "wasm32") {
+        i = n - n % L::N;
+        for j in 0..i {
+            out[j] = math::atan2(y[j], x[j]);
+        }
+    }
     while i + L::N <= n {
         atan2_lanes::<L>(&y[i..i + L::N], &x[i..i + L::N], &mut out[i..i + L::N]);
         i += L::N;

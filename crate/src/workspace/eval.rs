@@ -5,7 +5,7 @@
 
 use crate::constraints::{Columns, Evaluation, HomeEvaluation, PoseChecker};
 use crate::design::Design;
-use crate::lanes::{Lanes, F, LANES};
+use crate::lanes::{Lanes, F, LANES, MAX_LANES};
 use crate::leg::JointTrig;
 use crate::limits::Limits;
 use crate::math;
@@ -204,11 +204,9 @@ impl Evaluator {
     /// I + σ X + ν X², X = [[0, 0, x], [0, 0, y], [−x, −y, 0]], σ = sin θ/θ,
     /// ν = (1 − cos θ)/θ², θ² = x² + y²) applied to the plane's Rz(torsion) · home: no root,
     /// division or trigonometric call per point.
-    #[inline]
+    #[inline(always)]
     pub fn rotation(&self, x: f64, y: f64) -> Matrix3<f64> {
-        let [c0, c1, c2] = self
-            .rotation_lanes(F::splat(x), F::splat(y))
-            .map(|c| c.lane(0));
+        let [c0, c1, c2] = self.rotation_lanes(x, y).map(|c| c.lane(0));
         Matrix3::from_columns(&[c0, c1, c2])
     }
 
@@ -242,12 +240,37 @@ impl Evaluator {
         columns
     }
 
-    /// Whether each polar point (xs[i], ys[i]), i < N, is valid (bit i): the verdicts alone
-    /// (the star-shape scan), N at once.
+    /// Whether each polar point (xs[i], ys[i]) is valid (bit i): the verdicts alone (the
+    /// star-shape scan), up to `L::N` at once; a scalar verdict checks leg `first[i]`'s
+    /// constraints first (the verdict is the same either way).
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
-    pub fn valid_lanes<L: Lanes>(&self, xs: &[f64], ys: &[f64]) -> u32 {
-        self.checker
-            .home_valid_lanes(&self.rotation_lanes(L::load(xs), L::load(ys)))
+    pub fn valid_lanes<L: Lanes>(&self, xs: &[f64], ys: &[f64], first: &[u8]) -> u32 {
+        let n = xs.len().min(ys.len()).min(L::N);
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = first;
+        // In wasm the lanes are the scalar code without its early exit at the first broken
+        // constraint: the scalar verdicts are faster there (and the same).
+        #[cfg(target_arch = "wasm32")]
+        if n > 0 {
+            let mut bits = 0;
+            for i in 0..n {
+                let leg = usize::from(first.get(i).copied().unwrap_or(0));
+                let valid = self.checker.home_valid(&self.rotation(xs[i], ys[i]), leg);
+                bits |= u32::from(valid) << i;
+            }
+            return bits;
+        }
+        if n == 0 {
+            return 0;
+        }
+        // Unused lanes repeat the last point.
+        let (mut px, mut py) = ([xs[n - 1]; MAX_LANES], [ys[n - 1]; MAX_LANES]);
+        px[..n].copy_from_slice(&xs[..n]);
+        py[..n].copy_from_slice(&ys[..n]);
+        let valid = self
+            .checker
+            .home_valid_lanes(&self.rotation_lanes(L::load(&px), L::load(&py)));
+        valid & ((1 << n) - 1)
     }
 
     /// A trial of a ray search at the polar point (x, y): exact slacks of every constraint
@@ -263,8 +286,13 @@ impl Evaluator {
             n[2] += 1;
             c.set(n);
         });
-        let e = self.checker.home::<false, true>(&self.rotation(x, y));
-        Point::new(&e)
+        self.trial_uncounted(x, y)
+    }
+
+    /// [`Evaluator::trial`], not counted by the tests.
+    #[inline(always)]
+    fn trial_uncounted(&self, x: f64, y: f64) -> Point {
+        Point::new(&self.checker.home::<false, true>(&self.rotation(x, y)))
     }
 
     /// [`Evaluator::trial`] at the polar points (xs[i], ys[i]) at once.
@@ -277,6 +305,13 @@ impl Evaluator {
             n[2] += 1;
             c.set(n);
         });
+        // In wasm the lanes are the scalar code without its early exit at the first broken
+        // constraint: the scalar trials are faster there (and the same points).
+        #[cfg(target_arch = "wasm32")]
+        if LANES == 2 {
+            let a = self.trial_uncounted(xs[0], ys[0]);
+            return [a, self.trial_uncounted(xs[1], ys[1])];
+        }
         self.checker
             .home_lanes(&self.rotation_lanes(F::load(&xs), F::load(&ys)))
             .map(|e| Point::new(&e))
@@ -359,7 +394,14 @@ mod tests {
                     .into_iter()
                     .enumerate()
                 {
-                    assert_eq!(ev.valid_lanes::<F>(&xs, &ys) >> i & 1 == 1, v.is_empty());
+                    assert_eq!(
+                        ev.valid_lanes::<F>(&xs, &ys, &[0, 1]) >> i & 1 == 1,
+                        v.is_empty()
+                    );
+                    // The scalar verdict (wasm's), either leg first.
+                    let m = ev.rotation(x, y);
+                    assert_eq!(checker.home_valid(&m, 0), v.is_empty());
+                    assert_eq!(checker.home_valid(&m, 1), v.is_empty());
                     let t = ev.trial_lanes(xs, ys)[i];
                     let s = ev.trial(x, y);
                     assert_eq!(t.violations(), s.violations());

@@ -1,7 +1,8 @@
 //! One ray of a slice: its boundary bracketed and refined to the tolerance (the paper's
 //! "increasing the polar radius … until a point appears where at least one constraint is
-//! broken", by bisection-safeguarded regula falsi instead of a fixed march), and the coarse scan
-//! that detects a ray leaving and re-entering the valid set.
+//! broken", by bisection-safeguarded regula falsi instead of a fixed march, its first two
+//! trials a pair checked at once). The coarse scan that detects a ray leaving and re-entering
+//! the valid set is [`super::scan`].
 
 use super::eval::{Evaluator, Guide, Point};
 use crate::lanes::LANES;

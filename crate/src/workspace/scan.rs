@@ -8,10 +8,8 @@
 
 use super::eval::Evaluator;
 use super::ray::{Ray, RayHit};
-use crate::lanes::Lanes;
-
-/// The most lanes of a check ([`crate::lanes::Lanes::N`]).
-const MAX_LANES: usize = 4;
+use crate::lanes::{Lanes, MAX_LANES};
+use crate::violations::Constraint;
 
 /// The coarse star-shape scan of one ray: its step (0 = off), the ray's index and the angle
 /// between rays.
@@ -133,6 +131,18 @@ impl Scan<'_> {
     }
 }
 
+/// Whether `c` is one of leg 2's own constraints.
+fn on_leg2(c: Constraint) -> bool {
+    matches!(
+        c,
+        Constraint::UnreachableLeg2
+            | Constraint::WorkingModeLeg2
+            | Constraint::ConeB2
+            | Constraint::ConeC2
+            | Constraint::BaseB2
+    )
+}
+
 /// What the coarse scan found on a ray: an invalid sample inside the boundary (after the
 /// valid distance `prev`, 0 for the centre), or a valid one beyond it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -150,6 +160,9 @@ struct Sample {
     x: f64,
     y: f64,
     inside: bool,
+    /// The leg whose constraints a scalar verdict checks first (0 or 1): past the boundary,
+    /// the leg whose constraint stopped the ray most likely breaks first.
+    first: u8,
 }
 
 /// The samples of a window of rays, in ray order and along each ray in scan order.
@@ -174,6 +187,7 @@ impl Queue {
     pub fn push(&mut self, j: usize, ray: &Ray<'_>, hit: &RayHit, scan: &Scan<'_>) {
         let [cx, cy] = ray.center;
         let [dx, dy] = ray.dir;
+        let beyond = u8::from(hit.bound_by.is_some_and(on_leg2));
         samples(ray, hit, scan, |t, inside, keep| {
             // Written always, kept when sampled: no branch on the thinning's pattern.
             let n = self.samples.len();
@@ -183,6 +197,7 @@ impl Queue {
                 x: cx + t * dx,
                 y: cy + t * dy,
                 inside,
+                first: if inside { 0 } else { beyond },
             });
             self.samples.truncate(n + usize::from(keep));
         });
@@ -196,7 +211,7 @@ impl Queue {
         range: std::ops::Range<usize>,
         ev: &Evaluator,
     ) -> Option<(usize, Found)> {
-        let (mut xs, mut ys) = ([0.0; MAX_LANES], [0.0; MAX_LANES]);
+        let (mut xs, mut ys, mut first) = ([0.0; MAX_LANES], [0.0; MAX_LANES], [0; MAX_LANES]);
         let from = range.start;
         for (c, chunk) in self.samples[range].chunks(L::N).enumerate() {
             #[cfg(test)]
@@ -205,16 +220,14 @@ impl Queue {
                 n[1] += chunk.len() as u64;
                 c.set(n);
             });
-            // Unused lanes repeat the last sample; inside samples should be valid, the others
-            // invalid.
-            let last = chunk[chunk.len() - 1];
+            // Inside samples should be valid, the others invalid.
             let mut inside = 0;
-            for i in 0..L::N {
-                let s = chunk.get(i).unwrap_or(&last);
-                (xs[i], ys[i]) = (s.x, s.y);
+            for (i, s) in chunk.iter().enumerate() {
+                (xs[i], ys[i], first[i]) = (s.x, s.y, s.first);
                 inside |= u32::from(s.inside) << i;
             }
-            let odd = (ev.valid_lanes::<L>(&xs, &ys) ^ inside) & ((1 << chunk.len()) - 1);
+            let n = chunk.len();
+            let odd = ev.valid_lanes::<L>(&xs[..n], &ys[..n], &first[..n]) ^ inside;
             if odd == 0 {
                 continue;
             }
