@@ -358,6 +358,17 @@ test("Compare: three preset rows whose torsion ranges are the 3D workspace's; a 
   // Clicking the second point (c = -1.5) loads that design: custom, both pivots at z = -1.5.
   await page.click("#sweep-chart .sweep-point[data-index='1']");
   await page.waitForFunction(() => document.body.dataset.sweepLoaded === "1");
+  // The chart then marks the loaded point as the current design, the old one as the base.
+  assert.equal(await page.getAttribute("#sweep-chart", "data-current"), "1");
+  assert.equal(
+    Number(await page.getAttribute("#sweep-chart [data-current]", "data-current")),
+    -1.5,
+  );
+  assert.equal(await page.locator("#sweep-chart .sweep-current").count(), 1);
+  // (Each tag's text, then its title's.)
+  const tags = await page.locator("#sweep-chart text").allTextContents();
+  const tagged = (t) => tags.some((s) => s.startsWith(`${t}the `));
+  assert.ok(tagged("current") && tagged("base"), tags.join(" | "));
   await done(page);
   await page.click("#tab-design");
   assert.equal(await guiSelect.inputValue(), "custom");

@@ -114,6 +114,12 @@ test("at most MAX_SAVED entries are kept; names are cleaned and bounded", () => 
   assert.equal(got.entries.length, MAX_SAVED);
   assert.match(got.problem, /after the 12th/);
   assert.equal(cleanName("  a\n\tb  "), "a b");
+  // Bidirectional formatting is dropped (a U+202E reversed the words shown after the name),
+  // right-to-left letters kept.
+  assert.equal(cleanName("evil\u202Egnp.exe"), "evilgnp.exe");
+  assert.equal(cleanName("\u2067a\u2069 \u200Fb\u061C"), "a b");
+  assert.equal(cleanName("\u05e9\u05dc\u05d5\u05dd"), "\u05e9\u05dc\u05d5\u05dd");
+  assert.throws(() => cleanName("\u202E\u202C"), /must not be empty/);
   assert.throws(() => cleanName("   "), /must not be empty/);
   assert.throws(() => cleanName("x".repeat(61)), /at most 60/);
   assert.throws(() => cleanName("Custom (current)"), /row of the table/);

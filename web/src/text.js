@@ -5,6 +5,9 @@
 // biome-ignore lint/suspicious/noControlCharactersInRegex: escaping them is the point.
 const INVISIBLE = /[\u0000-\u001f\u007f-\u009f\u061c\u200e\u200f\u2028-\u202e\u2066-\u2069]/g;
 
+/** The bidirectional-formatting characters (marks, embeddings, overrides, isolates). */
+export const BIDI_FORMATTING = /[\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]/g;
+
 /**
  * `text` with control and bidirectional-formatting characters written out: a newline as
  * `\n`, the others as `\u{…}` (a U+202E shows as `\u{202e}` instead of reversing the line).

@@ -7,7 +7,7 @@
 // the node tests run this module against the nodejs package (tests/node/saved-store.test.mjs).
 
 import { DEG } from "../kinematics/units.js";
-import { visible } from "../text.js";
+import { BIDI_FORMATTING, visible } from "../text.js";
 
 /** @typedef {import("vertebra-wasm").DesignSpec} DesignSpec */
 /** @typedef {import("vertebra-wasm").Limits} Limits */
@@ -55,8 +55,13 @@ export function cleanName(raw) {
   // Bounded before any work on it: more than this cannot clean down to MAX_NAME characters
   // but as runs of blanks, which a name does not need.
   if (raw.length > 16 * MAX_NAME) throw new Error(`name: at most ${MAX_NAME} characters`);
-  // biome-ignore lint/suspicious/noControlCharactersInRegex: they are removed from names.
-  const name = raw.replace(/[\u0000-\u001f\u007f-\u009f\s]+/g, " ").trim();
+  // Bidirectional formatting removed (a U+202E would reverse the words after it wherever the
+  // name is shown), control characters and blanks made one space.
+  const name = raw
+    .replace(BIDI_FORMATTING, "")
+    // biome-ignore lint/suspicious/noControlCharactersInRegex: they are removed from names.
+    .replace(/[\u0000-\u001f\u007f-\u009f\s]+/g, " ")
+    .trim();
   if (!name) throw new Error("name: must not be empty");
   if ([...name].length > MAX_NAME) throw new Error(`name: at most ${MAX_NAME} characters`);
   if (RESERVED.includes(name.toLowerCase()))

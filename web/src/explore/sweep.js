@@ -303,32 +303,38 @@ export class SweepPanel {
     ).textContent = param.angle ? `${param.name} (°)` : param.name;
     svgEl("text", { x: PAD.left + 4, y: PAD.top + 12, "font-size": 13 }, svg).textContent =
       metric.label;
-    // The base design's value.
-    svgEl(
-      "path",
-      {
-        d: `M${X(base)} ${PAD.top}V${H - PAD.bottom}`,
-        stroke: "#d55e00",
-        "stroke-dasharray": "5 4",
-        "data-base": base,
-      },
-      svg,
-    );
-    // Its name, cut to 28 characters, right of the line, or left of it when it has no room
-    // there, and never past the chart's edges (measured once drawn; 0 in a hidden tab).
+    // A value marked by a vertical line and its tag, right of the line, or left of it when it
+    // has no room there, and never past the chart's edges (measured once drawn; 0 in a hidden
+    // tab).
+    const marker = (x, text, title, line) => {
+      svgEl("path", { d: `M${X(x)} ${PAD.top}V${H - PAD.bottom}`, ...line }, svg);
+      const tag = svgEl(
+        "text",
+        { x: X(x) + 4, y: H - PAD.bottom - 6, "font-size": 12, fill: "#a04000" },
+        svg,
+      );
+      tag.textContent = text;
+      const len = tag.getComputedTextLength();
+      if (X(x) + 4 + len > W - 2) {
+        const left = X(x) - 4 - len;
+        tag.setAttribute("x", String(left >= 2 ? left : Math.max(2, W - 2 - len)));
+      }
+      svgEl("title", {}, tag).textContent = title;
+    };
+    // The base design's value; once a point is loaded, the current design is that point.
+    const loaded = points[this.sweep.loaded ?? -1]?.design ? this.sweep.loaded : undefined;
+    const dashed = { stroke: "#d55e00", "stroke-dasharray": "5 4", "data-base": base };
+    // The base's name cut to 28 characters.
     const name = [...label].length > 28 ? `${[...label].slice(0, 27).join("")}…` : label;
-    const tag = svgEl(
-      "text",
-      { x: X(base) + 4, y: H - PAD.bottom - 6, "font-size": 12, fill: "#a04000" },
-      svg,
-    );
-    tag.textContent = label === "current" ? "current" : `base: ${name}`;
-    const len = tag.getComputedTextLength();
-    if (X(base) + 4 + len > W - 2) {
-      const left = X(base) - 4 - len;
-      tag.setAttribute("x", String(left >= 2 ? left : Math.max(2, W - 2 - len)));
-    }
-    svgEl("title", {}, tag).textContent = label === "current" ? "the current design" : label;
+    if (label !== "current") marker(base, `base: ${name}`, label, dashed);
+    else if (loaded === undefined) marker(base, "current", "the current design", dashed);
+    else marker(base, "base", "the sweep's base: the design current when it ran", dashed);
+    if (loaded !== undefined)
+      marker(xs[loaded], "current", "the current design (loaded from this sweep)", {
+        stroke: "#d55e00",
+        "stroke-width": 2,
+        "data-current": xs[loaded],
+      });
     // The curve, broken at every gap or undefined value.
     let run = [];
     const flush = () => {
@@ -373,16 +379,17 @@ export class SweepPanel {
       if (y === null || !Number.isFinite(y)) return;
       drawn += 1;
       const isBase = k === this.sweep.baseStep;
+      const isCurrent = k === loaded;
       const c = svgEl(
         "circle",
         {
           cx: X(x),
           cy: Y(y),
-          r: isBase ? 8 : 6,
+          r: isBase || isCurrent ? 8 : 6,
           fill: "#0072b2",
           tabindex: 0,
           role: "button",
-          class: isBase ? "sweep-point sweep-base" : "sweep-point",
+          class: `sweep-point${isBase ? " sweep-base" : ""}${isCurrent ? " sweep-current" : ""}`,
           "data-index": k,
           "aria-label": `load the design at ${param.name} = ${num(x)} (${metric.label} ${num(y)})${isBase ? ", the base design" : ""}`,
         },
@@ -400,6 +407,7 @@ export class SweepPanel {
     });
     svg.dataset.points = String(drawn);
     svg.dataset.baseStep = String(this.sweep.baseStep);
+    svg.dataset.current = loaded === undefined ? "" : String(loaded);
     svg.dataset.gaps = String(gaps);
   }
 
@@ -407,6 +415,8 @@ export class SweepPanel {
     const p = this.sweep.points[k];
     if (!p?.design) return;
     this.app.loadDesign(p.design, p.limits);
+    this.sweep.loaded = k;
+    this.draw();
     this.el.status.textContent = `loaded the design at ${this.sweep.param.name} = ${num(api.paramToUi(this.sweep.param, p.value))}`;
     document.body.dataset.sweepLoaded = String(k);
   }
