@@ -151,8 +151,8 @@ pub(crate) enum Found {
     Reenters,
 }
 
-/// One sample: its ray, its distance along the ray and its polar
-/// point, and whether it lies inside the ray's boundary.
+/// One sample: its ray, its distance along the ray and its polar point, and whether it lies
+/// inside the ray's boundary.
 #[derive(Clone, Copy, Debug)]
 struct Sample {
     ray: usize,
@@ -165,7 +165,7 @@ struct Sample {
     first: u8,
 }
 
-/// The samples of a window of rays, in ray order and along each ray in scan order.
+/// The queued samples of a slice's rays, in ray order and along each ray in scan order.
 #[derive(Debug, Default)]
 pub(crate) struct Queue {
     samples: Vec<Sample>,

@@ -291,11 +291,11 @@ impl<'a> Trace<'a> {
 }
 
 /// Traces the slice at the evaluator's torsion from `center` (valid, evaluated as
-/// `center_point`); returns it with its rays' memos, the next slices' warm start. The rays are
-/// searched a window at a time, then the window's coarse scans run together: at the first ray
-/// whose scan finds something, its boundary is corrected and the rays after it are searched
-/// again (the same result as scanning each ray before searching the next). The scan checks
-/// its samples `L::N` at a time.
+/// `center_point`); returns it with its rays' memos, the next slices' warm start. Each ray's
+/// coarse-scan samples are queued as it is searched and checked `L::N` at a time while the
+/// next rays are searched: at the first ray whose scan finds something, its boundary is
+/// corrected and the rays after it are searched again (the same result as scanning each ray
+/// before searching the next).
 #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 pub(crate) fn trace<L: Lanes>(
     tracer: &Tracer<'_>,
