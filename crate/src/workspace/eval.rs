@@ -19,6 +19,15 @@ thread_local! {
     pub(crate) static EVALS: std::cell::Cell<[u64; 3]> = const { std::cell::Cell::new([0; 3]) };
 }
 
+/// Adds `points`, `verdicts` and `rounds` to this thread's [`EVALS`].
+#[cfg(test)]
+pub(crate) fn count(points: u64, verdicts: u64, rounds: u64) {
+    EVALS.with(|c| {
+        let [p, v, r] = c.get();
+        c.set([p + points, v + verdicts, r + rounds]);
+    });
+}
+
 /// One evaluated point: violations and per-constraint slacks (normalised, ≥ 0 where a
 /// constraint holds), and the joints when both legs reach.
 #[derive(Clone, Copy, Debug)]
@@ -280,12 +289,7 @@ impl Evaluator {
     #[inline]
     pub fn trial(&self, x: f64, y: f64) -> Point {
         #[cfg(test)]
-        EVALS.with(|c| {
-            let mut n = c.get();
-            n[0] += 1;
-            n[2] += 1;
-            c.set(n);
-        });
+        count(1, 0, 1);
         self.trial_uncounted(x, y)
     }
 
@@ -299,12 +303,7 @@ impl Evaluator {
     #[inline]
     pub fn trial_lanes(&self, xs: [f64; LANES], ys: [f64; LANES]) -> [Point; LANES] {
         #[cfg(test)]
-        EVALS.with(|c| {
-            let mut n = c.get();
-            n[0] += LANES as u64;
-            n[2] += 1;
-            c.set(n);
-        });
+        count(LANES as u64, 0, 1);
         // In wasm the lanes are the scalar code without its early exit at the first broken
         // constraint: the scalar trials are faster there (and the same points).
         #[cfg(target_arch = "wasm32")]
@@ -322,11 +321,7 @@ impl Evaluator {
     #[inline]
     pub fn eval(&self, x: f64, y: f64) -> Point {
         #[cfg(test)]
-        EVALS.with(|c| {
-            let mut n = c.get();
-            n[0] += 1;
-            c.set(n);
-        });
+        count(1, 0, 0);
         Point::new(&self.checker.home::<true, true>(&self.rotation(x, y)))
     }
 }

@@ -125,19 +125,24 @@ impl Ray<'_> {
 
     #[inline]
     fn at(&self, t: f64) -> Point {
-        self.ev.trial(
+        let [x, y] = self.point(t);
+        self.ev.trial(x, y)
+    }
+
+    /// The polar point at distance `t`: centre + t·(dx, dy) (the trials' and the scan's).
+    #[inline(always)]
+    pub fn point(&self, t: f64) -> [f64; 2] {
+        [
             self.center[0] + t * self.dir[0],
             self.center[1] + t * self.dir[1],
-        )
+        ]
     }
 
     /// The trials at distances `t`, checked at once.
     #[inline]
     fn at_lanes(&self, t: [f64; LANES]) -> [Point; LANES] {
-        let [cx, cy] = self.center;
-        let [dx, dy] = self.dir;
-        self.ev
-            .trial_lanes(t.map(|t| cx + t * dx), t.map(|t| cy + t * dy))
+        let p = t.map(|t| self.point(t));
+        self.ev.trial_lanes(p.map(|p| p[0]), p.map(|p| p[1]))
     }
 
     /// The ray length from `center` to the circle tilt = π (|center| ≤ π).

@@ -185,17 +185,16 @@ impl Queue {
 
     /// Queues the samples of ray `j`, whose boundary is `hit`.
     pub fn push(&mut self, j: usize, ray: &Ray<'_>, hit: &RayHit, scan: &Scan<'_>) {
-        let [cx, cy] = ray.center;
-        let [dx, dy] = ray.dir;
         let beyond = u8::from(hit.bound_by.is_some_and(on_leg2));
         samples(ray, hit, scan, |t, inside, keep| {
             // Written always, kept when sampled: no branch on the thinning's pattern.
             let n = self.samples.len();
+            let [x, y] = ray.point(t);
             self.samples.push(Sample {
                 ray: j,
                 t,
-                x: cx + t * dx,
-                y: cy + t * dy,
+                x,
+                y,
                 inside,
                 first: if inside { 0 } else { beyond },
             });
@@ -215,11 +214,7 @@ impl Queue {
         let from = range.start;
         for (c, chunk) in self.samples[range].chunks(L::N).enumerate() {
             #[cfg(test)]
-            super::eval::EVALS.with(|c| {
-                let mut n = c.get();
-                n[1] += chunk.len() as u64;
-                c.set(n);
-            });
+            super::eval::count(0, chunk.len() as u64, 0);
             // Inside samples should be valid, the others invalid.
             let mut inside = 0;
             for (i, s) in chunk.iter().enumerate() {
