@@ -48,6 +48,8 @@ mod math;
 mod orientation;
 mod preset;
 mod segment;
+#[cfg(test)]
+mod test_rng;
 mod violations;
 
 // The jobs built on it, and their helpers: public modules, nothing of them re-exported here.

@@ -17,6 +17,41 @@ pub(crate) type Columns<L> = [V3<L>; 3];
 /// How many constraints there are.
 const COUNT: usize = Constraint::ALL.len();
 
+/// The last of the two reach constraints: past it both legs reach, and the scalar check keeps
+/// the slacks from the legs' own constraints on (the reach's are not recorded).
+const REACH: usize = Constraint::UnreachableLeg2.code() as usize;
+
+/// The slacks a trial records when its first broken constraint is `broken` (COUNT when none),
+/// by bit: those checked up to it, the reach's only when it is one of them.
+const fn recorded(broken: usize) -> u16 {
+    let mut bits = 0;
+    let mut k = 0;
+    while k < COUNT {
+        if k <= broken && (k > REACH || broken <= REACH) {
+            bits |= 1 << k;
+        }
+        k += 1;
+    }
+    bits
+}
+
+// A trial's lanes' verdicts fit one word, interleaved ([`PoseChecker::home_lanes`]).
+const _: () = assert!(LANES * COUNT <= 64);
+
+/// Every LANES-th bit of the interleaved verdicts, from bit 0: lane 0's.
+const LANE0: u64 = (u64::MAX / ((1 << LANES) - 1)) & ((1 << (LANES * COUNT)) - 1);
+
+/// [`recorded`] of every first broken constraint, and of none (COUNT).
+const RECORDED: [u16; COUNT + 1] = {
+    let mut t = [0; COUNT + 1];
+    let mut b = 0;
+    while b <= COUNT {
+        t[b] = recorded(b);
+        b += 1;
+    }
+    t
+};
+
 /// One RUS leg at N poses (the lanes' [`super::LegPose`] and its four constraints).
 #[derive(Clone, Copy)]
 struct LegLanes<L: Lanes> {
@@ -64,18 +99,13 @@ impl PoseChecker {
         let lanes = |f: F| [f.get(0), f.get(1)];
         let slacks = c.slack.map(lanes);
         let (cos, sin) = (c.cos.map(lanes), c.sin.map(lanes));
-        // Each lane's verdicts as bits by check order; the first broken is the lowest clear
-        // bit (COUNT when none).
-        let mut held = [0u32; LANES];
+        // The lanes' verdicts interleaved by check order (bit LANES·k + i: constraint k holds
+        // in lane i); a lane's first broken constraint is its lowest clear bit (COUNT when
+        // none).
+        let mut held = 0u64;
         for (k, o) in c.ok.iter().enumerate() {
-            let b = o.bits();
-            for (i, h) in held.iter_mut().enumerate() {
-                *h |= (b >> i & 1) << k;
-            }
+            held |= u64::from(o.bits()) << (LANES * k);
         }
-        // Both legs reach past the two reach constraints; the scalar check then keeps the
-        // slacks from the legs' own constraints on (the reach's are not recorded).
-        let reach = Constraint::UnreachableLeg2.code() as usize;
         let mut out = [HomeEvaluation {
             evaluation: Evaluation {
                 violations: Violations::EMPTY,
@@ -85,15 +115,20 @@ impl PoseChecker {
             joints: None,
         }; LANES];
         for (i, e) in out.iter_mut().enumerate() {
-            let broken = (!held[i]).trailing_zeros().min(COUNT as u32) as usize;
+            let broken = ((!held & (LANE0 << i)).trailing_zeros() as usize / LANES).min(COUNT);
+            let recorded = RECORDED[broken];
             for (k, s) in e.evaluation.slacks.iter_mut().enumerate() {
-                let recorded = k <= broken && (k > reach || broken <= reach);
-                *s = if recorded { slacks[k][i] } else { f64::NAN };
+                *s = if recorded >> k & 1 == 1 {
+                    slacks[k][i]
+                } else {
+                    f64::NAN
+                };
             }
             if let Some(&c) = Constraint::ALL.get(broken) {
                 e.evaluation.violations = Violations::EMPTY.with(c);
             }
-            if broken > reach {
+            // Both legs reach: the joints.
+            if broken > REACH {
                 e.joints = Some(JointTrig {
                     cos: [cos[0][i], cos[1][i], cos[2][i]],
                     sin: [sin[0][i], sin[1][i], sin[2][i]],
@@ -108,8 +143,7 @@ impl PoseChecker {
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn check_lanes<L: Lanes>(&self, m: &Columns<L>) -> Checked<L> {
-        let legs = [self.leg_lanes(0, m), self.leg_lanes(1, m)];
-        let [p, q] = legs;
+        let (p, q) = (self.leg_lanes(0, m), self.leg_lanes(1, m));
         // Yaw from the first column ((1, 0) where undefined) and leg 3's row.
         let c0 = &m[0];
         let h = (c0.x * c0.x + c0.y * c0.y).sqrt();
@@ -127,13 +161,13 @@ impl PoseChecker {
         let margin = L::splat(self.margin);
         let d = &self.design;
         let [l1, l2] = d.legs();
-        let a1 = legs[0].tip.cross(&legs[0].r);
-        let a2 = legs[1].tip.cross(&legs[1].r);
+        let a1 = p.tip.cross(&p.r);
+        let a2 = q.tip.cross(&q.r);
         let scale = l1.platform_radius * l1.rod_length * l2.platform_radius * l2.rod_length;
         let det = a1.dot(&a2.cross(&w)).div(L::splat(scale)) * L::splat(d.home_det_a_sign());
         // Rods whose midpoints are far apart are clear; the others are measured one by one.
         // (The slack is 0 where recorded, as the scalar check's without `FULL`.)
-        let gap = (legs[0].knee + legs[0].tip) - (legs[1].knee + legs[1].tip);
+        let gap = (p.knee + p.tip) - (q.knee + q.tip);
         let mut rods = (L::splat(0.25) * gap.dot(&gap)).ge(L::splat(self.rod_far_sq));
         let mut before = cp.ge(margin).and(det.ge(margin));
         for o in p.ok.iter().chain(&q.ok) {

@@ -264,13 +264,7 @@ mod tests {
     #[test]
     fn dexterity_agrees_with_jacobians() {
         use crate::{jacobians, Limits, Preset, TiltTorsion};
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(0x9e37_79b9_7f4a_7c15_u64);
         // No margin: poses close to det A = 0 and to cos pitch = 0 are valid.
         let limits = Limits {
             singularity_margin: 0.0,

@@ -154,13 +154,7 @@ mod tests {
     /// sign and on the special values.
     #[test]
     fn equals_libm_bit_for_bit() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rnd = crate::test_rng::bits(0x9e37_79b9_7f4a_7c15_u64);
         let special = [
             0.0,
             -0.0,

@@ -355,13 +355,7 @@ mod tests {
     /// `PoseChecker::inverse_home` on random points of random planes, for every preset.
     #[test]
     fn agrees_with_inverse_home() {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(0x2545_f491_4f6c_dd1d_u64);
         let limits = Limits::default();
         let mut valid = 0;
         for preset in Preset::ALL {

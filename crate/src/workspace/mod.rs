@@ -34,6 +34,7 @@ mod joints;
 mod loci;
 mod map;
 mod mesh;
+mod polygon;
 mod ray;
 mod scan;
 mod slice;

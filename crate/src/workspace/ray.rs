@@ -179,9 +179,12 @@ impl Ray<'_> {
         if a > 0.0 {
             let [p, q] = self.at_lanes([a, b]);
             let (fp, fq) = (signed(&p, self.key), signed(&q, self.key));
-            let local = Some(((fp - fq) / (b - a)).abs())
-                .filter(|s| s.is_finite() && *s > 0.0)
-                .or(slope);
+            // The pair's slope (only where the pair does not close the bracket).
+            let local = || {
+                Some(((fp - fq) / (b - a)).abs())
+                    .filter(|s| s.is_finite() && *s > 0.0)
+                    .or(slope)
+            };
             return match (p.valid(), q.valid()) {
                 (true, false) => Bracket {
                     lo: Lo::new(a, fp, &p),
@@ -189,11 +192,11 @@ impl Ray<'_> {
                     last: -1,
                 },
                 (true, true) => {
-                    self.walk_out(Lo::new(b, fq, &q), self.predicted(fq, local), slope, true)
+                    self.walk_out(Lo::new(b, fq, &q), self.predicted(fq, local()), slope, true)
                 }
                 // The first exit is inside the pair (or before it).
                 (false, _) => {
-                    self.walk_in(self.hi(a, &p), self.predicted(fp, local), slope, center)
+                    self.walk_in(self.hi(a, &p), self.predicted(fp, local()), slope, center)
                 }
             };
         }

@@ -3,6 +3,7 @@
 //! next slice's centre).
 
 use super::eval::{Evaluator, Point};
+use super::polygon::{area_centroid, ray_polygon};
 use super::ray::{Ray, RayHit};
 use super::scan::{Found, Queue, Scan, ScanTable};
 use super::{BoundaryPoint, Slice};
@@ -17,58 +18,6 @@ const DRIFT_CAP: f64 = 32.0;
 /// A larger correction is applied when the two previous rays' errors agree to this fraction
 /// (a smooth drift, e.g. a slice extrapolated from one or two slices).
 const SMOOTH: f64 = 0.25;
-
-/// Where the ray from `c` along `d` crosses the closed polygon `poly`, searching the edges
-/// outward from edge `k` (the ray's own index, where it crosses when the centre has moved
-/// little); None if it crosses none.
-fn ray_polygon(c: [f64; 2], d: [f64; 2], poly: &[[f64; 2]], k: usize) -> Option<f64> {
-    let n = poly.len();
-    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
-    // j < 2n: one subtraction instead of a division.
-    let wrap = |j: usize| if j >= n { j - n } else { j };
-    let edge = |j: usize| {
-        let j = wrap(j);
-        let p = poly[j];
-        let q = poly[wrap(j + 1)];
-        let e = [q[0] - p[0], q[1] - p[1]];
-        let denom = cross(d, e);
-        if denom == 0.0 {
-            return None;
-        }
-        let w = [p[0] - c[0], p[1] - c[1]];
-        // The edge parameter first: most edges tried miss, and need no ray distance.
-        let s = cross(w, d) / denom;
-        if !(0.0..=1.0).contains(&s) {
-            return None;
-        }
-        let t = cross(w, e) / denom;
-        (t >= 0.0).then_some(t)
-    };
-    (0..n.div_ceil(2)).find_map(|i| edge(k + i).or_else(|| edge(k + n - 1 - i)))
-}
-
-/// Area and area centroid of the polygon (x_k, y_k) (shoelace); the vertex mean when the area
-/// is zero.
-pub(crate) fn area_centroid(points: &[BoundaryPoint]) -> (f64, [f64; 2]) {
-    let n = points.len();
-    let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for k in 0..n {
-        let p = &points[k];
-        let q = &points[(k + 1) % n];
-        let cross = p.x * q.y - q.x * p.y;
-        a2 += cross;
-        cx += (p.x + q.x) * cross;
-        cy += (p.y + q.y) * cross;
-    }
-    if a2.abs() > 1e-300 && n >= 3 {
-        (0.5 * a2, [cx / (3.0 * a2), cy / (3.0 * a2)])
-    } else {
-        let m = n.max(1) as f64;
-        let sx: f64 = points.iter().map(|p| p.x).sum();
-        let sy: f64 = points.iter().map(|p| p.y).sum();
-        (0.0, [sx / m, sy / m])
-    }
-}
 
 /// What one traced ray cost (tests collect them).
 #[cfg(test)]
@@ -166,6 +115,7 @@ type Aimed<'a> = (Ray<'a>, Option<f64>, Option<f64>, Option<f64>);
 
 impl<'a> Trace<'a> {
     /// Ray `k` with the constraint expected to stop it and its warm start.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn aim(&self, k: usize) -> Aimed<'a> {
         let (center, dir, tolerance) = (self.center, self.dirs[k], self.tolerance);
         let Trail {
@@ -243,6 +193,7 @@ impl<'a> Trace<'a> {
 
     /// Records ray `k`'s boundary `hit` (`raw`: its guess before the drift's correction) and
     /// hands on what the next ray reads.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn record(&mut self, k: usize, raw: Option<f64>, hit: RayHit) {
         let (center, dir) = (self.center, self.dirs[k]);
         let trail = &mut self.trail;
