@@ -115,7 +115,7 @@ impl CliError {
             } => Some(CliError::new(
                 flag,
                 format!(
-                    "this job's result would hold about {:.0} MiB, over the memory ceiling of \
+                    "this job would hold about {:.0} MiB, over the memory ceiling of \
                      {:.0} MiB (--max-work does not raise it)",
                     estimate / 1048576.0,
                     limit / 1048576.0

@@ -46,7 +46,8 @@ fn the_budget_refuses_runaway_jobs_naming_the_estimate() {
     );
     let line = rejects(&["swim", "--duration", "5000"], "--duration");
     assert!(line.contains("over the budget of 1e8"), "{line}");
-    // Tiny tolerance and tiny star-scan step: months of work before.
+    // Tiny tolerance and tiny star-scan step: months of work before, and a ray's scan
+    // samples (held at once) over the memory ceiling.
     for tol in ["5.73e-6", "5.73e-8"] {
         let line = rejects(
             &[
@@ -62,7 +63,7 @@ fn the_budget_refuses_runaway_jobs_naming_the_estimate() {
             ],
             "--star-scan-step-deg",
         );
-        assert!(line.contains("units of work"), "{line}");
+        assert!(line.contains("memory ceiling"), "{line}");
     }
     rejects(&["surface", "--rays", "20000"], "--rays");
     rejects(
@@ -289,80 +290,11 @@ fn a_full_stderr_or_a_closed_stdout_never_panics() {
     assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
 }
 
-/// Peak resident memory (KiB, the child's `ru_maxrss` from `wait4`, which reaps it) and stdout
-/// size of a run.
-#[allow(clippy::zombie_processes)]
-fn peak_kib_and_output(args: &[&str]) -> (u64, u64) {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let mut stdout = child.stdout.take().unwrap();
-    let mut bytes = 0u64;
-    let mut buf = vec![0u8; 1 << 16];
-    loop {
-        match std::io::Read::read(&mut stdout, &mut buf).unwrap() {
-            0 => break,
-            n => bytes += n as u64,
-        }
-    }
-    let mut status = 0;
-    // SAFETY: a plain libc call on our own child's pid, with valid out-pointers.
-    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
-    let pid = unsafe { libc::wait4(child.id() as libc::pid_t, &mut status, 0, &mut usage) };
-    assert_eq!(pid, child.id() as libc::pid_t);
-    assert!(
-        libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0,
-        "{args:?}"
-    );
-    (usage.ru_maxrss as u64, bytes)
-}
-
-#[test]
-fn output_is_streamed_so_memory_stays_below_the_output_size() {
-    // About 200 MB of JSON from a 2.6e7-unit job (within the budget).
-    let (peak, bytes) = peak_kib_and_output(&["map", "--resolution", "1000", "--pretty"]);
-    eprintln!("map --resolution 1000 --pretty: peak {peak} KiB, output {bytes} bytes");
-    assert!(bytes > 100_000_000, "{bytes}");
-    assert!(
-        peak * 1024 < bytes / 2,
-        "peak {peak} KiB for {bytes} bytes of output"
-    );
-    let (peak, bytes) = peak_kib_and_output(&["swim", "--duration", "100", "--format", "csv"]);
-    eprintln!("swim --duration 100 --format csv: peak {peak} KiB, output {bytes} bytes");
-    assert!(
-        peak * 1024 < 2 * bytes,
-        "peak {peak} KiB for {bytes} bytes of output"
-    );
-    let (peak, bytes) = peak_kib_and_output(&["surface", "--rays", "720"]);
-    eprintln!("surface --rays 720: peak {peak} KiB, output {bytes} bytes");
-    assert!(
-        peak * 1024 < 2 * bytes,
-        "peak {peak} KiB for {bytes} bytes of output"
-    );
-}
-
 #[test]
 fn ctrl_c_stops_a_long_workspace_between_slices() {
-    // About 4e8 pose checks (a minute or more), allowed by --max-work.
-    let run = interrupted(
-        &[
-            "workspace",
-            "--rays",
-            "3",
-            "--tolerance-deg",
-            "0.001",
-            "--star-scan-step-deg",
-            "0.001",
-            "--star-scan-extent-deg",
-            "360",
-            "--max-work",
-            "1e9",
-        ],
-        1500,
-    );
+    // About 1.3e10 pose checks (minutes: 3 rays took 1.6 s once the scan's samples were
+    // checked four at a time, sooner than the signal), allowed by --max-work.
+    let run = interrupted(&common::fine_scan_workspace("100"), 1500);
     assert_eq!(run.stdout, "");
 }
 

@@ -218,7 +218,7 @@ impl fmt::Display for Reason<'_> {
                 ..
             } => write!(
                 f,
-                "this job's result would hold about {:.0} MiB, over the memory ceiling of {:.0} \
+                "this job would hold about {:.0} MiB, over the memory ceiling of {:.0} \
                  MiB",
                 estimate / 1048576.0,
                 limit / 1048576.0

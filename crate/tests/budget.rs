@@ -67,12 +67,15 @@ fn runaway_workspaces_are_refused_before_they_start() {
         };
         let e = WorkspaceBuilder::new(&d, &l, &o).unwrap_err();
         assert_eq!(e.field(), "starScanStep");
+        // Over the work budget, and first over the memory ceiling: a ray's scan samples are
+        // held at once (2π/step of them, 32 bytes each).
         let (memory, estimate, limit) = over_budget(&e);
         assert!(
-            !memory && estimate > 1e9 && limit == DEFAULT_MAX_WORK,
+            memory && estimate > 4.0 * MEMORY_CEILING && limit == MEMORY_CEILING,
             "{estimate}"
         );
-        assert!(e.to_string().contains("over the budget of 1e8"), "{e}");
+        assert!(e.to_string().contains("memory ceiling"), "{e}");
+        assert!(o.estimate().work() > 1e9 && o.estimate().work() > DEFAULT_MAX_WORK);
         // One slice is as expensive: refused too.
         let e = compute_slice(&d, &l, 0.0, [0.0, 0.0], &o).unwrap_err();
         assert_eq!(e.field(), "starScanStep");

@@ -86,7 +86,7 @@ fn every_variant() -> Vec<(VertebraError, &'static str)> {
                 estimate: 3.0 * 1048576.0 * 1024.0,
                 limit: 1048576.0 * 1024.0,
             },
-            "rays: this job's result would hold about 3072 MiB, over the memory ceiling of 1024 \
+            "rays: this job would hold about 3072 MiB, over the memory ceiling of 1024 \
              MiB",
         ),
     ]

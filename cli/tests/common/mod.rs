@@ -61,6 +61,24 @@ pub fn interrupted(args: &[&str], after_ms: u64) -> Run {
     run
 }
 
+/// `workspace` with `rays` rays, each scanned 0.001° apart to 360° past its boundary (about
+/// 3.6e5 samples a ray and slice): a job of minutes within `--max-work 1e12`.
+pub fn fine_scan_workspace(rays: &'static str) -> [&'static str; 11] {
+    [
+        "workspace",
+        "--rays",
+        rays,
+        "--tolerance-deg",
+        "0.001",
+        "--star-scan-step-deg",
+        "0.001",
+        "--star-scan-extent-deg",
+        "360",
+        "--max-work",
+        "1e12",
+    ]
+}
+
 /// Runs `vertebra ARGS`, expects success and nothing on stderr, and parses the JSON.
 pub fn json(args: &[&str]) -> Value {
     let run = vertebra(args);

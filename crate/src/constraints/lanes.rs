@@ -6,7 +6,9 @@
 
 use super::{Evaluation, HomeEvaluation, PoseChecker, WORKING_MODE_EPS};
 use crate::closed_form::TANGENT_SLACK;
-use crate::lanes::{LaneMask, Lanes, F, LANES, V3};
+#[cfg(target_arch = "x86_64")]
+use crate::lanes::F4;
+use crate::lanes::{LaneMask, Lanes, F, LANES, MAX_LANES, V3};
 use crate::leg::JointTrig;
 use crate::segment::segment_distance_sq;
 use crate::violations::{Constraint, Violations};
@@ -34,12 +36,6 @@ const fn recorded(broken: usize) -> u16 {
     }
     bits
 }
-
-// A trial's lanes' verdicts fit one word, interleaved ([`PoseChecker::home_lanes`]).
-const _: () = assert!(LANES * COUNT <= 64);
-
-/// Every LANES-th bit of the interleaved verdicts, from bit 0: lane 0's.
-const LANE0: u64 = (u64::MAX / ((1 << LANES) - 1)) & ((1 << (LANES * COUNT)) - 1);
 
 /// [`recorded`] of every first broken constraint, and of none (COUNT).
 const RECORDED: [u16; COUNT + 1] = {
@@ -95,16 +91,41 @@ impl PoseChecker {
     /// `EXACT` slacks, of two orientations: what a ray search's trial reads.
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub(crate) fn home_lanes(&self, m: &Columns<F>) -> [HomeEvaluation; LANES] {
+        self.home_evaluations::<F, LANES>(m)
+    }
+
+    /// [`PoseChecker::home_lanes`] of four orientations (natively, with AVX).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn home_lanes4(&self, m: &Columns<F4>) -> [HomeEvaluation; 4] {
+        self.home_evaluations::<F4, 4>(m)
+    }
+
+    /// [`PoseChecker::home_lanes`] of `N` = `L::N` orientations.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    fn home_evaluations<L: Lanes, const N: usize>(&self, m: &Columns<L>) -> [HomeEvaluation; N] {
+        // The lanes' verdicts fit one word, interleaved.
+        const { assert!(N * COUNT <= 64 && N <= MAX_LANES) };
+        debug_assert_eq!(N, L::N);
+        // Every N-th bit of the interleaved verdicts, from bit 0: lane 0's.
+        let lane0: u64 = (u64::MAX / ((1 << N) - 1)) & ((1 << (N * COUNT)) - 1);
         let c = self.check_lanes(m);
-        let lanes = |f: F| [f.get(0), f.get(1)];
-        let slacks = c.slack.map(lanes);
-        let (cos, sin) = (c.cos.map(lanes), c.sin.map(lanes));
-        // The lanes' verdicts interleaved by check order (bit LANES·k + i: constraint k holds
+        // Loops, not closures (see `home_valid_lanes`).
+        let mut slacks = [[0.0; MAX_LANES]; COUNT];
+        for (s, l) in slacks.iter_mut().zip(&c.slack) {
+            l.store(s);
+        }
+        let (mut cos, mut sin) = ([[0.0; MAX_LANES]; 3], [[0.0; MAX_LANES]; 3]);
+        for j in 0..3 {
+            c.cos[j].store(&mut cos[j]);
+            c.sin[j].store(&mut sin[j]);
+        }
+        // The lanes' verdicts interleaved by check order (bit N·k + i: constraint k holds
         // in lane i); a lane's first broken constraint is its lowest clear bit (COUNT when
         // none).
         let mut held = 0u64;
         for (k, o) in c.ok.iter().enumerate() {
-            held |= u64::from(o.bits()) << (LANES * k);
+            held |= u64::from(o.bits()) << (N * k);
         }
         let mut out = [HomeEvaluation {
             evaluation: Evaluation {
@@ -113,9 +134,9 @@ impl PoseChecker {
                 slacks: [f64::NAN; COUNT],
             },
             joints: None,
-        }; LANES];
+        }; N];
         for (i, e) in out.iter_mut().enumerate() {
-            let broken = ((!held & (LANE0 << i)).trailing_zeros() as usize / LANES).min(COUNT);
+            let broken = ((!held & (lane0 << i)).trailing_zeros() as usize / N).min(COUNT);
             let recorded = RECORDED[broken];
             for (k, s) in e.evaluation.slacks.iter_mut().enumerate() {
                 *s = if recorded >> k & 1 == 1 {

@@ -1,6 +1,7 @@
 //! What a workspace, a surface and a torsion map cost, estimated from their options
 //! ([`crate::budget`]).
 
+use super::scan::Queue;
 use super::slice::RayMemo;
 use super::{BoundaryPoint, MapOptions, WorkspaceOptions};
 use crate::budget::{culprit, WorkEstimate};
@@ -44,20 +45,40 @@ impl WorkspaceOptions {
     }
 
     /// What one slice costs ([`super::compute_slice`]): every ray, the cold march of the
-    /// first, the centre; 9 output numbers per ray; the boundary, joints and memos held.
+    /// first, the centre; 9 output numbers per ray; the boundary, joints and memos held, and
+    /// the star-shape scan's queue while it is traced.
     ///
     /// ```
     /// use vertebra::workspace::WorkspaceOptions;
     /// let e = WorkspaceOptions::default().slice_estimate();
     /// assert!(e.pose_checks > 360.0 * 14.0 && e.pose_checks < 360.0 * 200.0);
+    /// // A scan 1e-7 rad apart holds up to 6.3e7 samples of a ray at once: over 1 GiB.
+    /// let fine = WorkspaceOptions { rays: 3, tolerance: 1e-7, star_scan_step: 1e-7, max_torsion: 0.01, ..Default::default() };
+    /// assert!(fine.slice_estimate().memory_bytes > 2e9);
+    /// assert_eq!(fine.check_budget().unwrap_err().field(), "starScanStep");
     /// ```
     pub fn slice_estimate(&self) -> WorkEstimate {
         let rays = self.rays as f64;
-        let per_ray = size_of::<BoundaryPoint>() + size_of::<[f64; 3]>() + size_of::<RayMemo>();
         WorkEstimate {
             pose_checks: rays * self.ray_checks() + COLD_MARCH + 1.0,
             output_values: rays * 9.0 + 8.0,
-            memory_bytes: rays * per_ray as f64 + 256.0,
+            memory_bytes: self.slice_bytes() + self.scan_queue_bytes(),
+        }
+    }
+
+    /// The bytes a traced slice keeps: its boundary, joints and memos.
+    fn slice_bytes(&self) -> f64 {
+        let per_ray = size_of::<BoundaryPoint>() + size_of::<[f64; 3]>() + size_of::<RayMemo>();
+        self.rays as f64 * per_ray as f64 + 256.0
+    }
+
+    /// The bytes the star-shape scan's queue holds while a slice is traced (about one ray's
+    /// samples: [`Queue::max_bytes`]).
+    fn scan_queue_bytes(&self) -> f64 {
+        if self.star_scan_step > 0.0 {
+            Queue::max_bytes(self.star_scan_step)
+        } else {
+            0.0
         }
     }
 
@@ -117,7 +138,12 @@ impl WorkspaceOptions {
     /// assert!(e.work() < DEFAULT_MAX_WORK / 4.0);
     /// ```
     pub fn estimate(&self) -> WorkEstimate {
-        self.slice_estimate().times(self.max_slices())
+        let e = self.slice_estimate().times(self.max_slices());
+        // The slices kept, and the scan's queues of the two traced at once.
+        WorkEstimate {
+            memory_bytes: self.slice_bytes() * self.max_slices() + 2.0 * self.scan_queue_bytes(),
+            ..e
+        }
     }
 
     /// What a surface of the workspace costs (`workspace_surface`, `joint_surface`): the

@@ -1,9 +1,12 @@
 //! The incremental sweep over torsion (the paper's "upper part" then "lower part").
 
-use super::eval::Evaluator;
+use super::eval::{Evaluator, Point};
 use super::joints::joint_ranges;
 use super::scan::ScanTable;
 use super::slice::{reproject, trace, RayMemo, Tracer, Warm};
+
+/// A slice to trace: its torsion, centre and warm start.
+type Job<'a> = (f64, [f64; 2], Option<Warm<'a>>);
 use super::{Slice, StopReason, Workspace, WorkspaceOptions};
 use crate::design::Design;
 use crate::error::{finite, VertebraError};
@@ -62,6 +65,11 @@ pub struct WorkspaceBuilder {
     down_memos: Vec<Vec<RayMemo>>,
     stop_up: StopReason,
     stop_down: StopReason,
+    /// Whether the down sweep has ended (`stop_down` says why).
+    down_over: bool,
+    /// How many slices of `down` [`WorkspaceBuilder::next_slice`] has returned (the others
+    /// were traced with the up sweep's, ahead).
+    down_shown: usize,
     /// The star-shape scan's samples of every ray (built once the budget is checked).
     scan_table: ScanTable,
 }
@@ -109,6 +117,8 @@ impl WorkspaceBuilder {
             down_memos: Vec::new(),
             stop_up: StopReason::TorsionLimit,
             stop_down: StopReason::TorsionLimit,
+            down_over: false,
+            down_shown: 0,
             scan_table: ScanTable::default(),
         })
     }
@@ -135,10 +145,10 @@ impl WorkspaceBuilder {
             (self.options.max_torsion / self.options.torsion_step + 1e-9).floor() as usize;
         let last = match self.phase {
             Phase::Up => self.up.last(),
-            _ => self.down.last().or(self.up.last()),
+            _ => self.down[..self.down_shown].last().or(self.up.last()),
         };
         Progress {
-            slices: self.up.len() + self.down.len(),
+            slices: self.up.len() + self.down_shown,
             max_slices: 2 * per_side + 1,
             torsion: last.map(|s| s.torsion),
             done: self.phase == Phase::Done,
@@ -146,28 +156,37 @@ impl WorkspaceBuilder {
     }
 
     /// Computes the next slice (up from 0, then down), or returns None when the sweep is over.
+    /// Natively, on a CPU with AVX, each up slice from the fourth on is traced together with
+    /// the next down slice (which reads nothing more of the up sweep), their rays' first
+    /// trials checked four at once; the down slices are held and returned in order once the
+    /// up sweep is over: the same slices, bit for bit, as one at a time.
     pub fn next_slice(&mut self) -> Option<&Slice> {
-        let step = self.options.torsion_step;
-        let limit = self.options.max_torsion * (1.0 + 1e-12);
         loop {
             match self.phase {
                 Phase::Done => return None,
                 Phase::Up => {
-                    let j = self.up.len();
-                    let torsion = j as f64 * step;
-                    if torsion > limit {
+                    let Some(up) = self.up_job() else {
                         self.stop_up = StopReason::TorsionLimit;
                         self.phase = Phase::Down;
                         continue;
+                    };
+                    let ahead = self.up.len() >= 3 && !self.down_over && lockstep();
+                    let (traced, down) = match ahead.then(|| self.down_job()) {
+                        Some(Ok(down)) => {
+                            let [u, d] = self.trace_two([up, down]);
+                            (u, Some(Ok(d)))
+                        }
+                        down => (self.trace(up), down.map(|d| d.map(|_| None))),
+                    };
+                    match down {
+                        Some(Ok(Some(d))) => self.push_down(d),
+                        Some(Ok(None)) => self.end_down(StopReason::CenterInvalid),
+                        Some(Err(stop)) => self.end_down(stop),
+                        None => {}
                     }
-                    let warm = self.up.last().map(|p| Warm {
-                        previous: &p.boundary,
-                        memos: [1, 2, 3].map(|i| j.checked_sub(i).map(|i| &self.up_memos[i][..])),
-                    });
-                    let center = self.up.last().map_or([0.0, 0.0], |s| s.centroid);
-                    match self.trace(torsion, center, warm) {
+                    match traced {
                         Some((s, mut memos)) => {
-                            if j == 0 {
+                            if self.up.is_empty() {
                                 reproject(&mut memos, &self.dirs, s.centroid);
                             }
                             self.up_memos.push(memos);
@@ -181,75 +200,137 @@ impl WorkspaceBuilder {
                     }
                 }
                 Phase::Down => {
-                    let Some(first) = self.up.first() else {
-                        self.stop_down = StopReason::CenterInvalid;
-                        self.phase = Phase::Done;
-                        continue;
-                    };
-                    let j = self.down.len() + 1;
-                    let torsion = -(j as f64) * step;
-                    if -torsion > limit {
-                        self.stop_down = StopReason::TorsionLimit;
+                    if self.down_shown < self.down.len() {
+                        self.down_shown += 1;
+                        return self.down.get(self.down_shown - 1);
+                    }
+                    if self.down_over {
                         self.phase = Phase::Done;
                         continue;
                     }
-                    let previous = self.down.last().unwrap_or(first);
-                    // The slices before, most recent first: down ones, then slice 0 and up.
-                    let m = self.down.len();
-                    let memo = |i: usize| {
-                        if i < m {
-                            Some(&self.down_memos[m - 1 - i][..])
-                        } else {
-                            self.up_memos.get(i - m).map(|v| &v[..])
-                        }
-                    };
-                    let warm = Some(Warm {
-                        previous: &previous.boundary,
-                        memos: [memo(0), memo(1), memo(2)],
-                    });
-                    match self.trace(torsion, previous.centroid, warm) {
-                        Some((s, memos)) => {
-                            self.down_memos.push(memos);
-                            self.down.push(s);
-                            return self.down.last();
-                        }
-                        None => {
-                            self.stop_down = StopReason::CenterInvalid;
-                            self.phase = Phase::Done;
-                        }
+                    let traced = self.down_job().map(|job| self.trace(job));
+                    match traced {
+                        Ok(Some(d)) => self.push_down(d),
+                        Ok(None) => self.end_down(StopReason::CenterInvalid),
+                        Err(stop) => self.end_down(stop),
                     }
                 }
             }
         }
     }
 
-    fn trace(
-        &self,
-        torsion: f64,
-        center: [f64; 2],
-        warm: Option<Warm<'_>>,
-    ) -> Option<(Slice, Vec<RayMemo>)> {
-        let ev = self.evaluator.with_torsion(torsion);
-        let centre_point = ev.eval(center[0], center[1]);
-        if !centre_point.valid() {
+    /// The next up slice: its torsion, centre and warm start (None past the torsion limit).
+    fn up_job(&self) -> Option<Job<'_>> {
+        let j = self.up.len();
+        let torsion = j as f64 * self.options.torsion_step;
+        if torsion > self.options.max_torsion * (1.0 + 1e-12) {
             return None;
         }
-        let tracer = Tracer {
+        let warm = self.up.last().map(|p| Warm {
+            previous: &p.boundary,
+            memos: [1, 2, 3].map(|i| j.checked_sub(i).map(|i| &self.up_memos[i][..])),
+        });
+        let center = self.up.last().map_or([0.0, 0.0], |s| s.centroid);
+        Some((torsion, center, warm))
+    }
+
+    /// The next down slice (after every one in `down`), from slice 0's centroid and memos and
+    /// the down ones; or why the down sweep ends there.
+    fn down_job(&self) -> Result<Job<'_>, StopReason> {
+        let Some(first) = self.up.first() else {
+            return Err(StopReason::CenterInvalid);
+        };
+        let m = self.down.len();
+        let torsion = -((m + 1) as f64) * self.options.torsion_step;
+        if -torsion > self.options.max_torsion * (1.0 + 1e-12) {
+            return Err(StopReason::TorsionLimit);
+        }
+        let previous = self.down.last().unwrap_or(first);
+        // The slices before, most recent first: down ones, then slice 0 and up.
+        let memo = |i: usize| {
+            if i < m {
+                Some(&self.down_memos[m - 1 - i][..])
+            } else {
+                self.up_memos.get(i - m).map(|v| &v[..])
+            }
+        };
+        let warm = Some(Warm {
+            previous: &previous.boundary,
+            memos: [memo(0), memo(1), memo(2)],
+        });
+        Ok((torsion, previous.centroid, warm))
+    }
+
+    fn push_down(&mut self, (s, memos): (Slice, Vec<RayMemo>)) {
+        self.down_memos.push(memos);
+        self.down.push(s);
+    }
+
+    fn end_down(&mut self, stop: StopReason) {
+        (self.stop_down, self.down_over) = (stop, true);
+    }
+
+    fn tracer(&self) -> Tracer<'_> {
+        Tracer {
             dirs: &self.dirs,
             tolerance: self.options.tolerance,
             scan_step: self.options.star_scan_step,
             scan_extent: self.options.star_scan_extent,
             inside: &self.scan_table,
-        };
-        let center = (center, centre_point);
+        }
+    }
+
+    /// The slice `job` (None when its centre is not a valid pose).
+    fn trace(&self, (torsion, center, warm): Job<'_>) -> Option<(Slice, Vec<RayMemo>)> {
+        let ev = self.evaluator.with_torsion(torsion);
+        let centre_point = ev.eval(center[0], center[1]);
+        centre_point
+            .valid()
+            .then(|| self.trace_from(&ev, torsion, (center, centre_point), warm))
+    }
+
+    /// The slice at `ev`'s torsion from a valid centre (evaluated).
+    fn trace_from(
+        &self,
+        ev: &Evaluator,
+        torsion: f64,
+        center: ([f64; 2], Point),
+        warm: Option<Warm<'_>>,
+    ) -> (Slice, Vec<RayMemo>) {
+        let tracer = self.tracer();
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx") && !baseline() {
             // SAFETY: AVX is there.
-            return Some(unsafe { super::slice::trace_avx(&tracer, &ev, torsion, center, warm) });
+            return unsafe { super::slice::trace_avx(&tracer, (ev, torsion, center, warm)) };
         }
-        Some(trace::<crate::lanes::F>(
-            &tracer, &ev, torsion, center, warm,
-        ))
+        trace::<crate::lanes::F>(&tracer, (ev, torsion, center, warm))
+    }
+
+    /// The slices `jobs` (None where a centre is not a valid pose), in lockstep where both
+    /// are ([`lockstep`]).
+    fn trace_two(&self, jobs: [Job<'_>; 2]) -> [Option<(Slice, Vec<RayMemo>)>; 2] {
+        let [(ta, ca, wa), (tb, cb, wb)] = jobs;
+        let (ea, eb) = (
+            self.evaluator.with_torsion(ta),
+            self.evaluator.with_torsion(tb),
+        );
+        let (pa, pb) = (ea.eval(ca[0], ca[1]), eb.eval(cb[0], cb[1]));
+        #[cfg(target_arch = "x86_64")]
+        if pa.valid() && pb.valid() && lockstep() {
+            let tracer = self.tracer();
+            // SAFETY: AVX is there (`lockstep`).
+            let [a, b] = unsafe {
+                super::slice::trace_two_avx(
+                    &tracer,
+                    [(&ea, ta, (ca, pa), wa), (&eb, tb, (cb, pb), wb)],
+                )
+            };
+            return [Some(a), Some(b)];
+        }
+        [
+            pa.valid().then(|| self.trace_from(&ea, ta, (ca, pa), wa)),
+            pb.valid().then(|| self.trace_from(&eb, tb, (cb, pb), wb)),
+        ]
     }
 
     /// Runs the sweep to the end and assembles the workspace.
@@ -283,6 +364,15 @@ impl WorkspaceBuilder {
 thread_local! {
     /// Tests set it to trace with two lanes where AVX would give four.
     pub(crate) static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether the up and down sweeps' slices are traced in lockstep: natively where the CPU has
+/// AVX (four trials at once), and not in tests that ask for two lanes.
+fn lockstep() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::is_x86_feature_detected!("avx") && !baseline();
+    #[cfg(not(target_arch = "x86_64"))]
+    false
 }
 
 /// Whether to trace with two lanes even where the CPU has AVX (tests compare the two).
@@ -345,6 +435,6 @@ pub fn compute_slice(
     let b = WorkspaceBuilder::prepare(design, limits, options)?;
     b.options.check_slice_budget()?;
     Ok(b.with_scan_table()
-        .trace(torsion, center, None)
+        .trace((torsion, center, None))
         .map(|(s, _)| s))
 }

@@ -184,6 +184,32 @@ fn estrin<L: Lanes>(c: &[f64; 14], s: L, s2: L, s4: L, s8: L) -> L {
     low + high * s8
 }
 
+/// The rotation of polar points (x, y) by lanes ([`Evaluator::rotation`]), each lane's plane
+/// `m` (Rz(torsion) · home, `m[i][j]` its entry (i, j)).
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+fn rotate<L: Lanes>(m: &[[L; 3]; 3], x: L, y: L) -> Columns<L> {
+    let s2 = x * x + y * y;
+    let (sigma, nu) = sinc_versinc(s2);
+    let cos = L::splat(1.0) - nu * s2;
+    let (sx, sy, nx, ny) = (sigma * x, sigma * y, nu * x, nu * y);
+    // A loop, not a closure (see `estrin`).
+    let mut columns = [crate::lanes::V3 {
+        x: s2,
+        y: s2,
+        z: s2,
+    }; 3];
+    for (j, c) in columns.iter_mut().enumerate() {
+        let (m0, m1, m2) = (m[0][j], m[1][j], m[2][j]);
+        let u = x * m0 + y * m1;
+        *c = crate::lanes::V3 {
+            x: m0 + sx * m2 - nx * u,
+            y: m1 + sy * m2 - ny * u,
+            z: cos * m2 - sigma * u,
+        };
+    }
+    columns
+}
+
 impl Evaluator {
     /// Limits are assumed validated.
     pub fn new(design: &Design, limits: &Limits, torsion: f64) -> Self {
@@ -222,31 +248,36 @@ impl Evaluator {
     /// [`Evaluator::rotation`] of N polar points, by columns.
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn rotation_lanes<L: Lanes>(&self, x: L, y: L) -> Columns<L> {
-        let s2 = x * x + y * y;
-        let (sigma, nu) = sinc_versinc(s2);
-        let cos = L::splat(1.0) - nu * s2;
         let m = &self.plane;
-        let (sx, sy, nx, ny) = (sigma * x, sigma * y, nu * x, nu * y);
         // A loop, not a closure (see `estrin`).
-        let mut columns = [crate::lanes::V3 {
-            x: s2,
-            y: s2,
-            z: s2,
-        }; 3];
-        for (j, c) in columns.iter_mut().enumerate() {
-            let (m0, m1, m2) = (
-                L::splat(m[(0, j)]),
-                L::splat(m[(1, j)]),
-                L::splat(m[(2, j)]),
-            );
-            let u = x * m0 + y * m1;
-            *c = crate::lanes::V3 {
-                x: m0 + sx * m2 - nx * u,
-                y: m1 + sy * m2 - ny * u,
-                z: cos * m2 - sigma * u,
-            };
+        let mut plane = [[x; 3]; 3];
+        for (i, row) in plane.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                *e = L::splat(m[(i, j)]);
+            }
         }
-        columns
+        rotate(&plane, x, y)
+    }
+
+    /// Trials of four polar points at once: the first two on this torsion plane, the last
+    /// two on `other`'s (the same design and limits on another plane: the up and the down
+    /// sweep's slices traced in lockstep), each lane [`Evaluator::trial`]'s point bit for bit.
+    /// Counted as two rounds of two trials.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn trial_four(&self, other: &Evaluator, xs: [f64; 4], ys: [f64; 4]) -> [Point; 4] {
+        use crate::lanes::F4;
+        #[cfg(test)]
+        count(4, 0, 2);
+        let (a, b) = (&self.plane, &other.plane);
+        let mut plane = [[F4::splat(0.0); 3]; 3];
+        for (i, row) in plane.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                *e = F4::load(&[a[(i, j)], a[(i, j)], b[(i, j)], b[(i, j)]]);
+            }
+        }
+        let columns = rotate(&plane, F4::load(&xs), F4::load(&ys));
+        self.checker.home_lanes4(&columns).map(|e| Point::new(&e))
     }
 
     /// Whether each polar point (xs[i], ys[i]) is valid (bit i): the verdicts alone (the

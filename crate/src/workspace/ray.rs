@@ -164,41 +164,33 @@ impl Ray<'_> {
         (guess + AIM * self.tolerance).clamp(AIM * self.tolerance, MAX_STEP)
     }
 
+    /// The first two trials of a search from `guess` ([`PAIR`] tolerance either side of it,
+    /// checked at once), or None where the search starts otherwise (a cold march, or one
+    /// trial where the pair would reach the centre).
+    #[inline(always)]
+    pub fn pair(&self, guess: Option<f64>) -> Option<[f64; 2]> {
+        let g = guess?.min(self.t_max);
+        if !(g > 0.0) {
+            return None;
+        }
+        let half = PAIR * self.tolerance;
+        let (a, b) = (g - half, (g + half).min(self.t_max));
+        (a > 0.0).then_some([a, b])
+    }
+
     /// A bracket near `guess` (an estimate of the boundary): first two points [`PAIR`]
     /// tolerance either side of it, checked at once (a guess that good closes the bracket),
     /// else one point at it; then walk outward from the outer valid point, or inward from the
     /// inner invalid one, with steps the margin predicts (aimed [`AIM`] past the boundary),
     /// doubling when a prediction falls short.
     fn bracket(&self, guess: f64, slope: Option<f64>, center: &Point) -> Bracket {
+        if let Some(pair) = self.pair(Some(guess)) {
+            let [p, q] = self.at_lanes(pair);
+            return self.paired(pair, &p, &q, slope, center);
+        }
         let g = guess.min(self.t_max);
         if !(g > 0.0) {
             return self.march(0.0, center, COLD_STEP);
-        }
-        let half = PAIR * self.tolerance;
-        let (a, b) = (g - half, (g + half).min(self.t_max));
-        if a > 0.0 {
-            let [p, q] = self.at_lanes([a, b]);
-            let (fp, fq) = (signed(&p, self.key), signed(&q, self.key));
-            // The pair's slope (only where the pair does not close the bracket).
-            let local = || {
-                Some(((fp - fq) / (b - a)).abs())
-                    .filter(|s| s.is_finite() && *s > 0.0)
-                    .or(slope)
-            };
-            return match (p.valid(), q.valid()) {
-                (true, false) => Bracket {
-                    lo: Lo::new(a, fp, &p),
-                    hi: Some(self.hi(b, &q)),
-                    last: -1,
-                },
-                (true, true) => {
-                    self.walk_out(Lo::new(b, fq, &q), self.predicted(fq, local()), slope, true)
-                }
-                // The first exit is inside the pair (or before it).
-                (false, _) => {
-                    self.walk_in(self.hi(a, &p), self.predicted(fp, local()), slope, center)
-                }
-            };
         }
         let p = self.at(g);
         let step = self.predicted(p.slack(self.key), slope);
@@ -206,6 +198,38 @@ impl Ray<'_> {
             self.walk_out(Lo::new(g, signed(&p, self.key), &p), step, slope, true)
         } else {
             self.walk_in(self.hi(g, &p), step, slope, center)
+        }
+    }
+
+    /// The bracket from the first pair of trials at `[a, b]` ([`Ray::pair`]), evaluated as
+    /// `p` and `q`.
+    #[inline(always)]
+    fn paired(
+        &self,
+        [a, b]: [f64; 2],
+        p: &Point,
+        q: &Point,
+        slope: Option<f64>,
+        center: &Point,
+    ) -> Bracket {
+        let (fp, fq) = (signed(p, self.key), signed(q, self.key));
+        // The pair's slope (only where the pair does not close the bracket).
+        let local = || {
+            Some(((fp - fq) / (b - a)).abs())
+                .filter(|s| s.is_finite() && *s > 0.0)
+                .or(slope)
+        };
+        match (p.valid(), q.valid()) {
+            (true, false) => Bracket {
+                lo: Lo::new(a, fp, p),
+                hi: Some(self.hi(b, q)),
+                last: -1,
+            },
+            (true, true) => {
+                self.walk_out(Lo::new(b, fq, q), self.predicted(fq, local()), slope, true)
+            }
+            // The first exit is inside the pair (or before it).
+            (false, _) => self.walk_in(self.hi(a, p), self.predicted(fp, local()), slope, center),
         }
     }
 
@@ -355,6 +379,19 @@ impl Ray<'_> {
             None => self.march(0.0, center, COLD_STEP),
         };
         self.finish(b)
+    }
+
+    /// [`Ray::search`] from `guess` whose first two trials, at `pair` = [`Ray::pair`]`(guess)`,
+    /// were checked elsewhere (two rays' at once) as `p` and `q`: the same hit.
+    #[cfg(target_arch = "x86_64")]
+    pub fn search_paired(
+        &self,
+        pair: [f64; 2],
+        [p, q]: [&Point; 2],
+        slope: Option<f64>,
+        center: &Point,
+    ) -> RayHit {
+        self.finish(self.paired(pair, p, q, slope, center))
     }
 
     /// The boundary refined between the valid distance `prev` (0: the centre) and the invalid

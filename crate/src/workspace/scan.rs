@@ -63,22 +63,51 @@ struct Sample {
     first: u8,
 }
 
-/// The queued samples of a slice's rays, in ray order and along each ray in scan order.
+/// The queued samples of a slice's rays, in ray order and along each ray in scan order,
+/// indexed from the slice's first; those checked are released a batch at a time
+/// ([`Queue::release`]), so that a queue holds about one ray's samples, not the slice's.
 #[derive(Debug, Default)]
 pub(crate) struct Queue {
+    /// The samples from the `base`-th on.
     samples: Vec<Sample>,
+    base: usize,
 }
 
 impl Queue {
-    /// How many samples are queued.
+    /// How many checked samples are released at once.
+    const RELEASE: usize = 4096;
+
+    /// How many samples have been queued (released ones too).
     pub fn len(&self) -> usize {
-        self.samples.len()
+        self.base + self.samples.len()
     }
 
-    /// Forgets the samples of ray `j` and after.
+    /// The most bytes a queue holds with scan step `step`: one ray's samples (a ray is at
+    /// most 2π long, so at most 2π/step + 2 of them), a batch of checked ones and a few
+    /// unchecked, with a vector's doubling.
+    pub fn max_bytes(step: f64) -> f64 {
+        let ray = 2.0 * std::f64::consts::PI / step + 2.0;
+        let held = ray + (Self::RELEASE + 1 + MAX_LANES) as f64;
+        2.0 * held * std::mem::size_of::<Sample>() as f64
+    }
+
+    /// Forgets the samples of ray `j` and after (a ray at or after the first unchecked
+    /// sample's: none of them released).
     pub fn forget_from(&mut self, j: usize) {
         let keep = self.samples.partition_point(|s| (s.ray as usize) < j);
         self.samples.truncate(keep);
+    }
+
+    /// Releases the samples before the `checked`-th but the last of them (what a finding
+    /// after them reads: the valid sample before it on its ray), once a batch of them is
+    /// held.
+    #[inline]
+    pub fn release(&mut self, checked: usize) {
+        let done = checked.saturating_sub(self.base + 1);
+        if done >= Self::RELEASE {
+            self.samples.drain(..done);
+            self.base += done;
+        }
     }
 
     /// Queues the samples of ray `j`, whose boundary is `hit`.
@@ -99,6 +128,8 @@ impl Queue {
             });
             self.samples.truncate(n + usize::from(keep));
         });
+        #[cfg(test)]
+        HELD.with(|h| h.set(h.get().max(self.samples.capacity())));
     }
 
     /// The first ray with a finding among the samples `range`, and the finding: the samples
@@ -110,8 +141,11 @@ impl Queue {
         ev: &Evaluator,
     ) -> Option<(usize, Found)> {
         let (mut xs, mut ys, mut first) = ([0.0; MAX_LANES], [0.0; MAX_LANES], [0; MAX_LANES]);
-        let from = range.start;
-        for (c, chunk) in self.samples[range].chunks(L::N).enumerate() {
+        let from = range.start - self.base;
+        for (c, chunk) in self.samples[from..range.end - self.base]
+            .chunks(L::N)
+            .enumerate()
+        {
             #[cfg(test)]
             super::eval::count(0, chunk.len() as u64, 0);
             // Inside samples should be valid, the others invalid.
@@ -143,6 +177,12 @@ impl Queue {
 }
 
 #[cfg(test)]
+thread_local! {
+    /// The largest capacity of a queue on this thread (tests read it).
+    pub(crate) static HELD: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+#[cfg(test)]
 mod tests {
     use crate::workspace::{compute_workspace, Workspace, WorkspaceOptions};
     use crate::{Design, Limits, Preset};
@@ -160,6 +200,42 @@ mod tests {
             out.extend(s.non_star_rays.iter().map(|&k| k as u64));
         }
         out
+    }
+
+    /// A slice's queue holds about one ray's samples, whatever the rays ([`super::Queue::release`]):
+    /// 300 rays scanned 0.05° apart to 360° past their boundary queue about a million
+    /// samples, of which a few thousand are held at once.
+    #[test]
+    fn a_queue_holds_about_one_rays_samples() {
+        let o = WorkspaceOptions {
+            rays: 300,
+            star_scan_step: 0.05f64.to_radians(),
+            star_scan_extent: 2.0 * std::f64::consts::PI,
+            ..Default::default()
+        };
+        super::HELD.with(|h| h.set(0));
+        let before = crate::workspace::eval::EVALS.with(|c| c.get()[1]);
+        let s = crate::workspace::compute_slice(
+            &Design::default(),
+            &Limits::default(),
+            0.0,
+            [0.0; 2],
+            &o,
+        )
+        .unwrap()
+        .unwrap();
+        let scanned = crate::workspace::eval::EVALS.with(|c| c.get()[1]) - before;
+        let held = super::HELD.with(|h| h.get());
+        let bound =
+            super::Queue::max_bytes(o.star_scan_step) / std::mem::size_of::<super::Sample>() as f64;
+        assert!(
+            s.star_shaped && scanned > 500_000,
+            "{scanned} samples checked"
+        );
+        assert!(
+            held > 0 && (held as f64) < bound && 50 * held < scanned as usize,
+            "{held} held, bound {bound}"
+        );
     }
 
     /// The scan four samples at a time (natively, where the CPU has AVX) and two at a time

@@ -2,15 +2,19 @@
 //! the previous slices, and the polygon's area centroid (the paper's "geometric center", the
 //! next slice's centre).
 
-use super::eval::{Evaluator, Point};
-use super::polygon::{area_centroid, ray_polygon};
+use super::eval::Evaluator;
+use super::polygon::ray_polygon;
 use super::ray::{Ray, RayHit};
-use super::scan::{Found, Queue, Scan, ScanTable};
-use super::{BoundaryPoint, Slice};
-use crate::lanes::Lanes;
+use super::scan::ScanTable;
+use super::BoundaryPoint;
 use crate::leg::JointTrig;
 use crate::violations::Constraint;
-use std::f64::consts::PI;
+
+mod run;
+
+pub(crate) use run::trace;
+#[cfg(target_arch = "x86_64")]
+pub(crate) use run::{trace_avx, trace_two_avx};
 
 /// The largest correction of a warm start by the previous ray's error, in tolerances (larger
 /// errors are corners, where the boundary's shape changes, not drift).
@@ -109,11 +113,53 @@ struct Trace<'a> {
     non_star_rays: Vec<usize>,
 }
 
-/// Ray `k` aimed: the ray, its warm start (guess and slope) and the guess before the drift's
-/// correction.
-type Aimed<'a> = (Ray<'a>, Option<f64>, Option<f64>, Option<f64>);
+/// A ray aimed: the constraint expected to stop it, its warm start (guess and margin slope)
+/// and the guess before the drift's correction.
+struct Aimed<'a> {
+    ray: Ray<'a>,
+    guess: Option<f64>,
+    slope: Option<f64>,
+    raw: Option<f64>,
+}
 
 impl<'a> Trace<'a> {
+    /// The slice from `center` with the previous slices' warm start: nothing traced yet.
+    fn new(
+        tracer: &Tracer<'a>,
+        ev: &'a Evaluator,
+        center: [f64; 2],
+        warm: Option<Warm<'a>>,
+    ) -> Self {
+        let (dirs, n) = (tracer.dirs, tracer.dirs.len());
+        let extrapolated: Vec<[f64; 2]> = match warm {
+            None => Vec::new(),
+            Some(w) => (0..n)
+                .map(|k| {
+                    let at = |i: usize| w.memos[i].map(|m| m[k].root);
+                    match (at(0), at(1), at(2)) {
+                        (Some(p), Some(q), Some(r)) => [0, 1].map(|i| 3.0 * (p[i] - q[i]) + r[i]),
+                        (Some(p), Some(q), None) => [0, 1].map(|i| 2.0 * p[i] - q[i]),
+                        (Some(p), _, _) => p,
+                        _ => [w.previous[k].x, w.previous[k].y],
+                    }
+                })
+                .collect(),
+        };
+        Trace {
+            dirs,
+            tolerance: tracer.tolerance,
+            ev,
+            center,
+            warm,
+            extrapolated,
+            trail: Trail::default(),
+            boundary: Vec::with_capacity(n),
+            trig: Vec::with_capacity(n),
+            memos: Vec::with_capacity(n),
+            non_star_rays: Vec::new(),
+        }
+    }
+
     /// Ray `k` with the constraint expected to stop it and its warm start.
     #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn aim(&self, k: usize) -> Aimed<'a> {
@@ -170,7 +216,12 @@ impl<'a> Trace<'a> {
                 } else {
                     running_slope
                 };
-                (ray, guess, slope, raw)
+                Aimed {
+                    ray,
+                    guess,
+                    slope,
+                    raw,
+                }
             }
             None => {
                 let guess = match boundary.len() {
@@ -186,7 +237,12 @@ impl<'a> Trace<'a> {
                         Some(2.0 * ta - tb)
                     }
                 };
-                (ray, guess, running_slope, None)
+                Aimed {
+                    ray,
+                    guess,
+                    slope: running_slope,
+                    raw: None,
+                }
             }
         }
     }
@@ -239,181 +295,4 @@ impl<'a> Trace<'a> {
         self.non_star_rays.retain(|&r| r < k);
         self.trail = trail;
     }
-}
-
-/// Traces the slice at the evaluator's torsion from `center` (valid, evaluated as
-/// `center_point`); returns it with its rays' memos, the next slices' warm start. Each ray's
-/// coarse-scan samples are queued as it is searched and checked `L::N` at a time while the
-/// next rays are searched: at the first ray whose scan finds something, its boundary is
-/// corrected and the rays after it are searched again (the same result as scanning each ray
-/// before searching the next).
-#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
-pub(crate) fn trace<L: Lanes>(
-    tracer: &Tracer<'_>,
-    ev: &Evaluator,
-    torsion: f64,
-    (center, center_point): ([f64; 2], Point),
-    warm: Option<Warm<'_>>,
-) -> (Slice, Vec<RayMemo>) {
-    let Tracer {
-        dirs,
-        tolerance,
-        scan_step,
-        scan_extent,
-        ..
-    } = *tracer;
-    let n = dirs.len();
-    let ray_spacing = 2.0 * PI / n as f64;
-    let extrapolated: Vec<[f64; 2]> = match warm {
-        None => Vec::new(),
-        Some(w) => (0..n)
-            .map(|k| {
-                let at = |i: usize| w.memos[i].map(|m| m[k].root);
-                match (at(0), at(1), at(2)) {
-                    (Some(p), Some(q), Some(r)) => [0, 1].map(|i| 3.0 * (p[i] - q[i]) + r[i]),
-                    (Some(p), Some(q), None) => [0, 1].map(|i| 2.0 * p[i] - q[i]),
-                    (Some(p), _, _) => p,
-                    _ => [w.previous[k].x, w.previous[k].y],
-                }
-            })
-            .collect(),
-    };
-    let mut tr = Trace {
-        dirs,
-        tolerance,
-        ev,
-        center,
-        warm,
-        extrapolated,
-        trail: Trail::default(),
-        boundary: Vec::with_capacity(n),
-        trig: Vec::with_capacity(n),
-        memos: Vec::with_capacity(n),
-        non_star_rays: Vec::new(),
-    };
-    // Each ray's scan samples are checked a chunk at a time as the next rays are searched (the
-    // checks' arithmetic overlaps the searches' chains of dependent steps). At the first
-    // finding, the rays after its ray are forgotten and searched again.
-    let mut queue = Queue::default();
-    let mut snapshots: Vec<(Trail, Option<f64>, RayHit)> = Vec::with_capacity(n);
-    let mut checked = 0;
-    #[cfg(test)]
-    let stats_base = RAYS.with(|r| r.borrow().len());
-    let mut k = 0;
-    loop {
-        if k < n {
-            let trail = tr.trail;
-            let (ray, guess, slope, raw) = tr.aim(k);
-            #[cfg(test)]
-            let before = super::eval::EVALS.with(|c| c.get());
-            let hit = ray.search(guess, slope, &center_point);
-            #[cfg(test)]
-            RAYS.with(|r| {
-                let after = super::eval::EVALS.with(|c| c.get());
-                r.borrow_mut().push(RayStat {
-                    rounds: (after[2] - before[2]) as u32,
-                    guess_error: guess.map_or(f64::NAN, |g| (g - hit.root) / tolerance),
-                    warm: warm.is_some(),
-                });
-            });
-            if scan_step > 0.0 {
-                let scan = Scan {
-                    step: scan_step,
-                    extent: scan_extent,
-                    ray: k,
-                    ray_spacing,
-                    inside: tracer.inside,
-                };
-                queue.push(k, &ray, &hit, &scan);
-            }
-            snapshots.truncate(k);
-            snapshots.push((trail, raw, hit));
-            tr.record(k, raw, hit);
-            k += 1;
-        }
-        // Whole chunks while rays remain to be searched, then the rest.
-        let pending = queue.len() - checked;
-        let upto = if k < n {
-            queue.len() - pending % L::N
-        } else {
-            queue.len()
-        };
-        let Some((j, found)) = queue.first_finding::<L>(checked..upto, ev) else {
-            checked = upto;
-            if k >= n {
-                break;
-            }
-            continue;
-        };
-        // The first finding: ray j's boundary corrected, the rays after it searched again.
-        let (trail, raw, hit) = snapshots[j];
-        tr.undo(j, trail);
-        queue.forget_from(j);
-        checked = queue.len();
-        #[cfg(test)]
-        RAYS.with(|r| r.borrow_mut().truncate(stats_base + j + 1));
-        let hit = match found {
-            Found::Exit { prev, t } => tr.aim(j).0.first_exit(prev, t, &center_point),
-            Found::Reenters => RayHit { star: false, ..hit },
-        };
-        tr.record(j, raw, hit);
-        k = j + 1;
-    }
-    let Trace {
-        mut boundary,
-        trig,
-        memos,
-        non_star_rays,
-        ..
-    } = tr;
-    // The angles of every ray at once, after the searches (independent of each other and of
-    // the next ray's search), `L::N` at a time: each ray's three joints (none where a leg
-    // cannot reach: NaN) and its azimuth.
-    let (mut ys, mut xs) = (Vec::with_capacity(4 * n), Vec::with_capacity(4 * n));
-    for (j, p) in trig.iter().zip(&boundary) {
-        let (sin, cos) = j.map_or(([0.0; 3], [1.0; 3]), |j| (j.sin, j.cos));
-        ys.extend_from_slice(&[sin[0], sin[1], sin[2], p.y]);
-        xs.extend_from_slice(&[cos[0], cos[1], cos[2], p.x]);
-    }
-    let mut angles = vec![0.0; ys.len()];
-    crate::lanes::atan2_all::<L>(&ys, &xs, &mut angles);
-    let mut joints: Vec<[f64; 3]> = Vec::with_capacity(n);
-    for ((j, p), a) in trig.iter().zip(&mut boundary).zip(angles.chunks_exact(4)) {
-        joints.push(if j.is_some() {
-            [a[0], a[1], a[2]]
-        } else {
-            [f64::NAN; 3]
-        });
-        p.azimuth = a[3];
-    }
-    let (area, centroid) = area_centroid(&boundary);
-    let slice = Slice {
-        torsion,
-        center,
-        center_joints: center_point.theta().unwrap_or([f64::NAN; 3]),
-        star_shaped: non_star_rays.is_empty(),
-        non_star_rays,
-        boundary,
-        joints,
-        area,
-        centroid,
-    };
-    (slice, memos)
-}
-
-/// [`trace`] compiled for CPUs with AVX, its scan four samples at a time.
-///
-/// # Safety
-///
-/// Only where `is_x86_feature_detected!("avx")`.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-pub(crate) unsafe fn trace_avx(
-    tracer: &Tracer<'_>,
-    ev: &Evaluator,
-    torsion: f64,
-    center: ([f64; 2], Point),
-    warm: Option<Warm<'_>>,
-) -> (Slice, Vec<RayMemo>) {
-    trace::<crate::lanes::F4>(tracer, ev, torsion, center, warm)
 }
