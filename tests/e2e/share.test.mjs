@@ -331,7 +331,9 @@ test("the Swim tab's gait round-trips, and the schema's ranges are the tab's sli
       ),
     );
   const before = await gait();
-  await page.waitForSelector("#swim-report[data-feasible]");
+  // The report of this gait: the inputs' recompute waits for them to rest (under load the
+  // default gait's report was read here, and the link's page never showed it).
+  await page.waitForSelector("#swim-report[data-feasible][aria-busy=false]");
   const report = await page.textContent("#swim-report");
   const link = await copyLink(page);
   assert.equal(

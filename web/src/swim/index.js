@@ -172,6 +172,7 @@ export function setupSwim(app) {
 
   /** The report and the joint series of one cycle (≈ 40 ms): after the sliders rest. */
   function recompute() {
+    report.setAttribute("aria-busy", "false");
     if (kin.design !== state.design || kin.limits !== state.limits) prepare();
     try {
       state.cycle = swimmer.cycle(gait);
@@ -207,6 +208,9 @@ export function setupSwim(app) {
 
   function changed() {
     clearTimeout(timer);
+    // Until the sliders rest the report describes the previous gait (screen readers and
+    // tests wait for it to be current).
+    report.setAttribute("aria-busy", "true");
     timer = setTimeout(recompute, 120);
     if (!state.running && state.visible) frame(0);
   }
