@@ -305,3 +305,49 @@ pub fn compute_slice(
         .trace((torsion, center, None))
         .map(|(s, _)| s))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Preset;
+
+    /// `next_slice` returns the up slices, then the down ones, one more each call, whether the
+    /// down slices are traced one at a time or ahead with the up ones (lockstep, natively
+    /// with AVX): the same torsions, progress and slices.
+    #[test]
+    fn slices_come_up_then_down_with_or_without_lockstep() {
+        let o = WorkspaceOptions {
+            rays: 60,
+            torsion_step: 4f64.to_radians(),
+            ..Default::default()
+        };
+        let d = Design::preset(Preset::ParallelActuators);
+        let run = |baseline: bool| {
+            BASELINE.with(|b| b.set(baseline));
+            let mut b = WorkspaceBuilder::new(&d, &Limits::default(), &o).unwrap();
+            let mut seen = Vec::new();
+            while let Some(s) = b.next_slice() {
+                let s = (s.torsion, s.area.to_bits(), s.centroid.map(f64::to_bits));
+                let p = b.progress();
+                assert_eq!((p.slices, p.torsion), (seen.len() + 1, Some(s.0)));
+                seen.push(s);
+            }
+            assert!(b.progress().done);
+            BASELINE.with(|b| b.set(false));
+            seen
+        };
+        let (ahead, alone) = (run(false), run(true));
+        assert_eq!(ahead, alone);
+        let step = o.torsion_step;
+        let up = ahead.iter().take_while(|s| s.0 >= 0.0).count();
+        assert!(up > 4 && ahead.len() > up + 4, "{up} of {}", ahead.len());
+        for (i, s) in ahead.iter().enumerate() {
+            let want = if i < up {
+                i as f64
+            } else {
+                -((i - up + 1) as f64)
+            };
+            assert!((s.0 - want * step).abs() < 1e-12, "slice {i}: {}", s.0);
+        }
+    }
+}
