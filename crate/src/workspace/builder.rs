@@ -4,7 +4,12 @@ use super::eval::Evaluator;
 use super::joints::joint_ranges;
 use super::scan::ScanTable;
 use super::slice::{reproject, RayMemo, Warm};
-use jobs::lockstep;
+use super::{Slice, StopReason, Workspace, WorkspaceOptions};
+use crate::design::Design;
+use crate::error::{finite, VertebraError};
+use crate::limits::Limits;
+use crate::math;
+use jobs::four_lanes;
 #[cfg(test)]
 pub(crate) use jobs::BASELINE;
 
@@ -12,11 +17,6 @@ mod jobs;
 
 /// A slice to trace: its torsion, centre and warm start.
 type Job<'a> = (f64, [f64; 2], Option<Warm<'a>>);
-use super::{Slice, StopReason, Workspace, WorkspaceOptions};
-use crate::design::Design;
-use crate::error::{finite, VertebraError};
-use crate::limits::Limits;
-use crate::math;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Phase {
@@ -175,13 +175,15 @@ impl WorkspaceBuilder {
                         self.phase = Phase::Down;
                         continue;
                     };
-                    let ahead = self.up.len() >= 3 && !self.down_over && lockstep();
-                    let (traced, down) = match ahead.then(|| self.down_job()) {
+                    let ahead = self.up.len() >= 3 && !self.down_over && four_lanes();
+                    let down = if ahead { Some(self.down_job()) } else { None };
+                    let (traced, down) = match down {
                         Some(Ok(down)) => {
                             let [u, d] = self.trace_two([up, down]);
                             (u, Some(Ok(d)))
                         }
-                        down => (self.trace(up), down.map(|d| d.map(|_| None))),
+                        Some(Err(stop)) => (self.trace(up), Some(Err(stop))),
+                        None => (self.trace(up), None),
                     };
                     match down {
                         Some(Ok(Some(d))) => self.push_down(d),

@@ -7,11 +7,16 @@ use crate::workspace::slice::{trace, RayMemo, Tracer, Warm};
 use crate::workspace::{Slice, StopReason};
 
 impl WorkspaceBuilder {
+    /// Whether |torsion| is past the largest computed (`max_torsion`, give or take rounding).
+    fn past_limit(&self, torsion: f64) -> bool {
+        torsion.abs() > self.options.max_torsion * (1.0 + 1e-12)
+    }
+
     /// The next up slice: its torsion, centre and warm start (None past the torsion limit).
     pub(super) fn up_job(&self) -> Option<Job<'_>> {
         let j = self.up.len();
         let torsion = j as f64 * self.options.torsion_step;
-        if torsion > self.options.max_torsion * (1.0 + 1e-12) {
+        if self.past_limit(torsion) {
             return None;
         }
         let warm = self.up.last().map(|p| Warm {
@@ -30,7 +35,7 @@ impl WorkspaceBuilder {
         };
         let m = self.down.len();
         let torsion = -((m + 1) as f64) * self.options.torsion_step;
-        if -torsion > self.options.max_torsion * (1.0 + 1e-12) {
+        if self.past_limit(torsion) {
             return Err(StopReason::TorsionLimit);
         }
         let previous = self.down.last().unwrap_or(first);
@@ -87,8 +92,8 @@ impl WorkspaceBuilder {
     ) -> (Slice, Vec<RayMemo>) {
         let tracer = self.tracer();
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx") && !baseline() {
-            // SAFETY: AVX is there.
+        if four_lanes() {
+            // SAFETY: AVX is there (`four_lanes`).
             return unsafe {
                 crate::workspace::slice::trace_avx(&tracer, (ev, torsion, center, warm))
             };
@@ -97,7 +102,7 @@ impl WorkspaceBuilder {
     }
 
     /// The slices `jobs` (None where a centre is not a valid pose), in lockstep where both
-    /// are ([`lockstep`]).
+    /// are and there are four lanes ([`four_lanes`]).
     pub(super) fn trace_two(&self, jobs: [Job<'_>; 2]) -> [Option<(Slice, Vec<RayMemo>)>; 2] {
         let [(ta, ca, wa), (tb, cb, wb)] = jobs;
         let (ea, eb) = (
@@ -106,9 +111,9 @@ impl WorkspaceBuilder {
         );
         let (pa, pb) = (ea.eval(ca[0], ca[1]), eb.eval(cb[0], cb[1]));
         #[cfg(target_arch = "x86_64")]
-        if pa.valid() && pb.valid() && lockstep() {
+        if pa.valid() && pb.valid() && four_lanes() {
             let tracer = self.tracer();
-            // SAFETY: AVX is there (`lockstep`).
+            // SAFETY: AVX is there (`four_lanes`).
             let [a, b] = unsafe {
                 crate::workspace::slice::trace_two_avx(
                     &tracer,
@@ -130,20 +135,14 @@ thread_local! {
     pub(crate) static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-/// Whether the up and down sweeps' slices are traced in lockstep: natively where the CPU has
-/// AVX (four trials at once), and not in tests that ask for two lanes.
-pub(super) fn lockstep() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::is_x86_feature_detected!("avx") && !baseline();
+/// Whether slices are traced with four lanes (natively where the CPU has AVX, but in tests
+/// that ask for two, [`BASELINE`]): a slice alone by `trace_avx`, an up and a down slice in
+/// lockstep by `trace_two_avx`.
+pub(super) fn four_lanes() -> bool {
+    #[cfg(all(target_arch = "x86_64", test))]
+    return std::is_x86_feature_detected!("avx") && !BASELINE.with(|b| b.get());
+    #[cfg(all(target_arch = "x86_64", not(test)))]
+    return std::is_x86_feature_detected!("avx");
     #[cfg(not(target_arch = "x86_64"))]
-    false
-}
-
-/// Whether to trace with two lanes even where the CPU has AVX (tests compare the two).
-#[cfg(target_arch = "x86_64")]
-fn baseline() -> bool {
-    #[cfg(test)]
-    return BASELINE.with(|b| b.get());
-    #[cfg(not(test))]
     false
 }

@@ -20,6 +20,8 @@ use std::f64::consts::PI;
 pub(crate) struct Run<'a> {
     tr: Trace<'a>,
     tracer: &'a Tracer<'a>,
+    /// The angle between rays.
+    ray_spacing: f64,
     torsion: f64,
     center_point: Point,
     queue: Queue,
@@ -56,6 +58,7 @@ impl<'a> Run<'a> {
         Run {
             tr: Trace::new(tracer, ev, center, warm),
             tracer,
+            ray_spacing: 2.0 * PI / n as f64,
             torsion,
             center_point,
             queue: Queue::default(),
@@ -123,7 +126,7 @@ impl<'a> Run<'a> {
                 step: tracer.scan_step,
                 extent: tracer.scan_extent,
                 ray: k,
-                ray_spacing: 2.0 * PI / n as f64,
+                ray_spacing: self.ray_spacing,
                 inside: tracer.inside,
             };
             self.queue.push(k, &ray, &hit, &scan);
